@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(LightLab VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(LIGHTLAB_BUILD_APP "Build the viewer and the headless renderer (needs GL, GLFW, ImGui)" ON)
+option(LIGHTLAB_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(LIGHTLAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
+option(LIGHTLAB_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+# Warnings live in an INTERFACE target that every project target links,
+# so third-party headers keep their own flags and nothing is directory-wide.
+add_library(lightlab_warnings INTERFACE)
+target_compile_options(lightlab_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  $<$<BOOL:${LIGHTLAB_WARNINGS_AS_ERRORS}>:-Werror>)
+
+add_subdirectory(third_party)
+add_subdirectory(core)
+if(LIGHTLAB_BUILD_APP)
+  add_subdirectory(app)
+endif()
+
+if(LIGHTLAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(LIGHTLAB_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

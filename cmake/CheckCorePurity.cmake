@@ -1,0 +1,15 @@
+# cmake -P script: fails if any file under CORE_DIR includes a GL, GLFW, EGL,
+# epoxy or ImGui header. Run by CTest so the layering rule is checked in CI.
+file(GLOB_RECURSE sources "${CORE_DIR}/*.hpp" "${CORE_DIR}/*.cpp" "${CORE_DIR}/*.h")
+set(bad "")
+foreach(f IN LISTS sources)
+  file(STRINGS "${f}" lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"](GL/|GLES|EGL/|epoxy/|GLFW/|imgui|backends/)")
+  if(lines)
+    string(APPEND bad "${f}: ${lines}\n")
+  endif()
+endforeach()
+if(bad)
+  message(FATAL_ERROR "core/ must not include graphics headers:\n${bad}")
+endif()
+list(LENGTH sources n)
+message(STATUS "core/ is pure: ${n} files checked")

@@ -1,0 +1,20 @@
+# The lighting core: pure C++20 over GLM. No GL, GLFW, EGL or ImGui here;
+# tests/check_core_purity.cmake enforces that in CI.
+add_library(lightlab_core STATIC
+  src/camera.cpp
+  src/exponent_match.cpp
+  src/light.cpp
+  src/mesh.cpp
+  src/parameters.cpp
+  src/raycast.cpp
+  src/scene.cpp
+  src/scene_json.cpp
+  src/shading.cpp
+  src/transform.cpp
+)
+add_library(LightLab::Core ALIAS lightlab_core)
+target_include_directories(lightlab_core PUBLIC include)
+target_compile_definitions(lightlab_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+target_link_libraries(lightlab_core
+  PUBLIC glm::glm
+  PRIVATE nlohmann_json::nlohmann_json lightlab_warnings)

@@ -1,0 +1,716 @@
+#include "lightlab/scene_json.hpp"
+
+#include "lightlab/parameters.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <glm/geometric.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+#include <system_error>
+
+namespace lightlab {
+
+using nlohmann::json;
+
+std::string SceneError::describe() const {
+  std::string out = source;
+  if (!keyPath.empty()) {
+    out += ": " + keyPath;
+  }
+  out += ": " + message;
+  return out;
+}
+
+std::string SceneParseResult::describe() const {
+  std::string out;
+  for (const SceneError& e : errors) {
+    if (!out.empty()) {
+      out += '\n';
+    }
+    out += e.describe();
+  }
+  return out;
+}
+
+namespace {
+
+const char* typeName(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::string: return "a string";
+    case json::value_t::array: return "an array";
+    case json::value_t::object: return "an object";
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned:
+    case json::value_t::number_float: return "a number";
+    default: return "an unsupported value";
+  }
+}
+
+std::string formatNumber(double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+struct Range {
+  double min;
+  double max;
+  bool minExclusive = false;
+};
+constexpr Range kAnyFinite{-HUGE_VAL, HUGE_VAL};
+constexpr Range kNonNegative{0.0, HUGE_VAL};
+constexpr Range kPositive{0.0, HUGE_VAL, true};
+constexpr Range kUnit{0.0, 1.0};
+
+// Walks one JSON document, filling a Scene and collecting every error with
+// the key path where it occurred. Each reader returns false on error so its
+// caller keeps the default and goes on: one run reports all problems.
+class SceneReader {
+ public:
+  explicit SceneReader(std::string source) : m_source(std::move(source)) {}
+
+  std::vector<SceneError> takeErrors() { return std::move(m_errors); }
+
+  void readScene(const json& root, Scene& scene) {
+    if (!expectObject(root, "", {"version", "background", "camera", "lighting", "lights", "objects"})) {
+      return;
+    }
+    if (const json* v = find(root, "version")) {
+      if (!v->is_number_integer() || v->get<long long>() != kSceneVersion) {
+        error("version", "expected 1 (the only version of the contract), got " + v->dump());
+      }
+    }
+    if (const json* v = find(root, "background")) {
+      readVec3(*v, "background", scene.background, Range{0.0, 1.0}, true);
+    }
+    if (const json* v = find(root, "camera")) {
+      readCamera(*v, "camera", scene.camera);
+    }
+    if (const json* v = find(root, "lighting")) {
+      readLighting(*v, "lighting", scene.lighting);
+    }
+    if (const json* v = find(root, "lights")) {
+      readLights(*v, "lights", scene.lights);
+    }
+    if (const json* v = find(root, "objects")) {
+      readObjects(*v, "objects", scene.objects);
+    }
+  }
+
+ private:
+  void error(const std::string& path, std::string message) {
+    m_errors.push_back(SceneError{m_source, path, std::move(message)});
+  }
+
+  static std::string join(const std::string& path, std::string_view key) {
+    return path.empty() ? std::string(key) : path + "." + std::string(key);
+  }
+  static std::string index(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+  static const json* find(const json& obj, const char* key) {
+    const auto it = obj.find(key);
+    return it == obj.end() ? nullptr : &*it;
+  }
+
+  bool expectObject(const json& j, const std::string& path, std::initializer_list<std::string_view> keys) {
+    if (!j.is_object()) {
+      error(path, std::string("expected an object, got ") + typeName(j));
+      return false;
+    }
+    for (const auto& [key, value] : j.items()) {
+      bool known = false;
+      for (std::string_view k : keys) {
+        known = known || key == k;
+      }
+      if (!known) {
+        std::string list;
+        for (std::string_view k : keys) {
+          list += (list.empty() ? "" : ", ") + std::string(k);
+        }
+        error(join(path, key), "unknown key (expected one of: " + list + ")");
+      }
+    }
+    return true;
+  }
+
+  bool readNumber(const json& j, const std::string& path, float& out, Range range) {
+    if (!j.is_number()) {
+      error(path, std::string("expected a number, got ") + typeName(j));
+      return false;
+    }
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) {
+      error(path, "expected a finite number, got " + j.dump());
+      return false;
+    }
+    const bool belowMin = range.minExclusive ? !(v > range.min) : v < range.min;
+    if (belowMin || v > range.max) {
+      std::string expected =
+          range.minExclusive ? "greater than " + formatNumber(range.min) : "at least " + formatNumber(range.min);
+      if (std::isfinite(range.max)) {
+        expected += " and at most " + formatNumber(range.max);
+      }
+      error(path, "expected a number " + expected + ", got " + formatNumber(v));
+      return false;
+    }
+    out = static_cast<float>(v);
+    return true;
+  }
+
+  // An RGB triple or 3-vector; `greyAllowed` lets a single number stand for
+  // all three components (the contract's "a single number means grey").
+  bool readVec3(const json& j, const std::string& path, glm::vec3& out, Range range, bool greyAllowed) {
+    if (greyAllowed && j.is_number()) {
+      float g = 0.0f;
+      if (!readNumber(j, path, g, range)) {
+        return false;
+      }
+      out = glm::vec3(g);
+      return true;
+    }
+    if (!j.is_array() || j.size() != 3) {
+      error(path, std::string("expected an array of 3 numbers") + (greyAllowed ? " or one number" : "") + ", got " +
+                      (j.is_array() ? "an array of " + std::to_string(j.size()) : typeName(j)));
+      return false;
+    }
+    glm::vec3 v(0.0f);
+    bool ok = true;
+    for (int i = 0; i < 3; ++i) {
+      ok = readNumber(j[static_cast<std::size_t>(i)], index(path, static_cast<std::size_t>(i)), v[i], range) && ok;
+    }
+    if (ok) {
+      out = v;
+    }
+    return ok;
+  }
+
+  bool readNonZeroVec3(const json& j, const std::string& path, glm::vec3& out, const char* what) {
+    glm::vec3 v = out;
+    if (!readVec3(j, path, v, kAnyFinite, false)) {
+      return false;
+    }
+    if (glm::dot(v, v) <= 0.0f) {
+      error(path, std::string("expected a non-zero vector (") + what + "), got [0, 0, 0]");
+      return false;
+    }
+    out = v;
+    return true;
+  }
+
+  bool readString(const json& j, const std::string& path, std::string& out) {
+    if (!j.is_string()) {
+      error(path, std::string("expected a string, got ") + typeName(j));
+      return false;
+    }
+    out = j.get<std::string>();
+    return true;
+  }
+
+  template <typename Enum>
+  bool readEnum(const json& j, const std::string& path, Enum& out,
+                std::initializer_list<std::pair<std::string_view, Enum>> choices) {
+    std::string text;
+    if (!readString(j, path, text)) {
+      return false;
+    }
+    std::string list;
+    for (const auto& [name, value] : choices) {
+      if (text == name) {
+        out = value;
+        return true;
+      }
+      list += (list.empty() ? "\"" : ", \"") + std::string(name) + "\"";
+    }
+    error(path, "expected one of " + list + ", got \"" + text + "\"");
+    return false;
+  }
+
+  void readCamera(const json& j, const std::string& path, Camera& cam) {
+    if (!expectObject(j, path, {"eye", "target", "up", "fovy_deg", "near", "far", "frame"})) {
+      return;
+    }
+    if (const json* v = find(j, "eye"))
+      readVec3(*v, join(path, "eye"), cam.eye, kAnyFinite, false);
+    if (const json* v = find(j, "target"))
+      readVec3(*v, join(path, "target"), cam.target, kAnyFinite, false);
+    if (const json* v = find(j, "up"))
+      readNonZeroVec3(*v, join(path, "up"), cam.up, "the camera's up direction");
+    if (const json* v = find(j, "fovy_deg")) {
+      readNumber(*v, join(path, "fovy_deg"), cam.fovyDeg, Range{0.0, 180.0, true});
+      if (cam.fovyDeg >= 180.0f) {
+        error(join(path, "fovy_deg"), "expected a number less than 180");
+      }
+    }
+    bool nearOk = true;
+    if (const json* v = find(j, "near"))
+      nearOk = readNumber(*v, join(path, "near"), cam.nearPlane, kPositive);
+    bool farOk = true;
+    if (const json* v = find(j, "far"))
+      farOk = readNumber(*v, join(path, "far"), cam.farPlane, kPositive);
+    if (nearOk && farOk && !(cam.farPlane > cam.nearPlane)) {
+      error(join(path, "far"),
+            "expected far greater than near (" + formatNumber(cam.nearPlane) + "), got " + formatNumber(cam.farPlane));
+    }
+    if (const json* v = find(j, "frame")) {
+      if (!v->is_boolean()) {
+        error(join(path, "frame"), std::string("expected true or false, got ") + typeName(*v));
+      } else {
+        cam.frame = v->get<bool>();
+      }
+    }
+    const glm::vec3 forward = cam.target - cam.eye;
+    if (glm::dot(forward, forward) <= 0.0f) {
+      error(join(path, "target"), "expected a target different from the eye");
+    } else if (glm::length(glm::cross(glm::normalize(forward), glm::normalize(cam.up))) < 1e-6f) {
+      error(join(path, "up"), "expected an up direction not parallel to the view direction (target − eye)");
+    }
+  }
+
+  void readLighting(const json& j, const std::string& path, LightingSettings& lighting) {
+    if (!expectObject(j, path, {"model", "shading", "specular_normalisation"})) {
+      return;
+    }
+    if (const json* v = find(j, "model")) {
+      readEnum(*v, join(path, "model"), lighting.model,
+               {{"phong", LightingModel::Phong}, {"blinn-phong", LightingModel::BlinnPhong}});
+    }
+    if (const json* v = find(j, "shading")) {
+      readEnum(*v, join(path, "shading"), lighting.shading,
+               {{"fragment", ShadingMode::Fragment}, {"vertex", ShadingMode::Vertex}});
+    }
+    if (const json* v = find(j, "specular_normalisation")) {
+      readEnum(*v, join(path, "specular_normalisation"), lighting.normalisation,
+               {{"none", SpecularNormalisation::None}, {"energy", SpecularNormalisation::Energy}});
+    }
+  }
+
+  void readLights(const json& j, const std::string& path, std::vector<Light>& lights) {
+    if (!j.is_array()) {
+      error(path, std::string("expected an array of 1 to 8 lights, got ") + typeName(j));
+      return;
+    }
+    if (j.empty() || j.size() > kMaxLights) {
+      error(path, "expected 1 to 8 lights, got " + std::to_string(j.size()));
+      return;
+    }
+    lights.assign(j.size(), Light{});
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      readLight(j[i], index(path, i), lights[i]);
+    }
+  }
+
+  void readLight(const json& j, const std::string& path, Light& light) {
+    if (!expectObject(j, path, {"type", "position", "direction", "ambient", "diffuse", "specular", "attenuation"})) {
+      return;
+    }
+    if (const json* v = find(j, "type")) {
+      readEnum(*v, join(path, "type"), light.type,
+               {{"point", LightType::Point}, {"directional", LightType::Directional}});
+    }
+    const bool point = light.type == LightType::Point;
+    if (const json* v = find(j, "position")) {
+      if (!point) {
+        error(join(path, "position"), "a directional light has no position (expected \"direction\")");
+      } else {
+        readVec3(*v, join(path, "position"), light.position, kAnyFinite, false);
+      }
+    }
+    if (const json* v = find(j, "direction")) {
+      if (point) {
+        error(join(path, "direction"),
+              "a point light has no direction (expected \"position\", or \"type\": \"directional\")");
+      } else {
+        readNonZeroVec3(*v, join(path, "direction"), light.direction, "towards the light");
+      }
+    }
+    if (const json* v = find(j, "ambient"))
+      readVec3(*v, join(path, "ambient"), light.ambient, kNonNegative, true);
+    if (const json* v = find(j, "diffuse"))
+      readVec3(*v, join(path, "diffuse"), light.diffuse, kNonNegative, true);
+    if (const json* v = find(j, "specular"))
+      readVec3(*v, join(path, "specular"), light.specular, kNonNegative, true);
+    if (const json* v = find(j, "attenuation")) {
+      const std::string p = join(path, "attenuation");
+      if (!point) {
+        error(p, "only point lights are attenuated");
+      } else {
+        glm::vec3 k(1.0f, 0.0f, 0.0f);
+        if (readVec3(*v, p, k, kNonNegative, false)) {
+          if (k == glm::vec3(0.0f)) {
+            error(p, "expected [a, b, c] not all zero (1/(a + b·d + c·d²) would be infinite)");
+          } else {
+            light.attenuation = k;
+          }
+        }
+      }
+    }
+  }
+
+  void readObjects(const json& j, const std::string& path, std::vector<SceneObject>& objects) {
+    if (!j.is_array()) {
+      error(path, std::string("expected an array of objects, got ") + typeName(j));
+      return;
+    }
+    if (j.empty()) {
+      error(path, "expected at least one object, got an empty array");
+      return;
+    }
+    objects.assign(j.size(), SceneObject{});
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      readObject(j[i], index(path, i), objects[i]);
+    }
+  }
+
+  void readObject(const json& j, const std::string& path, SceneObject& object) {
+    if (!expectObject(j, path, {"mesh", "transforms", "material"})) {
+      return;
+    }
+    if (const json* v = find(j, "mesh")) {
+      readMesh(*v, join(path, "mesh"), object.mesh);
+    }
+    if (const json* v = find(j, "transforms")) {
+      readTransforms(*v, join(path, "transforms"), object.transforms);
+    }
+    if (const json* v = find(j, "material")) {
+      readMaterial(*v, join(path, "material"), object.material);
+    }
+  }
+
+  void readMesh(const json& j, const std::string& path, MeshSource& mesh) {
+    if (j.is_object()) {
+      if (!expectObject(j, path, {"gltf"})) {
+        return;
+      }
+      const json* g = find(j, "gltf");
+      if (!g) {
+        error(path, "expected {\"gltf\": \"path/to/model.gltf\"}");
+        return;
+      }
+      std::string file;
+      if (readString(*g, join(path, "gltf"), file)) {
+        if (file.empty()) {
+          error(join(path, "gltf"), "expected a file path, got an empty string");
+        } else {
+          mesh = GltfMeshRef{file};
+        }
+      }
+      return;
+    }
+    if (!j.is_string()) {
+      error(path,
+            std::string("expected \"cube\", \"sphere\", \"torus\", \"plane\" or {\"gltf\": path}, got ") + typeName(j));
+      return;
+    }
+    BuiltinMesh kind = BuiltinMesh::Cube;
+    if (readEnum(j, path, kind,
+                 {{"cube", BuiltinMesh::Cube},
+                  {"sphere", BuiltinMesh::Sphere},
+                  {"torus", BuiltinMesh::Torus},
+                  {"plane", BuiltinMesh::Plane}})) {
+      mesh = kind;
+    }
+  }
+
+  void readTransforms(const json& j, const std::string& path, TransformStack& stack) {
+    if (!j.is_array()) {
+      error(path, std::string("expected an array of transforms, got ") + typeName(j));
+      return;
+    }
+    stack.clear();
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      const std::string p = index(path, i);
+      const json& op = j[i];
+      if (!op.is_object() || op.size() != 1) {
+        error(p, "expected an object with exactly one of \"translate\", \"rotate\", \"scale\"");
+        continue;
+      }
+      const auto& [key, value] = *op.items().begin();
+      const std::string vp = join(p, key);
+      if (key == "translate") {
+        Translate t;
+        if (readVec3(value, vp, t.offset, kAnyFinite, false))
+          stack.emplace_back(t);
+      } else if (key == "rotate") {
+        Rotate r;
+        if (!expectObject(value, vp, {"angle_deg", "axis"}))
+          continue;
+        bool ok = true;
+        if (const json* a = find(value, "angle_deg"))
+          ok = readNumber(*a, join(vp, "angle_deg"), r.angleDeg, kAnyFinite) && ok;
+        else {
+          error(vp, "expected \"angle_deg\"");
+          ok = false;
+        }
+        if (const json* a = find(value, "axis"))
+          ok = readNonZeroVec3(*a, join(vp, "axis"), r.axis, "the rotation axis") && ok;
+        else {
+          error(vp, "expected \"axis\"");
+          ok = false;
+        }
+        if (ok)
+          stack.emplace_back(r);
+      } else if (key == "scale") {
+        Scale s;
+        if (!readVec3(value, vp, s.factors, kAnyFinite, true))
+          continue;
+        bool ok = true;
+        for (int c = 0; c < 3; ++c) {
+          if (s.factors[c] == 0.0f) {
+            error(index(vp, static_cast<std::size_t>(c)),
+                  "expected a non-zero scale factor (a zero scale flattens the object and has no normal matrix)");
+            ok = false;
+          }
+        }
+        if (ok)
+          stack.emplace_back(s);
+      } else {
+        error(vp, "unknown key (expected one of: translate, rotate, scale)");
+      }
+    }
+  }
+
+  void readMaterial(const json& j, const std::string& path, Material& m) {
+    if (!expectObject(j, path, {"ka", "kd", "ks", "shininess"})) {
+      return;
+    }
+    if (const json* v = find(j, "ka"))
+      readVec3(*v, join(path, "ka"), m.ka, kUnit, true);
+    if (const json* v = find(j, "kd"))
+      readVec3(*v, join(path, "kd"), m.kd, kUnit, true);
+    if (const json* v = find(j, "ks"))
+      readVec3(*v, join(path, "ks"), m.ks, kUnit, true);
+    if (const json* v = find(j, "shininess")) {
+      readNumber(*v, join(path, "shininess"), m.shininess,
+                 Range{parameters::kShininess.min, parameters::kShininess.max});
+    }
+  }
+
+  std::string m_source;
+  std::vector<SceneError> m_errors;
+};
+
+// Splits "objects[0].material.shininess" into keys and indices and writes
+// `value` there, creating objects on the way. Indices must exist already
+// (one past the end appends), so a typo cannot create a stray array entry.
+std::optional<std::string> applyOverride(json& root, const SceneOverride& o) {
+  json* node = &root;
+  std::string_view rest = o.keyPath;
+  std::string walked;
+  if (rest.empty()) {
+    return "empty key path";
+  }
+  while (!rest.empty()) {
+    if (rest.front() == '[') {
+      const std::size_t close = rest.find(']');
+      std::size_t i = 0;
+      const auto [ptr, ec] =
+          std::from_chars(rest.data() + 1, rest.data() + (close == std::string_view::npos ? 1 : close), i);
+      if (close == std::string_view::npos || ec != std::errc() || ptr != rest.data() + close) {
+        return "expected [index] after '" + walked + "'";
+      }
+      if (!node->is_array()) {
+        if (node->is_null()) {
+          *node = json::array();
+        } else {
+          return "'" + walked + "' is not an array";
+        }
+      }
+      if (i > node->size()) {
+        return "index " + std::to_string(i) + " is past the end of '" + walked + "' (" + std::to_string(node->size()) +
+               " entries)";
+      }
+      if (i == node->size()) {
+        node->push_back(json::object());
+      }
+      walked += std::string(rest.substr(0, close + 1));
+      node = &(*node)[i];
+      rest.remove_prefix(close + 1);
+      if (!rest.empty() && rest.front() == '.') {
+        rest.remove_prefix(1);
+      }
+      continue;
+    }
+    const std::size_t end = rest.find_first_of(".[");
+    const std::string key(rest.substr(0, end));
+    if (key.empty()) {
+      return "empty key after '" + walked + "'";
+    }
+    if (node->is_null()) {
+      *node = json::object();
+    }
+    if (!node->is_object()) {
+      return "'" + walked + "' is not an object";
+    }
+    walked += (walked.empty() ? "" : ".") + key;
+    node = &(*node)[key];
+    rest.remove_prefix(end == std::string_view::npos ? rest.size() : end);
+    if (!rest.empty() && rest.front() == '.') {
+      rest.remove_prefix(1);
+    }
+  }
+  // A value that is not JSON (blinn-phong, sphere) is taken as a string.
+  json value = json::parse(o.value, nullptr, false);
+  *node = value.is_discarded() ? json(o.value) : std::move(value);
+  return std::nullopt;
+}
+
+std::pair<std::size_t, std::size_t> lineAndColumn(std::string_view text, std::size_t byte) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return {line, column};
+}
+
+// Shortest decimal that reads back as the same float: 0.2f is written "0.2",
+// not "0.20000000298023224".
+json number(float v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  double d = 0.0;
+  std::from_chars(buf, res.ptr, d);
+  return d;
+}
+json vec3(const glm::vec3& v) {
+  return json::array({number(v.x), number(v.y), number(v.z)});
+}
+
+}  // namespace
+
+SceneParseResult parseScene(std::string_view text, std::string_view source,
+                            const std::vector<SceneOverride>& overrides) {
+  SceneParseResult result;
+  const std::string src(source);
+  json root;
+  try {
+    root = json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    const auto [line, column] = lineAndColumn(text, e.byte == 0 ? 0 : e.byte - 1);
+    std::string what = e.what();
+    // nlohmann's message starts "[json.exception.parse_error.101] parse error at line 1, column 2: ";
+    // keep only the part after the location, which we give in our own words.
+    if (const std::size_t colon = what.find(": "); colon != std::string::npos) {
+      what = what.substr(colon + 2);
+    }
+    result.errors.push_back(SceneError{
+        src, "", "line " + std::to_string(line) + ", column " + std::to_string(column) + ": invalid JSON: " + what});
+    return result;
+  }
+  for (const SceneOverride& o : overrides) {
+    if (auto problem = applyOverride(root, o)) {
+      result.errors.push_back(SceneError{src, o.keyPath, "cannot override: " + *problem});
+    }
+  }
+  if (!result.errors.empty()) {
+    return result;
+  }
+  Scene scene;
+  SceneReader reader(src);
+  reader.readScene(root, scene);
+  result.errors = reader.takeErrors();
+  if (result.errors.empty()) {
+    result.scene = std::move(scene);
+  }
+  return result;
+}
+
+SceneParseResult loadSceneFile(const std::filesystem::path& path, const std::vector<SceneOverride>& overrides) {
+  const std::string name = path.string();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    return SceneParseResult{std::nullopt, {SceneError{name, "", "no such file"}}};
+  }
+  if (std::filesystem::is_directory(path, ec)) {
+    return SceneParseResult{std::nullopt, {SceneError{name, "", "is a folder, expected a scene file (.json)"}}};
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    return SceneParseResult{std::nullopt, {SceneError{name, "", "cannot be read (permission denied?)"}}};
+  }
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) {
+    return SceneParseResult{std::nullopt, {SceneError{name, "", "read error"}}};
+  }
+  return parseScene(buffer.str(), name, overrides);
+}
+
+std::optional<SceneOverride> parseOverride(std::string_view text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string_view::npos || eq == 0) {
+    return std::nullopt;
+  }
+  return SceneOverride{std::string(text.substr(0, eq)), std::string(text.substr(eq + 1))};
+}
+
+std::string sceneToJson(const Scene& scene) {
+  json root;
+  root["version"] = scene.version;
+  root["background"] = vec3(scene.background);
+  const Camera& c = scene.camera;
+  root["camera"] = {
+      {"eye", vec3(c.eye)},          {"target", vec3(c.target)},  {"up", vec3(c.up)}, {"fovy_deg", number(c.fovyDeg)},
+      {"near", number(c.nearPlane)}, {"far", number(c.farPlane)}, {"frame", c.frame}};
+  root["lighting"] = {
+      {"model", scene.lighting.model == LightingModel::Phong ? "phong" : "blinn-phong"},
+      {"shading", scene.lighting.shading == ShadingMode::Fragment ? "fragment" : "vertex"},
+      {"specular_normalisation", scene.lighting.normalisation == SpecularNormalisation::None ? "none" : "energy"}};
+  json lights = json::array();
+  for (const Light& l : scene.lights) {
+    json jl;
+    if (l.type == LightType::Point) {
+      jl["type"] = "point";
+      jl["position"] = vec3(l.position);
+      jl["attenuation"] = vec3(l.attenuation);
+    } else {
+      jl["type"] = "directional";
+      jl["direction"] = vec3(l.direction);
+    }
+    jl["ambient"] = vec3(l.ambient);
+    jl["diffuse"] = vec3(l.diffuse);
+    jl["specular"] = vec3(l.specular);
+    lights.push_back(std::move(jl));
+  }
+  root["lights"] = std::move(lights);
+  json objects = json::array();
+  for (const SceneObject& o : scene.objects) {
+    json jo;
+    if (const auto* builtin = std::get_if<BuiltinMesh>(&o.mesh)) {
+      jo["mesh"] = builtinMeshName(*builtin);
+    } else {
+      jo["mesh"] = {{"gltf", std::get<GltfMeshRef>(o.mesh).path}};
+    }
+    json transforms = json::array();
+    for (const TransformOp& op : o.transforms) {
+      if (const auto* t = std::get_if<Translate>(&op)) {
+        transforms.push_back({{"translate", vec3(t->offset)}});
+      } else if (const auto* r = std::get_if<Rotate>(&op)) {
+        transforms.push_back({{"rotate", {{"angle_deg", number(r->angleDeg)}, {"axis", vec3(r->axis)}}}});
+      } else {
+        transforms.push_back({{"scale", vec3(std::get<Scale>(op).factors)}});
+      }
+    }
+    jo["transforms"] = std::move(transforms);
+    jo["material"] = {{"ka", vec3(o.material.ka)},
+                      {"kd", vec3(o.material.kd)},
+                      {"ks", vec3(o.material.ks)},
+                      {"shininess", number(o.material.shininess)}};
+    objects.push_back(std::move(jo));
+  }
+  root["objects"] = std::move(objects);
+  return root.dump(2) + "\n";
+}
+
+}  // namespace lightlab

@@ -1,0 +1,15 @@
+add_executable(lightlab_core_tests
+  camera_test.cpp
+  exponent_match_test.cpp
+  mesh_test.cpp
+  shading_test.cpp
+  transform_test.cpp
+  scene_json_test.cpp
+)
+target_link_libraries(lightlab_core_tests PRIVATE LightLab::Core GTest::gtest_main lightlab_warnings)
+gtest_discover_tests(lightlab_core_tests PROPERTIES LABELS core)
+
+# core/ must stay free of GL, GLFW, EGL and ImGui (docs/architecture.md).
+add_test(NAME core.IncludesNoGraphicsHeaders
+  COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core -P ${PROJECT_SOURCE_DIR}/cmake/CheckCorePurity.cmake)
+set_tests_properties(core.IncludesNoGraphicsHeaders PROPERTIES LABELS core)

@@ -1,6 +1,7 @@
 # The lighting core: pure C++20 over GLM. No GL, GLFW, EGL or ImGui here;
 # tests/check_core_purity.cmake enforces that in CI.
 add_library(lightlab_core STATIC
+  src/builtin_scenes.cpp
   src/camera.cpp
   src/exponent_match.cpp
   src/light.cpp

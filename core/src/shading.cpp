@@ -31,14 +31,7 @@ float specularPower(float s, float alpha) {
 }
 
 float normalisationFactor(const ShadingInputs& in) {
-  const float alpha = in.material->shininess;
-  switch (in.normalisation) {
-    case SpecularNormalisation::None: return 1.0f;
-    case SpecularNormalisation::Energy:
-      return in.model == LightingModel::Phong ? (alpha + 2.0f) / (2.0f * std::numbers::pi_v<float>)
-                                              : (alpha + 8.0f) / (8.0f * std::numbers::pi_v<float>);
-  }
-  return 1.0f;
+  return specularScaleFor(in.model, in.normalisation, in.material->shininess);
 }
 
 LightContribution contributionOf(const ShadingInputs& in, const Light& light, const glm::vec3& p, const glm::vec3& n,
@@ -69,6 +62,16 @@ LightContribution contributionOf(const ShadingInputs& in, const Light& light, co
 }
 
 }  // namespace
+
+float specularScaleFor(LightingModel model, SpecularNormalisation normalisation, float alpha) {
+  switch (normalisation) {
+    case SpecularNormalisation::None: return 1.0f;
+    case SpecularNormalisation::Energy:
+      return model == LightingModel::Phong ? (alpha + 2.0f) / (2.0f * std::numbers::pi_v<float>)
+                                           : (alpha + 8.0f) / (8.0f * std::numbers::pi_v<float>);
+  }
+  return 1.0f;
+}
 
 glm::vec3 safeNormalize(const glm::vec3& v) {
   const float len2 = glm::dot(v, v);

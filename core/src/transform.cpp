@@ -54,6 +54,21 @@ std::optional<NormalMatrix> normalMatrixOf(const glm::mat4& model) {
   return NormalMatrix{glm::transpose(glm::inverse(upper))};
 }
 
+std::optional<NormalTransform> normalTransformFor(NormalTransformMode mode, const glm::mat4& model) {
+  switch (mode) {
+    case NormalTransformMode::InverseTranspose:
+      if (const auto n = normalMatrixOf(model)) {
+        return NormalTransform{n->m, glm::vec3(0.0f)};
+      }
+      return std::nullopt;
+    case NormalTransformMode::ModelMatrix:
+      return NormalTransform{glm::mat3(model), glm::vec3(0.0f)};
+    case NormalTransformMode::ModelMatrixW1:
+      return NormalTransform{glm::mat3(model), glm::vec3(model[3])};
+  }
+  return std::nullopt;
+}
+
 std::optional<glm::mat4> inverseOf(const glm::mat4& model) {
   if (isSingular(glm::mat3(model))) {
     return std::nullopt;

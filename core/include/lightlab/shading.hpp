@@ -75,6 +75,10 @@ ShadingResult shade(const ShadingInputs& inputs, const glm::vec3& p, const glm::
 /// per-pixel loops.
 glm::vec3 shadeColour(const ShadingInputs& inputs, const glm::vec3& p, const glm::vec3& normal);
 
+/// The factor the specular term is multiplied by: 1 for None, else the
+/// energy normalisation for `model` at exponent `alpha`.
+float specularScaleFor(LightingModel model, SpecularNormalisation normalisation, float alpha);
+
 /// normalize(v), or 0 for a (near-)zero vector instead of NaN. The shaders use
 /// the same rule.
 glm::vec3 safeNormalize(const glm::vec3& v);

@@ -63,6 +63,24 @@ struct NormalMatrix {
 /// we say so instead of silently returning the identity.
 std::optional<NormalMatrix> normalMatrixOf(const glm::mat4& model);
 
+/// How normals are carried to world space, for the normal-matrix lesson: the
+/// right way, and the two wrong ways the slides (Figure 8.15) discuss.
+enum class NormalTransformMode {
+  InverseTranspose,  ///< N = (M⁻¹)ᵀ: correct under any invertible M
+  ModelMatrix,       ///< the 3×3 of M itself: wrong under non-uniform scale
+  ModelMatrixW1,     ///< M·(n, 1): also adds M's translation to the normal
+};
+
+/// n_world = linear · n_object + offset (offset is non-zero only for ModelMatrixW1).
+struct NormalTransform {
+  glm::mat3 linear{1.0f};
+  glm::vec3 offset{0.0f};
+};
+
+/// The transform for `mode`; nullopt when M is singular and the mode needs
+/// the inverse.
+std::optional<NormalTransform> normalTransformFor(NormalTransformMode mode, const glm::mat4& model);
+
 /// The inverse of `model`, or nullopt when it is singular.
 std::optional<glm::mat4> inverseOf(const glm::mat4& model);
 

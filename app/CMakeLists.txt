@@ -1,0 +1,52 @@
+# Shaders: embedded at build time (a step that depends on each file), and read
+# from the source tree instead when LIGHTLAB_SHADERS_FROM_SOURCE is on (hot reload).
+option(LIGHTLAB_SHADERS_FROM_SOURCE "Read shaders from the source tree at run time (development)" OFF)
+set(LIGHTLAB_SHADER_FILES lighting.glsl phong.vert phong.frag flat_color.vert flat_color.frag)
+set(embed_args "")
+set(shader_paths "")
+foreach(f IN LISTS LIGHTLAB_SHADER_FILES)
+  list(APPEND embed_args "${f}=${PROJECT_SOURCE_DIR}/shaders/${f}")
+  list(APPEND shader_paths "${PROJECT_SOURCE_DIR}/shaders/${f}")
+endforeach()
+string(REPLACE ";" "\\;" embed_list "${embed_args}")
+set(embedded_cpp "${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp")
+add_custom_command(
+  OUTPUT "${embedded_cpp}"
+  COMMAND ${CMAKE_COMMAND} "-DFILES=${embed_list}" "-DOUTPUT=${embedded_cpp}" -P "${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake"
+  DEPENDS ${shader_paths} "${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake"
+  COMMENT "Embedding shaders/")
+
+# Everything but main(): the GL wrappers, the renderer, headless rendering,
+# image files. Tests link this too.
+add_library(lightlab_app_lib STATIC
+  gl/debug_output.cpp
+  gl/framebuffer.cpp
+  gl/mesh_buffer.cpp
+  gl/program.cpp
+  headless/egl_context.cpp
+  headless/render_command.cpp
+  image/png_file.cpp
+  render/mesh_library.cpp
+  render/offscreen_render.cpp
+  render/scene_renderer.cpp
+  render/shader_source.cpp
+  scene_input.cpp
+  "${embedded_cpp}"
+)
+target_include_directories(lightlab_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/render)
+target_link_libraries(lightlab_app_lib
+  PUBLIC LightLab::Core PkgConfig::EPOXY PkgConfig::EGL PNG::PNG
+  PRIVATE lightlab_warnings)
+if(LIGHTLAB_SHADERS_FROM_SOURCE)
+  target_compile_definitions(lightlab_app_lib PRIVATE LIGHTLAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
+endif()
+
+add_library(lightlab_viewer_lib STATIC
+  viewer/viewer_app.cpp
+)
+target_link_libraries(lightlab_viewer_lib PUBLIC lightlab_app_lib LightLab::ImGui glfw PRIVATE lightlab_warnings)
+
+add_executable(lightlab main.cpp)
+target_link_libraries(lightlab PRIVATE lightlab_viewer_lib CLI11::CLI11 lightlab_warnings)
+target_compile_definitions(lightlab PRIVATE LIGHTLAB_VERSION="${PROJECT_VERSION}")
+install(TARGETS lightlab RUNTIME DESTINATION bin)

@@ -1,0 +1,58 @@
+#pragma once
+
+#include "gl/gl.hpp"
+#include "render/shader_source.hpp"
+
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+namespace lightlab::gl {
+
+/// What a program is made of: a vertex and a fragment file of shaders/ and
+/// the feature defines both stages get.
+struct ProgramDescription {
+  std::string vertexFile;
+  std::string fragmentFile;
+  std::vector<std::string> defines;
+};
+
+/// A linked GL program. Move-only; deletes its program on destruction.
+class Program {
+ public:
+  Program() = default;
+  ~Program();
+  Program(Program&& other) noexcept;
+  Program& operator=(Program&& other) noexcept;
+  Program(const Program&) = delete;
+  Program& operator=(const Program&) = delete;
+
+  /// Compiles and links; on failure returns an empty Program and sets
+  /// `error` to the log with file names and lines of shaders/.
+  static Program build(const ShaderFileSource& source, const ProgramDescription& description, std::string* error);
+
+  bool valid() const { return m_id != 0; }
+  GLuint id() const { return m_id; }
+  void use() const { glUseProgram(m_id); }
+
+  GLint location(std::string_view name) const;
+  void set(std::string_view name, int v) const { glUniform1i(location(name), v); }
+  void set(std::string_view name, float v) const { glUniform1f(location(name), v); }
+  void set(std::string_view name, const glm::vec3& v) const;
+  void set(std::string_view name, const glm::vec4& v) const;
+  void set(std::string_view name, const glm::mat3& m) const;
+  void set(std::string_view name, const glm::mat4& m) const;
+
+ private:
+  explicit Program(GLuint id) : m_id(id) {}
+  GLuint m_id = 0;
+  mutable std::unordered_map<std::string, GLint> m_locations;
+};
+
+}  // namespace lightlab::gl

@@ -1,0 +1,191 @@
+#include "headless/render_command.hpp"
+
+#include "headless/egl_context.hpp"
+#include "image/png_file.hpp"
+#include "render/offscreen_render.hpp"
+#include "render/scene_renderer.hpp"
+#include "scene_input.hpp"
+
+#include "lightlab/scene_json.hpp"
+
+#include <filesystem>
+#include <iostream>
+
+namespace lightlab {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> splitSweepValues(const std::string& list) {
+  std::vector<std::string> values;
+  std::string current;
+  int depth = 0;
+  bool quoted = false;
+  for (char c : list) {
+    if (c == '"') {
+      quoted = !quoted;
+    } else if (!quoted && (c == '[' || c == '{')) {
+      ++depth;
+    } else if (!quoted && (c == ']' || c == '}')) {
+      --depth;
+    } else if (!quoted && depth == 0 && c == ',') {
+      values.push_back(current);
+      current.clear();
+      continue;
+    }
+    current += c;
+  }
+  values.push_back(current);
+  return values;
+}
+
+namespace {
+
+// A sweep value as a file-name part: "128" stays, "[1,0,0]" becomes "1_0_0".
+std::string fileNamePart(const std::string& value) {
+  std::string out;
+  for (char c : value) {
+    if (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') {
+      out += c;
+    } else if (!out.empty() && out.back() != '_') {
+      out += '_';
+    }
+  }
+  while (!out.empty() && out.back() == '_')
+    out.pop_back();
+  while (!out.empty() && out.front() == '_')
+    out.erase(out.begin());
+  return out.empty() ? "value" : out;
+}
+
+std::string lastKey(const std::string& keyPath) {
+  const std::size_t dot = keyPath.find_last_of('.');
+  std::string key = dot == std::string::npos ? keyPath : keyPath.substr(dot + 1);
+  const std::size_t bracket = key.find('[');
+  return bracket == std::string::npos ? key : key.substr(0, bracket);
+}
+
+struct Job {
+  fs::path input;
+  std::vector<SceneOverride> overrides;
+  fs::path output;
+};
+
+}  // namespace
+
+int runRenderCommand(const RenderCommand& cmd) {
+  if (cmd.width < 1 || cmd.height < 1 || cmd.width > kMaxRenderSize || cmd.height > kMaxRenderSize) {
+    std::cerr << "lightlab render: --width and --height must be 1 to " << kMaxRenderSize << "\n";
+    return 2;
+  }
+  std::vector<SceneOverride> overrides;
+  for (const std::string& s : cmd.sets) {
+    auto o = parseOverride(s);
+    if (!o) {
+      std::cerr << "lightlab render: --set '" << s << "': expected key.path=value\n";
+      return 2;
+    }
+    overrides.push_back(*o);
+  }
+  std::optional<SceneOverride> sweep;
+  std::vector<std::string> sweepValues;
+  if (!cmd.sweep.empty()) {
+    sweep = parseOverride(cmd.sweep);
+    if (!sweep || sweep->value.empty()) {
+      std::cerr << "lightlab render: --sweep '" << cmd.sweep << "': expected key.path=v1,v2,...\n";
+      return 2;
+    }
+    sweepValues = splitSweepValues(sweep->value);
+  }
+
+  // Output: one file for one image; otherwise (or when it names a folder) a folder.
+  const fs::path out(cmd.output);
+  std::error_code ec;
+  const bool outputIsFolder = fs::is_directory(out, ec) || cmd.output.ends_with('/');
+  const std::size_t imageCount = cmd.inputs.size() * std::max<std::size_t>(1, sweepValues.size());
+  if (!outputIsFolder && cmd.inputs.size() > 1) {
+    std::cerr << "lightlab render: " << cmd.inputs.size() << " scenes need an output folder: -o " << cmd.output
+              << "/\n";
+    return 2;
+  }
+  if (outputIsFolder && !fs::is_directory(out, ec)) {
+    std::cerr << "lightlab render: output folder '" << cmd.output << "' does not exist\n";
+    return 1;
+  }
+  if (!outputIsFolder && out.extension() != ".png") {
+    std::cerr << "lightlab render: -o " << cmd.output << ": expected a .png file or a folder\n";
+    return 2;
+  }
+
+  std::vector<Job> jobs;
+  jobs.reserve(imageCount);
+  for (const std::string& input : cmd.inputs) {
+    const fs::path in(input);
+    const std::string stem =
+        input.starts_with(kBuiltinPrefix) ? input.substr(kBuiltinPrefix.size()) : in.stem().string();
+    if (!sweep) {
+      jobs.push_back({in, overrides, outputIsFolder ? out / (stem + ".png") : out});
+      continue;
+    }
+    for (const std::string& value : sweepValues) {
+      std::vector<SceneOverride> all = overrides;
+      all.push_back({sweep->keyPath, value});
+      const std::string suffix = "-" + lastKey(sweep->keyPath) + "-" + fileNamePart(value) + ".png";
+      const fs::path target =
+          outputIsFolder ? out / (stem + suffix) : out.parent_path() / (out.stem().string() + suffix);
+      jobs.push_back({in, std::move(all), target});
+    }
+  }
+
+  std::string error;
+  auto context = HeadlessContext::create(&error);
+  if (!context) {
+    std::cerr << "lightlab render: " << error << "\n";
+    return 1;
+  }
+  if (cmd.verbose) {
+    std::cerr << "lightlab render: " << context->description() << "\n";
+  }
+  auto renderer = SceneRenderer::create(ShaderFileSource::fromEnvironment(), &error);
+  if (!renderer) {
+    std::cerr << "lightlab render: shaders failed to build:\n" << error << "\n";
+    return 1;
+  }
+
+  MeshLibrary meshes;
+  RenderOptions options;
+  options.drawLightMarkers = cmd.lightMarkers;
+  int failures = 0;
+  for (const Job& job : jobs) {
+    const SceneParseResult parsed = loadSceneInput(job.input, job.overrides);
+    if (!parsed.ok()) {
+      std::cerr << parsed.describe() << "\n";
+      ++failures;
+      continue;
+    }
+    const Scene& scene = *parsed.scene;
+    RenderReport report;
+    const auto image = renderOffscreen(*renderer, scene, meshes, job.input.parent_path(), cmd.width, cmd.height,
+                                       options, &report, &error);
+    if (!image) {
+      std::cerr << job.input.string() << ": " << error << "\n";
+      ++failures;
+      continue;
+    }
+    if (!report.problems.empty()) {
+      for (const std::string& p : report.problems) {
+        std::cerr << job.input.string() << ": " << p << "\n";
+      }
+      ++failures;
+      continue;
+    }
+    if (auto problem = writePngAtomically(job.output, *image, sceneToJson(scene))) {
+      std::cerr << *problem << "\n";
+      ++failures;
+      continue;
+    }
+    std::cout << job.output.string() << "\n";
+  }
+  return failures == 0 ? 0 : 1;
+}
+
+}  // namespace lightlab

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace lightlab {
+
+/// `lightlab render` as parsed from the command line.
+struct RenderCommand {
+  std::vector<std::string> inputs;  ///< scene files or LightLab PNGs
+  std::string output;               ///< a .png file, or a folder (existing, or ending in '/')
+  int width = 1280;
+  int height = 720;
+  std::vector<std::string> sets;  ///< "key.path=value"
+  std::string sweep;              ///< "key.path=v1,v2,..." (empty: none)
+  bool lightMarkers = false;
+  bool verbose = false;
+};
+
+inline constexpr int kMaxRenderSize = 16384;
+
+/// Renders every input (and every sweep value) through one EGL context.
+/// Prints one line per written file on stdout and one clear message per
+/// failure on stderr. Returns 0 when everything was written, 1 otherwise.
+int runRenderCommand(const RenderCommand& command);
+
+/// Splits "a,b,[1,2,3]" at commas outside brackets and quotes.
+std::vector<std::string> splitSweepValues(const std::string& list);
+
+}  // namespace lightlab

@@ -1,0 +1,216 @@
+#include "image/png_file.hpp"
+
+#include <png.h>
+
+#include <cerrno>
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <system_error>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace lightlab {
+
+namespace {
+
+struct PngMessage {
+  char text[256] = {0};
+};
+
+// libpng's own message goes into our error text instead of stderr; then back
+// to the setjmp point, as libpng requires of an error function.
+[[noreturn]] void onPngError(png_structp png, png_const_charp message) {
+  if (auto* out = static_cast<PngMessage*>(png_get_error_ptr(png))) {
+    std::snprintf(out->text, sizeof out->text, "%s", message);
+  }
+  png_longjmp(png, 1);
+}
+void onPngWarning(png_structp, png_const_charp) {}
+
+// libpng reports errors by longjmp; these functions keep only trivially
+// destructible locals between setjmp and the libpng calls.
+bool encode(std::FILE* file, const RgbaImage& image, const std::string& sceneJson, char* message, std::size_t size) {
+  PngMessage pngMessage;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &pngMessage, onPngError, onPngWarning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info) {
+    std::snprintf(message, size, "out of memory");
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
+  if (setjmp(png_jmpbuf(png))) {
+    std::snprintf(message, size, "PNG encoding failed: %s", pngMessage.text);
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_init_io(png, file);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_text text{};
+  text.compression = PNG_ITXT_COMPRESSION_NONE;
+  text.key = const_cast<char*>(kPngSceneKeyword);
+  text.text = const_cast<char*>(sceneJson.c_str());
+  text.itxt_length = sceneJson.size();
+  text.lang = const_cast<char*>("");
+  text.lang_key = const_cast<char*>("");
+  png_set_text(png, info, &text, 1);
+  png_write_info(png, info);
+  // Renders are opaque: the file is RGB and libpng drops our alpha byte.
+  png_set_filler(png, 0, PNG_FILLER_AFTER);
+  for (int r = 0; r < image.height; ++r) {
+    rows[static_cast<std::size_t>(r)] = const_cast<png_bytep>(
+        image.pixels.data() + static_cast<std::size_t>(r) * static_cast<std::size_t>(image.width) * 4);
+  }
+  png_write_image(png, rows.data());
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+}  // namespace
+
+std::optional<std::string> writePngAtomically(const std::filesystem::path& path, const RgbaImage& image,
+                                              const std::string& sceneJson) {
+  const std::string name = path.string();
+  if (image.width <= 0 || image.height <= 0 ||
+      image.pixels.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4) {
+    return name + ": cannot write: image has no pixels";
+  }
+  std::filesystem::path folder = path.parent_path();
+  if (folder.empty()) {
+    folder = ".";
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec)) {
+    return name + ": cannot write: folder '" + folder.string() + "' does not exist";
+  }
+  if (std::filesystem::is_directory(path, ec)) {
+    return name + ": cannot write: is a folder";
+  }
+  std::string temp = (folder / ("." + path.filename().string() + ".XXXXXX")).string();
+  const int fd = mkstemp(temp.data());
+  if (fd < 0) {
+    return name + ": cannot write into '" + folder.string() + "': " + std::strerror(errno);
+  }
+  std::FILE* file = fdopen(fd, "wb");
+  if (!file) {
+    const int err = errno;
+    close(fd);
+    std::remove(temp.c_str());
+    return name + ": cannot write: " + std::strerror(err);
+  }
+  char message[256] = {0};
+  bool ok = encode(file, image, sceneJson, message, sizeof message);
+  int err = 0;
+  if (ok && (std::fflush(file) != 0 || fsync(fileno(file)) != 0)) {
+    err = errno;
+    ok = false;
+    std::snprintf(message, sizeof message, "%s", std::strerror(err));
+  }
+  if (std::fclose(file) != 0 && ok) {
+    ok = false;
+    std::snprintf(message, sizeof message, "%s", std::strerror(errno));
+  }
+  // mkstemp makes the file 0600; a picture should be as readable as any file.
+  if (ok) {
+    const mode_t mask = umask(0);
+    umask(mask);
+    chmod(temp.c_str(), 0666 & ~mask);
+  }
+  if (ok && std::rename(temp.c_str(), name.c_str()) != 0) {
+    ok = false;
+    std::snprintf(message, sizeof message, "%s", std::strerror(errno));
+  }
+  if (!ok) {
+    std::remove(temp.c_str());
+    return name + ": cannot write: " + message;
+  }
+  return std::nullopt;
+}
+
+bool looksLikePng(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char signature[8] = {0};
+  in.read(reinterpret_cast<char*>(signature), 8);
+  return in.gcount() == 8 && png_sig_cmp(signature, 0, 8) == 0;
+}
+
+namespace {
+
+bool decode(std::FILE* file, bool wantPixels, PngReadResult& out, char* message, std::size_t size) {
+  PngMessage pngMessage;
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &pngMessage, onPngError, onPngWarning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    std::snprintf(message, size, "out of memory");
+    return false;
+  }
+  // Declared before setjmp so a longjmp out of libpng still destroys them.
+  RgbaImage image;
+  std::vector<png_bytep> rows;
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    std::snprintf(message, size, "not a valid PNG file: %s", pngMessage.text);
+    return false;
+  }
+  png_init_io(png, file);
+  // Screenshots are at most 7680×4320; refuse absurd headers before allocating.
+  png_set_user_limits(png, 16384, 16384);
+  png_read_info(png, info);
+  png_textp texts = nullptr;
+  int count = 0;
+  png_get_text(png, info, &texts, &count);
+  for (int i = 0; i < count; ++i) {
+    if (std::strcmp(texts[i].key, kPngSceneKeyword) == 0) {
+      const std::size_t length =
+          texts[i].compression >= PNG_ITXT_COMPRESSION_NONE ? texts[i].itxt_length : texts[i].text_length;
+      out.sceneJson = std::string(texts[i].text, length);
+    }
+  }
+  if (wantPixels) {
+    png_set_expand(png);
+    png_set_strip_16(png);
+    png_set_gray_to_rgb(png);
+    png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
+    png_read_update_info(png, info);
+    image.width = static_cast<int>(png_get_image_width(png, info));
+    image.height = static_cast<int>(png_get_image_height(png, info));
+    image.pixels.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4);
+    rows.resize(static_cast<std::size_t>(image.height));
+    for (int r = 0; r < image.height; ++r) {
+      rows[static_cast<std::size_t>(r)] =
+          image.pixels.data() + static_cast<std::size_t>(r) * static_cast<std::size_t>(image.width) * 4;
+    }
+    png_read_image(png, rows.data());
+    out.image = std::move(image);
+  }
+  png_destroy_read_struct(&png, &info, nullptr);
+  return true;
+}
+
+}  // namespace
+
+PngReadResult readPng(const std::filesystem::path& path, bool wantPixels) {
+  PngReadResult result;
+  const std::string name = path.string();
+  std::FILE* file = std::fopen(name.c_str(), "rb");
+  if (!file) {
+    result.error = name + ": cannot open: " + std::strerror(errno);
+    return result;
+  }
+  char message[256] = {0};
+  if (!decode(file, wantPixels, result, message, sizeof message)) {
+    result.error = name + ": " + message;
+    result.image.reset();
+    result.sceneJson.reset();
+  }
+  std::fclose(file);
+  return result;
+}
+
+}  // namespace lightlab

@@ -1,0 +1,56 @@
+// lightlab: the interactive lighting explorer, and `lightlab render` for
+// images without a window. This file only parses the command line.
+#include "headless/render_command.hpp"
+#include "viewer/viewer_app.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#ifndef LIGHTLAB_VERSION
+#define LIGHTLAB_VERSION "0.0.0"
+#endif
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "LightLab: an interactive explorer of Phong and Blinn-Phong lighting for teaching.\n"
+      "With no subcommand it opens the viewer window (on SCENE if given).",
+      "lightlab"};
+  app.set_version_flag("--version", "lightlab " LIGHTLAB_VERSION);
+
+  lightlab::ViewerOptions viewer;
+  app.add_option("scene", viewer.sceneFile, "Scene file (.json) or a PNG that LightLab saved")
+      ->check(CLI::ExistingFile);
+
+  lightlab::RenderCommand render;
+  CLI::App* renderApp =
+      app.add_subcommand("render", "Render scenes to PNG with no window and no display (EGL surfaceless)");
+  renderApp->add_option("scenes", render.inputs, "Scene files (.json) or LightLab PNGs")->required();
+  renderApp->add_option("-o,--output", render.output, "Output .png file, or a folder for several images")->required();
+  renderApp->add_option("--width", render.width, "Image width in pixels")->capture_default_str();
+  renderApp->add_option("--height", render.height, "Image height in pixels")->capture_default_str();
+  renderApp->add_option("--set", render.sets, "Override a scene value, e.g. objects[0].material.shininess=128")
+      ->take_all();
+  renderApp->add_option("--sweep", render.sweep,
+                        "One image per value, e.g. objects[0].material.shininess=1,10,100 (named after the value)");
+  renderApp->add_flag("--light-markers", render.lightMarkers, "Draw point lights as small spheres, as the viewer does");
+  renderApp->add_flag("-v,--verbose", render.verbose, "Print the GL renderer in use");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;  // bad usage, as documented; CLI11's own codes are larger
+  }
+
+  if (renderApp->parsed()) {
+    return lightlab::runRenderCommand(render);
+  }
+  return lightlab::runViewer(viewer);
+}

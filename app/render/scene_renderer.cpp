@@ -1,0 +1,174 @@
+#include "render/scene_renderer.hpp"
+
+#include "gl/gl.hpp"
+#include "gl/mesh_buffer.hpp"
+#include "gl/program.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <map>
+
+namespace lightlab {
+
+struct SceneRenderer::Impl {
+  ShaderFileSource shaders;
+  std::string vertexFile = "phong.vert";
+  std::string fragmentFile = "phong.frag";
+  gl::Program perFragment;
+  gl::Program perVertex;
+  gl::Program flat;
+  std::map<std::string, gl::MeshBuffer> buffers;
+  gl::MeshBuffer markerMesh;
+
+  bool build(std::string* error) {
+    std::string problem;
+    gl::Program fragment = gl::Program::build(shaders, {vertexFile, fragmentFile, {}}, &problem);
+    if (!fragment.valid()) {
+      *error = problem;
+      return false;
+    }
+    gl::Program vertex = gl::Program::build(shaders, {vertexFile, fragmentFile, {"LIGHTLAB_PER_VERTEX"}}, &problem);
+    if (!vertex.valid()) {
+      *error = problem;
+      return false;
+    }
+    gl::Program flatProgram = gl::Program::build(shaders, {"flat_color.vert", "flat_color.frag", {}}, &problem);
+    if (!flatProgram.valid()) {
+      *error = problem;
+      return false;
+    }
+    perFragment = std::move(fragment);
+    perVertex = std::move(vertex);
+    flat = std::move(flatProgram);
+    return true;
+  }
+
+  const gl::MeshBuffer& bufferFor(const MeshPart& part) {
+    auto it = buffers.find(part.key);
+    if (it == buffers.end()) {
+      it = buffers.emplace(part.key, gl::MeshBuffer(*part.mesh)).first;
+    }
+    return it->second;
+  }
+
+  static void setLights(const gl::Program& p, const Scene& scene) {
+    const auto count = static_cast<int>(std::min(scene.lights.size(), kMaxLights));
+    p.set("u_LightCount", count);
+    for (int i = 0; i < count; ++i) {
+      const Light& l = scene.lights[static_cast<std::size_t>(i)];
+      const std::string base = "u_Lights[" + std::to_string(i) + "].";
+      p.set(base + "type", l.type == LightType::Point ? 0 : 1);
+      p.set(base + "position", l.position);
+      p.set(base + "direction", l.direction);
+      p.set(base + "ambient", l.ambient);
+      p.set(base + "diffuse", l.diffuse);
+      p.set(base + "specular", l.specular);
+      p.set(base + "attenuation", l.attenuation);
+    }
+  }
+};
+
+SceneRenderer::SceneRenderer() : m_impl(std::make_unique<Impl>()) {}
+SceneRenderer::~SceneRenderer() = default;
+
+std::unique_ptr<SceneRenderer> SceneRenderer::create(ShaderFileSource shaders, std::string* error) {
+  std::unique_ptr<SceneRenderer> renderer(new SceneRenderer());
+  renderer->m_impl->shaders = std::move(shaders);
+  if (!renderer->m_impl->build(error)) {
+    return nullptr;
+  }
+  return renderer;
+}
+
+bool SceneRenderer::reloadShaders(std::string* error) {
+  return m_impl->build(error);
+}
+
+bool SceneRenderer::useProgramFiles(const std::string& vertexFile, const std::string& fragmentFile,
+                                    std::string* error) {
+  const std::string oldVertex = m_impl->vertexFile, oldFragment = m_impl->fragmentFile;
+  m_impl->vertexFile = vertexFile;
+  m_impl->fragmentFile = fragmentFile;
+  if (!m_impl->build(error)) {
+    m_impl->vertexFile = oldVertex;
+    m_impl->fragmentFile = oldFragment;
+    return false;
+  }
+  return true;
+}
+
+RenderReport SceneRenderer::draw(const Scene& scene, const Camera& camera, MeshLibrary& meshes,
+                                 const std::filesystem::path& baseFolder, Viewport viewport,
+                                 const RenderOptions& options) {
+  RenderReport report;
+  Impl& d = *m_impl;
+  glViewport(0, 0, viewport.width, viewport.height);
+  glClearColor(scene.background.x, scene.background.y, scene.background.z, 1.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+
+  const glm::mat4 viewProjection = projectionMatrix(camera, viewport.aspect()) * viewMatrix(camera);
+  const gl::Program& program = scene.lighting.shading == ShadingMode::Vertex ? d.perVertex : d.perFragment;
+  program.use();
+  program.set("u_ViewProjectionMatrix", viewProjection);
+  program.set("u_EyePosition", camera.eye);
+  program.set("u_LightingModel", scene.lighting.model == LightingModel::Phong ? 0 : 1);
+  Impl::setLights(program, scene);
+
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const SceneObject& object = scene.objects[i];
+    const ResolvedMesh& mesh = meshes.resolve(object.mesh, baseFolder);
+    if (!mesh.error.empty()) {
+      report.problems.push_back("objects[" + std::to_string(i) + "]: " + mesh.error);
+      continue;
+    }
+    const Material& m = object.material;
+    program.set("u_Ka", m.ka);
+    program.set("u_Kd", m.kd);
+    program.set("u_Ks", m.ks);
+    program.set("u_Shininess", m.shininess);
+    program.set("u_SpecularScale", specularScaleFor(scene.lighting.model, scene.lighting.normalisation, m.shininess));
+    const glm::mat4 objectMatrix = object.modelMatrix();
+    for (const MeshPart& part : mesh.parts) {
+      const glm::mat4 model = objectMatrix * part.local;
+      const auto normal = normalTransformFor(options.normalMode, model);
+      if (!normal) {
+        report.problems.push_back("objects[" + std::to_string(i) +
+                                  "]: the model matrix is singular (a zero scale?); it has no normal matrix");
+        continue;
+      }
+      program.set("u_ModelMatrix", model);
+      program.set("u_NormalMatrix", normal->linear);
+      program.set("u_NormalOffset", normal->offset);
+      d.bufferFor(part).draw();
+    }
+  }
+
+  if (options.drawLightMarkers) {
+    if (!d.markerMesh.valid()) {
+      d.markerMesh = gl::MeshBuffer(makeSphere({12, 6}));
+    }
+    d.flat.use();
+    const float markerSize =
+        0.04f * glm::length(camera.eye - camera.target) * std::tan(glm::radians(camera.fovyDeg) * 0.5f);
+    for (const Light& l : scene.lights) {
+      if (l.type != LightType::Point) {
+        continue;
+      }
+      const glm::mat4 mvp =
+          viewProjection * glm::scale(glm::translate(glm::mat4(1.0f), l.position), glm::vec3(markerSize));
+      d.flat.set("u_MvpMatrix", mvp);
+      const glm::vec3 colour = glm::clamp(l.diffuse, 0.0f, 1.0f);
+      d.flat.set("u_Color", glm::vec4(colour, 1.0f));
+      d.markerMesh.draw();
+    }
+  }
+  glUseProgram(0);
+  return report;
+}
+
+}  // namespace lightlab

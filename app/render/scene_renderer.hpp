@@ -1,0 +1,58 @@
+#pragma once
+
+#include "lightlab/camera.hpp"
+#include "lightlab/scene.hpp"
+#include "lightlab/transform.hpp"
+#include "render/mesh_library.hpp"
+#include "render/shader_source.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace lightlab {
+
+/// Per-draw choices that are not part of a scene file: the teaching switches.
+struct RenderOptions {
+  NormalTransformMode normalMode = NormalTransformMode::InverseTranspose;
+  bool drawLightMarkers = false;
+};
+
+/// What a draw call reports back to the caller (the UI shows it).
+struct RenderReport {
+  std::vector<std::string> problems;  ///< objects that could not be drawn, and why
+};
+
+/// Draws a core Scene with the contract's equation through the shaders of
+/// shaders/. Needs a current GL 3.3 core context (window or EGL); the same
+/// class serves the viewer and the headless renderer, so both draw alike.
+class SceneRenderer {
+ public:
+  /// Compiles the programs. Returns nullptr and sets `error` (with file names
+  /// and lines) when a shader does not compile.
+  static std::unique_ptr<SceneRenderer> create(ShaderFileSource shaders, std::string* error);
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  /// Recompiles from the shader source; on failure keeps the programs it had
+  /// and returns false with the compile log in `error`.
+  bool reloadShaders(std::string* error);
+
+  /// Clears the bound framebuffer's `viewport` to the background and draws
+  /// the scene with `camera` (see effectiveCamera for camera.frame).
+  RenderReport draw(const Scene& scene, const Camera& camera, MeshLibrary& meshes,
+                    const std::filesystem::path& baseFolder, Viewport viewport, const RenderOptions& options = {});
+
+  /// Programs from other shader files, for benchmarks and tests that draw the
+  /// same geometry differently (pass-through, deliberately broken variants).
+  bool useProgramFiles(const std::string& vertexFile, const std::string& fragmentFile, std::string* error);
+
+ private:
+  SceneRenderer();
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+};
+
+}  // namespace lightlab

@@ -1,0 +1,123 @@
+#include "render/shader_source.hpp"
+
+#include "render/embedded_files.hpp"
+
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace lightlab {
+
+ShaderFileSource ShaderFileSource::fromEnvironment() {
+  if (const char* dir = std::getenv("LIGHTLAB_SHADER_DIR"); dir && *dir) {
+    return ShaderFileSource(std::filesystem::path(dir));
+  }
+#ifdef LIGHTLAB_SOURCE_SHADER_DIR
+  return ShaderFileSource(std::filesystem::path(LIGHTLAB_SOURCE_SHADER_DIR));
+#else
+  return ShaderFileSource();
+#endif
+}
+
+std::optional<std::string> ShaderFileSource::read(std::string_view name) const {
+  if (m_folder) {
+    std::ifstream in(*m_folder / std::string(name), std::ios::binary);
+    if (in) {
+      std::ostringstream text;
+      text << in.rdbuf();
+      return text.str();
+    }
+  }
+  for (const EmbeddedFile& f : embeddedShaderFiles()) {
+    if (f.name == name) {
+      return std::string(f.contents);
+    }
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+constexpr int kMaxIncludeDepth = 8;
+
+bool appendFile(const ShaderFileSource& source, const std::string& name, int depth, AssembledStage& out,
+                std::string* error) {
+  const std::optional<std::string> text = source.read(name);
+  if (!text) {
+    *error = "shader file '" + name + "' not found";
+    return false;
+  }
+  const auto index = out.fileNames.size();
+  out.fileNames.push_back(name);
+  out.text += "#line 1 " + std::to_string(index) + "\n";
+  std::istringstream lines(*text);
+  std::string line;
+  int lineNumber = 0;
+  static const std::regex includeLine(R"(^\s*#\s*include\s+"([^"]+)\"\s*$)");
+  while (std::getline(lines, line)) {
+    ++lineNumber;
+    std::smatch m;
+    if (std::regex_match(line, m, includeLine)) {
+      if (depth >= kMaxIncludeDepth) {
+        *error = name + ":" + std::to_string(lineNumber) + ": includes nest deeper than " +
+                 std::to_string(kMaxIncludeDepth) + " (a cycle?)";
+        return false;
+      }
+      std::string nested;
+      if (!appendFile(source, m[1].str(), depth + 1, out, &nested)) {
+        *error = name + ":" + std::to_string(lineNumber) + ": " + nested;
+        return false;
+      }
+      out.text += "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(index) + "\n";
+      continue;
+    }
+    out.text += line;
+    out.text += '\n';
+  }
+  return true;
+}
+
+}  // namespace
+
+std::optional<AssembledStage> assembleStage(const ShaderFileSource& source, std::string_view mainFile,
+                                            const std::vector<std::string>& defines, std::string* error) {
+  AssembledStage stage;
+  stage.text = "#version 330 core\n";
+  for (const std::string& d : defines) {
+    stage.text += "#define " + d + "\n";
+  }
+  std::string problem;
+  if (!appendFile(source, std::string(mainFile), 0, stage, &problem)) {
+    if (error) {
+      *error = problem;
+    }
+    return std::nullopt;
+  }
+  return stage;
+}
+
+std::string mapCompileLog(std::string_view log, const std::vector<std::string>& fileNames) {
+  // Mesa: "0:12(5): error: ..."; others: "ERROR: 0:12: ...". Map both.
+  static const std::regex location(R"((\d+):(\d+)(?:\((\d+)\))?)");
+  std::string out;
+  std::istringstream lines{std::string(log)};
+  std::string line;
+  while (std::getline(lines, line)) {
+    std::smatch m;
+    if (std::regex_search(line, m, location)) {
+      const std::size_t file = std::stoul(m[1].str());
+      if (file < fileNames.size()) {
+        std::string where = fileNames[file] + ":" + m[2].str();
+        if (m[3].matched) {
+          where += ":" + m[3].str();
+        }
+        line = m.prefix().str() + where + m.suffix().str();
+      }
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+
+}  // namespace lightlab

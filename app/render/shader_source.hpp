@@ -1,0 +1,55 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace lightlab {
+
+/// Where shader files are read from: a folder on disk (development builds
+/// and hot reload: the source tree's shaders/), or the copies embedded in the
+/// binary. One call gives a file's text either way.
+class ShaderFileSource {
+ public:
+  /// Embedded files only.
+  ShaderFileSource() = default;
+  /// Files from `folder`, falling back to the embedded copy for a file not there.
+  explicit ShaderFileSource(std::filesystem::path folder) : m_folder(std::move(folder)) {}
+
+  /// The default for this build: $LIGHTLAB_SHADER_DIR if set, else the
+  /// source tree's shaders/ when the build was configured with
+  /// LIGHTLAB_SHADERS_FROM_SOURCE, else embedded.
+  static ShaderFileSource fromEnvironment();
+
+  std::optional<std::string> read(std::string_view name) const;
+  const std::optional<std::filesystem::path>& folder() const { return m_folder; }
+
+ private:
+  std::optional<std::filesystem::path> m_folder;
+};
+
+/// One shader stage ready for glShaderSource: the version line, the feature
+/// defines, then each file behind its own `#line 1 N`, includes expanded in
+/// place. `fileNames[N]` names source string N so compile logs can point at
+/// the right file and line.
+struct AssembledStage {
+  std::string text;
+  std::vector<std::string> fileNames;
+};
+
+struct StageAssemblyError {
+  std::string message;
+};
+
+/// Assembles `mainFile` with `#include "x.glsl"` lines resolved through
+/// `source`. Returns an error naming the file and line of a bad include.
+std::optional<AssembledStage> assembleStage(const ShaderFileSource& source, std::string_view mainFile,
+                                            const std::vector<std::string>& defines, std::string* error);
+
+/// Rewrites a GLSL compiler log so that Mesa's "N:L(C): error" prefixes read
+/// "file.glsl:L:C: error".
+std::string mapCompileLog(std::string_view log, const std::vector<std::string>& fileNames);
+
+}  // namespace lightlab

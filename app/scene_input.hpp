@@ -1,0 +1,19 @@
+#pragma once
+
+#include "lightlab/scene_json.hpp"
+
+#include <filesystem>
+#include <string_view>
+#include <vector>
+
+namespace lightlab {
+
+inline constexpr std::string_view kBuiltinPrefix = "builtin:";
+
+/// Loads a scene from a scene file (.json) or from a PNG that LightLab wrote
+/// (its lightlab:scene chunk). A PNG without the chunk is an error that says
+/// so. Used by `lightlab render`, `lightlab FILE` and drops on the window.
+/// `builtin:ID` names one of core's built-in scenes instead of a file.
+SceneParseResult loadSceneInput(const std::filesystem::path& path, const std::vector<SceneOverride>& overrides = {});
+
+}  // namespace lightlab

@@ -1,0 +1,154 @@
+#include "lightlab/builtin_scenes.hpp"
+
+namespace lightlab {
+
+namespace {
+
+// The slides' examples shade per vertex with ambient + diffuse only (their
+// vertex shaders have no specular term): k_s = 0. Their "ambient 0.2" is the
+// light's L_a with the red cube's colour as k_a and k_d.
+Material slidesRedCube() {
+  Material m;
+  m.ka = glm::vec3(1.0f, 0.0f, 0.0f);
+  m.kd = glm::vec3(1.0f, 0.0f, 0.0f);
+  m.ks = glm::vec3(0.0f);
+  m.shininess = 32.0f;
+  return m;
+}
+
+Light whiteLight(LightType type) {
+  Light l;
+  l.type = type;
+  l.position = glm::vec3(0.0f, 3.0f, 4.0f);
+  l.direction = glm::vec3(0.0f, 3.0f, 4.0f);
+  l.ambient = glm::vec3(0.2f);
+  l.diffuse = glm::vec3(1.0f);
+  l.specular = glm::vec3(1.0f);
+  return l;
+}
+
+Scene slidesTranslatedRotatedCube() {
+  Scene s;
+  s.camera.eye = {-7.0f, 2.5f, 6.0f};
+  s.camera.target = {0.0f, 0.0f, 0.0f};
+  s.camera.fovyDeg = 30.0f;
+  s.camera.nearPlane = 1.0f;
+  s.camera.farPlane = 100.0f;
+  s.lighting.shading = ShadingMode::Vertex;
+  s.lights = {whiteLight(LightType::Directional)};
+  SceneObject cube;
+  cube.mesh = BuiltinMesh::Cube;
+  cube.transforms = {Translate{{0.0f, 1.0f, 0.0f}}, Rotate{90.0f, {0.0f, 0.0f, 1.0f}}};
+  cube.material = slidesRedCube();
+  s.objects = {cube};
+  return s;
+}
+
+Scene slidesPointLightedCube() {
+  Scene s;
+  s.camera.eye = {6.0f, 6.0f, 14.0f};
+  s.camera.target = {0.0f, 0.0f, 0.0f};
+  s.camera.fovyDeg = 30.0f;
+  s.camera.nearPlane = 1.0f;
+  s.camera.farPlane = 100.0f;
+  s.lighting.shading = ShadingMode::Vertex;
+  s.lights = {whiteLight(LightType::Point)};
+  SceneObject cube;
+  cube.mesh = BuiltinMesh::Cube;
+  cube.transforms = {Rotate{90.0f, {0.0f, 1.0f, 0.0f}}};
+  cube.material = slidesRedCube();
+  s.objects = {cube};
+  return s;
+}
+
+Scene phongSphere() {
+  Scene s;
+  s.camera.eye = {0.0f, 1.5f, 6.0f};
+  s.camera.target = {0.0f, 0.0f, 0.0f};
+  s.camera.fovyDeg = 30.0f;
+  s.background = glm::vec3(0.08f, 0.09f, 0.11f);
+  Light key = whiteLight(LightType::Point);
+  key.position = {3.0f, 4.0f, 5.0f};
+  key.ambient = glm::vec3(0.15f);
+  s.lights = {key};
+  SceneObject sphere;
+  sphere.mesh = BuiltinMesh::Sphere;
+  sphere.material.ka = glm::vec3(0.2f, 0.35f, 0.8f);
+  sphere.material.kd = glm::vec3(0.2f, 0.35f, 0.8f);
+  sphere.material.ks = glm::vec3(1.0f);
+  sphere.material.shininess = 32.0f;
+  s.objects = {sphere};
+  return s;
+}
+
+Scene twoLightsTorus() {
+  Scene s = phongSphere();
+  s.camera.eye = {0.0f, 3.0f, 5.5f};
+  Light warm = whiteLight(LightType::Point);
+  warm.position = {-3.0f, 2.0f, 2.0f};
+  warm.ambient = glm::vec3(0.05f);
+  warm.diffuse = warm.specular = glm::vec3(1.0f, 0.6f, 0.3f);
+  warm.attenuation = {1.0f, 0.05f, 0.02f};
+  Light cool = whiteLight(LightType::Directional);
+  cool.direction = {1.0f, 1.0f, 0.5f};
+  cool.ambient = glm::vec3(0.05f);
+  cool.diffuse = cool.specular = glm::vec3(0.3f, 0.5f, 1.0f);
+  s.lights = {warm, cool};
+  SceneObject torus;
+  torus.mesh = BuiltinMesh::Torus;
+  torus.transforms = {Rotate{30.0f, {1.0f, 0.0f, 0.0f}}, Scale{{1.5f, 1.5f, 1.5f}}};
+  torus.material.ka = glm::vec3(0.9f);
+  torus.material.kd = glm::vec3(0.7f);
+  torus.material.ks = glm::vec3(0.8f);
+  torus.material.shininess = 64.0f;
+  s.objects = {torus};
+  return s;
+}
+
+std::vector<BuiltinScene> makeBuiltins() {
+  return {
+      {"default", "Phong sphere", "A blue sphere under one white point light: a clear specular highlight",
+       phongSphere()},
+      {"slides-translated-rotated-cube", "Lighted translated-rotated cube",
+       "Slides: translate (0,1,0) then rotate 90° about z; directional light towards (0,3,4); per vertex, k_s = 0",
+       slidesTranslatedRotatedCube()},
+      {"slides-translated-rotated-cube-specular", "Lighted translated-rotated cube + specular",
+       "The same with the specular term added (k_s = 1, α = 32)", withSpecularTerm(slidesTranslatedRotatedCube())},
+      {"slides-point-lighted-cube", "Point-lighted cube",
+       "Slides: rotate 90° about y; white point light at (0,3,4); per vertex, k_s = 0", slidesPointLightedCube()},
+      {"slides-point-lighted-cube-specular", "Point-lighted cube + specular",
+       "The same with the specular term added (k_s = 1, α = 32)", withSpecularTerm(slidesPointLightedCube())},
+      {"two-lights-torus", "Two coloured lights on a torus",
+       "A warm attenuated point light and a cool directional light", twoLightsTorus()},
+  };
+}
+
+}  // namespace
+
+const std::vector<BuiltinScene>& builtinScenes() {
+  static const std::vector<BuiltinScene> scenes = makeBuiltins();
+  return scenes;
+}
+
+std::optional<Scene> findBuiltinScene(std::string_view id) {
+  for (const BuiltinScene& b : builtinScenes()) {
+    if (b.id == id) {
+      return b.scene;
+    }
+  }
+  return std::nullopt;
+}
+
+Scene defaultScene() {
+  return phongSphere();
+}
+
+Scene withSpecularTerm(Scene scene) {
+  for (SceneObject& o : scene.objects) {
+    o.material.ks = glm::vec3(1.0f);
+    o.material.shininess = 32.0f;
+  }
+  return scene;
+}
+
+}  // namespace lightlab

@@ -1,0 +1,82 @@
+// The contract's lighting equation (../shared/scene-contract.md, "The
+// equation"), the same arithmetic as core/src/shading.cpp. Included by
+// phong.vert (per-vertex shading) and phong.frag (per-fragment shading).
+
+const int kMaxLights = 8;
+const int kLightPoint = 0;
+const int kLightDirectional = 1;
+const int kModelPhong = 0;
+const int kModelBlinnPhong = 1;
+
+struct Light {
+  int type;
+  vec3 position;     // world space, point lights
+  vec3 direction;    // towards the light, directional lights
+  vec3 ambient;      // L_a
+  vec3 diffuse;      // L_d
+  vec3 specular;     // L_s
+  vec3 attenuation;  // a, b, c of 1/(a + b d + c d^2)
+};
+
+uniform Light u_Lights[kMaxLights];
+uniform int u_LightCount;
+uniform vec3 u_Ka;
+uniform vec3 u_Kd;
+uniform vec3 u_Ks;
+uniform float u_Shininess;
+uniform float u_SpecularScale;  // 1, or the energy normalisation factor
+uniform int u_LightingModel;
+uniform vec3 u_EyePosition;
+
+// normalize(), but 0 instead of NaN for a zero vector (core's safeNormalize).
+vec3 safeNormalize(vec3 v) {
+  float len2 = dot(v, v);
+  return len2 > 1e-20 ? v * inversesqrt(len2) : vec3(0.0);
+}
+
+// s^alpha with s^0 = 1 and 0^alpha = 0: GLSL's pow(0, 0) is undefined.
+float specularPower(float s, float alpha) {
+  if (alpha <= 0.0) return 1.0;
+  return s > 0.0 ? pow(s, alpha) : 0.0;
+}
+
+float attenuationFactor(Light light, float d) {
+  if (light.type != kLightPoint) return 1.0;
+  float denominator = light.attenuation.x + light.attenuation.y * d + light.attenuation.z * d * d;
+  return denominator > 0.0 ? 1.0 / denominator : 0.0;
+}
+
+// The unclamped sum over lights at world point p with (not necessarily unit) normal.
+vec3 shadePoint(vec3 p, vec3 normal) {
+  vec3 n = safeNormalize(normal);
+  vec3 v = safeNormalize(u_EyePosition - p);
+  vec3 sum = vec3(0.0);
+  for (int i = 0; i < u_LightCount; ++i) {
+    Light light = u_Lights[i];
+    vec3 l;
+    float att;
+    if (light.type == kLightPoint) {
+      vec3 toLight = light.position - p;
+      l = safeNormalize(toLight);
+      att = attenuationFactor(light, length(toLight));
+    } else {
+      l = safeNormalize(light.direction);
+      att = 1.0;
+    }
+    float nDotL = dot(n, l);
+    float s;
+    if (u_LightingModel == kModelPhong) {
+      vec3 r = 2.0 * nDotL * n - l;
+      s = max(dot(r, v), 0.0);
+    } else {
+      vec3 h = safeNormalize(l + v);
+      s = max(dot(n, h), 0.0);
+    }
+    float spec = nDotL > 0.0 ? specularPower(s, u_Shininess) : 0.0;
+    vec3 ambient = u_Ka * light.ambient;
+    vec3 diffuse = att * (u_Kd * light.diffuse * max(nDotL, 0.0));
+    vec3 specular = att * (u_Ks * light.specular * (spec * u_SpecularScale));
+    sum += ambient + diffuse + specular;
+  }
+  return sum;
+}

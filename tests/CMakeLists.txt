@@ -1,3 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_subdirectory(core)
+if(LIGHTLAB_BUILD_APP)
+  add_subdirectory(gl)
+endif()

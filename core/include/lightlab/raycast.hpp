@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 
 namespace lightlab {
 
@@ -26,5 +27,10 @@ struct MeshHit {
 /// built-ins, and for curved meshes it meets the same triangles the
 /// rasteriser draws.
 std::optional<MeshHit> intersect(const Ray& worldRay, const TriangleMesh& mesh, const glm::mat4& inverseModel);
+
+/// The same, testing only the triangles listed in `candidateTriangles`
+/// (indices into the mesh's triangle list), for callers that cull first.
+std::optional<MeshHit> intersect(const Ray& worldRay, const TriangleMesh& mesh, const glm::mat4& inverseModel,
+                                 std::span<const std::uint32_t> candidateTriangles);
 
 }  // namespace lightlab

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config git
+  build-essential cmake ninja-build pkg-config git
   libglfw3-dev libglm-dev libimgui-dev libtinygltf-dev libstb-dev
   nlohmann-json3-dev libepoxy-dev libegl-dev libgl-dev libgles-dev libcli11-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev

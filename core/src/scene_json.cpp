@@ -160,7 +160,14 @@ class SceneReader {
       error(path, "expected a number " + expected + ", got " + formatNumber(v));
       return false;
     }
-    out = static_cast<float>(v);
+    // A finite double may still overflow the float the scene stores (1e39):
+    // that would put an infinity into the scene, which files must not do.
+    const float f = static_cast<float>(v);
+    if (!std::isfinite(f)) {
+      error(path, "expected a number that fits a 32-bit float (magnitude below 3.4e38), got " + formatNumber(v));
+      return false;
+    }
+    out = f;
     return true;
   }
 
@@ -431,7 +438,12 @@ class SceneReader {
         error(p, "expected an object with exactly one of \"translate\", \"rotate\", \"scale\"");
         continue;
       }
-      const auto& [key, value] = *op.items().begin();
+      // Not `const auto& [key, value] = *op.items().begin()`: nlohmann's
+      // iteration_proxy_value::operator* returns a reference to the iterator
+      // itself, a temporary that dies at the end of that line.
+      const auto first = op.begin();
+      const std::string key = first.key();
+      const json& value = first.value();
       const std::string vp = join(p, key);
       if (key == "translate") {
         Translate t;
@@ -460,6 +472,11 @@ class SceneReader {
         Scale s;
         if (!readVec3(value, vp, s.factors, kAnyFinite, true))
           continue;
+        if (value.is_number() && s.factors.x == 0.0f) {
+          // "scale": 0 has no components to name.
+          error(vp, "expected a non-zero scale factor (a zero scale flattens the object and has no normal matrix)");
+          continue;
+        }
         bool ok = true;
         for (int c = 0; c < 3; ++c) {
           if (s.factors[c] == 0.0f) {
@@ -561,6 +578,73 @@ std::optional<std::string> applyOverride(json& root, const SceneOverride& o) {
   return std::nullopt;
 }
 
+// nlohmann stops at a number too large for a double (1e999, which JSON can
+// write) with an out_of_range error that says neither where nor in which
+// key. A second, SAX pass over the text finds the key path of the value it
+// stopped at, so the error names it like every other bad value.
+class StopPointFinder final : public nlohmann::json_sax<json> {
+ public:
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override {
+    m_stack.push_back(Frame{false, 0, {}});
+    return true;
+  }
+  bool key(string_t& k) override {
+    m_stack.back().key = k;
+    return true;
+  }
+  bool end_object() override {
+    m_stack.pop_back();
+    return value();
+  }
+  bool start_array(std::size_t) override {
+    m_stack.push_back(Frame{true, 0, {}});
+    return true;
+  }
+  bool end_array() override {
+    m_stack.pop_back();
+    return value();
+  }
+  bool parse_error(std::size_t, const std::string& lastToken, const json::exception& e) override {
+    m_token = lastToken;
+    m_id = e.id;
+    return false;
+  }
+
+  /// The key path of the value being read when parsing stopped.
+  std::string path() const {
+    std::string out;
+    for (const Frame& f : m_stack) {
+      out += f.array ? "[" + std::to_string(f.next) + "]" : (out.empty() ? "" : ".") + f.key;
+    }
+    return out;
+  }
+  const std::string& token() const { return m_token; }
+  int id() const { return m_id; }
+
+ private:
+  struct Frame {
+    bool array;
+    std::size_t next;  ///< index of the next element, arrays only
+    std::string key;   ///< the latest key, objects only
+  };
+  bool value() {
+    if (!m_stack.empty() && m_stack.back().array) {
+      ++m_stack.back().next;
+    }
+    return true;
+  }
+  std::vector<Frame> m_stack;
+  std::string m_token;
+  int m_id = 0;
+};
+
 std::pair<std::size_t, std::size_t> lineAndColumn(std::string_view text, std::size_t byte) {
   std::size_t line = 1, column = 1;
   for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
@@ -606,6 +690,13 @@ SceneParseResult parseScene(std::string_view text, std::string_view source,
     }
     result.errors.push_back(SceneError{
         src, "", "line " + std::to_string(line) + ", column " + std::to_string(column) + ": invalid JSON: " + what});
+    return result;
+  } catch (const json::out_of_range& e) {
+    StopPointFinder finder;
+    json::sax_parse(text.begin(), text.end(), &finder);
+    result.errors.push_back(
+        SceneError{src, finder.path(),
+                   finder.id() == 406 ? "expected a finite number, got " + finder.token() : std::string(e.what())});
     return result;
   }
   for (const SceneOverride& o : overrides) {

@@ -2,9 +2,11 @@ add_executable(lightlab_core_tests
   camera_test.cpp
   exponent_match_test.cpp
   mesh_test.cpp
+  raycast_test.cpp
   shading_test.cpp
   transform_test.cpp
   scene_json_test.cpp
+  test_support.hpp
 )
 target_link_libraries(lightlab_core_tests PRIVATE LightLab::Core GTest::gtest_main lightlab_warnings)
 gtest_discover_tests(lightlab_core_tests PROPERTIES LABELS core)

@@ -21,6 +21,8 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 add_library(lightlab_warnings INTERFACE)
 target_compile_options(lightlab_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  # GCC 12 reports -Wrestrict false positives inside std::string at -O3 (GCC bug 105329).
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
   $<$<BOOL:${LIGHTLAB_WARNINGS_AS_ERRORS}>:-Werror>)
 
 add_subdirectory(third_party)

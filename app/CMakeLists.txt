@@ -1,7 +1,8 @@
 # Shaders: embedded at build time (a step that depends on each file), and read
 # from the source tree instead when LIGHTLAB_SHADERS_FROM_SOURCE is on (hot reload).
 option(LIGHTLAB_SHADERS_FROM_SOURCE "Read shaders from the source tree at run time (development)" OFF)
-set(LIGHTLAB_SHADER_FILES lighting.glsl phong.vert phong.frag flat_color.vert flat_color.frag)
+set(LIGHTLAB_SHADER_FILES lighting.glsl phong.vert phong.frag flat_color.vert flat_color.frag
+  passthrough.vert passthrough.frag)
 set(embed_args "")
 set(shader_paths "")
 foreach(f IN LISTS LIGHTLAB_SHADER_FILES)

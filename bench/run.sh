@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Runs every benchmark and prints one table per benchmark; JSON results go to
+# bench-results/ (or $1). Builds a Release tree in build-bench/ first.
+#   bash bench/run.sh [RESULTS_DIR] [FRAMES]
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+results="$(realpath -m "${1:-$root/bench-results}")"
+frames="${2:-300}"
+mkdir -p "$results"
+cd "$root"
+bash scripts/install-deps.sh
+cmake -S . -B build-bench -G Ninja -DCMAKE_BUILD_TYPE=Release -DLIGHTLAB_BUILD_BENCHMARKS=ON -DLIGHTLAB_BUILD_TESTS=OFF >/dev/null
+cmake --build build-bench -j"$(nproc)"
+unset DISPLAY
+
+echo "== machine"
+echo "$(nproc) cores, $(awk '/MemTotal/ {printf "%.0f GiB", $2/1048576}' /proc/meminfo), $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+echo
+echo "== core shading throughput (points per second)"
+build-bench/bench/lightlab_core_bench --benchmark_out="$results/core_shading.json" --benchmark_out_format=json \
+  --benchmark_counters_tabular=true
+echo
+echo "== frame time, headless 1280x720, lighting vs pass-through"
+build-bench/bench/lightlab_frame_time_bench --frames "$frames" --json "$results/frame_time.json"
+echo
+echo "== headless render latency, 1920x1080"
+bash bench/render_latency.sh build-bench 15 "$results/render_latency.json"
+if [ -x bench/viewer_idle.sh ]; then
+  echo
+  echo "== viewer idle CPU"
+  bash bench/viewer_idle.sh build-bench "$results/viewer_idle.json"
+fi
+if [ -x build-bench/bench/lightlab_load_time_bench ]; then
+  echo
+  echo "== glTF load time"
+  build-bench/bench/lightlab_load_time_bench --json "$results/load_time.json"
+fi
+echo
+echo "results in $results"

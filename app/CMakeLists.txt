@@ -17,6 +17,8 @@ add_custom_command(
   DEPENDS ${shader_paths} "${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake"
   COMMENT "Embedding shaders/")
 
+add_subdirectory(assets)
+
 # Everything but main(): the GL wrappers, the renderer, headless rendering,
 # image files. Tests link this too.
 add_library(lightlab_app_lib STATIC
@@ -36,7 +38,7 @@ add_library(lightlab_app_lib STATIC
 )
 target_include_directories(lightlab_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/render)
 target_link_libraries(lightlab_app_lib
-  PUBLIC LightLab::Core PkgConfig::EPOXY PkgConfig::EGL PNG::PNG
+  PUBLIC LightLab::Core LightLab::Assets PkgConfig::EPOXY PkgConfig::EGL PNG::PNG
   PRIVATE lightlab_warnings)
 if(LIGHTLAB_SHADERS_FROM_SOURCE)
   target_compile_definitions(lightlab_app_lib PRIVATE LIGHTLAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")

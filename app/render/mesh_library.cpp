@@ -20,17 +20,46 @@ const ResolvedMesh& MeshLibrary::resolve(const MeshSource& source, const std::fi
   const auto& ref = std::get<GltfMeshRef>(source);
   const std::filesystem::path path = baseFolder / ref.path;
   key = "gltf:" + path.lexically_normal().string();
+  key += m_gltfOptions.normals == NormalGeneration::Flat ? std::string(":flat")
+                                                         : ":smooth" + std::to_string(m_gltfOptions.smoothingAngleDeg);
   auto [it, inserted] = m_entries.try_emplace(key);
   if (inserted) {
-    it->second.resolved.error = path.string() + ": glTF models are not supported yet";
+    Entry& entry = it->second;
+    ++m_gltfLoads;
+    GltfLoadResult loaded = loadGltf(path, m_gltfOptions);
+    entry.resolved.notices = std::move(loaded.notices);
+    if (!loaded.ok()) {
+      entry.resolved.error = std::move(loaded.error);
+      return entry.resolved;
+    }
+    GltfModel& model = *loaded.model;
+    for (GltfMesh& mesh : model.meshes) {
+      entry.gltfMeshes.push_back(std::make_unique<TriangleMesh>(std::move(mesh.mesh)));
+    }
+    for (const GltfInstance& instance : model.instances) {
+      // The load number keeps GPU caches keyed by part.key from reusing a
+      // mesh of an earlier load of the same path (see forgetGltfModels).
+      entry.resolved.parts.push_back(
+          MeshPart{key + "@" + std::to_string(m_gltfLoads) + "#mesh" + std::to_string(instance.mesh),
+                   entry.gltfMeshes[instance.mesh].get(), instance.world});
+    }
+    entry.resolved.bounds = model.bounds;
+    entry.resolved.modelMaterial = model.material;
   }
   return it->second.resolved;
+}
+
+void MeshLibrary::forgetGltfModels() {
+  std::erase_if(m_entries, [](const auto& item) { return item.first.starts_with("gltf:"); });
 }
 
 Aabb MeshLibrary::sceneBounds(const Scene& scene, const std::filesystem::path& baseFolder) {
   Aabb world;
   for (const SceneObject& object : scene.objects) {
     const ResolvedMesh& mesh = resolve(object.mesh, baseFolder);
+    if (mesh.bounds.empty()) {
+      continue;  // a mesh that failed to load has no bounds to frame
+    }
     world.include(mesh.bounds.transformed(object.modelMatrix()));
   }
   return world;

@@ -1,0 +1,1 @@
+#include "assets/gltf_loader.hpp"

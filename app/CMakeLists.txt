@@ -44,10 +44,30 @@ if(LIGHTLAB_SHADERS_FROM_SOURCE)
   target_compile_definitions(lightlab_app_lib PRIVATE LIGHTLAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 endif()
 
+# The viewer: window/ is the one place that includes GLFW, ui/ the ImGui
+# panels over a plain core Scene, viewer/ the app object that ties them up.
+find_package(Threads REQUIRED)
 add_library(lightlab_viewer_lib STATIC
+  ui/chrome.cpp
+  ui/file_dialog.cpp
+  ui/imgui_layer.cpp
+  ui/lighting_model.cpp
+  ui/material_presets.cpp
+  ui/notices.cpp
+  ui/scene_panels.cpp
+  ui/widgets.cpp
+  viewer/camera_control.cpp
+  viewer/light_picking.cpp
+  viewer/screenshot_files.cpp
+  viewer/script.cpp
   viewer/viewer_app.cpp
+  viewer/viewer_settings.cpp
+  window/input.cpp
+  window/window.cpp
 )
-target_link_libraries(lightlab_viewer_lib PUBLIC lightlab_app_lib LightLab::ImGui glfw PRIVATE lightlab_warnings)
+target_link_libraries(lightlab_viewer_lib
+  PUBLIC lightlab_app_lib LightLab::ImGui glfw
+  PRIVATE nlohmann_json::nlohmann_json Threads::Threads lightlab_warnings)
 
 add_executable(lightlab main.cpp)
 target_link_libraries(lightlab PRIVATE lightlab_viewer_lib CLI11::CLI11 lightlab_warnings)

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <iostream>
 
 #ifndef LIGHTLAB_VERSION
@@ -19,7 +20,18 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "lightlab " LIGHTLAB_VERSION);
 
   lightlab::ViewerOptions viewer;
-  app.add_option("scene", viewer.sceneFile, "Scene file (.json) or a PNG that LightLab saved")
+  const CLI::Validator sceneInput(
+      [](std::string& text) {
+        std::error_code ec;
+        return text.starts_with("builtin:") || std::filesystem::exists(text, ec) ? std::string()
+                                                                                 : "File does not exist: " + text;
+      },
+      "FILE|builtin:ID");
+  app.add_option("scene", viewer.sceneFile, "Scene file (.json), a PNG that LightLab saved, or builtin:ID")
+      ->check(sceneInput);
+  app.add_option("--script", viewer.scriptFile,
+                 "Run viewer commands from FILE once the window is up (key F12, set PATH=VALUE, open FILE, "
+                 "frames N, sleep S, quit; see app/viewer/script.hpp)")
       ->check(CLI::ExistingFile);
 
   lightlab::RenderCommand render;

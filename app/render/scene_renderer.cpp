@@ -19,6 +19,7 @@ struct SceneRenderer::Impl {
   gl::Program flat;
   std::map<std::string, gl::MeshBuffer> buffers;
   gl::MeshBuffer markerMesh;
+  gl::MeshBuffer lineMesh;
 
   bool build(std::string* error) {
     std::string problem;
@@ -67,6 +68,20 @@ struct SceneRenderer::Impl {
     }
   }
 };
+
+LightMarker lightMarkerFor(const Light& light, const Camera& camera) {
+  const float distance = glm::length(camera.eye - camera.target);
+  LightMarker marker;
+  marker.radius = 0.04f * distance * std::tan(glm::radians(camera.fovyDeg) * 0.5f);
+  if (light.type == LightType::Point) {
+    marker.position = light.position;
+  } else {
+    const float len = glm::length(light.direction);
+    const glm::vec3 dir = len > 0.0f ? light.direction / len : glm::vec3(0.0f, 1.0f, 0.0f);
+    marker.position = camera.target + dir * (0.6f * distance);
+  }
+  return marker;
+}
 
 SceneRenderer::SceneRenderer() : m_impl(std::make_unique<Impl>()) {}
 SceneRenderer::~SceneRenderer() = default;
@@ -153,18 +168,31 @@ RenderReport SceneRenderer::draw(const Scene& scene, const Camera& camera, MeshL
       d.markerMesh = gl::MeshBuffer(makeSphere({12, 6}));
     }
     d.flat.use();
-    const float markerSize =
-        0.04f * glm::length(camera.eye - camera.target) * std::tan(glm::radians(camera.fovyDeg) * 0.5f);
     for (const Light& l : scene.lights) {
-      if (l.type != LightType::Point) {
+      const bool point = l.type == LightType::Point;
+      if (!point && !options.drawDirectionalMarkers) {
         continue;
       }
-      const glm::mat4 mvp =
-          viewProjection * glm::scale(glm::translate(glm::mat4(1.0f), l.position), glm::vec3(markerSize));
-      d.flat.set("u_MvpMatrix", mvp);
+      const LightMarker marker = lightMarkerFor(l, camera);
       const glm::vec3 colour = glm::clamp(l.diffuse, 0.0f, 1.0f);
       d.flat.set("u_Color", glm::vec4(colour, 1.0f));
+      const glm::mat4 mvp =
+          viewProjection * glm::scale(glm::translate(glm::mat4(1.0f), marker.position), glm::vec3(marker.radius));
+      d.flat.set("u_MvpMatrix", mvp);
       d.markerMesh.draw();
+      if (!point) {
+        if (!d.lineMesh.valid()) {
+          const glm::vec3 unitLine[2] = {glm::vec3(0.0f), glm::vec3(1.0f, 0.0f, 0.0f)};
+          d.lineMesh = gl::MeshBuffer(unitLine, GL_LINES);
+        }
+        // A segment from the marker a third of the way to the target: the
+        // light's rays, pointing at the object.
+        glm::mat4 line(1.0f);
+        line[0] = glm::vec4((camera.target - marker.position) * 0.35f, 0.0f);
+        line[3] = glm::vec4(marker.position, 1.0f);
+        d.flat.set("u_MvpMatrix", viewProjection * line);
+        d.lineMesh.draw();
+      }
     }
   }
   glUseProgram(0);

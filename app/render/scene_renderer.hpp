@@ -17,7 +17,20 @@ namespace lightlab {
 struct RenderOptions {
   NormalTransformMode normalMode = NormalTransformMode::InverseTranspose;
   bool drawLightMarkers = false;
+  /// With drawLightMarkers: also mark directional lights (a sphere in the
+  /// light's direction from the target, with a line pointing at the target).
+  bool drawDirectionalMarkers = false;
 };
+
+/// Where a light's marker is drawn, in world space: a point light at its
+/// position; a directional light at the camera target plus its direction,
+/// scaled to 60% of the eye–target distance. The radius keeps the marker a
+/// constant size on screen. Shared with the viewer, which picks markers.
+struct LightMarker {
+  glm::vec3 position{0.0f};
+  float radius = 0.0f;
+};
+LightMarker lightMarkerFor(const Light& light, const Camera& camera);
 
 /// What a draw call reports back to the caller (the UI shows it).
 struct RenderReport {

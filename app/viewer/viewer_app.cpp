@@ -1,12 +1,790 @@
 #include "viewer/viewer_app.hpp"
 
+#include "gl/debug_output.hpp"
+#include "gl/framebuffer.hpp"
+#include "gl/gl.hpp"
+#include "image/png_file.hpp"
+#include "render/mesh_library.hpp"
+#include "render/offscreen_render.hpp"
+#include "render/scene_renderer.hpp"
+#include "scene_input.hpp"
+#include "ui/file_dialog.hpp"
+#include "ui/imgui_layer.hpp"
+#include "ui/notices.hpp"
+#include "ui/panels.hpp"
+#include "ui/ui_ranges.hpp"
+#include "ui/ui_state.hpp"
+#include "viewer/camera_control.hpp"
+#include "viewer/light_picking.hpp"
+#include "viewer/screenshot_files.hpp"
+#include "viewer/script.hpp"
+#include "viewer/viewer_settings.hpp"
+#include "window/window.hpp"
+
+#include "lightlab/builtin_scenes.hpp"
+#include "lightlab/scene_json.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <future>
 #include <iostream>
 
 namespace lightlab {
 
-int runViewer(const ViewerOptions&) {
-  std::cerr << "lightlab: the viewer window is not built yet; use 'lightlab render'\n";
-  return 1;
+namespace fs = std::filesystem;
+
+namespace {
+
+// After any input, draw a few frames: ImGui settles hover and layout
+// changes over a frame or two, then the loop sleeps.
+constexpr int kFramesAfterInput = 3;
+// The last scene is saved this long after the last change (and on exit).
+constexpr double kAutosaveDelaySeconds = 2.0;
+constexpr float kMinPickRadiusPx = 10.0f;
+
+fs::path expandHome(const std::string& text) {
+  if (text == "~" || text.starts_with("~/")) {
+    if (const char* home = std::getenv("HOME")) {
+      return fs::path(home) / text.substr(text.size() > 1 ? 2 : 1);
+    }
+  }
+  return fs::path(text);
+}
+
+enum class Drag { None, Orbit, Pan, Light };
+
+struct PendingWrite {
+  fs::path path;
+  std::future<std::optional<std::string>> result;
+};
+
+}  // namespace
+
+struct ViewerApp::State {
+  ViewerOptions options;
+  ConfigStore config{configFolder()};
+  ViewerSettings settings;
+  std::unique_ptr<Window> window;
+  ImGuiLayer imgui;
+  std::unique_ptr<SceneRenderer> renderer;
+  MeshLibrary meshes;
+  gl::Framebuffer viewTarget;
+
+  Scene scene;
+  Scene loadedScene;  // what "Reset camera" returns to
+  fs::path sceneBase;
+  UiState ui;
+  Notices notices;
+  FileDialog fileDialog;
+  FileDialog::Mode dialogMode = FileDialog::Mode::Open;
+  bool showLightMarkers = true;
+
+  std::vector<KeyEvent> keys;
+  std::vector<std::string> drops;
+  std::uint64_t seenEvents = 0;
+  int framesToDraw = kFramesAfterInput;
+  double changedAt = -1.0;  // time of the last unsaved scene change
+
+  Drag drag = Drag::None;
+  int dragLight = -1;
+  float dragDepth = 0.0f;
+
+  bool screenshotRequested = false;
+  std::vector<PendingWrite> writes;
+
+  std::vector<ScriptCommand> script;
+  std::size_t scriptNext = 0;
+  int scriptFrames = 0;
+  double scriptSleepUntil = 0.0;
+
+  ViewRect view;  // the 3D view in window coordinates, from the last frame
+
+  double now() const { return window->timeSeconds(); }
+
+  // --- scenes -----------------------------------------------------------
+
+  void setScene(const Scene& s, const fs::path& base, std::string name) {
+    scene = s;
+    loadedScene = s;
+    sceneBase = base;
+    resetSceneUiState(ui);
+    ui.sceneName = std::move(name);
+    window->setTitle("LightLab - " + ui.sceneName);
+    changedAt = now();
+  }
+
+  bool openScene(const std::string& input) {
+    const SceneParseResult parsed = loadSceneInput(input);
+    if (!parsed.ok()) {
+      notices.error("Could not open " + input + ":\n" + parsed.describe(), now());
+      return false;
+    }
+    const bool builtin = input.starts_with(kBuiltinPrefix);
+    std::error_code ec;
+    const fs::path base = builtin ? fs::current_path(ec) : fs::absolute(fs::path(input), ec).parent_path();
+    setScene(*parsed.scene, base, builtin ? input : fs::path(input).filename().string());
+    if (!builtin) {
+      settings.lastFile = fs::absolute(fs::path(input), ec).string();
+    }
+    notices.info("Opened " + input, now());
+    return true;
+  }
+
+  void openBuiltin(const std::string& id) {
+    for (const BuiltinScene& b : builtinScenes()) {
+      if (b.id == id) {
+        std::error_code ec;
+        setScene(b.scene, fs::current_path(ec), std::string(b.title));
+        return;
+      }
+    }
+  }
+
+  void saveScene(const fs::path& path) {
+    if (auto problem = writeTextAtomically(path, sceneToJson(scene))) {
+      notices.error("Scene not saved: " + *problem, now());
+      return;
+    }
+    std::error_code ec;
+    settings.lastFile = fs::absolute(path, ec).string();
+    ui.sceneName = path.filename().string();
+    window->setTitle("LightLab - " + ui.sceneName);
+    notices.info("Scene saved: " + path.string(), now());
+  }
+
+  // --- input ------------------------------------------------------------
+
+  void onKey(const KeyEvent& e) {
+    if (fileDialog.isOpen()) {
+      return;  // the dialog has the keyboard
+    }
+    const bool typing = imgui.wantsTextInput();
+    const KeyMods& m = e.mods;
+    switch (e.key) {
+      case Key::Tab:
+        if (!typing && !m.ctrl && !e.repeat) {
+          ui.panelsVisible = !ui.panelsVisible;
+        }
+        break;
+      case Key::Escape:
+        if (ui.helpOpen) {
+          ui.helpOpen = false;
+        } else if (window->fullScreen()) {
+          window->setFullScreen(false);
+        }
+        break;
+      case Key::F1: ui.helpOpen = !ui.helpOpen; break;
+      case Key::F5: reloadShaders(); break;
+      case Key::F11:
+        if (!e.repeat) {
+          window->setFullScreen(!window->fullScreen());
+        }
+        break;
+      case Key::F12:
+        if (!e.repeat) {
+          screenshotRequested = true;
+        }
+        break;
+      case Key::S:
+        if (m.ctrl && m.shift) {
+          openDialog(FileDialog::Mode::Save);
+        } else if (m.ctrl && !e.repeat) {
+          screenshotRequested = true;
+        }
+        break;
+      case Key::O:
+        if (m.ctrl) {
+          openDialog(FileDialog::Mode::Open);
+        }
+        break;
+      case Key::Q:
+        if (m.ctrl) {
+          window->requestClose();
+        }
+        break;
+      case Key::F:
+        if (!typing && !m.ctrl) {
+          frameCamera();
+        }
+        break;
+      case Key::R:
+      case Key::Home:
+        if (!typing && !m.ctrl) {
+          resetCamera();
+        }
+        break;
+      case Key::Unknown: break;
+    }
+  }
+
+  void openDialog(FileDialog::Mode mode) {
+    dialogMode = mode;
+    fs::path start = settings.lastFile.empty() ? fs::path() : fs::path(settings.lastFile);
+    if (mode == FileDialog::Mode::Open) {
+      fileDialog.open(mode, start, {".json", ".png"});
+    } else {
+      if (!start.empty() && start.extension() != ".json") {
+        start.replace_extension(".json");
+      }
+      fileDialog.open(mode, start.empty() ? fs::path("scene.json") : start, {".json"});
+    }
+  }
+
+  Viewport viewViewport() const {
+    return Viewport{std::max(1, static_cast<int>(std::lround(view.width))),
+                    std::max(1, static_cast<int>(std::lround(view.height)))};
+  }
+
+  Camera drawnCamera() { return effectiveCamera(scene, meshes, sceneBase, viewViewport().aspect()); }
+
+  void frameCamera() {
+    Camera c = drawnCamera();
+    scene.camera = framedOn(c, meshes.sceneBounds(scene, sceneBase), viewViewport().aspect());
+    scene.camera.frame = false;
+    sceneChanged();
+  }
+
+  void resetCamera() {
+    scene.camera = loadedScene.camera;
+    sceneChanged();
+  }
+
+  void sceneChanged() { changedAt = now(); }
+
+  // Orbit, pan, zoom and light dragging in the 3D view. Mouse positions
+  // are window coordinates; the view's Viewport is in the same units.
+  void handleViewMouse() {
+    const ImGuiIO& io = ImGui::GetIO();
+    const glm::vec2 mouse(io.MousePos.x - view.x, io.MousePos.y - view.y);
+    const bool inView = mouse.x >= 0 && mouse.y >= 0 && mouse.x < view.width && mouse.y < view.height;
+    const Viewport vp = viewViewport();
+    if (drag == Drag::None && inView && !imgui.wantsMouse()) {
+      if (scene.camera.frame) {
+        // Interaction starts from the camera as drawn.
+        scene.camera = drawnCamera();
+        scene.camera.frame = false;
+      }
+      std::optional<int> hovered;
+      if (showLightMarkers) {
+        hovered = pickLightMarker(scene.lights, scene.camera, vp, mouse, kMinPickRadiusPx);
+      }
+      if (hovered) {
+        ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+      }
+      if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+        if (io.KeyShift) {
+          drag = Drag::Pan;
+        } else if (hovered) {
+          drag = Drag::Light;
+          dragLight = *hovered;
+          dragDepth = lightMarkerDepth(scene.lights[static_cast<std::size_t>(dragLight)], scene.camera, vp);
+          ui.activeLight = dragLight;
+        } else {
+          drag = Drag::Orbit;
+        }
+      } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
+        drag = Drag::Pan;
+      }
+      if (io.MouseWheel != 0.0f) {
+        scene.camera = camera_control::zoom(scene.camera, io.MouseWheel);
+        sceneChanged();
+      }
+    }
+    const glm::vec2 delta(io.MouseDelta.x, io.MouseDelta.y);
+    const bool moved = delta != glm::vec2(0.0f) && io.MousePos.x > -1e30f && io.MousePosPrev.x > -1e30f;
+    switch (drag) {
+      case Drag::Orbit:
+        if (moved) {
+          scene.camera = camera_control::orbit(scene.camera, delta, vp);
+          sceneChanged();
+        }
+        if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+          drag = Drag::None;
+        }
+        break;
+      case Drag::Pan:
+        if (moved) {
+          scene.camera = camera_control::pan(scene.camera, delta, vp);
+          sceneChanged();
+        }
+        if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
+          drag = Drag::None;
+        }
+        break;
+      case Drag::Light:
+        ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+        if (moved && dragLight >= 0 && dragLight < static_cast<int>(scene.lights.size())) {
+          Light& l = scene.lights[static_cast<std::size_t>(dragLight)];
+          l = dragLightMarker(l, scene.camera, vp, mouse, dragDepth);
+          sceneChanged();
+        }
+        if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+          drag = Drag::None;
+          ui.activeLight.reset();
+        }
+        break;
+      case Drag::None: break;
+    }
+  }
+
+  // --- rendering --------------------------------------------------------
+
+  void reloadShaders() {
+    std::string error;
+    if (!renderer) {
+      renderer = SceneRenderer::create(ShaderFileSource::fromEnvironment(), &error);
+      if (!renderer) {
+        notices.error("Shaders failed to build:\n" + error, now());
+        return;
+      }
+    } else if (!renderer->reloadShaders(&error)) {
+      notices.error("Shader reload failed; the last good shaders stay:\n" + error, now());
+      return;
+    }
+    notices.info("Shaders reloaded", now());
+  }
+
+  RenderOptions renderOptions() const {
+    RenderOptions o;
+    o.drawLightMarkers = showLightMarkers;
+    o.drawDirectionalMarkers = showLightMarkers;
+    return o;
+  }
+
+  // Draws the scene into the view's framebuffer at `pixels` and copies it
+  // into the window at the view's place.
+  void drawView(WindowSize framebuffer, WindowSize windowSize) {
+    const float sx = static_cast<float>(framebuffer.width) / static_cast<float>(std::max(1, windowSize.width));
+    const float sy = static_cast<float>(framebuffer.height) / static_cast<float>(std::max(1, windowSize.height));
+    const int x = static_cast<int>(std::lround(view.x * sx));
+    const int w = std::max(1, static_cast<int>(std::lround(view.width * sx)));
+    const int h = std::max(1, static_cast<int>(std::lround(view.height * sy)));
+    const int yTop = static_cast<int>(std::lround(view.y * sy));
+    const int y = framebuffer.height - yTop - h;  // GL's origin is bottom-left
+
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, framebuffer.width, framebuffer.height);
+    glClearColor(0.11f, 0.12f, 0.14f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (!renderer) {
+      return;
+    }
+    if (!viewTarget.valid() || viewTarget.width() != w || viewTarget.height() != h) {
+      viewTarget = gl::Framebuffer(w, h);
+      if (!viewTarget.valid()) {
+        return;
+      }
+    }
+    viewTarget.bind();
+    const Viewport vp{w, h};
+    const Camera camera = effectiveCamera(scene, meshes, sceneBase, vp.aspect());
+    const RenderReport report = renderer->draw(scene, camera, meshes, sceneBase, vp, renderOptions());
+    reportProblems(report);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, w, h, x, y, x + w, y + h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, framebuffer.width, framebuffer.height);
+  }
+
+  std::string lastProblems;
+  void reportProblems(const RenderReport& report) {
+    std::string text;
+    for (const std::string& p : report.problems) {
+      text += (text.empty() ? "" : "\n") + p;
+    }
+    if (!text.empty() && text != lastProblems) {
+      notices.error("Some objects cannot be drawn:\n" + text, now());
+    }
+    lastProblems = text;
+  }
+
+  // --- screenshots ------------------------------------------------------
+
+  fs::path screenshotFolder() const {
+    return ui.screenshot.folder.empty() ? defaultScreenshotFolder() : expandHome(ui.screenshot.folder);
+  }
+
+  // Captures the image for a requested screenshot. Called at the point of
+  // the frame where the pixels are complete: `afterPanels` false just after
+  // the 3D view was drawn, true after the panels were drawn on top.
+  void captureScreenshot(bool afterPanels, WindowSize framebuffer) {
+    const ScreenshotSettings& s = ui.screenshot;
+    const bool wantPanels = s.withPanels && !s.customSize;
+    if (!screenshotRequested || wantPanels != afterPanels) {
+      return;
+    }
+    screenshotRequested = false;
+    std::string error;
+    std::optional<RgbaImage> image;
+    if (s.customSize) {
+      if (!renderer) {
+        notices.error("Screenshot not taken: the shaders did not build", now());
+        return;
+      }
+      const int w = std::clamp(s.width, 1, ui_ranges::kMaxScreenshotWidth);
+      const int h = std::clamp(s.height, 1, ui_ranges::kMaxScreenshotHeight);
+      RenderReport report;
+      image = renderOffscreen(*renderer, scene, meshes, sceneBase, w, h, renderOptions(), &report, &error);
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      glViewport(0, 0, framebuffer.width, framebuffer.height);
+    } else if (afterPanels) {
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+      glReadBuffer(GL_BACK);
+      image = RgbaImage{framebuffer.width, framebuffer.height,
+                        gl::readPixelsTopDown(0, 0, framebuffer.width, framebuffer.height)};
+    } else if (viewTarget.valid()) {
+      image = RgbaImage{viewTarget.width(), viewTarget.height(), viewTarget.readRgba()};
+    } else {
+      error = "nothing is drawn yet";
+    }
+    if (!image) {
+      notices.error("Screenshot not taken: " + error, now());
+      return;
+    }
+    const auto path = reserveScreenshotPath(screenshotFolder(), std::chrono::system_clock::now(), &error);
+    if (!path) {
+      notices.error("Screenshot not saved: " + error, now());
+      return;
+    }
+    // Encoding an 8K PNG takes seconds: a worker writes it, the loop goes on.
+    Window* w = window.get();
+    PendingWrite pending;
+    pending.path = *path;
+    pending.result =
+        std::async(std::launch::async, [w, target = *path, img = std::move(*image), json = sceneToJson(scene)]() {
+          auto problem = writePngAtomically(target, img, json);
+          w->wakeUp();
+          return problem;
+        });
+    writes.push_back(std::move(pending));
+  }
+
+  void collectWrites() {
+    for (auto it = writes.begin(); it != writes.end();) {
+      if (it->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+        ++it;
+        continue;
+      }
+      const auto problem = it->result.get();
+      if (problem) {
+        std::error_code ec;
+        fs::remove(it->path, ec);  // the empty placeholder
+        notices.error("Screenshot not saved: " + *problem, now());
+      } else {
+        ui.lastScreenshot = it->path.string();
+        notices.info("Screenshot saved: " + it->path.string(), now());
+        std::cout << "screenshot: " << it->path.string() << std::endl;
+      }
+      framesToDraw = std::max(framesToDraw, 1);
+      it = writes.erase(it);
+    }
+  }
+
+  // --- script -----------------------------------------------------------
+
+  bool scriptRunning() const { return scriptNext < script.size(); }
+
+  void runScript() {
+    if (!scriptRunning() || !writes.empty() || screenshotRequested) {
+      return;
+    }
+    if (scriptFrames > 0) {
+      --scriptFrames;
+      return;
+    }
+    if (now() < scriptSleepUntil) {
+      return;
+    }
+    const ScriptCommand& c = script[scriptNext++];
+    const std::string where = options.scriptFile + ":" + std::to_string(c.line);
+    switch (c.kind) {
+      case ScriptCommand::Kind::Key: onKey(parseKeyChord(c.argument.c_str())); break;
+      case ScriptCommand::Kind::Set: {
+        const auto o = parseOverride(c.argument);
+        SceneParseResult parsed = o ? parseScene(sceneToJson(scene), where, {*o}) : SceneParseResult{};
+        if (!o || !parsed.ok()) {
+          notices.error(where + ": " + (o ? parsed.describe() : "expected key.path=value"), now());
+        } else {
+          scene = *parsed.scene;
+          sceneChanged();
+        }
+        break;
+      }
+      case ScriptCommand::Kind::Open: openScene(c.argument); break;
+      case ScriptCommand::Kind::Frames: scriptFrames = static_cast<int>(std::stod(c.argument)); break;
+      case ScriptCommand::Kind::Sleep: scriptSleepUntil = now() + std::stod(c.argument); break;
+      case ScriptCommand::Kind::Quit: window->requestClose(); break;
+    }
+    framesToDraw = std::max(framesToDraw, 2);
+  }
+
+  // --- the loop ---------------------------------------------------------
+
+  double timeout() const {
+    if (framesToDraw > 0 || drag != Drag::None || scriptRunning() || screenshotRequested) {
+      return 0.0;
+    }
+    double t = notices.secondsToNextChange(window->timeSeconds());
+    auto earliest = [&t](double s) { t = t < 0.0 ? s : std::min(t, s); };
+    if (changedAt >= 0.0) {
+      earliest(std::max(0.0, changedAt + kAutosaveDelaySeconds - window->timeSeconds()));
+    }
+    if (!writes.empty()) {
+      earliest(0.25);  // the worker wakes us; this is only a safety net
+    }
+    return t;
+  }
+
+  void autosave(bool force) {
+    if (changedAt < 0.0 || (!force && now() - changedAt < kAutosaveDelaySeconds)) {
+      return;
+    }
+    changedAt = -1.0;
+    if (auto problem = config.saveLastScene(scene)) {
+      notices.error("Could not keep the scene for next time: " + *problem, now());
+    }
+  }
+
+  void frame() {
+    const WindowSize framebuffer = window->framebufferSize();
+    const WindowSize windowSize = window->windowSize();
+    imgui.beginFrame();
+    const Scene before = scene;
+    UiActions actions;
+    bool changed = false;
+    float top = 0.0f, left = 0.0f;
+    const Viewport lastView = viewViewport();
+    if (ui.panelsVisible) {
+      top = mainMenuBar(ui, actions, window->fullScreen());
+      left = sidebar(scene, ui, actions, top, lastView.width, lastView.height, &changed);
+    }
+    helpWindow(ui);
+    aboutWindow(ui);
+    if (auto chosen = fileDialog.draw()) {
+      if (dialogMode == FileDialog::Mode::Open) {
+        openScene(chosen->string());
+      } else {
+        saveScene(*chosen);
+      }
+    }
+    view = ViewRect{left, top, std::max(1.0f, static_cast<float>(windowSize.width) - left),
+                    std::max(1.0f, static_cast<float>(windowSize.height) - top)};
+    handleViewMouse();
+    notices.draw(view, now());
+
+    if (actions.builtinScene) {
+      openBuiltin(*actions.builtinScene);
+    }
+    if (actions.openScene) {
+      openDialog(FileDialog::Mode::Open);
+    }
+    if (actions.saveScene) {
+      openDialog(FileDialog::Mode::Save);
+    }
+    if (actions.reloadShaders) {
+      reloadShaders();
+    }
+    if (actions.frameCamera) {
+      frameCamera();
+    }
+    if (actions.resetCamera) {
+      resetCamera();
+    }
+    if (actions.toggleFullScreen) {
+      window->setFullScreen(!window->fullScreen());
+    }
+    if (actions.quit) {
+      window->requestClose();
+    }
+    screenshotRequested |= actions.takeScreenshot;
+    if (changed || scene != before) {
+      sceneChanged();
+    }
+
+    drawView(framebuffer, windowSize);
+    captureScreenshot(false, framebuffer);
+    imgui.endFrame();
+    captureScreenshot(true, framebuffer);
+    window->swapBuffers();
+  }
+};
+
+ViewerApp::ViewerApp(ViewerOptions options) : m_state(std::make_unique<State>()) {
+  m_state->options = std::move(options);
+}
+
+ViewerApp::~ViewerApp() {
+  shutdown();
+}
+
+bool ViewerApp::init() {
+  State& s = *m_state;
+  std::vector<std::string> startNotices;
+  s.settings = s.config.loadSettings(&startNotices);
+  s.ui.panelsVisible = s.settings.panelsVisible;
+  s.ui.screenshot.folder = s.settings.screenshotFolder;
+  s.ui.screenshot.withPanels = s.settings.screenshotWithPanels;
+  s.ui.screenshot.customSize = s.settings.screenshotCustomSize;
+  s.ui.screenshot.width = std::clamp(s.settings.screenshotWidth, 1, ui_ranges::kMaxScreenshotWidth);
+  s.ui.screenshot.height = std::clamp(s.settings.screenshotHeight, 1, ui_ranges::kMaxScreenshotHeight);
+
+  WindowSettings ws;
+  ws.size = {s.settings.windowWidth, s.settings.windowHeight};
+  ws.maximised = s.settings.maximised;
+  WindowCallbacks callbacks;
+  callbacks.onKey = [&s](const KeyEvent& e) { s.keys.push_back(e); };
+  callbacks.onDrop = [&s](const std::vector<std::string>& paths) {
+    s.drops.insert(s.drops.end(), paths.begin(), paths.end());
+  };
+  callbacks.onContentScale = [&s](float scale) { s.imgui.setContentScale(scale); };
+  std::string error;
+  s.window = Window::create(ws, std::move(callbacks), &error);
+  if (!s.window) {
+    std::cerr << "lightlab: " << error << "\n";
+    return false;
+  }
+  gl::enableDebugOutput([](bool isError, const std::string& message) {
+    if (isError) {
+      std::cerr << "lightlab: GL: " << message << "\n";
+    }
+  });
+
+  std::error_code ec;
+  fs::create_directories(s.config.folder(), ec);
+  if (!s.imgui.init(*s.window, ec ? fs::path() : s.config.imguiIniPath(), s.window->contentScale(), &error)) {
+    std::cerr << "lightlab: " << error << "\n";
+    return false;
+  }
+  if (ec) {
+    startNotices.push_back("Settings will not be kept: cannot create " + s.config.folder().string() + ": " +
+                           ec.message());
+  }
+  const double t = s.now();
+  for (const std::string& n : startNotices) {
+    s.notices.info(n, t);
+  }
+
+  s.renderer = SceneRenderer::create(ShaderFileSource::fromEnvironment(), &error);
+  if (!s.renderer) {
+    s.notices.error("Shaders failed to build (fix them and press F5):\n" + error, t);
+  }
+
+  // The scene: the one asked for, else the last one, else the default.
+  bool opened = false;
+  if (!s.options.sceneFile.empty()) {
+    opened = s.openScene(s.options.sceneFile);
+  }
+  if (!opened) {
+    std::vector<std::string> sceneNotices;
+    if (auto last = s.config.loadLastScene(&sceneNotices)) {
+      s.setScene(*last, s.settings.sceneFolder.empty() ? fs::current_path(ec) : fs::path(s.settings.sceneFolder),
+                 "last session");
+      opened = true;
+    }
+    for (const std::string& n : sceneNotices) {
+      s.notices.error(n, t);
+    }
+  }
+  if (!opened) {
+    s.setScene(defaultScene(), fs::current_path(ec), std::string(builtinScenes().front().title));
+  }
+  s.changedAt = -1.0;
+
+  if (!s.options.scriptFile.empty()) {
+    if (auto commands = loadScript(s.options.scriptFile, &error)) {
+      s.script = std::move(*commands);
+    } else {
+      s.notices.error(error, t);
+    }
+  }
+  return true;
+}
+
+bool ViewerApp::update() {
+  State& s = *m_state;
+  s.window->waitEvents(s.timeout());
+  if (const std::uint64_t events = s.window->eventCount(); events != s.seenEvents) {
+    s.seenEvents = events;
+    s.framesToDraw = std::max(s.framesToDraw, kFramesAfterInput);
+  }
+  std::vector<KeyEvent> keys;
+  keys.swap(s.keys);
+  for (const KeyEvent& e : keys) {
+    s.onKey(e);
+  }
+  if (!s.drops.empty()) {
+    std::vector<std::string> drops;
+    drops.swap(s.drops);
+    s.openScene(drops.front());
+    if (drops.size() > 1) {
+      s.notices.info("Dropped " + std::to_string(drops.size()) + " files; opened the first", s.now());
+    }
+  }
+  s.collectWrites();
+  s.runScript();
+  s.autosave(false);
+  if (s.window->shouldClose()) {
+    return false;
+  }
+  if (s.screenshotRequested || s.notices.secondsToNextChange(s.now()) >= 0.0) {
+    s.framesToDraw = std::max(s.framesToDraw, 1);
+  }
+  if (s.window->framebufferSize().empty()) {
+    return true;  // minimised: nothing to draw into
+  }
+  if (s.framesToDraw > 0 || s.drag != Drag::None) {
+    s.framesToDraw = std::max(0, s.framesToDraw - 1);
+    s.frame();
+  }
+  return true;
+}
+
+void ViewerApp::shutdown() {
+  State& s = *m_state;
+  if (!s.window) {
+    return;
+  }
+  for (PendingWrite& w : s.writes) {
+    w.result.wait();
+  }
+  s.collectWrites();
+  s.changedAt = s.changedAt < 0.0 ? 0.0 : s.changedAt;  // always keep the scene on exit
+  s.autosave(true);
+  const WindowSize size = s.window->restorableSize();
+  if (!size.empty() && !s.window->maximised()) {
+    s.settings.windowWidth = size.width;
+    s.settings.windowHeight = size.height;
+  }
+  s.settings.maximised = s.window->maximised();
+  s.settings.panelsVisible = s.ui.panelsVisible;
+  s.settings.screenshotFolder = s.ui.screenshot.folder;
+  s.settings.screenshotWithPanels = s.ui.screenshot.withPanels;
+  s.settings.screenshotCustomSize = s.ui.screenshot.customSize;
+  s.settings.screenshotWidth = s.ui.screenshot.width;
+  s.settings.screenshotHeight = s.ui.screenshot.height;
+  s.settings.sceneFolder = s.sceneBase.string();
+  if (auto problem = s.config.saveSettings(s.settings)) {
+    std::cerr << "lightlab: " << *problem << "\n";
+  }
+  s.viewTarget = gl::Framebuffer();
+  s.renderer.reset();
+  s.imgui.shutdown();
+  s.window.reset();
+}
+
+int runViewer(const ViewerOptions& options) {
+  ViewerApp app(options);
+  if (!app.init()) {
+    return 1;
+  }
+  while (app.update()) {
+  }
+  app.shutdown();
+  return 0;
 }
 
 }  // namespace lightlab

@@ -1,0 +1,252 @@
+// The window's frame around the panels: menu bar, sidebar, screenshot
+// panel, help and about.
+#include "ui/panels.hpp"
+#include "ui/ui_ranges.hpp"
+#include "ui/widgets.hpp"
+
+#include "lightlab/builtin_scenes.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <string>
+
+namespace lightlab {
+
+namespace {
+
+struct Shortcut {
+  const char* keys;
+  const char* what;
+};
+
+constexpr Shortcut kShortcuts[] = {
+    {"Tab", "Hide / show the panels (for the projector)"},
+    {"F11", "Full screen on / off"},
+    {"Esc", "Leave full screen"},
+    {"F12, Ctrl+S", "Screenshot (settings in the Screenshot panel)"},
+    {"Ctrl+O", "Open a scene (.json, or a PNG that LightLab saved)"},
+    {"Ctrl+Shift+S", "Save the scene as JSON"},
+    {"F", "Frame the object"},
+    {"R, Home", "Reset the camera to the scene's"},
+    {"F5", "Reload shaders (errors are shown; the last good ones stay)"},
+    {"F1", "This help"},
+    {"Ctrl+Q", "Quit (the scene and layout are kept for next time)"},
+    {"Left drag", "Orbit the camera about its target"},
+    {"Shift+left / middle drag", "Pan"},
+    {"Wheel", "Zoom"},
+    {"Drag a light's marker", "Move the light (directional: turn it)"},
+    {"Drop a file", "Open a .json scene or a LightLab PNG"},
+    {"Ctrl+click a slider", "Type a value"},
+};
+
+}  // namespace
+
+float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
+  float height = 0.0f;
+  if (!ImGui::BeginMainMenuBar()) {
+    return height;
+  }
+  if (ImGui::BeginMenu("File")) {
+    actions.openScene |= ImGui::MenuItem("Open scene...", "Ctrl+O");
+    actions.saveScene |= ImGui::MenuItem("Save scene as...", "Ctrl+Shift+S");
+    ImGui::Separator();
+    actions.takeScreenshot |= ImGui::MenuItem("Screenshot", "F12");
+    actions.reloadShaders |= ImGui::MenuItem("Reload shaders", "F5");
+    ImGui::Separator();
+    actions.quit |= ImGui::MenuItem("Quit", "Ctrl+Q");
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Scenes")) {
+    for (const BuiltinScene& b : builtinScenes()) {
+      const std::string title(b.title);
+      const bool variant = b.id.ends_with("-specular");
+      if (variant) {
+        ImGui::Indent();
+      }
+      if (ImGui::MenuItem(title.c_str())) {
+        actions.builtinScene = std::string(b.id);
+      }
+      const std::string description(b.description);
+      widgets::tooltip(description.c_str());
+      if (variant) {
+        ImGui::Unindent();
+      }
+    }
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    if (ImGui::MenuItem("Panels", "Tab", ui.panelsVisible)) {
+      ui.panelsVisible = !ui.panelsVisible;
+    }
+    actions.toggleFullScreen |= ImGui::MenuItem("Full screen", "F11", fullScreen);
+    ImGui::Separator();
+    actions.frameCamera |= ImGui::MenuItem("Frame object", "F");
+    actions.resetCamera |= ImGui::MenuItem("Reset camera", "R");
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Help")) {
+    if (ImGui::MenuItem("Shortcuts", "F1", ui.helpOpen)) {
+      ui.helpOpen = !ui.helpOpen;
+    }
+    if (ImGui::MenuItem("About LightLab")) {
+      ui.aboutOpen = true;
+    }
+    ImGui::EndMenu();
+  }
+  if (!ui.sceneName.empty()) {
+    const float w = ImGui::CalcTextSize(ui.sceneName.c_str()).x;
+    ImGui::SameLine(std::max(ImGui::GetCursorPosX(), ImGui::GetWindowWidth() - w - ImGui::GetFontSize()));
+    ImGui::TextDisabled("%s", ui.sceneName.c_str());
+  }
+  height = ImGui::GetWindowSize().y;
+  ImGui::EndMainMenuBar();
+  return height;
+}
+
+void screenshotPanel(UiState& ui, UiActions& actions, int viewWidth, int viewHeight) {
+  ScreenshotSettings& s = ui.screenshot;
+  ImGui::TextUnformatted("Folder");
+  ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 4.0f);
+  ImGui::InputText("##folder", &s.folder);
+  widgets::tooltip("Screenshots are saved here as lightlab-DATE-TIME.png, never over an existing file");
+  ImGui::SameLine();
+  if (ImGui::Button("Default")) {
+    s.folder.clear();
+  }
+  widgets::tooltip("~/Pictures/LightLab (or the current folder)");
+
+  char viewLabel[64];
+  std::snprintf(viewLabel, sizeof viewLabel, "View size (%d × %d)", viewWidth, viewHeight);
+  if (ImGui::RadioButton(viewLabel, !s.customSize)) {
+    s.customSize = false;
+  }
+  if (ImGui::RadioButton("Chosen size, rendered offscreen", s.customSize)) {
+    s.customSize = true;
+  }
+  if (s.customSize) {
+    ImGui::Indent();
+    int size[2] = {s.width, s.height};
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9.0f);
+    if (ImGui::InputInt2("Pixels", size)) {
+      s.width = std::clamp(size[0], 1, ui_ranges::kMaxScreenshotWidth);
+      s.height = std::clamp(size[1], 1, ui_ranges::kMaxScreenshotHeight);
+    }
+    struct Preset {
+      const char* name;
+      int w, h;
+    };
+    constexpr Preset presets[] = {{"1080p", 1920, 1080}, {"4K", 3840, 2160}, {"8K", 7680, 4320}};
+    for (const Preset& p : presets) {
+      if (&p != presets) {
+        ImGui::SameLine();
+      }
+      if (ImGui::SmallButton(p.name)) {
+        s.width = p.w;
+        s.height = p.h;
+      }
+    }
+    ImGui::Unindent();
+  }
+  ImGui::BeginDisabled(s.customSize);
+  bool withPanels = s.withPanels && !s.customSize;
+  if (ImGui::Checkbox("Include the panels", &withPanels)) {
+    s.withPanels = withPanels;
+  }
+  ImGui::EndDisabled();
+  widgets::tooltip("The whole window as it looks (at the view's size only)");
+  if (ImGui::Button("Take screenshot  (F12)", ImVec2(-1.0f, 0.0f))) {
+    actions.takeScreenshot = true;
+  }
+  if (!ui.lastScreenshot.empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextDisabled("Last: %s", ui.lastScreenshot.c_str());
+    ImGui::PopTextWrapPos();
+    if (ImGui::SmallButton("Copy path")) {
+      ImGui::SetClipboardText(ui.lastScreenshot.c_str());
+    }
+  }
+}
+
+float sidebar(Scene& scene, UiState& ui, UiActions& actions, float top, int viewWidth, int viewHeight, bool* changed) {
+  const ImGuiViewport* viewport = ImGui::GetMainViewport();
+  const float height = viewport->Size.y - top;
+  const float font = ImGui::GetFontSize();
+  ImGui::SetNextWindowPos(ImVec2(viewport->Pos.x, viewport->Pos.y + top), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(font * 25.0f, height), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(font * 18.0f, height),
+                                      ImVec2(std::max(font * 18.0f, viewport->Size.x * 0.6f), height));
+  float width = 0.0f;
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
+                                 ImGuiWindowFlags_NoBringToFrontOnFocus;
+  if (ImGui::Begin("Controls", nullptr, flags)) {
+    ImGui::PushItemWidth(-font * 7.5f);
+    if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) {
+      *changed |= materialPanel(scene, ui);
+    }
+    if (ImGui::CollapsingHeader("Lighting model", ImGuiTreeNodeFlags_DefaultOpen)) {
+      *changed |= modelPanel(scene, ui);
+    }
+    if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
+      *changed |= lightsPanel(scene, ui);
+    }
+    if (ImGui::CollapsingHeader("Object")) {
+      *changed |= objectPanel(scene, ui);
+    }
+    if (ImGui::CollapsingHeader("Camera")) {
+      *changed |= cameraPanel(scene, ui, actions);
+    }
+    if (ImGui::CollapsingHeader("Screenshot")) {
+      screenshotPanel(ui, actions, viewWidth, viewHeight);
+    }
+    ImGui::PopItemWidth();
+    ImGui::Spacing();
+    ImGui::TextDisabled("F1: shortcuts · Tab: hide panels");
+  }
+  width = ImGui::GetWindowWidth();
+  ImGui::End();
+  return width;
+}
+
+void helpWindow(UiState& ui) {
+  if (!ui.helpOpen) {
+    return;
+  }
+  const ImGuiViewport* viewport = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(viewport->GetCenter(), ImGuiCond_FirstUseEver, ImVec2(0.5f, 0.5f));
+  if (ImGui::Begin("Shortcuts", &ui.helpOpen, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
+    if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+      ImGui::TableSetupColumn("Key");
+      ImGui::TableSetupColumn("Does");
+      ImGui::TableHeadersRow();
+      for (const Shortcut& s : kShortcuts) {
+        ImGui::TableNextRow();
+        ImGui::TableSetColumnIndex(0);
+        ImGui::TextUnformatted(s.keys);
+        ImGui::TableSetColumnIndex(1);
+        ImGui::TextUnformatted(s.what);
+      }
+      ImGui::EndTable();
+    }
+    ImGui::TextDisabled("Press F1 or Esc to close.");
+  }
+  ImGui::End();
+}
+
+void aboutWindow(UiState& ui) {
+  if (!ui.aboutOpen) {
+    return;
+  }
+  const ImGuiViewport* viewport = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(viewport->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  if (ImGui::Begin("About LightLab", &ui.aboutOpen, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
+    ImGui::TextUnformatted("LightLab: Phong and Blinn-Phong lighting, live.");
+    ImGui::TextUnformatted("colour = Σ [ ka·La + att·( kd·Ld·max(n·l,0) + ks·Ls·s^α ) ]");
+    ImGui::TextDisabled("Pixels are the equation's numbers: no gamma, no tone mapping.");
+    ImGui::Text("Dear ImGui %s", ImGui::GetVersion());
+  }
+  ImGui::End();
+}
+
+}  // namespace lightlab

@@ -1,0 +1,152 @@
+#include "ui/imgui_layer.hpp"
+
+#include "window/window.hpp"
+
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <filesystem>
+
+namespace lightlab {
+
+namespace {
+
+// DejaVu Sans (Debian's fonts-dejavu-core): readable on a projector and it
+// has the Greek letters and symbols the equation uses. ImGui's own pixel
+// font is the fallback when it is missing.
+constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+constexpr float kFontPixels = 16.0f;
+
+const ImWchar* glyphRanges() {
+  static const ImWchar ranges[] = {
+      0x0020, 0x00FF,  // Basic Latin, Latin-1 (·, ², ×)
+      0x0370, 0x03FF,  // Greek (α, ψ, φ, θ, Σ)
+      0x2010, 0x2044,  // dashes, quotes, bullet, ellipsis, prime ′
+      0x2190, 0x21FF,  // arrows
+      0x2200, 0x22FF,  // maths operators (−, ≤, ≥, ∑)
+      0,
+  };
+  return ranges;
+}
+
+void applyStyle(float scale) {
+  ImGuiStyle style;
+  ImGui::StyleColorsDark(&style);
+  style.WindowRounding = 6.0f;
+  style.ChildRounding = 4.0f;
+  style.FrameRounding = 4.0f;
+  style.PopupRounding = 4.0f;
+  style.GrabRounding = 3.0f;
+  style.TabRounding = 4.0f;
+  style.ScrollbarRounding = 6.0f;
+  style.WindowBorderSize = 1.0f;
+  style.FramePadding = ImVec2(6.0f, 4.0f);
+  style.ItemSpacing = ImVec2(8.0f, 5.0f);
+  style.WindowPadding = ImVec2(10.0f, 10.0f);
+  style.GrabMinSize = 12.0f;
+  ImVec4* c = style.Colors;
+  c[ImGuiCol_WindowBg] = ImVec4(0.11f, 0.12f, 0.14f, 0.97f);
+  c[ImGuiCol_MenuBarBg] = ImVec4(0.14f, 0.15f, 0.18f, 1.0f);
+  c[ImGuiCol_Header] = ImVec4(0.22f, 0.30f, 0.42f, 1.0f);
+  c[ImGuiCol_HeaderHovered] = ImVec4(0.28f, 0.38f, 0.55f, 1.0f);
+  c[ImGuiCol_HeaderActive] = ImVec4(0.30f, 0.42f, 0.62f, 1.0f);
+  style.ScaleAllSizes(scale);
+  ImGui::GetStyle() = style;
+}
+
+}  // namespace
+
+ImGuiLayer::~ImGuiLayer() {
+  shutdown();
+}
+
+bool ImGuiLayer::init(Window& window, const std::filesystem::path& iniPath, float contentScale, std::string* error) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  m_window = &window;
+  ImGuiIO& io = ImGui::GetIO();
+  m_iniPath = iniPath.string();
+  io.IniFilename = m_iniPath.empty() ? nullptr : m_iniPath.c_str();
+  io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
+  // A blinking cursor would need a frame every half second: the loop sleeps instead.
+  io.ConfigInputTextCursorBlink = false;
+  io.ConfigWindowsMoveFromTitleBarOnly = true;
+  if (!window.initImGui()) {
+    *error = "Dear ImGui's GLFW backend failed to start";
+    ImGui::DestroyContext();
+    return false;
+  }
+  if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+    *error = "Dear ImGui's OpenGL 3 backend failed to start";
+    window.shutdownImGui();
+    ImGui::DestroyContext();
+    return false;
+  }
+  m_active = true;
+  m_scale = contentScale;
+  buildFonts(contentScale);
+  return true;
+}
+
+void ImGuiLayer::buildFonts(float scale) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.Fonts->Clear();
+  ImFontConfig config;
+  config.OversampleH = 2;
+  config.OversampleV = 2;
+  std::error_code ec;
+  ImFont* font = nullptr;
+  if (std::filesystem::exists(kFontPath, ec)) {
+    font = io.Fonts->AddFontFromFileTTF(kFontPath, kFontPixels * scale, &config, glyphRanges());
+  }
+  if (!font) {
+    ImFontConfig fallback;
+    fallback.SizePixels = 13.0f * scale;
+    io.Fonts->AddFontDefault(&fallback);
+  }
+  applyStyle(scale);
+}
+
+void ImGuiLayer::setContentScale(float contentScale) {
+  if (contentScale > 0.0f && contentScale != m_scale) {
+    m_scale = contentScale;
+    m_pendingRebuild = true;  // between frames: the atlas must not change mid-frame
+  }
+}
+
+void ImGuiLayer::beginFrame() {
+  if (m_pendingRebuild) {
+    m_pendingRebuild = false;
+    buildFonts(m_scale);
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+  }
+  ImGui_ImplOpenGL3_NewFrame();
+  m_window->newImGuiFrame();
+  ImGui::NewFrame();
+}
+
+void ImGuiLayer::endFrame() {
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+bool ImGuiLayer::wantsMouse() const {
+  return ImGui::GetIO().WantCaptureMouse;
+}
+
+bool ImGuiLayer::wantsTextInput() const {
+  return ImGui::GetIO().WantTextInput;
+}
+
+void ImGuiLayer::shutdown() {
+  if (!m_active) {
+    return;
+  }
+  m_active = false;
+  ImGui_ImplOpenGL3_Shutdown();
+  m_window->shutdownImGui();
+  ImGui::DestroyContext();  // writes imgui.ini
+}
+
+}  // namespace lightlab

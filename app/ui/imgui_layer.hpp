@@ -1,0 +1,45 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace lightlab {
+
+class Window;
+
+/// Dear ImGui's context, style, fonts and OpenGL 3 renderer backend. The
+/// platform half (GLFW) is the Window's. Needs the window's GL context current.
+class ImGuiLayer {
+ public:
+  ImGuiLayer() = default;
+  ~ImGuiLayer();
+  ImGuiLayer(const ImGuiLayer&) = delete;
+  ImGuiLayer& operator=(const ImGuiLayer&) = delete;
+
+  /// Creates the context with imgui.ini at `iniPath` (empty: none), hooks
+  /// up `window`, and builds fonts for the monitor's `contentScale`.
+  bool init(Window& window, const std::filesystem::path& iniPath, float contentScale, std::string* error);
+  void shutdown();
+
+  /// Rebuilds fonts and sizes after the window moved to a monitor of another scale.
+  void setContentScale(float contentScale);
+
+  void beginFrame();
+  /// Ends the frame and draws it into the bound framebuffer.
+  void endFrame();
+
+  /// Whether ImGui wants the mouse / keyboard (a panel is under the mouse,
+  /// a text field is being typed in).
+  bool wantsMouse() const;
+  bool wantsTextInput() const;
+
+ private:
+  void buildFonts(float scale);
+  Window* m_window = nullptr;
+  std::string m_iniPath;  // ImGui keeps the pointer: it must outlive the context
+  bool m_active = false;
+  bool m_pendingRebuild = false;
+  float m_scale = 1.0f;
+};
+
+}  // namespace lightlab

@@ -1,0 +1,105 @@
+#include "ui/notices.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace lightlab {
+
+namespace {
+constexpr double kInfoSeconds = 6.0;
+constexpr double kFadeSeconds = 1.0;
+constexpr double kFadeStep = 1.0 / 30.0;
+constexpr std::size_t kMaxShown = 6;
+}  // namespace
+
+void Notices::info(std::string text, double now) {
+  std::fprintf(stderr, "lightlab: %s\n", text.c_str());
+  m_notices.push_back({std::move(text), false, now, m_nextId++});
+  if (m_notices.size() > kMaxShown) {
+    m_notices.erase(m_notices.begin());
+  }
+}
+
+void Notices::error(std::string text, double now) {
+  std::fprintf(stderr, "lightlab: error: %s\n", text.c_str());
+  m_notices.push_back({std::move(text), true, now, m_nextId++});
+  if (m_notices.size() > kMaxShown) {
+    m_notices.erase(m_notices.begin());
+  }
+}
+
+bool Notices::hasErrors() const {
+  return std::any_of(m_notices.begin(), m_notices.end(), [](const Notice& n) { return n.isError; });
+}
+
+double Notices::secondsToNextChange(double now) const {
+  double next = -1.0;
+  for (const Notice& n : m_notices) {
+    if (n.isError) {
+      continue;
+    }
+    const double age = now - n.shownAt;
+    const double wait = age < kInfoSeconds - kFadeSeconds ? (kInfoSeconds - kFadeSeconds) - age : kFadeStep;
+    next = next < 0.0 ? wait : std::min(next, wait);
+  }
+  return next;
+}
+
+void Notices::draw(const ViewRect& view, double now) {
+  std::erase_if(m_notices, [now](const Notice& n) { return !n.isError && now - n.shownAt >= kInfoSeconds; });
+  const float pad = ImGui::GetFontSize() * 0.75f;
+  float y = view.y + view.height - pad;
+  std::optional<int> closeId;
+  // Newest at the bottom, older ones stacked above.
+  for (auto it = m_notices.rbegin(); it != m_notices.rend(); ++it) {
+    const Notice& n = *it;
+    const double age = now - n.shownAt;
+    float alpha = 1.0f;
+    if (!n.isError && age > kInfoSeconds - kFadeSeconds) {
+      alpha = static_cast<float>(std::max(0.0, (kInfoSeconds - age) / kFadeSeconds));
+    }
+    ImGui::SetNextWindowPos(ImVec2(view.x + pad, y), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
+    ImGui::SetNextWindowBgAlpha(0.85f * alpha);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(std::max(200.0f, view.width - 2 * pad), view.height));
+    ImGui::PushStyleVar(ImGuiStyleVar_Alpha, alpha);
+    if (n.isError) {
+      ImGui::PushStyleColor(ImGuiCol_WindowBg, IM_COL32(120, 25, 25, 235));
+      ImGui::PushStyleColor(ImGuiCol_Border, IM_COL32(255, 90, 90, 255));
+    } else {
+      ImGui::PushStyleColor(ImGuiCol_WindowBg, IM_COL32(25, 45, 70, 235));
+      ImGui::PushStyleColor(ImGuiCol_Border, IM_COL32(90, 150, 230, 255));
+    }
+    char name[32];
+    std::snprintf(name, sizeof name, "##notice%d", n.id);
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                   ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
+    if (ImGui::Begin(name, nullptr, flags)) {
+      ImGui::PushTextWrapPos(std::max(200.0f, view.width - 4 * pad));
+      ImGui::TextUnformatted(n.isError ? "Error" : "");
+      if (n.isError) {
+        ImGui::SameLine();
+        if (ImGui::SmallButton("Close")) {
+          closeId = n.id;
+        }
+        ImGui::SameLine();
+        if (ImGui::SmallButton("Copy")) {
+          ImGui::SetClipboardText(n.text.c_str());
+        }
+      }
+      ImGui::TextUnformatted(n.text.c_str());
+      ImGui::PopTextWrapPos();
+      y -= ImGui::GetWindowHeight() + pad * 0.5f;
+    }
+    ImGui::End();
+    ImGui::PopStyleColor(2);
+    ImGui::PopStyleVar();
+  }
+  if (closeId) {
+    std::erase_if(m_notices, [&](const Notice& n) { return n.id == *closeId; });
+  }
+}
+
+}  // namespace lightlab

@@ -1,0 +1,430 @@
+#include "ui/material_presets.hpp"
+#include "ui/panels.hpp"
+#include "ui/ui_ranges.hpp"
+#include "ui/widgets.hpp"
+
+#include "lightlab/builtin_scenes.hpp"
+#include "lightlab/exponent_match.hpp"
+#include "lightlab/parameters.hpp"
+
+#include <imgui.h>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+namespace lightlab {
+
+namespace {
+
+constexpr BuiltinMesh kMeshes[] = {BuiltinMesh::Cube, BuiltinMesh::Sphere, BuiltinMesh::Torus, BuiltinMesh::Plane};
+constexpr const char* kMeshLabels[] = {"Cube", "Sphere", "Torus", "Plane"};
+
+std::size_t selectedIndex(const Scene& scene, UiState& ui) {
+  ui.selectedObject = std::clamp(ui.selectedObject, 0, static_cast<int>(scene.objects.size()) - 1);
+  return static_cast<std::size_t>(ui.selectedObject);
+}
+
+// "Object 1 of 3" chooser, shown only when there is more than one object.
+void objectChooser(const Scene& scene, UiState& ui) {
+  if (scene.objects.size() < 2) {
+    return;
+  }
+  const std::size_t selected = selectedIndex(scene, ui);
+  char preview[48];
+  std::snprintf(preview, sizeof preview, "Object %zu of %zu", selected + 1, scene.objects.size());
+  if (ImGui::BeginCombo("Editing", preview)) {
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+      char item[32];
+      std::snprintf(item, sizeof item, "Object %zu", i + 1);
+      if (ImGui::Selectable(item, i == selected)) {
+        ui.selectedObject = static_cast<int>(i);
+      }
+    }
+    ImGui::EndCombo();
+  }
+}
+
+std::string describeOp(const TransformOp& op) {
+  char text[96];
+  if (const auto* t = std::get_if<Translate>(&op)) {
+    std::snprintf(text, sizeof text, "T(%.2g, %.2g, %.2g)", static_cast<double>(t->offset.x),
+                  static_cast<double>(t->offset.y), static_cast<double>(t->offset.z));
+  } else if (const auto* r = std::get_if<Rotate>(&op)) {
+    std::snprintf(text, sizeof text, "R(%.3g°, [%.2g %.2g %.2g])", static_cast<double>(r->angleDeg),
+                  static_cast<double>(r->axis.x), static_cast<double>(r->axis.y), static_cast<double>(r->axis.z));
+  } else {
+    const auto& s = std::get<Scale>(op);
+    std::snprintf(text, sizeof text, "S(%.2g, %.2g, %.2g)", static_cast<double>(s.factors.x),
+                  static_cast<double>(s.factors.y), static_cast<double>(s.factors.z));
+  }
+  return text;
+}
+
+// One transform op's sliders. Returns true on change; keeps the op valid.
+bool editOp(TransformOp& op) {
+  bool changed = false;
+  if (auto* t = std::get_if<Translate>(&op)) {
+    changed |= widgets::slider3("Offset", &t->offset, ui_ranges::kTranslate);
+  } else if (auto* r = std::get_if<Rotate>(&op)) {
+    changed |= widgets::slider("Angle°", &r->angleDeg, parameters::kAngleDeg, "%.1f°");
+    glm::vec3 axis = r->axis;
+    if (widgets::slider3("Axis", &axis, ui_ranges::kAxis)) {
+      if (glm::length(axis) > 1e-4f) {  // a zero axis is not a rotation
+        r->axis = axis;
+        changed = true;
+      }
+    }
+    const float buttonWidth = ImGui::GetFontSize() * 2.2f;
+    const glm::vec3 units[] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    const char* names[] = {"x", "y", "z"};
+    ImGui::TextDisabled("about");
+    for (int i = 0; i < 3; ++i) {
+      ImGui::SameLine();
+      if (ImGui::Button(names[i], ImVec2(buttonWidth, 0))) {
+        r->axis = units[i];
+        changed = true;
+      }
+    }
+  } else {
+    auto& s = std::get<Scale>(op);
+    changed |= widgets::slider3("Factors", &s.factors, ui_ranges::kScale);
+    s.factors = glm::max(s.factors, glm::vec3(ui_ranges::kScale.min));
+    ImGui::SameLine();
+    if (ImGui::SmallButton("1:1:1")) {
+      s.factors = glm::vec3(s.factors.x);
+      changed = true;
+    }
+    widgets::tooltip("Make the scale uniform (all factors = x)");
+  }
+  return changed;
+}
+
+bool transformStackEditor(TransformStack& stack) {
+  bool changed = false;
+  // M as the slides write it: the product in list order; the last op acts first.
+  std::string product = "M = ";
+  if (stack.empty()) {
+    product += "I";
+  }
+  for (std::size_t i = 0; i < stack.size(); ++i) {
+    product += (i ? " · " : "") + describeOp(stack[i]);
+  }
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::TextUnformatted(product.c_str());
+  ImGui::PopTextWrapPos();
+  ImGui::TextDisabled("The last operation listed acts on the vertices first.");
+
+  std::optional<std::size_t> removeAt, moveUp, moveDown;
+  for (std::size_t i = 0; i < stack.size(); ++i) {
+    ImGui::PushID(static_cast<int>(i));
+    const char* kind = std::holds_alternative<Translate>(stack[i])
+                           ? "Translate"
+                           : (std::holds_alternative<Rotate>(stack[i]) ? "Rotate" : "Scale");
+    ImGui::Separator();
+    ImGui::Text("%zu. %s", i + 1, kind);
+    const float w = ImGui::GetFrameHeight();
+    ImGui::SameLine(ImGui::GetContentRegionMax().x - 3.0f * w - 2.0f * ImGui::GetStyle().ItemSpacing.x);
+    ImGui::BeginDisabled(i == 0);
+    if (ImGui::ArrowButton("up", ImGuiDir_Up)) {
+      moveUp = i;
+    }
+    widgets::tooltip("Move up: earlier in the product, acts later");
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(i + 1 == stack.size());
+    if (ImGui::ArrowButton("down", ImGuiDir_Down)) {
+      moveDown = i;
+    }
+    widgets::tooltip("Move down: later in the product, acts earlier");
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("x", ImVec2(w, w))) {
+      removeAt = i;
+    }
+    widgets::tooltip("Remove this operation");
+    changed |= editOp(stack[i]);
+    ImGui::PopID();
+  }
+  if (moveUp) {
+    std::swap(stack[*moveUp], stack[*moveUp - 1]);
+    changed = true;
+  }
+  if (moveDown) {
+    std::swap(stack[*moveDown], stack[*moveDown + 1]);
+    changed = true;
+  }
+  if (removeAt) {
+    stack.erase(stack.begin() + static_cast<std::ptrdiff_t>(*removeAt));
+    changed = true;
+  }
+  ImGui::Separator();
+  if (ImGui::Button("+ Translate")) {
+    stack.push_back(Translate{});
+    changed = true;
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("+ Rotate")) {
+    stack.push_back(Rotate{});
+    changed = true;
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("+ Scale")) {
+    stack.push_back(Scale{});
+    changed = true;
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Reset")) {
+    stack.clear();
+    changed = true;
+  }
+  widgets::tooltip("Remove all operations: M = I");
+  return changed;
+}
+
+}  // namespace
+
+bool objectPanel(Scene& scene, UiState& ui) {
+  bool changed = false;
+  objectChooser(scene, ui);
+  SceneObject& object = scene.objects[selectedIndex(scene, ui)];
+  if (const auto* gltf = std::get_if<GltfMeshRef>(&object.mesh)) {
+    ImGui::Text("Mesh: glTF %s", gltf->path.c_str());
+    ImGui::TextDisabled("Pick a built-in mesh to replace it:");
+  }
+  int current = -1;
+  if (const auto* builtin = std::get_if<BuiltinMesh>(&object.mesh)) {
+    current = static_cast<int>(std::find(std::begin(kMeshes), std::end(kMeshes), *builtin) - std::begin(kMeshes));
+  }
+  for (int i = 0; i < 4; ++i) {
+    if (i) {
+      ImGui::SameLine();
+    }
+    if (ImGui::RadioButton(kMeshLabels[i], current == i)) {
+      object.mesh = kMeshes[i];
+      changed = true;
+    }
+  }
+  ImGui::Spacing();
+  ImGui::TextUnformatted("Transform stack");
+  changed |= transformStackEditor(object.transforms);
+  return changed;
+}
+
+bool materialPanel(Scene& scene, UiState& ui) {
+  bool changed = false;
+  objectChooser(scene, ui);
+  const std::size_t index = selectedIndex(scene, ui);
+  Material& m = scene.objects[index].material;
+  changed |= widgets::colour3("k_a ambient", &m.ka);
+  changed |= widgets::colour3("k_d diffuse", &m.kd);
+  changed |= widgets::colour3("k_s specular", &m.ks);
+  // The lecture's scalar k_s: scales the specular colour, keeping its hue.
+  const float peak = std::max({m.ks.x, m.ks.y, m.ks.z});
+  float ks = peak;
+  if (widgets::slider("k_s", &ks, parameters::kReflectance)) {
+    m.ks = peak > 1e-4f ? m.ks * (ks / peak) : glm::vec3(ks);
+    m.ks = glm::clamp(m.ks, 0.0f, 1.0f);
+    changed = true;
+  }
+  widgets::helpMarker("The lecture's single specular coefficient. It scales the k_s colour above.");
+
+  const widgets::SliderBand bands[] = {
+      {ui_ranges::kShininessSlider.min, parameters::kBroadHighlightBelow, "broad highlights < 100",
+       IM_COL32(90, 160, 255, 200)},
+      {parameters::kMetalsFrom, parameters::kMetalsTo, "metals 100–500", IM_COL32(255, 190, 60, 220)},
+  };
+  float alpha = phongShininess(scene, ui, index);
+  if (widgets::logSlider("α shininess", &alpha, ui_ranges::kShininessSlider, bands)) {
+    setPhongShininess(scene, ui, index, alpha);
+    changed = true;
+  }
+  if (ui.matchHighlight && scene.lighting.model == LightingModel::BlinnPhong) {
+    ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1.0f), "Blinn-Phong exponent e' = %.1f (matches α = %.1f)",
+                       static_cast<double>(m.shininess), static_cast<double>(alpha));
+  }
+  if (m.ks == glm::vec3(0.0f)) {
+    if (ImGui::Button("Add the specular term")) {
+      m.ks = glm::vec3(1.0f);
+      setPhongShininess(scene, ui, index, 32.0f);
+      changed = true;
+    }
+    widgets::tooltip("k_s = 1, α = 32: the slides' examples have no specular term");
+  }
+  ImGui::TextUnformatted("Presets");
+  for (const MaterialPreset& preset : materialPresets()) {
+    if (&preset != &materialPresets().front()) {
+      ImGui::SameLine();
+    }
+    const std::string name(preset.name);
+    if (ImGui::Button(name.c_str())) {
+      const float presetAlpha = preset.shininess;
+      m = applyPreset(m, preset);
+      setPhongShininess(scene, ui, index, presetAlpha);
+      changed = true;
+    }
+    const std::string description(preset.description);
+    widgets::tooltip(description.c_str());
+  }
+  return changed;
+}
+
+bool modelPanel(Scene& scene, UiState& ui) {
+  bool changed = false;
+  const LightingModel before = scene.lighting.model;
+  if (ImGui::RadioButton("Phong", before == LightingModel::Phong)) {
+    setLightingModel(scene, ui, LightingModel::Phong);
+  }
+  widgets::tooltip("s = max(r·v, 0), r = 2(n·l)n − l");
+  ImGui::SameLine();
+  if (ImGui::RadioButton("Blinn-Phong", before == LightingModel::BlinnPhong)) {
+    setLightingModel(scene, ui, LightingModel::BlinnPhong);
+  }
+  widgets::tooltip("s = max(n·h, 0), h = normalize(l + v)");
+  changed |= scene.lighting.model != before;
+
+  bool match = ui.matchHighlight;
+  if (ImGui::Checkbox("Match highlight size", &match)) {
+    setMatchHighlight(scene, ui, match);
+    changed = true;
+  }
+  widgets::helpMarker(
+      "In Blinn-Phong, use the exponent e' whose highlight has Phong's half-intensity width for the α you set "
+      "(e' is about 4α). Switching models then keeps the highlight's size.");
+
+  ImGui::TextUnformatted("Shading");
+  ImGui::SameLine(widgets::labelColumn());
+  if (ImGui::RadioButton("Per fragment", scene.lighting.shading == ShadingMode::Fragment)) {
+    scene.lighting.shading = ShadingMode::Fragment;
+    changed = true;
+  }
+  widgets::tooltip("Phong shading: the equation at every pixel");
+  ImGui::SameLine();
+  if (ImGui::RadioButton("Per vertex", scene.lighting.shading == ShadingMode::Vertex)) {
+    scene.lighting.shading = ShadingMode::Vertex;
+    changed = true;
+  }
+  widgets::tooltip(
+      "Gouraud shading: the equation at each vertex, colours interpolated (as the slides' vertex shaders)");
+  return changed;
+}
+
+bool lightsPanel(Scene& scene, UiState& ui) {
+  bool changed = false;
+  std::optional<std::size_t> removeAt;
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    Light& l = scene.lights[i];
+    ImGui::PushID(static_cast<int>(i));
+    const glm::vec3 swatch = glm::clamp(l.diffuse, 0.0f, 1.0f);
+    // The marker's colour, as a dot before the light's name.
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    const float r = ImGui::GetFontSize() * 0.35f;
+    ImGui::GetWindowDrawList()->AddCircleFilled(
+        ImVec2(at.x + r, at.y + ImGui::GetFrameHeight() * 0.5f), r,
+        ImGui::ColorConvertFloat4ToU32(ImVec4(swatch.x, swatch.y, swatch.z, 1.0f)));
+    ImGui::Dummy(ImVec2(2.0f * r, ImGui::GetFrameHeight()));
+    ImGui::SameLine();
+    char title[64];
+    std::snprintf(title, sizeof title, "Light %zu: %s%s###light", i + 1,
+                  l.type == LightType::Point ? "point" : "directional",
+                  ui.activeLight && *ui.activeLight == static_cast<int>(i) ? " (dragging)" : "");
+    if (ImGui::TreeNodeEx(title, ImGuiTreeNodeFlags_DefaultOpen)) {
+      int type = l.type == LightType::Point ? 0 : 1;
+      if (ImGui::RadioButton("Point", type == 0)) {
+        l.type = LightType::Point;
+        changed = true;
+      }
+      ImGui::SameLine();
+      if (ImGui::RadioButton("Directional", type == 1)) {
+        l.type = LightType::Directional;
+        changed = true;
+      }
+      ImGui::SameLine(ImGui::GetContentRegionMax().x - ImGui::CalcTextSize("Remove").x -
+                      2.0f * ImGui::GetStyle().FramePadding.x);
+      ImGui::BeginDisabled(scene.lights.size() <= 1);
+      if (ImGui::Button("Remove")) {
+        removeAt = i;
+      }
+      ImGui::EndDisabled();
+      if (l.type == LightType::Point) {
+        changed |= widgets::slider3("Position", &l.position, ui_ranges::kLightPosition);
+        widgets::tooltip("World space. Or drag the light's marker in the view.");
+      } else {
+        glm::vec3 d = l.direction;
+        if (widgets::slider3("Direction", &d, ui_ranges::kLightDirection) && glm::length(d) > 1e-4f) {
+          l.direction = d;
+          changed = true;
+        }
+        widgets::tooltip("Towards the light, from the surface (u_LightDirection). Or drag its marker.");
+      }
+      changed |= widgets::intensity3("L_a ambient", &l.ambient, parameters::kLightIntensity);
+      changed |= widgets::intensity3("L_d diffuse", &l.diffuse, parameters::kLightIntensity);
+      changed |= widgets::intensity3("L_s specular", &l.specular, parameters::kLightIntensity);
+      if (l.type == LightType::Point) {
+        glm::vec3 att = l.attenuation;
+        if (widgets::slider3("Attenuation", &att, parameters::kAttenuation, "%.3f")) {
+          if (att.x + att.y + att.z > 1e-6f) {  // 1/(a + b·d + c·d²) needs one non-zero
+            l.attenuation = att;
+            changed = true;
+          }
+        }
+        widgets::tooltip("a, b, c of 1/(a + b·d + c·d²); not all zero");
+      }
+      ImGui::TreePop();
+    }
+    ImGui::PopID();
+  }
+  if (removeAt && scene.lights.size() > 1) {
+    scene.lights.erase(scene.lights.begin() + static_cast<std::ptrdiff_t>(*removeAt));
+    changed = true;
+  }
+  ImGui::BeginDisabled(scene.lights.size() >= kMaxLights);
+  if (ImGui::Button("+ Add light")) {
+    Light l;
+    l.ambient = glm::vec3(0.0f);
+    l.position = {-3.0f, 3.0f, 3.0f};
+    scene.lights.push_back(l);
+    changed = true;
+  }
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::TextDisabled("%zu of %zu lights", scene.lights.size(), kMaxLights);
+  return changed;
+}
+
+bool cameraPanel(Scene& scene, UiState&, UiActions& actions) {
+  bool changed = false;
+  Camera& c = scene.camera;
+  changed |= widgets::slider3("Eye", &c.eye, ui_ranges::kCameraPosition);
+  changed |= widgets::slider3("Target", &c.target, ui_ranges::kCameraPosition);
+  changed |= widgets::slider("fovy°", &c.fovyDeg, parameters::kFovyDeg, "%.1f°");
+  float nearPlane = c.nearPlane, farPlane = c.farPlane;
+  if (widgets::slider("Near", &nearPlane, ui_ranges::kNearPlane, "%.3f") && nearPlane < c.farPlane) {
+    c.nearPlane = nearPlane;
+    changed = true;
+  }
+  if (widgets::slider("Far", &farPlane, ui_ranges::kFarPlane, "%.1f") && farPlane > c.nearPlane) {
+    c.farPlane = farPlane;
+    changed = true;
+  }
+  if (c.eye == c.target) {
+    c.eye = c.target + glm::vec3(0.0f, 0.0f, 1.0f);
+  }
+  if (changed) {
+    c.frame = false;
+  }
+  if (ImGui::Button("Frame object (F)")) {
+    actions.frameCamera = true;
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Reset camera (R)")) {
+    actions.resetCamera = true;
+  }
+  changed |= widgets::colour3("Background", &scene.background);
+  ImGui::TextDisabled("Drag: orbit · Shift+drag or middle: pan · wheel: zoom");
+  return changed;
+}
+
+}  // namespace lightlab

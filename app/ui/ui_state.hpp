@@ -1,0 +1,59 @@
+#pragma once
+
+#include "lightlab/scene.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lightlab {
+
+struct ScreenshotSettings {
+  bool withPanels = false;  ///< the whole window as shown (view size only)
+  bool customSize = false;  ///< render offscreen at width×height instead of the view's size
+  int width = 3840;
+  int height = 2160;
+  std::string folder;  ///< where screenshots go; edited in the panel
+};
+
+/// What the panels remember between frames that is not part of the scene.
+struct UiState {
+  bool panelsVisible = true;
+  bool helpOpen = false;
+  bool aboutOpen = false;
+  int selectedObject = 0;
+  /// "Match highlight size": in Blinn-Phong, each object's exponent is the
+  /// core's e'(α) for the Phong α kept here, so switching models keeps the
+  /// highlight's size.
+  bool matchHighlight = false;
+  std::vector<float> phongShininess;
+  ScreenshotSettings screenshot;
+  std::string lastScreenshot;  ///< path of the last screenshot written
+  std::string sceneName;       ///< shown in the title and the menu bar
+  /// Set while a point of the 3D view is dragging a light, for the panel to highlight it.
+  std::optional<int> activeLight;
+};
+
+/// What the user asked for this frame; the viewer carries it out after the
+/// panels are drawn, so panels never touch files, GL or the window.
+struct UiActions {
+  bool takeScreenshot = false;
+  bool openScene = false;
+  bool saveScene = false;
+  bool reloadShaders = false;
+  bool frameCamera = false;
+  bool resetCamera = false;
+  bool toggleFullScreen = false;
+  bool quit = false;
+  std::optional<std::string> builtinScene;  ///< id to load
+};
+
+/// The view the panels leave for the 3D scene, in window pixels.
+struct ViewRect {
+  float x = 0.0f;
+  float y = 0.0f;
+  float width = 0.0f;
+  float height = 0.0f;
+};
+
+}  // namespace lightlab

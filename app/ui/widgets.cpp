@@ -1,0 +1,144 @@
+#include "ui/widgets.hpp"
+
+#include <imgui.h>
+
+#include <glm/common.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace lightlab::widgets {
+
+namespace {
+
+// Where ImGui's horizontal slider puts the grab centre for position u in
+// [0,1] (imgui_widgets.cpp, SliderBehaviorT: 2 px padding, GrabMinSize grab).
+float sliderX(const ImVec2& min, const ImVec2& max, float u) {
+  const float padding = 2.0f;
+  const float grab = ImGui::GetStyle().GrabMinSize;
+  const float usable = (max.x - min.x) - 2.0f * padding - grab;
+  return min.x + padding + grab * 0.5f + u * usable;
+}
+
+}  // namespace
+
+float labelColumn() {
+  return ImGui::GetFontSize() * 7.0f;
+}
+
+bool logSlider(const char* label, float* value, const ParameterRange& range, std::span<const SliderBand> bands) {
+  ImGui::PushID(label);
+  const float spacing = ImGui::GetStyle().ItemInnerSpacing.x;
+  const float fieldWidth = ImGui::GetFontSize() * 5.0f;
+  // Row 1: the name, and a field for an exact value at the right.
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextUnformatted(label);
+  ImGui::SameLine(ImGui::GetContentRegionMax().x - fieldWidth);
+  ImGui::SetNextItemWidth(fieldWidth);
+  bool changed = false;
+  float typed = *value;
+  if (ImGui::InputFloat("##exact", &typed, 0.0f, 0.0f, "%.1f", ImGuiInputTextFlags_EnterReturnsTrue)) {
+    *value = glm::clamp(typed, range.min, range.max);
+    changed = true;
+  }
+  tooltip("Type an exact value and press Enter");
+
+  // Row 2: the slider over the whole width, moving in log space.
+  float u = valueToLogSlider(range, *value);
+  char shown[64];
+  std::snprintf(shown, sizeof shown, *value < 10.0f ? "%.2f" : (*value < 1000.0f ? "%.1f" : "%.0f"),
+                static_cast<double>(*value));
+  ImGui::SetNextItemWidth(-1.0f);
+  if (ImGui::SliderFloat("##log", &u, 0.0f, 1.0f, shown, ImGuiSliderFlags_NoInput)) {
+    *value = logSliderToValue(range, u);
+    changed = true;
+  }
+  const ImVec2 min = ImGui::GetItemRectMin();
+  const ImVec2 max = ImGui::GetItemRectMax();
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  // Bands along the frame's lower edge, so the value text stays legible.
+  const float bandHeight = std::max(3.0f, (max.y - min.y) * 0.2f);
+  for (const SliderBand& b : bands) {
+    const float x0 = sliderX(min, max, valueToLogSlider(range, b.from));
+    const float x1 = sliderX(min, max, valueToLogSlider(range, b.to));
+    draw->AddRectFilled(ImVec2(x0, max.y - bandHeight), ImVec2(x1, max.y), b.colour);
+  }
+
+  // Row 3: decade ticks.
+  const float lineHeight = ImGui::GetTextLineHeight();
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImU32 tickColour = ImGui::GetColorU32(ImGuiCol_TextDisabled);
+  ImGui::Dummy(ImVec2(max.x - min.x, lineHeight * 1.1f));
+  for (float decade = std::max(1.0f, range.min); decade <= range.max * 1.0001f; decade *= 10.0f) {
+    const float x = sliderX(min, max, valueToLogSlider(range, decade));
+    draw->AddLine(ImVec2(x, origin.y), ImVec2(x, origin.y + lineHeight * 0.3f), tickColour);
+    char text[16];
+    if (decade >= 1000.0f) {
+      std::snprintf(text, sizeof text, "%gk", static_cast<double>(decade / 1000.0f));
+    } else {
+      std::snprintf(text, sizeof text, "%g", static_cast<double>(decade));
+    }
+    const float w = ImGui::CalcTextSize(text).x;
+    const float tx = std::clamp(x - w * 0.5f, min.x, max.x - w);
+    draw->AddText(ImVec2(tx, origin.y + lineHeight * 0.2f), tickColour, text);
+  }
+  // Row 4: what the bands mean.
+  for (const SliderBand& b : bands) {
+    if (&b != bands.data()) {
+      ImGui::SameLine(0.0f, ImGui::GetFontSize());
+    }
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    const float box = lineHeight * 0.7f;
+    draw->AddRectFilled(ImVec2(p.x, p.y + (lineHeight - box) * 0.5f),
+                        ImVec2(p.x + box, p.y + (lineHeight + box) * 0.5f), b.colour, 2.0f);
+    ImGui::Dummy(ImVec2(box + spacing, lineHeight));
+    ImGui::SameLine(0.0f, 0.0f);
+    ImGui::TextDisabled("%s", b.label);
+  }
+  ImGui::PopID();
+  return changed;
+}
+
+bool slider(const char* label, float* value, const ParameterRange& range, const char* format) {
+  return ImGui::SliderFloat(label, value, range.min, range.max, format,
+                            range.logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
+}
+
+bool slider3(const char* label, glm::vec3* value, const ParameterRange& range, const char* format) {
+  return ImGui::SliderFloat3(label, &value->x, range.min, range.max, format);
+}
+
+bool colour3(const char* label, glm::vec3* value) {
+  const bool changed = ImGui::ColorEdit3(label, &value->x, ImGuiColorEditFlags_Float);
+  if (changed) {
+    *value = glm::clamp(*value, 0.0f, 1.0f);
+  }
+  return changed;
+}
+
+bool intensity3(const char* label, glm::vec3* value, const ParameterRange& range) {
+  const bool changed = ImGui::ColorEdit3(label, &value->x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
+  if (changed) {
+    *value = glm::clamp(*value, range.min, range.max);
+  }
+  return changed;
+}
+
+void helpMarker(const char* text) {
+  ImGui::SameLine();
+  ImGui::TextDisabled("(?)");
+  tooltip(text);
+}
+
+void tooltip(const char* text) {
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30.0f);
+    ImGui::TextUnformatted(text);
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+  }
+}
+
+}  // namespace lightlab::widgets

@@ -1,0 +1,86 @@
+#include "viewer/script.hpp"
+
+#include "window/input.hpp"
+
+#include <fstream>
+
+namespace lightlab {
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const std::size_t b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) {
+    return {};
+  }
+  const std::size_t e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+}  // namespace
+
+std::optional<std::vector<ScriptCommand>> loadScript(const std::filesystem::path& path, std::string* error) {
+  std::ifstream in(path);
+  if (!in) {
+    *error = path.string() + ": cannot read the script";
+    return std::nullopt;
+  }
+  std::vector<ScriptCommand> commands;
+  std::string raw;
+  int lineNumber = 0;
+  while (std::getline(in, raw)) {
+    ++lineNumber;
+    const std::size_t hash = raw.find('#');
+    const std::string line = trim(hash == std::string::npos ? raw : raw.substr(0, hash));
+    if (line.empty()) {
+      continue;
+    }
+    const std::size_t space = line.find_first_of(" \t");
+    const std::string word = line.substr(0, space);
+    const std::string argument = space == std::string::npos ? std::string() : trim(line.substr(space));
+    const std::string where = path.string() + ":" + std::to_string(lineNumber) + ": ";
+    ScriptCommand c;
+    c.argument = argument;
+    c.line = lineNumber;
+    if (word == "key") {
+      c.kind = ScriptCommand::Kind::Key;
+      if (parseKeyChord(argument.c_str()).key == Key::Unknown) {
+        *error = where + "unknown key '" + argument + "'";
+        return std::nullopt;
+      }
+    } else if (word == "set") {
+      c.kind = ScriptCommand::Kind::Set;
+      if (argument.find('=') == std::string::npos) {
+        *error = where + "expected set key.path=value";
+        return std::nullopt;
+      }
+    } else if (word == "open") {
+      c.kind = ScriptCommand::Kind::Open;
+      if (argument.empty()) {
+        *error = where + "expected open FILE";
+        return std::nullopt;
+      }
+    } else if (word == "frames" || word == "sleep") {
+      c.kind = word == "frames" ? ScriptCommand::Kind::Frames : ScriptCommand::Kind::Sleep;
+      try {
+        std::size_t used = 0;
+        const double v = std::stod(argument, &used);
+        if (used != argument.size() || v < 0) {
+          throw std::invalid_argument("negative");
+        }
+      } catch (const std::exception&) {
+        *error = where + "expected a number after " + word;
+        return std::nullopt;
+      }
+    } else if (word == "quit") {
+      c.kind = ScriptCommand::Kind::Quit;
+    } else {
+      *error = where + "unknown command '" + word + "' (key, set, open, frames, sleep, quit)";
+      return std::nullopt;
+    }
+    commands.push_back(c);
+  }
+  return commands;
+}
+
+}  // namespace lightlab

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lightlab {
+
+/// `lightlab --script FILE`: commands the viewer runs one per frame, after
+/// the window is up, as if a user did them. For demonstrations and for the
+/// end-to-end test. One command per line; `#` starts a comment.
+///
+///   key CHORD        press a key as the keyboard would: F12, Ctrl+S, Tab, ...
+///   set PATH=VALUE   change the scene as a slider would, with the scene
+///                    file's rules: set objects[0].material.shininess=128
+///   open FILE        open a scene (.json, LightLab .png, builtin:ID), as a drop does
+///   frames N         draw N frames before the next command
+///   sleep SECONDS    wait before the next command
+///   quit             close the window (state is saved as on a normal close)
+///
+/// A command waits until screenshots still being written are on disk.
+struct ScriptCommand {
+  enum class Kind { Key, Set, Open, Frames, Sleep, Quit };
+  Kind kind = Kind::Frames;
+  std::string argument;
+  int line = 0;
+};
+
+/// Reads and checks a script; nullopt with `error` naming the line at the
+/// first bad command.
+std::optional<std::vector<ScriptCommand>> loadScript(const std::filesystem::path& path, std::string* error);
+
+}  // namespace lightlab

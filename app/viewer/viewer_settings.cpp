@@ -1,0 +1,146 @@
+#include "viewer/viewer_settings.hpp"
+
+#include "lightlab/scene_json.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+namespace lightlab {
+
+namespace fs = std::filesystem;
+
+fs::path configFolder() {
+  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg && fs::path(xdg).is_absolute()) {
+    return fs::path(xdg) / "lightlab";
+  }
+  if (const char* home = std::getenv("HOME"); home && *home) {
+    return fs::path(home) / ".config" / "lightlab";
+  }
+  return fs::path(".lightlab");
+}
+
+std::optional<std::string> writeTextAtomically(const fs::path& path, const std::string& text) {
+  std::error_code ec;
+  fs::create_directories(path.parent_path(), ec);
+  if (ec) {
+    return "cannot create " + path.parent_path().string() + ": " + ec.message();
+  }
+  const fs::path temp = path.string() + ".tmp-" + std::to_string(::getpid());
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (!out) {
+      return "cannot write " + temp.string() + ": " + std::strerror(errno);
+    }
+    out << text;
+    out.flush();
+    if (!out) {
+      const std::string reason = std::strerror(errno);
+      out.close();
+      fs::remove(temp, ec);
+      return "cannot write " + temp.string() + ": " + reason;
+    }
+  }
+  fs::rename(temp, path, ec);
+  if (ec) {
+    fs::remove(temp, ec);
+    return "cannot rename to " + path.string() + ": " + ec.message();
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+std::optional<std::string> readText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    return std::nullopt;
+  }
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+template <typename T>
+void readKey(const nlohmann::json& j, const char* key, T& out) {
+  if (auto it = j.find(key); it != j.end()) {
+    out = it->get<T>();
+  }
+}
+
+}  // namespace
+
+ViewerSettings ConfigStore::loadSettings(std::vector<std::string>* notices) const {
+  ViewerSettings s;
+  const auto text = readText(settingsPath());
+  if (!text) {
+    return s;
+  }
+  try {
+    const nlohmann::json j = nlohmann::json::parse(*text);
+    if (!j.is_object()) {
+      throw std::runtime_error("not a JSON object");
+    }
+    ViewerSettings r;
+    readKey(j, "window_width", r.windowWidth);
+    readKey(j, "window_height", r.windowHeight);
+    readKey(j, "maximised", r.maximised);
+    readKey(j, "panels_visible", r.panelsVisible);
+    readKey(j, "screenshot_folder", r.screenshotFolder);
+    readKey(j, "screenshot_with_panels", r.screenshotWithPanels);
+    readKey(j, "screenshot_custom_size", r.screenshotCustomSize);
+    readKey(j, "screenshot_width", r.screenshotWidth);
+    readKey(j, "screenshot_height", r.screenshotHeight);
+    readKey(j, "scene_folder", r.sceneFolder);
+    readKey(j, "last_file", r.lastFile);
+    if (r.windowWidth < 1 || r.windowHeight < 1 || r.windowWidth > 100000 || r.windowHeight > 100000) {
+      throw std::runtime_error("window size out of range");
+    }
+    s = r;
+  } catch (const std::exception& e) {
+    notices->push_back("Ignored the saved viewer settings (" + settingsPath().string() + "): " + e.what());
+  }
+  return s;
+}
+
+std::optional<Scene> ConfigStore::loadLastScene(std::vector<std::string>* notices) const {
+  const auto text = readText(lastScenePath());
+  if (!text) {
+    return std::nullopt;
+  }
+  SceneParseResult parsed = parseScene(*text, lastScenePath().string());
+  if (!parsed.ok()) {
+    notices->push_back("Ignored the last scene, which does not load:\n" + parsed.describe());
+    return std::nullopt;
+  }
+  return std::move(parsed.scene);
+}
+
+std::optional<std::string> ConfigStore::saveSettings(const ViewerSettings& s) const {
+  nlohmann::json j = {
+      {"window_width", s.windowWidth},
+      {"window_height", s.windowHeight},
+      {"maximised", s.maximised},
+      {"panels_visible", s.panelsVisible},
+      {"screenshot_folder", s.screenshotFolder},
+      {"screenshot_with_panels", s.screenshotWithPanels},
+      {"screenshot_custom_size", s.screenshotCustomSize},
+      {"screenshot_width", s.screenshotWidth},
+      {"screenshot_height", s.screenshotHeight},
+      {"scene_folder", s.sceneFolder},
+      {"last_file", s.lastFile},
+  };
+  return writeTextAtomically(settingsPath(), j.dump(2) + "\n");
+}
+
+std::optional<std::string> ConfigStore::saveLastScene(const Scene& scene) const {
+  return writeTextAtomically(lastScenePath(), sceneToJson(scene));
+}
+
+}  // namespace lightlab

@@ -1,0 +1,59 @@
+#pragma once
+
+#include "lightlab/scene.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lightlab {
+
+/// What the viewer remembers between runs, besides imgui.ini and the scene.
+struct ViewerSettings {
+  int windowWidth = 1280;  ///< screen coordinates
+  int windowHeight = 720;
+  bool maximised = false;
+  bool panelsVisible = true;
+  std::string screenshotFolder;  ///< empty: defaultScreenshotFolder()
+  bool screenshotWithPanels = false;
+  bool screenshotCustomSize = false;
+  int screenshotWidth = 3840;
+  int screenshotHeight = 2160;
+  std::string sceneFolder;  ///< the last scene's folder: relative glTF paths resolve there
+  std::string lastFile;     ///< last scene file opened or saved (for the file dialog)
+};
+
+/// $XDG_CONFIG_HOME/lightlab, or ~/.config/lightlab. Not created here.
+std::filesystem::path configFolder();
+
+/// The config folder's files, and reading and writing them. Reading never
+/// throws: a missing file gives defaults, a corrupt one gives defaults and a
+/// notice saying why (so the viewer can show it).
+class ConfigStore {
+ public:
+  explicit ConfigStore(std::filesystem::path folder) : m_folder(std::move(folder)) {}
+
+  const std::filesystem::path& folder() const { return m_folder; }
+  std::filesystem::path imguiIniPath() const { return m_folder / "imgui.ini"; }
+  std::filesystem::path settingsPath() const { return m_folder / "viewer.json"; }
+  std::filesystem::path lastScenePath() const { return m_folder / "last-scene.json"; }
+
+  ViewerSettings loadSettings(std::vector<std::string>* notices) const;
+  /// nullopt: no saved scene (first run) or an unusable one (notice added).
+  std::optional<Scene> loadLastScene(std::vector<std::string>* notices) const;
+
+  /// Written to a temporary file and renamed, so a crash never leaves half a
+  /// file. Return an error message, or nullopt on success.
+  std::optional<std::string> saveSettings(const ViewerSettings& settings) const;
+  std::optional<std::string> saveLastScene(const Scene& scene) const;
+
+ private:
+  std::filesystem::path m_folder;
+};
+
+/// Writes `text` to `path` through a temporary file in the same folder and
+/// a rename. Creates the folder. Returns an error message naming the file.
+std::optional<std::string> writeTextAtomically(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace lightlab

@@ -250,15 +250,21 @@ std::string readFloatAccessor(const tinygltf::Model& model, int index, int compo
     return where + ": type " + accessorTypeName(a.type) + ", expected " +
            (components == 1 ? std::string("SCALAR") : "VEC" + std::to_string(components));
   }
-  const auto total = static_cast<std::size_t>(a.count) * static_cast<std::size_t>(components);
-  out.assign(total, 0.0f);
+  // Every range is checked before anything is allocated.
+  Elements elements;
   if (a.bufferView >= 0) {
-    Elements elements;
     if (std::string error =
             locateElements(model, where, a.bufferView, a.byteOffset, a.count, c.elementSize, true, elements);
         !error.empty()) {
       return error;
     }
+  }
+  const auto total = checkedMul(a.count, static_cast<std::uint64_t>(components));
+  if (!total || *total > std::vector<float>().max_size()) {
+    return where + ": count " + std::to_string(a.count) + " is too large";
+  }
+  out.assign(static_cast<std::size_t>(*total), 0.0f);
+  if (a.bufferView >= 0) {
     for (std::size_t i = 0; i < a.count; ++i) {
       const std::uint8_t* element = elements.bytes.data() + i * elements.stride;
       for (int k = 0; k < components; ++k) {
@@ -296,14 +302,19 @@ std::string readIndexAccessor(const tinygltf::Model& model, int index, std::uint
     return where + ": indices must be unsigned byte, short or int, not componentType " +
            std::to_string(a.componentType);
   }
-  out.assign(static_cast<std::size_t>(a.count), 0u);
+  Elements elements;
   if (a.bufferView >= 0) {
-    Elements elements;
     if (std::string error =
             locateElements(model, where, a.bufferView, a.byteOffset, a.count, c.elementSize, true, elements);
         !error.empty()) {
       return error;
     }
+  }
+  if (a.count > std::vector<std::uint32_t>().max_size()) {
+    return where + ": count " + std::to_string(a.count) + " is too large";
+  }
+  out.assign(static_cast<std::size_t>(a.count), 0u);
+  if (a.bufferView >= 0) {
     for (std::size_t i = 0; i < a.count; ++i) {
       out[i] = decodeIndex(elements.bytes.data() + i * elements.stride, a.componentType);
     }

@@ -60,6 +60,7 @@ add_library(lightlab_viewer_lib STATIC
   viewer/light_picking.cpp
   viewer/screenshot_files.cpp
   viewer/script.cpp
+  viewer/signal_watcher.cpp
   viewer/viewer_app.cpp
   viewer/viewer_settings.cpp
   window/input.cpp

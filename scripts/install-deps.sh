@@ -9,7 +9,7 @@ packages=(
   nlohmann-json3-dev libepoxy-dev libegl-dev libgl-dev libgles-dev libcli11-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libgl1-mesa-dri libegl-mesa0 libglx-mesa0 mesa-utils-bin
-  xvfb xauth xdotool x11-utils fonts-dejavu-core
+  xvfb xauth xdotool x11-utils imagemagick fonts-dejavu-core
   glslang-tools
 )
 

@@ -78,8 +78,8 @@ void Notices::draw(const ViewRect& view, double now) {
                                    ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
     if (ImGui::Begin(name, nullptr, flags)) {
       ImGui::PushTextWrapPos(std::max(200.0f, view.width - 4 * pad));
-      ImGui::TextUnformatted(n.isError ? "Error" : "");
       if (n.isError) {
+        ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.75f, 1.0f), "Error");
         ImGui::SameLine();
         if (ImGui::SmallButton("Close")) {
           closeId = n.id;

@@ -18,6 +18,7 @@
 #include "viewer/light_picking.hpp"
 #include "viewer/screenshot_files.hpp"
 #include "viewer/script.hpp"
+#include "viewer/signal_watcher.hpp"
 #include "viewer/viewer_settings.hpp"
 #include "window/window.hpp"
 
@@ -100,6 +101,9 @@ struct ViewerApp::State {
   std::size_t scriptNext = 0;
   int scriptFrames = 0;
   double scriptSleepUntil = 0.0;
+
+  const std::atomic<bool>* interrupted = nullptr;
+  std::atomic<Window*>* windowToWake = nullptr;
 
   ViewRect view;  // the 3D view in window coordinates, from the last frame
 
@@ -647,6 +651,9 @@ bool ViewerApp::init() {
     std::cerr << "lightlab: " << error << "\n";
     return false;
   }
+  if (s.windowToWake) {
+    s.windowToWake->store(s.window.get());
+  }
   gl::enableDebugOutput([](bool isError, const std::string& message) {
     if (isError) {
       std::cerr << "lightlab: GL: " << message << "\n";
@@ -704,9 +711,17 @@ bool ViewerApp::init() {
   return true;
 }
 
+void ViewerApp::setInterruptFlag(const std::atomic<bool>* interrupted, std::atomic<Window*>* windowToWake) {
+  m_state->interrupted = interrupted;
+  m_state->windowToWake = windowToWake;
+}
+
 bool ViewerApp::update() {
   State& s = *m_state;
   s.window->waitEvents(s.timeout());
+  if (s.interrupted && s.interrupted->load()) {
+    s.window->requestClose();
+  }
   if (const std::uint64_t events = s.window->eventCount(); events != s.seenEvents) {
     s.seenEvents = events;
     s.framesToDraw = std::max(s.framesToDraw, kFramesAfterInput);
@@ -770,6 +785,9 @@ void ViewerApp::shutdown() {
   if (auto problem = s.config.saveSettings(s.settings)) {
     std::cerr << "lightlab: " << *problem << "\n";
   }
+  if (s.windowToWake) {
+    s.windowToWake->store(nullptr);
+  }
   s.viewTarget = gl::Framebuffer();
   s.renderer.reset();
   s.imgui.shutdown();
@@ -777,7 +795,17 @@ void ViewerApp::shutdown() {
 }
 
 int runViewer(const ViewerOptions& options) {
+  // Ctrl+C or kill closes the window as the close button does (state saved).
+  std::atomic<bool> interrupted{false};
+  std::atomic<Window*> toWake{nullptr};
+  SignalWatcher signals([&] {
+    interrupted.store(true);
+    if (toWake.load()) {
+      toWake.load()->wakeUp();
+    }
+  });
   ViewerApp app(options);
+  app.setInterruptFlag(&interrupted, &toWake);
   if (!app.init()) {
     return 1;
   }

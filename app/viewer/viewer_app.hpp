@@ -1,9 +1,12 @@
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <string>
 
 namespace lightlab {
+
+class Window;
 
 struct ViewerOptions {
   std::string sceneFile;   ///< scene (.json), LightLab PNG or builtin:ID to open; empty: last scene or the default
@@ -26,6 +29,10 @@ class ViewerApp {
   /// once the window should close.
   bool update();
   void shutdown();
+
+  /// While `interrupted` is set, update() returns false (after a clean
+  /// close); `windowToWake` receives the window so a signal can wake the loop.
+  void setInterruptFlag(const std::atomic<bool>* interrupted, std::atomic<Window*>* windowToWake);
 
  private:
   struct State;

@@ -1,0 +1,43 @@
+#include "viewer/signal_watcher.hpp"
+
+#include <csignal>
+
+#include <pthread.h>
+
+namespace lightlab {
+
+namespace {
+sigset_t watchedSignals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  return set;
+}
+}  // namespace
+
+SignalWatcher::SignalWatcher(std::function<void()> onSignal) : m_onSignal(std::move(onSignal)) {
+  const sigset_t set = watchedSignals();
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  m_thread = std::thread([this] {
+    const sigset_t waitFor = watchedSignals();
+    while (true) {
+      int signal = 0;
+      if (sigwait(&waitFor, &signal) != 0 || m_stopping.load()) {
+        return;
+      }
+      m_signalled.store(true);
+      if (m_onSignal) {
+        m_onSignal();
+      }
+    }
+  });
+}
+
+SignalWatcher::~SignalWatcher() {
+  m_stopping.store(true);
+  pthread_kill(m_thread.native_handle(), SIGTERM);  // blocked there: sigwait returns it
+  m_thread.join();
+}
+
+}  // namespace lightlab

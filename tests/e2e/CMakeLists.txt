@@ -1,0 +1,13 @@
+# End-to-end tests of the viewer window under Xvfb (tier 4: the real binary,
+# driven by xdotool). Each starts and stops its own X server.
+find_package(Python3 COMPONENTS Interpreter)
+if(NOT Python3_Interpreter_FOUND)
+  message(STATUS "tests/e2e: no python3, the viewer end-to-end test is not registered")
+  return()
+endif()
+add_test(NAME viewer_e2e
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_e2e.py --lightlab $<TARGET_FILE:lightlab>)
+set_tests_properties(viewer_e2e PROPERTIES
+  TIMEOUT 120
+  SKIP_RETURN_CODE 77
+  LABELS "e2e")

@@ -1,0 +1,354 @@
+#!/usr/bin/env python3
+"""End-to-end test of the viewer window, driven as a user would.
+
+Starts its own Xvfb (on a free display, -displayfd), runs the real
+`lightlab` binary on a scene with a known highlight and:
+
+ 1. presses F12 (xdotool): the PNG of the 3D view must equal a headless
+    `lightlab render` of the same scene at the same size, and its highlight
+    must be where the scene puts it (computed here from the contract's
+    equation, independently of the C++ code);
+ 2. presses F12 again: a second, new file; the first is untouched;
+ 3. drags the light's marker with the mouse, F12: the image changes, the
+    highlight moves the way the light moved, the PNG's embedded scene has
+    the new light position, and it renders headless to the same pixels;
+ 4. closes the window, starts the viewer again with no scene and a
+    --script that screenshots, raises the shininess and screenshots: the
+    first image equals step 3's (the last scene was restored), the second has
+    a smaller highlight.
+
+Needs Xvfb, xdotool and ImageMagick's convert. Exits 77 (CTest: skipped)
+when they are missing.
+"""
+
+import argparse
+import json
+import math
+import os
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+import time
+import zlib
+
+TIMEOUT = 15.0
+
+
+def fail(message):
+    print("FAIL: " + message, file=sys.stderr)
+    sys.exit(1)
+
+
+def check(condition, message):
+    if not condition:
+        fail(message)
+    print("ok: " + message)
+
+
+# --- the contract's maths, independent of core/ ---------------------------
+
+def sub(a, b): return [a[i] - b[i] for i in range(3)]
+def add(a, b): return [a[i] + b[i] for i in range(3)]
+def mul(a, s): return [a[i] * s for i in range(3)]
+def dot(a, b): return sum(a[i] * b[i] for i in range(3))
+def cross(a, b): return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+def normalize(a):
+    n = math.sqrt(dot(a, a))
+    return [x / n for x in a]
+
+
+def project(camera, width, height, p):
+    """Window pixel (x right, y down) of world point p: lookAt + perspective."""
+    eye, target, up = camera["eye"], camera["target"], camera.get("up", [0, 1, 0])
+    f = normalize(sub(target, eye))
+    s = normalize(cross(f, up))
+    u = cross(s, f)
+    d = sub(p, eye)
+    xe, ye, ze = dot(d, s), dot(d, u), -dot(d, f)
+    t = 1.0 / math.tan(math.radians(camera["fovy_deg"]) / 2)
+    aspect = width / height
+    ndc_x = (t / aspect) * xe / -ze
+    ndc_y = t * ye / -ze
+    return ((ndc_x + 1) / 2 * width, (1 - ndc_y) / 2 * height)
+
+
+def expected_highlight(scene, width, height):
+    """Where on a unit sphere at the origin the red channel peaks (Phong,
+    one point light), projected to the window."""
+    cam, light = scene["camera"], scene["lights"][0]
+    mat = scene["objects"][0]["material"]
+    eye, lp = cam["eye"], light["position"]
+    best, best_p = -1.0, None
+    # Search the hemisphere facing the eye and the light.
+    centre = normalize(add(normalize(eye), normalize(lp)))
+    a = normalize(cross(centre, [0.3, 1, 0.1]))
+    b = cross(centre, a)
+    steps = 240
+    for i in range(steps + 1):
+        for j in range(steps + 1):
+            u = (i / steps - 0.5) * 1.6
+            v = (j / steps - 0.5) * 1.6
+            n = normalize(add(centre, add(mul(a, u), mul(b, v))))
+            p = n
+            l = normalize(sub(lp, p))
+            vv = normalize(sub(eye, p))
+            ndl = dot(n, l)
+            if ndl <= 0 or dot(n, vv) <= 0:
+                continue
+            r = sub(mul(n, 2 * ndl), l)
+            spec = max(dot(r, vv), 0.0) ** mat["shininess"]
+            red = mat["ka"][0] * light["ambient"][0] + mat["kd"][0] * light["diffuse"][0] * ndl + \
+                mat["ks"][0] * light["specular"][0] * spec
+            if red > best:
+                best, best_p = red, p
+    return project(cam, width, height, best_p)
+
+
+# --- images -----------------------------------------------------------------
+
+def read_rgb(path):
+    """(width, height, bytes RGB) through ImageMagick."""
+    ident = subprocess.run(["identify", "-format", "%w %h", path], capture_output=True, text=True, check=True)
+    w, h = (int(x) for x in ident.stdout.split())
+    raw = subprocess.run(["convert", path, "-depth", "8", "rgb:-"], capture_output=True, check=True).stdout
+    if len(raw) != w * h * 3:
+        fail(f"{path}: decoded {len(raw)} bytes for {w}x{h}")
+    return w, h, raw
+
+
+def png_scene(path):
+    """The lightlab:scene iTXt chunk, parsed."""
+    data = open(path, "rb").read()
+    pos = 8
+    while pos < len(data):
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        if kind == b"iTXt" and body.startswith(b"lightlab:scene\0"):
+            rest = body[len(b"lightlab:scene\0"):]
+            compressed, _method = rest[0], rest[1]
+            rest = rest[2:]
+            rest = rest[rest.index(b"\0") + 1:]  # language
+            rest = rest[rest.index(b"\0") + 1:]  # translated keyword
+            return json.loads(zlib.decompress(rest) if compressed else rest)
+        pos += 12 + length
+    fail(f"{path}: no lightlab:scene chunk")
+
+
+def compare(a, b):
+    """(max channel difference, number of pixels differing by more than 2)."""
+    (wa, ha, pa), (wb, hb, pb) = a, b
+    if (wa, ha) != (wb, hb):
+        fail(f"sizes differ: {wa}x{ha} vs {wb}x{hb}")
+    worst, count = 0, 0
+    for i in range(0, len(pa), 3):
+        d = max(abs(pa[i] - pb[i]), abs(pa[i + 1] - pb[i + 1]), abs(pa[i + 2] - pb[i + 2]))
+        if d:
+            worst = max(worst, d)
+            if d > 2:
+                count += 1
+    return worst, count
+
+
+def highlight(image, threshold=250):
+    """Centroid and size of the pixels whose red channel is at least
+    `threshold` (the object is blue: only the highlight gets red there)."""
+    w, h, p = image
+    sx = sy = n = 0
+    for y in range(h):
+        row = y * w * 3
+        for x in range(w):
+            if p[row + x * 3] >= threshold:
+                sx += x + 0.5
+                sy += y + 0.5
+                n += 1
+    return (sx / n, sy / n, n) if n else (None, None, 0)
+
+
+# --- processes --------------------------------------------------------------
+
+def start_xvfb():
+    read_fd, write_fd = os.pipe()
+    proc = subprocess.Popen(["Xvfb", "-displayfd", str(write_fd), "-screen", "0", "1280x800x24", "-nolisten", "tcp"],
+                            pass_fds=(write_fd,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    os.close(write_fd)
+    number = b""
+    deadline = time.time() + TIMEOUT
+    while not number.endswith(b"\n") and time.time() < deadline:
+        chunk = os.read(read_fd, 16)
+        if not chunk:
+            break
+        number += chunk
+    os.close(read_fd)
+    if not number.strip():
+        proc.kill()
+        fail("Xvfb did not start")
+    return proc, ":" + number.decode().strip()
+
+
+def wait_for(predicate, what, timeout=TIMEOUT):
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(0.05)
+    fail("timed out waiting for " + what)
+
+
+def shot_order(name):
+    """lightlab-YYYYMMDD-HHMMSS[-N].png in the order they were taken."""
+    parts = name[:-len(".png")].split("-")
+    return (parts[1], parts[2], int(parts[3]) if len(parts) > 3 else 1)
+
+
+def pngs(folder):
+    if not os.path.isdir(folder):
+        return []
+    return sorted((f for f in os.listdir(folder) if f.endswith(".png")), key=shot_order)
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--lightlab", required=True)
+    args = parser.parse_args()
+    for tool in ("Xvfb", "xdotool", "convert", "identify"):
+        if not shutil.which(tool):
+            print(f"skipped: {tool} is not installed (scripts/install-deps.sh)")
+            return 77
+
+    tmp = tempfile.mkdtemp(prefix="lightlab-e2e-")
+    home = os.path.join(tmp, "home")
+    shots = os.path.join(home, "Pictures", "LightLab")  # the default screenshot folder
+    os.makedirs(home)
+    env = dict(os.environ, HOME=home, XDG_CONFIG_HOME=os.path.join(tmp, "config"))
+    env.pop("WAYLAND_DISPLAY", None)
+
+    scene = {
+        "version": 1,
+        "background": [0, 0, 0],
+        "camera": {"eye": [0, 0, 7], "target": [0, 0, 0], "fovy_deg": 40, "near": 1, "far": 50},
+        "lighting": {"model": "phong", "shading": "fragment"},
+        "lights": [{"type": "point", "position": [2.0, 1.5, 1.5], "ambient": [0.1, 0.1, 0.1],
+                    "diffuse": [0.9, 0.9, 0.9], "specular": [1, 1, 1]}],
+        "objects": [{"mesh": "sphere", "material": {"ka": [0.1, 0.2, 0.6], "kd": [0.1, 0.2, 0.6],
+                                                     "ks": [1, 1, 1], "shininess": 40}}],
+    }
+    scene_path = os.path.join(tmp, "highlight.json")
+    with open(scene_path, "w") as f:
+        json.dump(scene, f)
+
+    xvfb, display = start_xvfb()
+    env["DISPLAY"] = display
+    viewer = None
+    try:
+        viewer = subprocess.Popen([args.lightlab, scene_path], env=env)
+        wid = wait_for(lambda: subprocess.run(["xdotool", "search", "--onlyvisible", "--name", "LightLab"], env=env,
+                                              capture_output=True, text=True).stdout.split(), "the window")[0]
+        geometry = dict(line.split("=") for line in subprocess.run(
+            ["xdotool", "getwindowgeometry", "--shell", wid], env=env, capture_output=True, text=True,
+            check=True).stdout.split())
+        wx, wy, ww, wh = (int(geometry[k]) for k in ("X", "Y", "WIDTH", "HEIGHT"))
+
+        def xdo(*command):
+            subprocess.run(["xdotool", *command], env=env, check=True)
+            time.sleep(0.15)
+
+        def screenshot(count_before):
+            xdo("key", "F12")
+            names = wait_for(lambda: len(pngs(shots)) > count_before and pngs(shots), "a screenshot file")
+            # The file appears when complete (written under a temporary name, then renamed).
+            path = os.path.join(shots, [n for n in names if n not in seen][0])
+            seen.add(os.path.basename(path))
+            wait_for(lambda: os.path.getsize(path) > 0, "the screenshot's contents")
+            return path
+
+        seen = set()
+        xdo("mousemove", str(wx + ww - 40), str(wy + wh - 40))  # over the 3D view: keys go here
+        time.sleep(0.5)
+
+        # 1. F12: the 3D view equals the headless render and has the highlight where the scene puts it.
+        shot1 = screenshot(0)
+        img1 = read_rgb(shot1)
+        vw, vh = img1[0], img1[1]
+        check(0 < vw <= ww and 0 < vh <= wh, f"screenshot of the 3D view is {vw}x{vh} in a {ww}x{wh} window")
+        headless1 = os.path.join(tmp, "headless1.png")
+        subprocess.run([args.lightlab, "render", scene_path, "-o", headless1, "--width", str(vw), "--height", str(vh),
+                        "--light-markers"], env=env, check=True, capture_output=True)
+        worst, count = compare(img1, read_rgb(headless1))
+        check(count <= vw * vh // 1000 and worst <= 8,
+              f"viewer's 3D view equals headless render (max diff {worst}, {count} pixels > 2)")
+        ex, ey = expected_highlight(scene, vw, vh)
+        hx, hy, hn = highlight(img1)
+        check(hn > 0, f"highlight present ({hn} pixels)")
+        check(math.hypot(hx - ex, hy - ey) < 4.0,
+              f"highlight at ({hx:.1f}, {hy:.1f}), the equation puts it at ({ex:.1f}, {ey:.1f})")
+        first_bytes = open(shot1, "rb").read()
+
+        # 2. A second F12 writes a new file and leaves the first alone.
+        shot2 = screenshot(1)
+        check(shot2 != shot1 and len(pngs(shots)) == 2, f"second F12 wrote a new file ({os.path.basename(shot2)})")
+        check(open(shot1, "rb").read() == first_bytes, "first screenshot unchanged")
+
+        # 3. Drag the light's marker 200 px to the left (the view sits right of the panels, under the menu).
+        mx, my = project(scene["camera"], vw, vh, scene["lights"][0]["position"])
+        check(20 < mx < vw - 20 and 20 < my < vh - 20, f"the light's marker is in the view at ({mx:.0f}, {my:.0f})")
+        view_x, view_y = wx + ww - vw, wy + wh - vh
+        sx, sy = int(view_x + mx), int(view_y + my)
+        xdo("mousemove", str(sx), str(sy))
+        xdo("mousedown", "1")
+        for step in range(1, 11):
+            xdo("mousemove", str(sx - 20 * step), str(sy))
+        xdo("mouseup", "1")
+        time.sleep(0.3)
+        xdo("mousemove", str(wx + ww - 40), str(wy + wh - 40))
+        shot3 = screenshot(2)
+        img3 = read_rgb(shot3)
+        moved = png_scene(shot3)["lights"][0]["position"]
+        check(moved[0] < scene["lights"][0]["position"][0] - 0.5,
+              f"dragging the marker moved the light from x = {scene['lights'][0]['position'][0]} to {moved[0]:.2f}")
+        worst, count = compare(img1, img3)
+        check(count > 500, f"moving the light changed the image ({count} pixels)")
+        hx3, hy3, _ = highlight(img3)
+        check(hx3 is not None and hx3 < hx - 3, f"highlight moved left with the light ({hx:.1f} -> {hx3:.1f})")
+        headless3 = os.path.join(tmp, "headless3.png")
+        subprocess.run([args.lightlab, "render", shot3, "-o", headless3, "--width", str(vw), "--height", str(vh),
+                        "--light-markers"], env=env, check=True, capture_output=True)
+        worst, count = compare(img3, read_rgb(headless3))
+        check(count <= vw * vh // 1000 and worst <= 8, "the moved scene's screenshot equals its headless render")
+
+        # 4. Close; start again with no scene: the last one comes back. Then raise α by script.
+        xdo("key", "ctrl+q")
+        check(viewer.wait(timeout=TIMEOUT) == 0, "Ctrl+Q closed the viewer cleanly")
+        script = os.path.join(tmp, "shininess.txt")
+        with open(script, "w") as f:
+            f.write("frames 3\nkey F12\nset objects[0].material.shininess=400\nframes 2\nkey F12\nquit\n")
+        viewer = subprocess.Popen([args.lightlab, "--script", script], env=env)
+        check(viewer.wait(timeout=30) == 0, "scripted run finished")
+        new = [n for n in pngs(shots) if n not in seen]
+        check(len(new) == 2, f"scripted run wrote two screenshots ({new})")
+        img4, img5 = read_rgb(os.path.join(shots, new[0])), read_rgb(os.path.join(shots, new[1]))
+        worst, count = compare(img3, img4)
+        check(count <= vw * vh // 1000, f"the last scene was restored on restart ({count} pixels differ)")
+        _, _, n4 = highlight(img4)
+        _, _, n5 = highlight(img5)
+        check(n5 < n4 * 0.7, f"higher shininess, smaller highlight ({n4} -> {n5} pixels)")
+        check(png_scene(os.path.join(shots, new[1]))["objects"][0]["material"]["shininess"] == 400,
+              "the screenshot's scene has the new shininess")
+    finally:
+        if viewer and viewer.poll() is None:
+            viewer.kill()
+            viewer.wait()
+        xvfb.terminate()
+        try:
+            xvfb.wait(timeout=5)
+        except subprocess.TimeoutExpired:
+            xvfb.kill()
+    shutil.rmtree(tmp, ignore_errors=True)
+    print("viewer end-to-end: all checks passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

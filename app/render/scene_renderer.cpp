@@ -78,7 +78,7 @@ LightMarker lightMarkerFor(const Light& light, const Camera& camera) {
   } else {
     const float len = glm::length(light.direction);
     const glm::vec3 dir = len > 0.0f ? light.direction / len : glm::vec3(0.0f, 1.0f, 0.0f);
-    marker.position = camera.target + dir * (0.6f * distance);
+    marker.position = camera.target + dir * (0.8f * distance * std::tan(glm::radians(camera.fovyDeg) * 0.5f));
   }
   return marker;
 }

@@ -24,8 +24,8 @@ struct RenderOptions {
 
 /// Where a light's marker is drawn, in world space: a point light at its
 /// position; a directional light at the camera target plus its direction,
-/// scaled to 60% of the eye–target distance. The radius keeps the marker a
-/// constant size on screen. Shared with the viewer, which picks markers.
+/// scaled to 80% of the view's half-height at the target (so it stays in
+/// view). The radius keeps the marker a constant size on screen. Shared with the viewer, which picks markers.
 struct LightMarker {
   glm::vec3 position{0.0f};
   float radius = 0.0f;

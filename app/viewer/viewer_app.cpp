@@ -130,7 +130,15 @@ struct ViewerApp::State {
     const bool builtin = input.starts_with(kBuiltinPrefix);
     std::error_code ec;
     const fs::path base = builtin ? fs::current_path(ec) : fs::absolute(fs::path(input), ec).parent_path();
-    setScene(*parsed.scene, base, builtin ? input : fs::path(input).filename().string());
+    std::string name = fs::path(input).filename().string();
+    if (builtin) {
+      for (const BuiltinScene& b : builtinScenes()) {
+        if (input.substr(kBuiltinPrefix.size()) == b.id) {
+          name = std::string(b.title);
+        }
+      }
+    }
+    setScene(*parsed.scene, base, name);
     if (!builtin) {
       settings.lastFile = fs::absolute(fs::path(input), ec).string();
     }
@@ -689,7 +697,7 @@ bool ViewerApp::init() {
     std::vector<std::string> sceneNotices;
     if (auto last = s.config.loadLastScene(&sceneNotices)) {
       s.setScene(*last, s.settings.sceneFolder.empty() ? fs::current_path(ec) : fs::path(s.settings.sceneFolder),
-                 "last session");
+                 s.settings.sceneName.empty() ? "last session" : s.settings.sceneName);
       opened = true;
     }
     for (const std::string& n : sceneNotices) {
@@ -782,6 +790,7 @@ void ViewerApp::shutdown() {
   s.settings.screenshotWidth = s.ui.screenshot.width;
   s.settings.screenshotHeight = s.ui.screenshot.height;
   s.settings.sceneFolder = s.sceneBase.string();
+  s.settings.sceneName = s.ui.sceneName;
   if (auto problem = s.config.saveSettings(s.settings)) {
     std::cerr << "lightlab: " << *problem << "\n";
   }

@@ -99,6 +99,7 @@ ViewerSettings ConfigStore::loadSettings(std::vector<std::string>* notices) cons
     readKey(j, "screenshot_height", r.screenshotHeight);
     readKey(j, "scene_folder", r.sceneFolder);
     readKey(j, "last_file", r.lastFile);
+    readKey(j, "scene_name", r.sceneName);
     if (r.windowWidth < 1 || r.windowHeight < 1 || r.windowWidth > 100000 || r.windowHeight > 100000) {
       throw std::runtime_error("window size out of range");
     }
@@ -135,6 +136,7 @@ std::optional<std::string> ConfigStore::saveSettings(const ViewerSettings& s) co
       {"screenshot_height", s.screenshotHeight},
       {"scene_folder", s.sceneFolder},
       {"last_file", s.lastFile},
+      {"scene_name", s.sceneName},
   };
   return writeTextAtomically(settingsPath(), j.dump(2) + "\n");
 }

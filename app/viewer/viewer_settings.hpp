@@ -22,6 +22,7 @@ struct ViewerSettings {
   int screenshotHeight = 2160;
   std::string sceneFolder;  ///< the last scene's folder: relative glTF paths resolve there
   std::string lastFile;     ///< last scene file opened or saved (for the file dialog)
+  std::string sceneName;    ///< the last scene's name, shown in the title
 };
 
 /// $XDG_CONFIG_HOME/lightlab, or ~/.config/lightlab. Not created here.

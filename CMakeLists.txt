@@ -13,6 +13,7 @@ option(LIGHTLAB_BUILD_APP "Build the viewer and the headless renderer (needs GL,
 option(LIGHTLAB_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(LIGHTLAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(LIGHTLAB_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(LIGHTLAB_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
@@ -38,4 +39,8 @@ endif()
 
 if(LIGHTLAB_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+if(LIGHTLAB_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

@@ -108,8 +108,9 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
 void screenshotPanel(UiState& ui, UiActions& actions, int viewWidth, int viewHeight) {
   ScreenshotSettings& s = ui.screenshot;
   ImGui::TextUnformatted("Folder");
-  ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 4.0f);
-  ImGui::InputText("##folder", &s.folder);
+  const float defaultWidth = ImGui::CalcTextSize("Default").x + 2.0f * ImGui::GetStyle().FramePadding.x;
+  ImGui::SetNextItemWidth(-(defaultWidth + ImGui::GetStyle().ItemSpacing.x));
+  ImGui::InputTextWithHint("##folder", "~/Pictures/LightLab", &s.folder);
   widgets::tooltip("Screenshots are saved here as lightlab-DATE-TIME.png, never over an existing file");
   ImGui::SameLine();
   if (ImGui::Button("Default")) {

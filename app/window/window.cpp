@@ -52,8 +52,55 @@ struct Window::Impl {
   WindowCallbacks callbacks;
   std::atomic<std::uint64_t> events{0};
   bool imguiActive = false;
+  // Dear ImGui 1.86 samples key state once per frame: a press and release
+  // that arrive together (xdotool, a fast typist, a loaded machine) would be
+  // lost. A release of a key pressed since the last frame waits a frame.
+  std::uint64_t imguiFrame = 0;
+  std::vector<std::pair<int, std::uint64_t>> pressedAt;  // key, frame it was pressed in
+  struct DeferredRelease {
+    int key, scancode, mods;
+    std::uint64_t frame;
+  };
+  std::vector<DeferredRelease> deferredReleases;
   // Windowed placement, restored when leaving full screen.
   int windowedX = 0, windowedY = 0, windowedWidth = 0, windowedHeight = 0;
+
+  void forwardKey(GLFWwindow* w, int key, int scancode, int action, int mods) {
+    auto pressed = std::find_if(pressedAt.begin(), pressedAt.end(), [key](const auto& p) { return p.first == key; });
+    if (action == GLFW_PRESS) {
+      if (pressed == pressedAt.end()) {
+        pressedAt.emplace_back(key, imguiFrame);
+      } else {
+        pressed->second = imguiFrame;
+      }
+    } else if (action == GLFW_RELEASE && pressed != pressedAt.end()) {
+      const std::uint64_t frame = pressed->second;
+      pressedAt.erase(pressed);
+      if (frame == imguiFrame) {
+        deferredReleases.push_back({key, scancode, mods, frame});
+        return;
+      }
+    }
+    ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
+  }
+
+  // Before ImGui's NewFrame: hand over the releases whose press a previous
+  // frame has seen.
+  void beginImGuiFrame() {
+    std::vector<DeferredRelease> later;
+    for (const DeferredRelease& r : deferredReleases) {
+      if (r.frame < imguiFrame) {
+        ImGui_ImplGlfw_KeyCallback(window, r.key, r.scancode, GLFW_RELEASE, r.mods);
+      } else {
+        later.push_back(r);
+      }
+    }
+    deferredReleases.swap(later);
+    if (!deferredReleases.empty()) {
+      touched();  // one more frame is needed to deliver them
+    }
+    ++imguiFrame;
+  }
 
   static Impl& of(GLFWwindow* w) { return *static_cast<Impl*>(glfwGetWindowUserPointer(w)); }
   void touched() { events.fetch_add(1, std::memory_order_relaxed); }
@@ -64,7 +111,7 @@ struct Window::Impl {
     Impl& d = of(w);
     d.touched();
     if (d.imguiActive) {
-      ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
+      d.forwardKey(w, key, scancode, action, mods);
     }
     if (action == GLFW_RELEASE || !d.callbacks.onKey) {
       return;
@@ -300,6 +347,7 @@ bool Window::initImGui() {
 }
 
 void Window::newImGuiFrame() {
+  m_impl->beginImGuiFrame();
   ImGui_ImplGlfw_NewFrame();
 }
 

@@ -17,6 +17,7 @@ Starts its own Xvfb (on a free display, -displayfd), runs the real
     first image equals step 3's (the last scene was restored), the second has
     a smaller highlight.
 
+Set LIGHTLAB_E2E_KEEP=1 to keep the temporary folder (screenshots) for a look.
 Needs Xvfb, xdotool and ImageMagick's convert. Exits 77 (CTest: skipped)
 when they are missing.
 """
@@ -345,7 +346,8 @@ def main():
             xvfb.wait(timeout=5)
         except subprocess.TimeoutExpired:
             xvfb.kill()
-    shutil.rmtree(tmp, ignore_errors=True)
+        if not os.environ.get("LIGHTLAB_E2E_KEEP"):
+            shutil.rmtree(tmp, ignore_errors=True)
     print("viewer end-to-end: all checks passed")
     return 0
 

@@ -38,9 +38,16 @@ struct LoadContext {
   std::map<int, std::vector<std::uint8_t>> encodedImages;
 };
 
+/// The key of the pre-flight's allowedFiles map for a path tinygltf built
+/// (base_dir + "/" + decoded URI; base_dir may be relative).
+std::string allowedKey(const std::string& path) {
+  std::error_code ec;
+  return fs::absolute(fs::path(path), ec).lexically_normal().string();
+}
+
 bool fileExists(const std::string& path, void* user) {
   const auto* ctx = static_cast<LoadContext*>(user);
-  return ctx->allowedFiles->count(fs::path(path).lexically_normal().string()) != 0;
+  return ctx->allowedFiles->count(allowedKey(path)) != 0;
 }
 
 std::string expandFilePath(const std::string& path, void*) {
@@ -49,7 +56,7 @@ std::string expandFilePath(const std::string& path, void*) {
 
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
   auto* ctx = static_cast<LoadContext*>(user);
-  const auto it = ctx->allowedFiles->find(fs::path(path).lexically_normal().string());
+  const auto it = ctx->allowedFiles->find(allowedKey(path));
   if (it == ctx->allowedFiles->end()) {
     if (err) {
       *err += "refused to read '" + path + "' (not checked by the pre-flight)\n";

@@ -223,6 +223,19 @@ TEST(GltfHostile, ExternalBuffersInsideTheFolderLoad) {
   EXPECT_TRUE(r.ok()) << r.error;
 }
 
+TEST(GltfHostile, ExternalBuffersLoadThroughARelativeModelPath) {
+  TempDir dir("hostile");
+  TriangleModel m = triangleModel();
+  dir.write("model/tri.bin", m.bin);
+  m.doc["buffers"][0]["uri"] = "tri.bin";
+  const auto path = dir.write("model/m.gltf", m.doc.dump());
+  const auto cwd = std::filesystem::current_path();
+  std::filesystem::current_path(dir.path());
+  const GltfLoadResult r = loadGltf(std::filesystem::path("model") / "m.gltf");
+  std::filesystem::current_path(cwd);
+  EXPECT_TRUE(r.ok()) << r.error;
+}
+
 TEST(GltfHostile, DataUrisWithBadBase64) {
   TempDir dir("hostile");
   for (const char* payload : {"AAAA@AAA", "AAAAA", "A===", "AA=A"}) {

@@ -281,7 +281,7 @@ std::unique_ptr<SceneRenderer> makeRenderer(ShaderFileSource source) {
 class Agreement : public ::testing::TestWithParam<AgreementCase> {};
 
 TEST_P(Agreement, GpuMatchesCoreWithin3Of255) {
-  static std::unique_ptr<SceneRenderer> renderer = makeRenderer(ShaderFileSource());
+  SceneRenderer* renderer = sharedRenderer();
   ASSERT_TRUE(renderer);
   const AgreementCase& c = GetParam();
   const int errorsBefore = glDebugErrors();
@@ -375,7 +375,7 @@ INSTANTIATE_TEST_SUITE_P(
 // ---- Per-vertex shading: equal at the vertices, different inside large triangles. ----
 
 TEST(VertexShading, EqualsFragmentShadingAtVerticesAndDiffersInsideTriangles) {
-  static std::unique_ptr<SceneRenderer> renderer = makeRenderer(ShaderFileSource());
+  SceneRenderer* renderer = sharedRenderer();
   ASSERT_TRUE(renderer);
   // A coarse sphere has large triangles: Gouraud misses the highlight inside them.
   Scene fragment = base({object(BuiltinMesh::Sphere, {}, 64.0f)}, {pointLight({2, 3, 4})}, {0.0f, 0.0f, 4.5f});

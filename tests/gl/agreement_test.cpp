@@ -47,6 +47,11 @@ struct AgreementCase {
   Scene scene;
 };
 
+// Readable names in CTest's list instead of GoogleTest's byte dumps.
+void PrintTo(const AgreementCase& c, std::ostream* os) {
+  *os << c.name;
+}
+
 Light pointLight(glm::vec3 position, glm::vec3 colour = glm::vec3(1.0f), glm::vec3 att = {1, 0, 0}) {
   Light l;
   l.type = LightType::Point;
@@ -334,6 +339,10 @@ fs::path writeBrokenShaders(const BrokenVariant& v) {
     std::ofstream(folder / name) << text;
   }
   return folder;
+}
+
+void PrintTo(const BrokenVariant& v, std::ostream* os) {
+  *os << v.name;
 }
 
 class BrokenShader : public ::testing::TestWithParam<BrokenVariant> {};

@@ -2,6 +2,14 @@
 
 namespace lightlab {
 
+bool operator==(const Light& a, const Light& b) {
+  if (a.type != b.type || a.ambient != b.ambient || a.diffuse != b.diffuse || a.specular != b.specular) {
+    return false;
+  }
+  return a.type == LightType::Point ? a.position == b.position && a.attenuation == b.attenuation
+                                    : a.direction == b.direction;
+}
+
 float attenuationFactor(const Light& light, float distance) {
   if (light.type == LightType::Directional) {
     return 1.0f;

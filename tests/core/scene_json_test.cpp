@@ -491,6 +491,29 @@ TEST(SceneJsonRoundTrip, RichScene) {
   expectRoundTrip(richScene());
 }
 
+// A light switched to the other type keeps stale fields the file does not
+// store; they take no part in the equation, so the round trip still holds.
+TEST(SceneJsonRoundTrip, LightSwitchedBetweenTypesKeepsItsMeaning) {
+  Scene scene;
+  Light point;
+  point.type = LightType::Point;
+  point.direction = {7.0f, -1.0f, 2.0f};  // stale: not used by a point light
+  Light directional;
+  directional.type = LightType::Directional;
+  directional.direction = {1.0f, 2.0f, 3.0f};
+  directional.position = {9.0f, 9.0f, 9.0f};      // stale
+  directional.attenuation = {1.0f, 0.5f, 0.25f};  // stale
+  scene.lights = {point, directional};
+  expectRoundTrip(scene);
+  // Fields that do take part still count.
+  Light moved = point;
+  moved.position += glm::vec3(1.0f);
+  EXPECT_FALSE(moved == point);
+  Light turned = directional;
+  turned.direction.x += 1.0f;
+  EXPECT_FALSE(turned == directional);
+}
+
 // Shortest round-tripping decimals: 0.1f is written as 0.1, not as the
 // double nearest to it (0.10000000149011612).
 TEST(SceneJsonRoundTrip, WritesShortestDecimals) {

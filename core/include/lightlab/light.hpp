@@ -18,7 +18,11 @@ struct Light {
   glm::vec3 specular{1.0f};                 ///< L_s
   glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  ///< [a, b, c] of 1/(a + b·d + c·d²)
 
-  friend bool operator==(const Light&, const Light&) = default;
+  /// Equal in meaning: a point light's direction and a directional light's
+  /// position and attenuation take no part in the equation and are not
+  /// saved, so they do not count (a light switched between types and back
+  /// in the viewer, then saved and loaded, compares equal).
+  friend bool operator==(const Light& a, const Light& b);
 };
 
 /// 1/(a + b·d + c·d²) for a point light, 1 for a directional one.

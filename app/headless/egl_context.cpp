@@ -95,7 +95,11 @@ HeadlessContext::~HeadlessContext() {
     if (m_context) {
       eglDestroyContext(m_display, m_context);
     }
-    eglTerminate(m_display);
+    eglReleaseThread();
+    // No eglTerminate: the display is process-wide (EGL hands the same one to
+    // every caller), and Mesa unloads its driver on terminate, which leaves
+    // driver allocations that LeakSanitizer can no longer attribute to any
+    // library. The process exit reclaims the display.
   }
 }
 

@@ -2,7 +2,7 @@
 # from the source tree instead when LIGHTLAB_SHADERS_FROM_SOURCE is on (hot reload).
 option(LIGHTLAB_SHADERS_FROM_SOURCE "Read shaders from the source tree at run time (development)" OFF)
 set(LIGHTLAB_SHADER_FILES lighting.glsl phong.vert phong.frag flat_color.vert flat_color.frag
-  passthrough.vert passthrough.frag)
+  passthrough.vert passthrough.frag heat_map.glsl fullscreen.vert difference.frag)
 set(embed_args "")
 set(shader_paths "")
 foreach(f IN LISTS LIGHTLAB_SHADER_FILES)
@@ -26,13 +26,17 @@ add_library(lightlab_app_lib STATIC
   gl/framebuffer.cpp
   gl/mesh_buffer.cpp
   gl/program.cpp
+  gl/texture_target.cpp
   headless/egl_context.cpp
   headless/render_command.cpp
   image/png_file.cpp
+  render/comparison_renderer.cpp
   render/mesh_library.cpp
   render/offscreen_render.cpp
+  render/overlay_renderer.cpp
   render/scene_renderer.cpp
   render/shader_source.cpp
+  render/surface_probe.cpp
   scene_input.cpp
   "${embedded_cpp}"
 )

@@ -28,6 +28,17 @@ uniform float u_SpecularScale;  // 1, or the energy normalisation factor
 uniform int u_LightingModel;
 uniform vec3 u_EyePosition;
 
+#ifdef LIGHTLAB_TERM_MASK
+// Term isolation (the viewer's Teach tools), compiled only into the
+// programs that need it, so the default programs stay exactly as they are.
+const int kTermAmbient = 1;
+const int kTermDiffuse = 2;
+const int kTermSpecular = 3;
+const int kTermAttenuation = 4;  // att of light u_TermLight, as a scalar in every channel
+uniform int u_TermMask;
+uniform int u_TermLight;
+#endif
+
 // normalize(), but 0 instead of NaN for a zero vector (core's safeNormalize).
 vec3 safeNormalize(vec3 v) {
   float len2 = dot(v, v);
@@ -76,7 +87,21 @@ vec3 shadePoint(vec3 p, vec3 normal) {
     vec3 ambient = u_Ka * light.ambient;
     vec3 diffuse = att * (u_Kd * light.diffuse * max(nDotL, 0.0));
     vec3 specular = att * (u_Ks * light.specular * (spec * u_SpecularScale));
+#ifdef LIGHTLAB_TERM_MASK
+    if (u_TermMask == kTermAmbient) {
+      sum += ambient;
+    } else if (u_TermMask == kTermDiffuse) {
+      sum += diffuse;
+    } else if (u_TermMask == kTermSpecular) {
+      sum += specular;
+    } else if (u_TermMask == kTermAttenuation) {
+      sum += i == u_TermLight ? vec3(att) : vec3(0.0);
+    } else {
+      sum += ambient + diffuse + specular;
+    }
+#else
     sum += ambient + diffuse + specular;
+#endif
   }
   return sum;
 }

@@ -1,5 +1,8 @@
 // Lit mesh, fragment stage.
 #include "lighting.glsl"
+#ifdef LIGHTLAB_TERM_MASK
+#include "heat_map.glsl"
+#endif
 
 #ifdef LIGHTLAB_PER_VERTEX
 in vec3 v_Color;
@@ -15,6 +18,11 @@ void main() {
   vec3 color = v_Color;
 #else
   vec3 color = shadePoint(v_WorldPosition, v_WorldNormal);
+#endif
+#ifdef LIGHTLAB_TERM_MASK
+  if (u_TermMask == kTermAttenuation) {
+    color = heatMap(color.r);
+  }
 #endif
   // The contract clamps to [0,1] before the 8-bit write; no gamma.
   o_Color = vec4(clamp(color, 0.0, 1.0), 1.0);

@@ -7,6 +7,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <map>
+#include <string>
+#include <vector>
 
 namespace lightlab {
 
@@ -17,6 +19,10 @@ struct SceneRenderer::Impl {
   gl::Program perFragment;
   gl::Program perVertex;
   gl::Program flat;
+  // Term isolation programs, built on first use (and again after a reload).
+  gl::Program perFragmentTerms;
+  gl::Program perVertexTerms;
+  std::string termError;  // why they failed to build (not retried until the next reload)
   std::map<std::string, gl::MeshBuffer> buffers;
   gl::MeshBuffer markerMesh;
   gl::MeshBuffer lineMesh;
@@ -41,7 +47,24 @@ struct SceneRenderer::Impl {
     perFragment = std::move(fragment);
     perVertex = std::move(vertex);
     flat = std::move(flatProgram);
+    perFragmentTerms = gl::Program();
+    perVertexTerms = gl::Program();
+    termError.clear();
     return true;
+  }
+
+  // The program with LIGHTLAB_TERM_MASK for `shading`, built when first asked for.
+  const gl::Program* termProgram(ShadingMode shading, std::string* error) {
+    gl::Program& p = shading == ShadingMode::Vertex ? perVertexTerms : perFragmentTerms;
+    if (!p.valid() && termError.empty()) {
+      std::vector<std::string> defines{"LIGHTLAB_TERM_MASK"};
+      if (shading == ShadingMode::Vertex) {
+        defines.push_back("LIGHTLAB_PER_VERTEX");
+      }
+      p = gl::Program::build(shaders, {vertexFile, fragmentFile, defines}, &termError);
+    }
+    *error = termError;
+    return p.valid() ? &p : nullptr;
   }
 
   const gl::MeshBuffer& bufferFor(const MeshPart& part) {
@@ -127,8 +150,21 @@ RenderReport SceneRenderer::draw(const Scene& scene, const Camera& camera, MeshL
   glDisable(GL_BLEND);
 
   const glm::mat4 viewProjection = projectionMatrix(camera, viewport.aspect()) * viewMatrix(camera);
-  const gl::Program& program = scene.lighting.shading == ShadingMode::Vertex ? d.perVertex : d.perFragment;
+  const gl::Program* chosen = scene.lighting.shading == ShadingMode::Vertex ? &d.perVertex : &d.perFragment;
+  if (options.terms != TermView::All) {
+    std::string error;
+    if (const gl::Program* terms = d.termProgram(scene.lighting.shading, &error)) {
+      chosen = terms;
+    } else {
+      report.problems.push_back("term isolation shaders failed to build:\n" + error);
+    }
+  }
+  const gl::Program& program = *chosen;
   program.use();
+  if (chosen != &d.perVertex && chosen != &d.perFragment) {
+    program.set("u_TermMask", static_cast<int>(options.terms));
+    program.set("u_TermLight", options.termLight);
+  }
   program.set("u_ViewProjectionMatrix", viewProjection);
   program.set("u_EyePosition", camera.eye);
   program.set("u_LightingModel", scene.lighting.model == LightingModel::Phong ? 0 : 1);

@@ -5,6 +5,7 @@
 #include "lightlab/transform.hpp"
 #include "render/mesh_library.hpp"
 #include "render/shader_source.hpp"
+#include "render/term_view.hpp"
 
 #include <filesystem>
 #include <memory>
@@ -16,6 +17,8 @@ namespace lightlab {
 /// Per-draw choices that are not part of a scene file: the teaching switches.
 struct RenderOptions {
   NormalTransformMode normalMode = NormalTransformMode::InverseTranspose;
+  TermView terms = TermView::All;
+  int termLight = 0;  ///< the light whose attenuation TermView::Attenuation shows
   bool drawLightMarkers = false;
   /// With drawLightMarkers: also mark directional lights (a sphere in the
   /// light's direction from the target, with a line pointing at the target).

@@ -1,5 +1,7 @@
 #include "lightlab/builtin_scenes.hpp"
 
+#include "lightlab/exponent_match.hpp"
+
 namespace lightlab {
 
 namespace {
@@ -105,6 +107,42 @@ Scene twoLightsTorus() {
   return s;
 }
 
+// Ten spheres, α = 1 … 1000, in a 5 × 2 grid read like text (a grid fits a
+// 16:9 handout better than one long row). One directional light and a distant
+// camera give every sphere the same light and nearly the same view, so only α
+// differs. k_a and k_d have no red: the red channel is the specular term
+// alone, so the highlight's size can be measured on the image.
+Scene shininessSweep(LightingModel model) {
+  Scene s;
+  s.background = glm::vec3(0.08f, 0.09f, 0.11f);
+  s.camera.eye = {0.0f, 0.0f, 40.0f};
+  s.camera.target = {0.0f, 0.0f, 0.0f};
+  s.camera.fovyDeg = 11.0f;
+  s.camera.nearPlane = 30.0f;
+  s.camera.farPlane = 50.0f;
+  s.lighting.model = model;
+  Light key = whiteLight(LightType::Directional);
+  key.direction = {0.6f, 0.8f, 1.6f};
+  key.ambient = glm::vec3(0.15f);
+  s.lights = {key};
+  s.objects.clear();
+  for (std::size_t i = 0; i < std::size(kShininessSweep); ++i) {
+    SceneObject sphere;
+    sphere.mesh = BuiltinMesh::Sphere;
+    const float column = static_cast<float>(i % 5) - 2.0f;
+    const float row = i < 5 ? 1.0f : -1.0f;
+    sphere.transforms = {Translate{{2.5f * column, 1.3f * row, 0.0f}}};
+    sphere.material.ka = glm::vec3(0.0f, 0.25f, 0.6f);
+    sphere.material.kd = glm::vec3(0.0f, 0.25f, 0.6f);
+    sphere.material.ks = glm::vec3(1.0f);
+    const double alpha = kShininessSweep[i];
+    sphere.material.shininess =
+        static_cast<float>(model == LightingModel::Phong ? alpha : matchedBlinnPhongExponent(alpha));
+    s.objects.push_back(sphere);
+  }
+  return s;
+}
+
 std::vector<BuiltinScene> makeBuiltins() {
   return {
       {"default", "Phong sphere", "A blue sphere under one white point light: a clear specular highlight",
@@ -120,6 +158,12 @@ std::vector<BuiltinScene> makeBuiltins() {
        "The same with the specular term added (k_s = 1, α = 32)", withSpecularTerm(slidesPointLightedCube())},
       {"two-lights-torus", "Two coloured lights on a torus",
        "A warm attenuated point light and a cool directional light", twoLightsTorus()},
+      {"shininess-sweep", "Shininess sweep (Phong)",
+       "Ten spheres, α = 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000: the highlight shrinks as α grows",
+       shininessSweep(LightingModel::Phong)},
+      {"shininess-sweep-blinn", "Shininess sweep (Blinn-Phong, matched)",
+       "The same spheres in Blinn-Phong with the matched exponents e'(α): the same highlight sizes",
+       shininessSweep(LightingModel::BlinnPhong)},
   };
 }
 

@@ -17,6 +17,10 @@ struct BuiltinScene {
   Scene scene;
 };
 
+/// The α of the "shininess-sweep" scenes' spheres, objects[0] to objects[9]
+/// (the Blinn-Phong variant has matchedBlinnPhongExponent of each).
+inline constexpr float kShininessSweep[] = {1, 2, 5, 10, 20, 50, 100, 200, 500, 1000};
+
 /// All built-in scenes, the default first.
 const std::vector<BuiltinScene>& builtinScenes();
 

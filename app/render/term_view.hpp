@@ -1,0 +1,16 @@
+#pragma once
+
+namespace lightlab {
+
+/// Term isolation: which part of the equation the image shows. Anything but
+/// All draws with programs built with LIGHTLAB_TERM_MASK (the default ones
+/// stay exactly as they are). The values are the shader's u_TermMask.
+enum class TermView {
+  All = 0,          ///< the whole equation (the contract's image)
+  Ambient = 1,      ///< Σ ka·La only
+  Diffuse = 2,      ///< Σ att·kd·Ld·max(n·l,0) only
+  Specular = 3,     ///< Σ att·ks·Ls·s^α only
+  Attenuation = 4,  ///< att of one light as a heat map (0 black … 1 white)
+};
+
+}  // namespace lightlab

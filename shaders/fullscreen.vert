@@ -1,0 +1,9 @@
+// One triangle that covers the viewport, for compositing passes. No
+// attributes: the corners come from gl_VertexID.
+out vec2 v_TexCoord;
+
+void main() {
+  vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+  v_TexCoord = corner;
+  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+}

@@ -58,13 +58,17 @@ add_library(lightlab_viewer_lib STATIC
   ui/lighting_model.cpp
   ui/material_presets.cpp
   ui/notices.cpp
+  ui/probe_panel.cpp
   ui/scene_panels.cpp
+  ui/shininess_explorer.cpp
+  ui/teach_panels.cpp
   ui/widgets.cpp
   viewer/camera_control.cpp
   viewer/light_picking.cpp
   viewer/screenshot_files.cpp
   viewer/script.cpp
   viewer/signal_watcher.cpp
+  viewer/teach_tools.cpp
   viewer/viewer_app.cpp
   viewer/viewer_settings.cpp
   window/input.cpp

@@ -1,6 +1,7 @@
 // The window's frame around the panels: menu bar, sidebar, screenshot
 // panel, help and about.
 #include "ui/panels.hpp"
+#include "ui/teach_panels.hpp"
 #include "ui/ui_ranges.hpp"
 #include "ui/widgets.hpp"
 
@@ -86,6 +87,7 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
     actions.resetCamera |= ImGui::MenuItem("Reset camera", "R");
     ImGui::EndMenu();
   }
+  teachMenu(ui.teach);
   if (ImGui::BeginMenu("Help")) {
     if (ImGui::MenuItem("Shortcuts", "F1", ui.helpOpen)) {
       ui.helpOpen = !ui.helpOpen;

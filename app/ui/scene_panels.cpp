@@ -308,6 +308,31 @@ bool modelPanel(Scene& scene, UiState& ui) {
   }
   widgets::tooltip(
       "Gouraud shading: the equation at each vertex, colours interpolated (as the slides' vertex shaders)");
+
+  // Energy normalisation of the specular term; the slides' equation has none.
+  ImGui::TextUnformatted("Specular");
+  ImGui::SameLine(widgets::labelColumn());
+  if (ImGui::RadioButton("Not normalised", scene.lighting.normalisation == SpecularNormalisation::None)) {
+    scene.lighting.normalisation = SpecularNormalisation::None;
+    changed = true;
+  }
+  widgets::tooltip("ks·Ls·s^α: the slides' equation");
+  ImGui::SameLine();
+  if (ImGui::RadioButton("Energy", scene.lighting.normalisation == SpecularNormalisation::Energy)) {
+    scene.lighting.normalisation = SpecularNormalisation::Energy;
+    changed = true;
+  }
+  widgets::tooltip(
+      "× (α+2)/2π for Phong, × (α+8)/8π for Blinn-Phong: the lobe keeps its energy, so a sharper highlight gets "
+      "brighter");
+  if (scene.lighting.normalisation == SpecularNormalisation::Energy) {
+    const float e = scene.objects[std::clamp<std::size_t>(static_cast<std::size_t>(std::max(0, ui.selectedObject)), 0,
+                                                          scene.objects.size() - 1)]
+                        .material.shininess;
+    ImGui::TextDisabled("specular × %.3f for exponent %.4g",
+                        static_cast<double>(specularScaleFor(scene.lighting.model, scene.lighting.normalisation, e)),
+                        static_cast<double>(e));
+  }
   return changed;
 }
 

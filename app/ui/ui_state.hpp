@@ -1,5 +1,7 @@
 #pragma once
 
+#include "ui/teach_state.hpp"
+
 #include "lightlab/scene.hpp"
 
 #include <optional>
@@ -32,6 +34,7 @@ struct UiState {
   std::string sceneName;       ///< shown in the title and the menu bar
   /// Set while a point of the 3D view is dragging a light, for the panel to highlight it.
   std::optional<int> activeLight;
+  TeachState teach;  ///< the Teach menu's windows and switches
 };
 
 /// What the user asked for this frame; the viewer carries it out after the

@@ -72,6 +72,12 @@ std::optional<std::vector<ScriptCommand>> loadScript(const std::filesystem::path
         *error = where + "expected a number after " + word;
         return std::nullopt;
       }
+    } else if (word == "teach") {
+      c.kind = ScriptCommand::Kind::Teach;
+      if (argument.empty()) {
+        *error = where + "expected teach WHAT [VALUE]";
+        return std::nullopt;
+      }
     } else if (word == "quit") {
       c.kind = ScriptCommand::Kind::Quit;
     } else {

@@ -18,10 +18,13 @@ namespace lightlab {
 ///   frames N         draw N frames before the next command
 ///   sleep SECONDS    wait before the next command
 ///   quit             close the window (state is saved as on a normal close)
+///   teach WHAT VALUE the Teach tools: probe on, split models, divider 0.3,
+///                    difference on, terms specular, normal-matrix model, ...
+///                    (TeachTools::command lists them)
 ///
 /// A command waits until screenshots still being written are on disk.
 struct ScriptCommand {
-  enum class Kind { Key, Set, Open, Frames, Sleep, Quit };
+  enum class Kind { Key, Set, Open, Frames, Sleep, Quit, Teach };
   Kind kind = Kind::Frames;
   std::string argument;
   int line = 0;

@@ -19,6 +19,7 @@
 #include "viewer/screenshot_files.hpp"
 #include "viewer/script.hpp"
 #include "viewer/signal_watcher.hpp"
+#include "viewer/teach_tools.hpp"
 #include "viewer/viewer_settings.hpp"
 #include "window/window.hpp"
 
@@ -83,6 +84,7 @@ struct ViewerApp::State {
   FileDialog fileDialog;
   FileDialog::Mode dialogMode = FileDialog::Mode::Open;
   bool showLightMarkers = true;
+  TeachTools teach;  // the Teach menu's tools (probe, comparisons, lessons)
 
   std::vector<KeyEvent> keys;
   std::vector<std::string> drops;
@@ -364,6 +366,7 @@ struct ViewerApp::State {
     RenderOptions o;
     o.drawLightMarkers = showLightMarkers;
     o.drawDirectionalMarkers = showLightMarkers;
+    teach.adjust(o, ui);
     return o;
   }
 
@@ -394,7 +397,7 @@ struct ViewerApp::State {
     viewTarget.bind();
     const Viewport vp{w, h};
     const Camera camera = effectiveCamera(scene, meshes, sceneBase, vp.aspect());
-    const RenderReport report = renderer->draw(scene, camera, meshes, sceneBase, vp, renderOptions());
+    const RenderReport report = teach.draw(*renderer, scene, ui, camera, meshes, sceneBase, vp, renderOptions());
     reportProblems(report);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     glBlitFramebuffer(0, 0, w, h, x, y, x + w, y + h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -530,6 +533,11 @@ struct ViewerApp::State {
       case ScriptCommand::Kind::Frames: scriptFrames = static_cast<int>(std::stod(c.argument)); break;
       case ScriptCommand::Kind::Sleep: scriptSleepUntil = now() + std::stod(c.argument); break;
       case ScriptCommand::Kind::Quit: window->requestClose(); break;
+      case ScriptCommand::Kind::Teach:
+        if (auto problem = teach.command(c.argument, ui)) {
+          notices.error(where + ": " + *problem, now());
+        }
+        break;
     }
     framesToDraw = std::max(framesToDraw, 2);
   }
@@ -586,6 +594,8 @@ struct ViewerApp::State {
     view = ViewRect{left, top, std::max(1.0f, static_cast<float>(windowSize.width) - left),
                     std::max(1.0f, static_cast<float>(windowSize.height) - top)};
     handleViewMouse();
+    changed |= teach.frame(scene, ui, meshes, sceneBase, view,
+                           drag == Drag::Orbit && ImGui::IsMouseClicked(ImGuiMouseButton_Left));
     notices.draw(view, now());
 
     if (actions.builtinScene) {
@@ -798,6 +808,7 @@ void ViewerApp::shutdown() {
     s.windowToWake->store(nullptr);
   }
   s.viewTarget = gl::Framebuffer();
+  s.teach.releaseGl();
   s.renderer.reset();
   s.imgui.shutdown();
   s.window.reset();

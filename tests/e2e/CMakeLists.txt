@@ -11,3 +11,16 @@ set_tests_properties(viewer_e2e PROPERTIES
   TIMEOUT 120
   SKIP_RETURN_CODE 77
   LABELS "e2e")
+add_test(NAME viewer_tools_e2e
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_tools_e2e.py --lightlab $<TARGET_FILE:lightlab>
+          --shaders ${PROJECT_SOURCE_DIR}/shaders)
+set_tests_properties(viewer_tools_e2e PROPERTIES
+  TIMEOUT 120
+  SKIP_RETURN_CODE 77
+  LABELS "e2e")
+add_test(NAME teach_e2e
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/teach_e2e.py --lightlab $<TARGET_FILE:lightlab>)
+set_tests_properties(teach_e2e PROPERTIES
+  TIMEOUT 120
+  SKIP_RETURN_CODE 77
+  LABELS "e2e")

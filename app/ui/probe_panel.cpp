@@ -1,0 +1,163 @@
+// The vector probe's read-out: the contract's equation at one surface point,
+// each term with the numbers in use, summed to the pixel's RGB.
+#include "ui/teach_panels.hpp"
+#include "ui/widgets.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace lightlab {
+
+namespace {
+
+void vec3Text(const char* label, const glm::vec3& v) {
+  ImGui::Text("%s = (%.3f, %.3f, %.3f)", label, static_cast<double>(v.x), static_cast<double>(v.y),
+              static_cast<double>(v.z));
+}
+
+ImVec4 colourOf(unsigned int rgba) {
+  return ImGui::ColorConvertU32ToFloat4(rgba);
+}
+
+void legend() {
+  struct Entry {
+    char name;
+    unsigned int colour;
+    const char* what;
+  };
+  // The colours of probeArrows (render/surface_probe.cpp).
+  const Entry entries[] = {{'n', IM_COL32(255, 220, 40, 255), "normal"},
+                           {'l', IM_COL32(255, 110, 60, 255), "to light"},
+                           {'v', IM_COL32(60, 210, 255, 255), "to eye"},
+                           {'r', IM_COL32(240, 90, 230, 255), "mirror of l"},
+                           {'h', IM_COL32(110, 255, 120, 255), "halfway"}};
+  for (const Entry& e : entries) {
+    if (&e != entries) {
+      ImGui::SameLine();
+    }
+    ImGui::TextColored(colourOf(e.colour), "%c %s", e.name, e.what);
+  }
+}
+
+// The whole read-out; `compact` leaves out the vectors (for the tooltip).
+void readout(const Scene& scene, const ProbeReading& r, bool compact) {
+  const bool phong = r.model == LightingModel::Phong;
+  ImGui::Text("Object %zu, world point (%.3f, %.3f, %.3f)", r.anchor.object + 1, static_cast<double>(r.position.x),
+              static_cast<double>(r.position.y), static_cast<double>(r.position.z));
+  if (!compact) {
+    vec3Text("n", r.shading.n);
+    vec3Text("v", r.shading.v);
+  }
+  for (std::size_t i = 0; i < r.lights.size(); ++i) {
+    const ProbeLightTerms& t = r.lights[i];
+    const LightContribution& c = t.c;
+    const Light& light = scene.lights[i];
+    ImGui::Separator();
+    ImGui::Text("Light %zu (%s)", i + 1, light.type == LightType::Point ? "point" : "directional");
+    ImGui::Indent();
+    if (light.type == LightType::Point) {
+      ImGui::Text("d = %.3f   att = 1/(%.3g + %.3g·d + %.3g·d²) = %.4f", static_cast<double>(c.distance),
+                  static_cast<double>(light.attenuation.x), static_cast<double>(light.attenuation.y),
+                  static_cast<double>(light.attenuation.z), static_cast<double>(c.attenuation));
+    } else {
+      ImGui::TextUnformatted("directional: att = 1");
+    }
+    if (!compact) {
+      vec3Text("l", c.l);
+      vec3Text(phong ? "r" : "h", phong ? c.r : c.h);
+    }
+    ImGui::Text("n·l = %.4f (θ = %.1f°)   r·v = %.4f (φ = %.1f°)   n·h = %.4f (ψ = %.1f°)",
+                static_cast<double>(c.nDotL), static_cast<double>(c.angleNLDeg()), static_cast<double>(c.rDotV),
+                static_cast<double>(c.angleRVDeg()), static_cast<double>(c.nDotH), static_cast<double>(c.angleNHDeg()));
+    vec3Text("ka·La", t.kaLa);
+    vec3Text("kd·Ld·max(n·l,0)", t.kdLdDiffuse);
+    char spec[128];
+    if (c.nDotL > 0.0f) {
+      std::snprintf(spec, sizeof spec, "ks·Ls·max(%s,0)^%s  [%.4f^%.4g = %.4f%s]", phong ? "r·v" : "n·h",
+                    phong ? "α" : "e", static_cast<double>(c.specularBase), static_cast<double>(r.shininess),
+                    static_cast<double>(c.specularPower), r.specularScale != 1.0f ? ", × energy factor" : "");
+    } else {
+      std::snprintf(spec, sizeof spec, "ks·Ls·spec  [n·l ≤ 0: no highlight]");
+    }
+    vec3Text(spec, t.ksLsSpecular);
+    if (r.specularScale != 1.0f) {
+      ImGui::Text("energy normalisation × %.4f", static_cast<double>(r.specularScale));
+    }
+    vec3Text("ka·La + att·(diffuse + specular)", t.total);
+    ImGui::Unindent();
+  }
+  ImGui::Separator();
+  vec3Text("Σ", r.shading.unclamped);
+  if (r.perVertex) {
+    ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1.0f), "Per-vertex shading: the pixel is not Σ at this point but");
+    ImGui::Text("b0·c0 + b1·c1 + b2·c2, b = (%.3f, %.3f, %.3f), the equation at the triangle's corners:",
+                static_cast<double>(r.anchor.barycentric.x), static_cast<double>(r.anchor.barycentric.y),
+                static_cast<double>(r.anchor.barycentric.z));
+    for (std::size_t k = 0; k < 3; ++k) {
+      char label[8];
+      std::snprintf(label, sizeof label, "c%zu", k);
+      vec3Text(label, r.vertexColours[k]);
+    }
+  }
+  ImGui::Text("clamp → (%.4f, %.4f, %.4f)", static_cast<double>(r.pixelColour.x), static_cast<double>(r.pixelColour.y),
+              static_cast<double>(r.pixelColour.z));
+  const ImVec4 swatch(r.pixelColour.x, r.pixelColour.y, r.pixelColour.z, 1.0f);
+  ImGui::ColorButton("##pixel", swatch, ImGuiColorEditFlags_NoTooltip);
+  ImGui::SameLine();
+  ImGui::Text("pixel = round(255·c) = (%d, %d, %d)", r.pixel[0], r.pixel[1], r.pixel[2]);
+}
+
+}  // namespace
+
+void probeWindow(const Scene& scene, TeachState& teach) {
+  if (!teach.probeOpen) {
+    return;
+  }
+  const float font = ImGui::GetFontSize();
+  const ImGuiViewport* viewport = ImGui::GetMainViewport();
+  ImGui::SetNextWindowSize(ImVec2(font * 27.0f, font * 30.0f), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(viewport->Pos.x + viewport->Size.x - font * 28.0f, viewport->Pos.y + font * 2.5f),
+                          ImGuiCond_FirstUseEver);
+  if (ImGui::Begin("Vector probe", &teach.probeOpen)) {
+    ImGui::TextWrapped(
+        "Click a point on an object: its vectors are drawn there and the equation is written out "
+        "with the current numbers. It follows the surface point as the object moves.");
+    legend();
+    ImGui::Checkbox("Read-out under the mouse", &teach.hoverReadout);
+    if (scene.lights.size() > 1) {
+      ImGui::SameLine();
+      ImGui::SetNextItemWidth(font * 6.0f);
+      int light = teach.probeLight + 1;
+      if (ImGui::SliderInt("Arrows for light", &light, 1, static_cast<int>(scene.lights.size()))) {
+        teach.probeLight = light - 1;
+      }
+    }
+    teach.probeLight = std::clamp(teach.probeLight, 0, static_cast<int>(scene.lights.size()) - 1);
+    if (teach.probe && ImGui::Button("Remove the probe")) {
+      teach.probe.reset();
+      teach.probeReading.reset();
+    }
+    ImGui::Separator();
+    if (teach.probeReading) {
+      readout(scene, *teach.probeReading, false);
+    } else if (teach.probe) {
+      ImGui::TextDisabled("The probed point is gone (mesh changed or object removed).");
+    } else {
+      ImGui::TextDisabled("No point probed yet.");
+    }
+  }
+  ImGui::End();
+}
+
+void hoverTooltip(const Scene& scene, const TeachState& teach) {
+  if (!teach.probeOpen || !teach.hoverReadout || !teach.hoverReading) {
+    return;
+  }
+  ImGui::BeginTooltip();
+  readout(scene, *teach.hoverReading, true);
+  ImGui::EndTooltip();
+}
+
+}  // namespace lightlab

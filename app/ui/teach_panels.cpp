@@ -1,0 +1,362 @@
+// The Teach menu, the normal-matrix lesson, the comparisons window and the
+// labels over the 3D view.
+#include "ui/teach_panels.hpp"
+#include "ui/panels.hpp"
+#include "ui/widgets.hpp"
+
+#include "lightlab/exponent_match.hpp"
+
+#include <imgui.h>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace lightlab {
+
+namespace {
+
+std::size_t selected(const Scene& scene, const UiState& ui) {
+  return static_cast<std::size_t>(std::clamp(ui.selectedObject, 0, static_cast<int>(scene.objects.size()) - 1));
+}
+
+// A matrix as a table, rows as written on the slides (GLM stores columns).
+template <int C, int R>
+void matrixTable(const char* id, const glm::mat<C, R, float>& m, int highlightColumn = -1) {
+  if (!ImGui::BeginTable(id, C, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
+    return;
+  }
+  for (int row = 0; row < R; ++row) {
+    ImGui::TableNextRow();
+    for (int col = 0; col < C; ++col) {
+      ImGui::TableSetColumnIndex(col);
+      const float v = m[col][row];
+      const bool mark = col == highlightColumn && v != 0.0f;
+      if (mark) {
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.35f, 1.0f), "%8.3f", static_cast<double>(v));
+      } else {
+        ImGui::Text("%8.3f", static_cast<double>(v));
+      }
+    }
+  }
+  ImGui::EndTable();
+}
+
+bool isUniform(const glm::mat3& m) {
+  // M = s·R exactly when MᵀM = s²·I.
+  const glm::mat3 g = glm::transpose(m) * m;
+  const float s2 = (g[0][0] + g[1][1] + g[2][2]) / 3.0f;
+  for (int c = 0; c < 3; ++c) {
+    for (int r = 0; r < 3; ++r) {
+      if (std::abs(g[c][r] - (c == r ? s2 : 0.0f)) > 1e-4f * std::max(1.0f, s2)) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+void teachMenu(TeachState& teach) {
+  if (!ImGui::BeginMenu("Teach")) {
+    return;
+  }
+  ImGui::MenuItem("Shininess explorer", nullptr, &teach.explorerOpen);
+  ImGui::MenuItem("Vector probe", nullptr, &teach.probeOpen);
+  ImGui::MenuItem("Normal matrix", nullptr, &teach.normalsOpen);
+  ImGui::MenuItem("Comparisons", nullptr, &teach.compareOpen);
+  ImGui::Separator();
+  ImGui::MenuItem("Labels on objects", nullptr, &teach.labels);
+  widgets::tooltip("α over each object when the scene has more than one (the shininess sweep)");
+  ImGui::EndMenu();
+}
+
+bool normalMatrixWindow(Scene& scene, UiState& ui, TeachState& teach) {
+  if (!teach.normalsOpen) {
+    return false;
+  }
+  bool changed = false;
+  const float font = ImGui::GetFontSize();
+  ImGui::SetNextWindowSize(ImVec2(font * 26.0f, 0.0f), ImGuiCond_FirstUseEver);
+  if (ImGui::Begin("Normal matrix", &teach.normalsOpen)) {
+    const std::size_t index = selected(scene, ui);
+    SceneObject& object = scene.objects[index];
+    const glm::mat4 m = object.modelMatrix();
+    ImGui::TextUnformatted("Normals to world space with:");
+    const struct {
+      NormalTransformMode mode;
+      const char* label;
+      const char* tip;
+    } modes[] = {
+        {NormalTransformMode::InverseTranspose, "N = (M^-1)^T",
+         "The normal matrix: stays perpendicular to the surface"},
+        {NormalTransformMode::ModelMatrix, "M", "The model matrix itself: wrong under non-uniform scale"},
+        {NormalTransformMode::ModelMatrixW1, "M·(n, 1)", "w = 1: the translation is added to the normal as well"},
+    };
+    for (const auto& mode : modes) {
+      if (&mode != modes) {
+        ImGui::SameLine();
+      }
+      if (ImGui::RadioButton(mode.label, teach.normalMode == mode.mode)) {
+        teach.normalMode = mode.mode;
+      }
+      widgets::tooltip(mode.tip);
+    }
+    ImGui::Text("M of object %zu (det of 3×3 = %.4g):", index + 1, static_cast<double>(glm::determinant(glm::mat3(m))));
+    matrixTable("M", m, teach.normalMode == NormalTransformMode::ModelMatrixW1 ? 3 : -1);
+    const auto normal = normalMatrixOf(m);
+    if (!normal) {
+      ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f),
+                         "M is singular (a zero scale): it has no inverse, so there is no normal matrix. "
+                         "The object is not drawn (cuon-matrix's setInverseOf would silently use M itself).");
+    }
+    switch (teach.normalMode) {
+      case NormalTransformMode::InverseTranspose:
+        if (normal) {
+          ImGui::TextUnformatted("N = (M^-1)^T of the upper-left 3×3, uploaded as u_NormalMatrix:");
+          matrixTable("N", normal->m);
+        }
+        break;
+      case NormalTransformMode::ModelMatrix:
+        ImGui::TextUnformatted("Used for normals: the upper-left 3×3 of M itself:");
+        matrixTable("N", glm::mat3(m));
+        break;
+      case NormalTransformMode::ModelMatrixW1:
+        ImGui::TextUnformatted("Used for normals: n' = M·(n, 1), the 4×4 above; its last column");
+        ImGui::TextUnformatted("(marked) is added to every normal.");
+        break;
+    }
+    const bool uniform = isUniform(glm::mat3(m));
+    ImGui::TextColored(uniform ? ImVec4(0.6f, 0.9f, 0.6f, 1.0f) : ImVec4(1.0f, 0.8f, 0.4f, 1.0f), "%s",
+                       uniform ? "Scale is uniform: M and N give the same directions."
+                               : "Scale is non-uniform: M bends the normals off the surface.");
+    if (uniform && ImGui::Button("Add a non-uniform scale (2, 0.5, 1)")) {
+      object.transforms.push_back(Scale{{2.0f, 0.5f, 1.0f}});
+      changed = true;
+    }
+    ImGui::Checkbox("Show vertex normals", &teach.vertexNormals);
+    ImGui::SameLine();
+    ImGui::Checkbox("Face normals", &teach.faceNormals);
+    widgets::tooltip(
+        "Short lines from each vertex (face centre) along the normal as the chosen matrix carries it; "
+        "grey: the correct direction, when the choice differs");
+  }
+  ImGui::End();
+  return changed;
+}
+
+bool comparisonWindow(Scene& scene, UiState& ui, TeachState& teach) {
+  if (!teach.compareOpen) {
+    return false;
+  }
+  const float font = ImGui::GetFontSize();
+  ImGui::SetNextWindowSize(ImVec2(font * 24.0f, 0.0f), ImGuiCond_FirstUseEver);
+  if (ImGui::Begin("Comparisons", &teach.compareOpen)) {
+    ImGui::TextUnformatted("Split view");
+    if (ImGui::RadioButton("Off", teach.split == SplitMode::Off && !teach.difference)) {
+      teach.split = SplitMode::Off;
+      teach.difference = false;
+    }
+    ImGui::SameLine();
+    if (ImGui::RadioButton("Phong | Blinn-Phong", teach.split == SplitMode::Models)) {
+      teach.split = SplitMode::Models;
+      teach.difference = false;
+    }
+    ImGui::SameLine();
+    if (ImGui::RadioButton("Vertex | Fragment", teach.split == SplitMode::Shading)) {
+      teach.split = SplitMode::Shading;
+      teach.difference = false;
+    }
+    if (ImGui::RadioButton("Difference |Phong − Blinn-Phong|", teach.difference)) {
+      teach.difference = true;
+      teach.split = SplitMode::Off;
+      teach.differenceStale = true;
+    }
+    ImGui::Checkbox("Blinn-Phong with the matched e'", &teach.splitMatched);
+    const std::size_t index = selected(scene, ui);
+    const float alpha = phongShininess(scene, ui, index);
+    ImGui::SameLine();
+    ImGui::TextDisabled("(α = %.4g → e' = %.4g)", static_cast<double>(alpha), matchedBlinnPhongExponent(alpha));
+    if (teach.split != SplitMode::Off) {
+      ImGui::SliderFloat("Divider", &teach.divider, 0.0f, 1.0f, "%.2f");
+      widgets::tooltip("Or drag the line in the view");
+    }
+    if (teach.difference) {
+      ImGui::SliderFloat("Gain", &teach.differenceGain, 1.0f, 32.0f, "×%.1f", ImGuiSliderFlags_Logarithmic);
+      widgets::tooltip("The heat map's white is a difference of 255/gain");
+      if (ImGui::Button("Measure")) {
+        teach.measureRequested = true;
+      }
+      ImGui::SameLine();
+      if (teach.differenceMax >= 0) {
+        ImGui::Text("max |Phong − Blinn-Phong| = %d/255%s", teach.differenceMax,
+                    teach.differenceStale ? " (changed since)" : "");
+      } else {
+        ImGui::TextDisabled("not measured yet");
+      }
+    }
+    ImGui::SetNextItemWidth(font * 10.0f);
+    if (ImGui::SliderInt("Sphere / torus segments", &teach.sphereSegments, 4, 128)) {
+      teach.sphereSegments = std::max(4, teach.sphereSegments);
+    }
+    widgets::tooltip(
+        "Coarser meshes show what per-vertex (Gouraud) shading loses inside large triangles. "
+        "The contract's images use 64.");
+    ImGui::Separator();
+    ImGui::TextUnformatted("Term isolation");
+    const struct {
+      TermView view;
+      const char* label;
+    } terms[] = {{TermView::All, "All"},
+                 {TermView::Ambient, "Ambient"},
+                 {TermView::Diffuse, "Diffuse"},
+                 {TermView::Specular, "Specular"},
+                 {TermView::Attenuation, "Attenuation"}};
+    for (const auto& t : terms) {
+      if (&t != terms) {
+        ImGui::SameLine();
+      }
+      if (ImGui::RadioButton(t.label, teach.terms == t.view)) {
+        teach.terms = t.view;
+      }
+    }
+    if (teach.terms == TermView::Attenuation) {
+      teach.termLight = std::clamp(teach.termLight, 0, static_cast<int>(scene.lights.size()) - 1);
+      if (scene.lights.size() > 1) {
+        int light = teach.termLight + 1;
+        if (ImGui::SliderInt("Light", &light, 1, static_cast<int>(scene.lights.size()))) {
+          teach.termLight = light - 1;
+        }
+      }
+      ImGui::TextDisabled("att = 1/(a + b·d + c·d²): black 0 … white 1");
+    }
+  }
+  ImGui::End();
+  return false;
+}
+
+void viewLabels(const Scene& scene, const UiState& ui, TeachState& teach, const ViewOverlay& view) {
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  ImFont* font = ImGui::GetFont();
+  const float size = ImGui::GetFontSize() * 1.4f;
+  const Viewport viewport{std::max(1, static_cast<int>(view.rect.width)),
+                          std::max(1, static_cast<int>(view.rect.height))};
+  const auto toWindow = [&](const glm::vec3& world, glm::vec3* out) {
+    const glm::vec3 p = project(view.camera, viewport, world);
+    *out = glm::vec3(view.rect.x + p.x, view.rect.y + p.y, p.z);
+    return p.z >= 0.0f && p.z <= 1.0f;
+  };
+  const auto text = [&](ImVec2 at, ImU32 colour, const char* s, bool centred) {
+    const ImVec2 extent = font->CalcTextSizeA(size, 1e30f, 0.0f, s);
+    if (centred) {
+      at.x -= extent.x * 0.5f;
+    }
+    draw->AddRectFilled(ImVec2(at.x - 3, at.y - 1), ImVec2(at.x + extent.x + 3, at.y + extent.y + 1),
+                        IM_COL32(0, 0, 0, 150), 3.0f);
+    draw->AddText(font, size, at, colour, s);
+  };
+  draw->PushClipRect(ImVec2(view.rect.x, view.rect.y),
+                     ImVec2(view.rect.x + view.rect.width, view.rect.y + view.rect.height), true);
+  if (teach.labels && scene.objects.size() > 1) {
+    const bool blinn = scene.lighting.model == LightingModel::BlinnPhong;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+      const glm::mat4 m = scene.objects[i].modelMatrix();
+      const glm::vec3 centre(m * glm::vec4(0, 0, 0, 1));
+      const glm::vec3 below = centre - glm::vec3(0.0f, 1.02f * glm::length(glm::vec3(m[1])), 0.0f);
+      glm::vec3 at;
+      if (!toWindow(below, &at)) {
+        continue;
+      }
+      char label[48];
+      const float e = scene.objects[i].material.shininess;
+      if (blinn && ui.matchHighlight && i < ui.phongShininess.size()) {
+        std::snprintf(label, sizeof label, "e' = %.4g (α %.4g)", static_cast<double>(e),
+                      static_cast<double>(ui.phongShininess[i]));
+      } else {
+        std::snprintf(label, sizeof label, blinn ? "e = %.4g" : "α = %.4g", static_cast<double>(e));
+      }
+      text(ImVec2(at.x, at.y), IM_COL32(255, 255, 255, 255), label, true);
+    }
+  }
+  if (teach.probeOpen && teach.probeReading) {
+    const ProbeReading& r = *teach.probeReading;
+    const float length =
+        0.22f * glm::length(r.position - view.camera.eye) * std::tan(glm::radians(view.camera.fovyDeg) * 0.5f) * 2.0f;
+    for (const ProbeArrow& a : probeArrows(r, static_cast<std::size_t>(teach.probeLight), length)) {
+      glm::vec3 tip;
+      if (toWindow(a.to + 0.08f * (a.to - a.from), &tip)) {
+        const char name[2] = {a.name, 0};
+        text(ImVec2(tip.x - size * 0.2f, tip.y - size * 0.5f), a.colour, name, false);
+      }
+    }
+    const std::size_t li = static_cast<std::size_t>(teach.probeLight);
+    if (li < r.lights.size()) {
+      const LightContribution& c = r.lights[li].c;
+      char angles[96];
+      std::snprintf(angles, sizeof angles, "θ(n,l) %.1f°  φ(r,v) %.1f°  ψ(n,h) %.1f°",
+                    static_cast<double>(c.angleNLDeg()), static_cast<double>(c.angleRVDeg()),
+                    static_cast<double>(c.angleNHDeg()));
+      // In the view's bottom-left corner, clear of the arrows.
+      text(ImVec2(view.rect.x + size * 0.5f, view.rect.y + view.rect.height - size * 1.6f),
+           IM_COL32(255, 255, 255, 255), angles, false);
+    }
+  }
+  draw->PopClipRect();
+
+  // The split view: what each side shows, and a divider to drag.
+  if (teach.split == SplitMode::Off) {
+    return;
+  }
+  const std::size_t index = selected(scene, ui);
+  const float alpha = phongShininess(scene, ui, index);
+  char left[64], right[64];
+  if (teach.split == SplitMode::Models) {
+    std::snprintf(left, sizeof left, "Phong  α = %.4g", static_cast<double>(alpha));
+    const double e = teach.splitMatched ? matchedBlinnPhongExponent(alpha) : alpha;
+    std::snprintf(right, sizeof right, "Blinn-Phong  e = %.4g%s", e, teach.splitMatched ? " (matched)" : "");
+  } else {
+    std::snprintf(left, sizeof left, "Per vertex (Gouraud)");
+    std::snprintf(right, sizeof right, "Per fragment (Phong shading)");
+  }
+  const float x = view.rect.x + teach.divider * view.rect.width;
+  const float y = view.rect.y + ImGui::GetFontSize() * 0.6f;
+  const ImVec2 rightExtent = font->CalcTextSizeA(size, 1e30f, 0.0f, right);
+  text(ImVec2(x - font->CalcTextSizeA(size, 1e30f, 0.0f, left).x - 12.0f, y), IM_COL32(255, 255, 255, 255), left,
+       false);
+  text(ImVec2(std::min(x + 12.0f, view.rect.x + view.rect.width - rightExtent.x - 6.0f), y),
+       IM_COL32(255, 255, 255, 255), right, false);
+
+  const float grip = ImGui::GetFontSize() * 0.8f;
+  ImGui::SetNextWindowPos(ImVec2(x - grip, view.rect.y));
+  ImGui::SetNextWindowSize(ImVec2(2.0f * grip, view.rect.height));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                 ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
+  if (ImGui::Begin("##split-divider", nullptr, flags)) {
+    ImGui::InvisibleButton("divider", ImVec2(2.0f * grip, view.rect.height));
+    const bool active = ImGui::IsItemActive();
+    const bool hovered = ImGui::IsItemHovered();
+    if (active && view.rect.width > 0.0f) {
+      teach.divider = std::clamp(teach.divider + ImGui::GetIO().MouseDelta.x / view.rect.width, 0.0f, 1.0f);
+    }
+    if (active || hovered) {
+      ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+    }
+    ImDrawList* d = ImGui::GetWindowDrawList();
+    const ImU32 colour = active || hovered ? IM_COL32(255, 220, 80, 255) : IM_COL32(255, 255, 255, 200);
+    d->AddLine(ImVec2(x, view.rect.y), ImVec2(x, view.rect.y + view.rect.height), colour, 2.0f);
+    d->AddCircleFilled(ImVec2(x, view.rect.y + view.rect.height * 0.5f), grip * 0.6f, colour);
+  }
+  ImGui::End();
+  ImGui::PopStyleVar(2);
+}
+
+}  // namespace lightlab

@@ -1,0 +1,39 @@
+#pragma once
+
+// The Teach menu's windows: shininess explorer, vector probe, normal-matrix
+// lesson, comparisons; and the labels drawn over the 3D view. Each edits a
+// plain core Scene and the TeachState; none touches GL.
+
+#include "ui/teach_state.hpp"
+#include "ui/ui_state.hpp"
+
+#include "lightlab/scene.hpp"
+
+namespace lightlab {
+
+/// The "Teach" menu of the main menu bar.
+void teachMenu(TeachState& teach);
+
+/// Plots of (r·v)^α and (n·h)^e against angle and the lobe in polar form.
+/// Returns true when the scene changed (its α slider).
+bool shininessExplorerWindow(Scene& scene, UiState& ui, TeachState& teach);
+
+/// The probe's read-out: the equation with the numbers at the point.
+void probeWindow(const Scene& scene, TeachState& teach);
+/// The same read-out as a tooltip at the mouse, for the point under it.
+void hoverTooltip(const Scene& scene, const TeachState& teach);
+
+bool normalMatrixWindow(Scene& scene, UiState& ui, TeachState& teach);
+bool comparisonWindow(Scene& scene, UiState& ui, TeachState& teach);
+
+/// Where the 3D view is and how it is drawn, for text over it.
+struct ViewOverlay {
+  ViewRect rect;  ///< window coordinates
+  Camera camera;  ///< as drawn
+};
+
+/// Labels over the view: α per object, the probe's arrow names and angles,
+/// the split view's sides with the draggable divider.
+void viewLabels(const Scene& scene, const UiState& ui, TeachState& teach, const ViewOverlay& view);
+
+}  // namespace lightlab

@@ -1,0 +1,356 @@
+#include "viewer/teach_tools.hpp"
+
+#include "render/comparison_renderer.hpp"
+#include "render/overlay_renderer.hpp"
+#include "render/surface_probe.hpp"
+#include "ui/panels.hpp"
+#include "ui/teach_panels.hpp"
+
+#include "lightlab/exponent_match.hpp"
+
+#include <imgui.h>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+namespace lightlab {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr float kClickSlopPx = 4.0f;
+
+// The scene as the Phong and the Blinn-Phong side draw it: the same α the
+// user set, or on the Blinn-Phong side e'(α) when matching.
+Scene withModel(const Scene& scene, const UiState& ui, LightingModel model, bool matched) {
+  Scene s = scene;
+  s.lighting.model = model;
+  for (std::size_t i = 0; i < s.objects.size(); ++i) {
+    const float alpha = phongShininess(scene, ui, i);
+    s.objects[i].material.shininess =
+        model == LightingModel::BlinnPhong && matched ? static_cast<float>(matchedBlinnPhongExponent(alpha)) : alpha;
+  }
+  return s;
+}
+
+Scene withShading(const Scene& scene, ShadingMode mode) {
+  Scene s = scene;
+  s.lighting.shading = mode;
+  return s;
+}
+
+std::optional<bool> onOff(const std::string& word) {
+  if (word == "on") {
+    return true;
+  }
+  if (word == "off") {
+    return false;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+struct TeachTools::Impl {
+  std::unique_ptr<OverlayRenderer> overlay;
+  std::unique_ptr<DifferenceRenderer> difference;
+  bool glFailed = false;
+  bool clickCandidate = false;
+  // What the last difference measurement was of.
+  std::optional<Scene> measuredScene;
+  bool measuredMatched = false;
+
+  Viewport viewportOf(const ViewRect& view) const {
+    const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
+    return Viewport{std::max(1, static_cast<int>(std::lround(view.width * scale.x))),
+                    std::max(1, static_cast<int>(std::lround(view.height * scale.y)))};
+  }
+
+  // The mouse in the view's framebuffer pixels, snapped to the pixel centre
+  // so the read-out is the pixel's.
+  std::optional<glm::vec2> mousePixel(const ViewRect& view, Viewport vp) const {
+    const ImGuiIO& io = ImGui::GetIO();
+    const float x = (io.MousePos.x - view.x) * io.DisplayFramebufferScale.x;
+    const float y = (io.MousePos.y - view.y) * io.DisplayFramebufferScale.y;
+    if (x < 0.0f || y < 0.0f || x >= static_cast<float>(vp.width) || y >= static_cast<float>(vp.height)) {
+      return std::nullopt;
+    }
+    return glm::vec2(std::floor(x) + 0.5f, std::floor(y) + 0.5f);
+  }
+
+  bool ensureGl() {
+    if (overlay && difference) {
+      return true;
+    }
+    if (glFailed) {
+      return false;
+    }
+    std::string error;
+    const ShaderFileSource shaders = ShaderFileSource::fromEnvironment();
+    overlay = OverlayRenderer::create(shaders, &error);
+    difference = overlay ? DifferenceRenderer::create(shaders, &error) : nullptr;
+    if (!overlay || !difference) {
+      std::cerr << "lightlab: teach tools: " << error << "\n";
+      glFailed = true;
+      return false;
+    }
+    return true;
+  }
+
+  void drawNormals(const Scene& scene, const UiState& ui, const glm::mat4& viewProjection, MeshLibrary& meshes,
+                   const fs::path& base) {
+    const TeachState& t = ui.teach;
+    std::vector<glm::vec3> chosen, correct;
+    for (const SceneObject& object : scene.objects) {
+      const ResolvedMesh& mesh = meshes.resolve(object.mesh, base);
+      const glm::mat4 objectMatrix = object.modelMatrix();
+      const Aabb world = mesh.bounds.transformed(objectMatrix);
+      const float length = world.empty() ? 0.1f : 0.08f * glm::length(world.extent());
+      for (const MeshPart& part : mesh.parts) {
+        const glm::mat4 model = objectMatrix * part.local;
+        const auto n = normalTransformFor(t.normalMode, model);
+        const auto right = normalTransformFor(NormalTransformMode::InverseTranspose, model);
+        if (!n || !right) {
+          continue;
+        }
+        const TriangleMesh& m = *part.mesh;
+        const auto add = [&](const glm::vec3& p, const glm::vec3& objectNormal) {
+          const glm::vec3 at = glm::vec3(model * glm::vec4(p, 1.0f));
+          chosen.push_back(at);
+          chosen.push_back(at + length * safeNormalize(n->linear * objectNormal + n->offset));
+          if (t.normalMode != NormalTransformMode::InverseTranspose) {
+            correct.push_back(at);
+            correct.push_back(at + length * safeNormalize(right->linear * objectNormal));
+          }
+        };
+        if (t.vertexNormals) {
+          for (std::size_t i = 0; i < m.positions.size(); ++i) {
+            add(m.positions[i], m.normals[i]);
+          }
+        }
+        if (t.faceNormals) {
+          for (std::size_t tri = 0; tri < m.triangleCount(); ++tri) {
+            const glm::vec3& a = m.positions[m.indices[3 * tri]];
+            const glm::vec3& b = m.positions[m.indices[3 * tri + 1]];
+            const glm::vec3& c = m.positions[m.indices[3 * tri + 2]];
+            add((a + b + c) / 3.0f, safeNormalize(glm::cross(b - a, c - a)));
+          }
+        }
+      }
+    }
+    overlay->drawLines(viewProjection, correct, glm::vec4(0.7f, 0.7f, 0.7f, 1.0f), true);
+    overlay->drawLines(viewProjection, chosen, glm::vec4(1.0f, 0.85f, 0.2f, 1.0f), true);
+  }
+};
+
+TeachTools::TeachTools() : m_impl(std::make_unique<Impl>()) {}
+TeachTools::~TeachTools() = default;
+
+void TeachTools::releaseGl() {
+  m_impl->overlay.reset();
+  m_impl->difference.reset();
+}
+
+void TeachTools::adjust(RenderOptions& options, const UiState& ui) const {
+  options.normalMode = ui.teach.normalMode;
+  options.terms = ui.teach.terms;
+  options.termLight = ui.teach.termLight;
+}
+
+bool TeachTools::frame(Scene& scene, UiState& ui, MeshLibrary& meshes, const fs::path& baseFolder, const ViewRect& view,
+                       bool orbitClick) {
+  TeachState& t = ui.teach;
+  Impl& d = *m_impl;
+  const Tessellation tess{t.sphereSegments, std::max(2, t.sphereSegments / 2)};
+  if (meshes.tessellation().segments != tess.segments || meshes.tessellation().rings != tess.rings) {
+    meshes.setTessellation(tess);
+  }
+  const Viewport vp = d.viewportOf(view);
+  const Camera camera = effectiveCamera(scene, meshes, baseFolder, vp.aspect());
+  RenderOptions options;
+  adjust(options, ui);
+
+  // A click released where it was pressed places the probe.
+  const ImGuiIO& io = ImGui::GetIO();
+  if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    d.clickCandidate = orbitClick && t.probeOpen;
+  }
+  const auto pixel = d.mousePixel(view, vp);
+  if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && d.clickCandidate) {
+    d.clickCandidate = false;
+    if (pixel && io.MouseDragMaxDistanceSqr[ImGuiMouseButton_Left] <= kClickSlopPx * kClickSlopPx) {
+      t.probe = pickSurface(scene, meshes, baseFolder, camera, vp, *pixel);
+      if (t.probe) {
+        if (const auto r = readProbe(scene, meshes, baseFolder, camera, *t.probe, options)) {
+          // For scripts and the end-to-end test: what the read-out says this pixel is.
+          std::cout << "probe: pixel " << static_cast<int>(pixel->x) << " " << static_cast<int>(pixel->y) << " object "
+                    << t.probe->object << " rgb " << int(r->pixel[0]) << " " << int(r->pixel[1]) << " "
+                    << int(r->pixel[2]) << std::endl;
+        }
+      }
+    }
+  }
+  t.probeReading.reset();
+  if (t.probe) {
+    t.probeReading = readProbe(scene, meshes, baseFolder, camera, *t.probe, options);
+  }
+  t.hoverReading.reset();
+  if (t.probeOpen && t.hoverReadout && pixel && !io.WantCaptureMouse && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+    if (const auto anchor = pickSurface(scene, meshes, baseFolder, camera, vp, *pixel)) {
+      t.hoverReading = readProbe(scene, meshes, baseFolder, camera, *anchor, options);
+    }
+  }
+  t.lobeReading.reset();
+  if (t.explorerOpen) {
+    if (t.probeReading) {
+      t.lobeReading = t.probeReading;
+    } else if (!scene.objects.empty()) {
+      const std::size_t index =
+          static_cast<std::size_t>(std::clamp(ui.selectedObject, 0, static_cast<int>(scene.objects.size()) - 1));
+      const glm::vec3 centre(scene.objects[index].modelMatrix() * glm::vec4(0, 0, 0, 1));
+      const glm::vec3 at = project(camera, vp, centre);
+      if (const auto anchor = pickSurface(scene, meshes, baseFolder, camera, vp, glm::vec2(at))) {
+        t.lobeReading = readProbe(scene, meshes, baseFolder, camera, *anchor, options);
+      }
+    }
+  }
+
+  bool changed = false;
+  changed |= shininessExplorerWindow(scene, ui, t);
+  probeWindow(scene, t);
+  changed |= normalMatrixWindow(scene, ui, t);
+  changed |= comparisonWindow(scene, ui, t);
+  viewLabels(scene, ui, t, ViewOverlay{view, camera});
+  if (!io.WantCaptureMouse) {
+    hoverTooltip(scene, t);
+  }
+  return changed;
+}
+
+RenderReport TeachTools::draw(SceneRenderer& renderer, const Scene& scene, UiState& ui, const Camera& camera,
+                              MeshLibrary& meshes, const fs::path& baseFolder, Viewport viewport,
+                              const RenderOptions& options) {
+  Impl& d = *m_impl;
+  TeachState& t = ui.teach;
+  const bool needsGl =
+      t.difference || (t.probeOpen && t.probe) || (t.normalsOpen && (t.vertexNormals || t.faceNormals));
+  const bool haveGl = needsGl && d.ensureGl();
+  RenderReport report;
+  if (t.difference && haveGl) {
+    const Scene a = withModel(scene, ui, LightingModel::Phong, false);
+    const Scene b = withModel(scene, ui, LightingModel::BlinnPhong, t.splitMatched);
+    report = d.difference->draw(renderer, a, b, camera, meshes, baseFolder, viewport, options, t.differenceGain);
+    const bool stale = !d.measuredScene || *d.measuredScene != scene || d.measuredMatched != t.splitMatched;
+    // Measured on demand, or once the scene has settled (no button held):
+    // never on idle frames, which are not drawn at all.
+    if (t.measureRequested || (stale && !ImGui::IsAnyMouseDown())) {
+      t.differenceMax = d.difference->measureLast().maxDifference;
+      t.measureRequested = false;
+      d.measuredScene = scene;
+      d.measuredMatched = t.splitMatched;
+      t.differenceStale = false;
+    } else {
+      t.differenceStale = stale;
+    }
+  } else if (t.split != SplitMode::Off) {
+    const int split = static_cast<int>(std::lround(t.divider * static_cast<float>(viewport.width)));
+    if (t.split == SplitMode::Models) {
+      report = drawSplit(renderer, withModel(scene, ui, LightingModel::Phong, false),
+                         withModel(scene, ui, LightingModel::BlinnPhong, t.splitMatched), camera, meshes, baseFolder,
+                         viewport, options, split);
+    } else {
+      report = drawSplit(renderer, withShading(scene, ShadingMode::Vertex), withShading(scene, ShadingMode::Fragment),
+                         camera, meshes, baseFolder, viewport, options, split);
+    }
+  } else {
+    report = renderer.draw(scene, camera, meshes, baseFolder, viewport, options);
+  }
+  if (!haveGl) {
+    return report;
+  }
+  const glm::mat4 viewProjection = projectionMatrix(camera, viewport.aspect()) * viewMatrix(camera);
+  if (t.normalsOpen && (t.vertexNormals || t.faceNormals)) {
+    d.drawNormals(scene, ui, viewProjection, meshes, baseFolder);
+  }
+  if (t.probeOpen && t.probe) {
+    if (const auto r = readProbe(scene, meshes, baseFolder, camera, *t.probe, options)) {
+      const float length =
+          0.22f * glm::length(r->position - camera.eye) * std::tan(glm::radians(camera.fovyDeg) * 0.5f) * 2.0f;
+      std::vector<OverlayArrow> arrows;
+      for (const ProbeArrow& a : probeArrows(*r, static_cast<std::size_t>(t.probeLight), length)) {
+        const ImVec4 c = ImGui::ColorConvertU32ToFloat4(a.colour);
+        arrows.push_back({a.from, a.to, glm::vec4(c.x, c.y, c.z, 1.0f)});
+      }
+      d.overlay->drawArrows(camera, viewport, arrows, 4.0f);
+    }
+  }
+  return report;
+}
+
+std::optional<std::string> TeachTools::command(const std::string& argument, UiState& ui) {
+  TeachState& t = ui.teach;
+  std::istringstream in(argument);
+  std::string what, value;
+  in >> what >> value;
+  const auto flag = onOff(value);
+  if (what == "explorer" && flag) {
+    t.explorerOpen = *flag;
+  } else if (what == "probe" && flag) {
+    t.probeOpen = *flag;
+  } else if (what == "normals" && flag) {
+    t.normalsOpen = *flag;
+  } else if (what == "compare" && flag) {
+    t.compareOpen = *flag;
+  } else if (what == "vertex-normals" && flag) {
+    t.normalsOpen = t.normalsOpen || *flag;
+    t.vertexNormals = *flag;
+  } else if (what == "normal-matrix" && (value == "inverse-transpose" || value == "model" || value == "model-w1")) {
+    t.normalMode = value == "model" ? NormalTransformMode::ModelMatrix
+                                    : (value == "model-w1" ? NormalTransformMode::ModelMatrixW1
+                                                           : NormalTransformMode::InverseTranspose);
+  } else if (what == "split" && (value == "off" || value == "models" || value == "shading")) {
+    t.split = value == "off" ? SplitMode::Off : (value == "models" ? SplitMode::Models : SplitMode::Shading);
+    t.difference = t.difference && t.split == SplitMode::Off;
+  } else if (what == "divider" && !value.empty()) {
+    try {
+      t.divider = std::clamp(std::stof(value), 0.0f, 1.0f);
+    } catch (const std::exception&) {
+      return "teach divider: expected a number from 0 to 1";
+    }
+  } else if (what == "difference" && flag) {
+    t.difference = *flag;
+    if (*flag) {
+      t.split = SplitMode::Off;
+    }
+  } else if (what == "terms" && !value.empty()) {
+    const std::pair<const char*, TermView> names[] = {{"all", TermView::All},
+                                                      {"ambient", TermView::Ambient},
+                                                      {"diffuse", TermView::Diffuse},
+                                                      {"specular", TermView::Specular},
+                                                      {"attenuation", TermView::Attenuation}};
+    const auto it = std::find_if(std::begin(names), std::end(names), [&](const auto& n) { return value == n.first; });
+    if (it == std::end(names)) {
+      return "teach terms: expected all, ambient, diffuse, specular or attenuation";
+    }
+    t.terms = it->second;
+  } else if (what == "segments" && !value.empty()) {
+    try {
+      t.sphereSegments = std::clamp(std::stoi(value), 4, 128);
+    } catch (const std::exception&) {
+      return "teach segments: expected a number";
+    }
+  } else {
+    return "teach: unknown '" + argument +
+           "' (explorer|probe|normals|compare|vertex-normals on|off, normal-matrix MODE, split off|models|shading, "
+           "divider F, difference on|off, terms NAME, segments N)";
+  }
+  return std::nullopt;
+}
+
+}  // namespace lightlab

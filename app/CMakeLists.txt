@@ -57,18 +57,23 @@ add_library(lightlab_viewer_lib STATIC
   ui/imgui_layer.cpp
   ui/lighting_model.cpp
   ui/material_presets.cpp
+  ui/model_file_panel.cpp
   ui/notices.cpp
   ui/probe_panel.cpp
+  ui/presentation.cpp
   ui/scene_panels.cpp
   ui/shininess_explorer.cpp
   ui/teach_panels.cpp
   ui/widgets.cpp
   viewer/camera_control.cpp
   viewer/light_picking.cpp
+  viewer/model_open.cpp
   viewer/screenshot_files.cpp
   viewer/script.cpp
+  viewer/shader_watcher.cpp
   viewer/signal_watcher.cpp
   viewer/teach_tools.cpp
+  viewer/undo_history.cpp
   viewer/viewer_app.cpp
   viewer/viewer_settings.cpp
   window/input.cpp

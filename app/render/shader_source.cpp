@@ -55,6 +55,7 @@ bool appendFile(const ShaderFileSource& source, const std::string& name, int dep
   std::string line;
   int lineNumber = 0;
   static const std::regex includeLine(R"(^\s*#\s*include\s+"([^"]+)\"\s*$)");
+  static const std::regex conditionalLine(R"(^\s*#\s*(endif|else|elif)\b.*$)");
   while (std::getline(lines, line)) {
     ++lineNumber;
     std::smatch m;
@@ -74,6 +75,12 @@ bool appendFile(const ShaderFileSource& source, const std::string& name, int dep
     }
     out.text += line;
     out.text += '\n';
+    // An include inside a group the preprocessor skips (#ifdef FEATURE off)
+    // leaves its #line restore skipped too, while the skipped lines still
+    // count: restore the numbering again after every conditional.
+    if (std::regex_match(line, conditionalLine)) {
+      out.text += "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(index) + "\n";
+    }
   }
   return true;
 }

@@ -1,6 +1,8 @@
 // The window's frame around the panels: menu bar, sidebar, screenshot
 // panel, help and about.
+#include "ui/model_file_panel.hpp"
 #include "ui/panels.hpp"
+#include "ui/presentation.hpp"
 #include "ui/teach_panels.hpp"
 #include "ui/ui_ranges.hpp"
 #include "ui/widgets.hpp"
@@ -27,8 +29,11 @@ constexpr Shortcut kShortcuts[] = {
     {"F11", "Full screen on / off"},
     {"Esc", "Leave full screen"},
     {"F12, Ctrl+S", "Screenshot (settings in the Screenshot panel)"},
-    {"Ctrl+O", "Open a scene (.json, or a PNG that LightLab saved)"},
+    {"Ctrl+O", "Open a scene (.json, or a PNG that LightLab saved) or a glTF model (.gltf, .glb)"},
     {"Ctrl+Shift+S", "Save the scene as JSON"},
+    {"Ctrl+Z", "Undo the last change made with the panels (a whole slider drag is one step)"},
+    {"Ctrl+Y, Ctrl+Shift+Z", "Redo"},
+    {"F9", "Presentation mode: larger UI (View menu: ×1.5 / ×2, high contrast)"},
     {"F", "Frame the object"},
     {"R, Home", "Reset the camera to the scene's"},
     {"F5", "Reload shaders (errors are shown; the last good ones stay)"},
@@ -38,8 +43,9 @@ constexpr Shortcut kShortcuts[] = {
     {"Shift+left / middle drag", "Pan"},
     {"Wheel", "Zoom"},
     {"Drag a light's marker", "Move the light (directional: turn it)"},
-    {"Drop a file", "Open a .json scene or a LightLab PNG"},
-    {"Ctrl+click a slider", "Type a value"},
+    {"Drop a file", "Open a .json scene, a LightLab PNG or a .gltf / .glb model"},
+    {"Ctrl+click a slider", "Reset it to its default (undo with Ctrl+Z)"},
+    {"Keyboard focus + Enter on a slider", "Type a value (α also has its own field)"},
 };
 
 }  // namespace
@@ -50,13 +56,18 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
     return height;
   }
   if (ImGui::BeginMenu("File")) {
-    actions.openScene |= ImGui::MenuItem("Open scene...", "Ctrl+O");
+    actions.openScene |= ImGui::MenuItem("Open scene or model...", "Ctrl+O");
     actions.saveScene |= ImGui::MenuItem("Save scene as...", "Ctrl+Shift+S");
     ImGui::Separator();
     actions.takeScreenshot |= ImGui::MenuItem("Screenshot", "F12");
     actions.reloadShaders |= ImGui::MenuItem("Reload shaders", "F5");
     ImGui::Separator();
     actions.quit |= ImGui::MenuItem("Quit", "Ctrl+Q");
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    actions.undo |= ImGui::MenuItem("Undo", "Ctrl+Z", false, ui.canUndo);
+    actions.redo |= ImGui::MenuItem("Redo", "Ctrl+Y", false, ui.canRedo);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Scenes")) {
@@ -82,6 +93,8 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
       ui.panelsVisible = !ui.panelsVisible;
     }
     actions.toggleFullScreen |= ImGui::MenuItem("Full screen", "F11", fullScreen);
+    ImGui::Separator();
+    actions.presentationChanged |= presentation::menuItems(ui.presentation);
     ImGui::Separator();
     actions.frameCamera |= ImGui::MenuItem("Frame object", "F");
     actions.resetCamera |= ImGui::MenuItem("Reset camera", "R");
@@ -178,6 +191,10 @@ float sidebar(Scene& scene, UiState& ui, UiActions& actions, float top, int view
   const float font = ImGui::GetFontSize();
   ImGui::SetNextWindowPos(ImVec2(viewport->Pos.x, viewport->Pos.y + top), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(font * 25.0f, height), ImGuiCond_FirstUseEver);
+  if (ui.sidebarFontSize > 0.0f && ui.sidebarFontSize != font) {
+    ImGui::SetNextWindowSize(ImVec2(std::max(ui.sidebarWidth * font / ui.sidebarFontSize, font * 22.0f), height),
+                             ImGuiCond_Always);
+  }
   ImGui::SetNextWindowSizeConstraints(ImVec2(font * 18.0f, height),
                                       ImVec2(std::max(font * 18.0f, viewport->Size.x * 0.6f), height));
   float width = 0.0f;
@@ -185,6 +202,9 @@ float sidebar(Scene& scene, UiState& ui, UiActions& actions, float top, int view
                                  ImGuiWindowFlags_NoBringToFrontOnFocus;
   if (ImGui::Begin("Controls", nullptr, flags)) {
     ImGui::PushItemWidth(-font * 7.5f);
+    if (!ui.model.path.empty() && ImGui::CollapsingHeader("Model file", ImGuiTreeNodeFlags_DefaultOpen)) {
+      modelFilePanel(ui, actions);
+    }
     if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) {
       *changed |= materialPanel(scene, ui);
     }
@@ -208,6 +228,8 @@ float sidebar(Scene& scene, UiState& ui, UiActions& actions, float top, int view
     ImGui::TextDisabled("F1: shortcuts · Tab: hide panels");
   }
   width = ImGui::GetWindowWidth();
+  ui.sidebarWidth = width;
+  ui.sidebarFontSize = font;
   ImGui::End();
   return width;
 }

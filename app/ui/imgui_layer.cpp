@@ -1,5 +1,6 @@
 #include "ui/imgui_layer.hpp"
 
+#include "ui/presentation.hpp"
 #include "window/window.hpp"
 
 #include <backends/imgui_impl_opengl3.h>
@@ -29,7 +30,7 @@ const ImWchar* glyphRanges() {
   return ranges;
 }
 
-void applyStyle(float scale) {
+void applyStyle(float scale, bool highContrast) {
   ImGuiStyle style;
   ImGui::StyleColorsDark(&style);
   style.WindowRounding = 6.0f;
@@ -50,6 +51,9 @@ void applyStyle(float scale) {
   c[ImGuiCol_Header] = ImVec4(0.22f, 0.30f, 0.42f, 1.0f);
   c[ImGuiCol_HeaderHovered] = ImVec4(0.28f, 0.38f, 0.55f, 1.0f);
   c[ImGuiCol_HeaderActive] = ImVec4(0.30f, 0.42f, 0.62f, 1.0f);
+  if (highContrast) {
+    presentation::applyHighContrast(style);
+  }
   style.ScaleAllSizes(scale);
   ImGui::GetStyle() = style;
 }
@@ -84,7 +88,7 @@ bool ImGuiLayer::init(Window& window, const std::filesystem::path& iniPath, floa
   }
   m_active = true;
   m_scale = contentScale;
-  buildFonts(contentScale);
+  buildFonts(contentScale * m_uiScale);
   return true;
 }
 
@@ -104,7 +108,7 @@ void ImGuiLayer::buildFonts(float scale) {
     fallback.SizePixels = 13.0f * scale;
     io.Fonts->AddFontDefault(&fallback);
   }
-  applyStyle(scale);
+  applyStyle(scale, m_highContrast);
 }
 
 void ImGuiLayer::setContentScale(float contentScale) {
@@ -114,10 +118,18 @@ void ImGuiLayer::setContentScale(float contentScale) {
   }
 }
 
+void ImGuiLayer::setAppearance(float uiScale, bool highContrast) {
+  if (uiScale > 0.0f && (uiScale != m_uiScale || highContrast != m_highContrast)) {
+    m_uiScale = uiScale;
+    m_highContrast = highContrast;
+    m_pendingRebuild = m_active;  // before init(), init builds them
+  }
+}
+
 void ImGuiLayer::beginFrame() {
   if (m_pendingRebuild) {
     m_pendingRebuild = false;
-    buildFonts(m_scale);
+    buildFonts(m_scale * m_uiScale);
     ImGui_ImplOpenGL3_DestroyFontsTexture();
     ImGui_ImplOpenGL3_CreateFontsTexture();
   }

@@ -23,6 +23,10 @@ class ImGuiLayer {
 
   /// Rebuilds fonts and sizes after the window moved to a monitor of another scale.
   void setContentScale(float contentScale);
+  /// Presentation mode: `uiScale` on top of the content scale (the font atlas
+  /// is rebuilt at the scaled size, so text stays sharp) and the
+  /// high-contrast colours. Applied between frames.
+  void setAppearance(float uiScale, bool highContrast);
 
   void beginFrame();
   /// Ends the frame and draws it into the bound framebuffer.
@@ -40,6 +44,8 @@ class ImGuiLayer {
   bool m_active = false;
   bool m_pendingRebuild = false;
   float m_scale = 1.0f;
+  float m_uiScale = 1.0f;
+  bool m_highContrast = false;
 };
 
 }  // namespace lightlab

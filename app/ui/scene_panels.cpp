@@ -71,7 +71,7 @@ bool editOp(TransformOp& op) {
   } else if (auto* r = std::get_if<Rotate>(&op)) {
     changed |= widgets::slider("Angle°", &r->angleDeg, parameters::kAngleDeg, "%.1f°");
     glm::vec3 axis = r->axis;
-    if (widgets::slider3("Axis", &axis, ui_ranges::kAxis)) {
+    if (widgets::slider3("Axis", &axis, ui_ranges::kAxis, "%.2f", Rotate{}.axis)) {
       if (glm::length(axis) > 1e-4f) {  // a zero axis is not a rotation
         r->axis = axis;
         changed = true;
@@ -224,7 +224,7 @@ bool materialPanel(Scene& scene, UiState& ui) {
   // The lecture's scalar k_s: scales the specular colour, keeping its hue.
   const float peak = std::max({m.ks.x, m.ks.y, m.ks.z});
   float ks = peak;
-  if (widgets::slider("k_s", &ks, parameters::kReflectance)) {
+  if (widgets::slider("k_s", &ks, parameters::kReflectance, "%.2f", Material{}.ks.x)) {
     m.ks = peak > 1e-4f ? m.ks * (ks / peak) : glm::vec3(ks);
     m.ks = glm::clamp(m.ks, 0.0f, 1.0f);
     changed = true;
@@ -326,8 +326,9 @@ bool modelPanel(Scene& scene, UiState& ui) {
       "× (α+2)/2π for Phong, × (α+8)/8π for Blinn-Phong: the lobe keeps its energy, so a sharper highlight gets "
       "brighter");
   if (scene.lighting.normalisation == SpecularNormalisation::Energy) {
-    const float e = scene.objects[std::clamp<std::size_t>(static_cast<std::size_t>(std::max(0, ui.selectedObject)), 0,
-                                                          scene.objects.size() - 1)]
+    const float e = scene
+                        .objects[std::clamp<std::size_t>(static_cast<std::size_t>(std::max(0, ui.selectedObject)), 0,
+                                                         scene.objects.size() - 1)]
                         .material.shininess;
     ImGui::TextDisabled("specular × %.3f for exponent %.4g",
                         static_cast<double>(specularScaleFor(scene.lighting.model, scene.lighting.normalisation, e)),
@@ -374,11 +375,12 @@ bool lightsPanel(Scene& scene, UiState& ui) {
       }
       ImGui::EndDisabled();
       if (l.type == LightType::Point) {
-        changed |= widgets::slider3("Position", &l.position, ui_ranges::kLightPosition);
+        changed |= widgets::slider3("Position", &l.position, ui_ranges::kLightPosition, "%.2f", Light{}.position);
         widgets::tooltip("World space. Or drag the light's marker in the view.");
       } else {
         glm::vec3 d = l.direction;
-        if (widgets::slider3("Direction", &d, ui_ranges::kLightDirection) && glm::length(d) > 1e-4f) {
+        if (widgets::slider3("Direction", &d, ui_ranges::kLightDirection, "%.2f", Light{}.direction) &&
+            glm::length(d) > 1e-4f) {
           l.direction = d;
           changed = true;
         }
@@ -389,7 +391,7 @@ bool lightsPanel(Scene& scene, UiState& ui) {
       changed |= widgets::intensity3("L_s specular", &l.specular, parameters::kLightIntensity);
       if (l.type == LightType::Point) {
         glm::vec3 att = l.attenuation;
-        if (widgets::slider3("Attenuation", &att, parameters::kAttenuation, "%.3f")) {
+        if (widgets::slider3("Attenuation", &att, parameters::kAttenuation, "%.3f", Light{}.attenuation)) {
           if (att.x + att.y + att.z > 1e-6f) {  // 1/(a + b·d + c·d²) needs one non-zero
             l.attenuation = att;
             changed = true;
@@ -422,8 +424,8 @@ bool lightsPanel(Scene& scene, UiState& ui) {
 bool cameraPanel(Scene& scene, UiState&, UiActions& actions) {
   bool changed = false;
   Camera& c = scene.camera;
-  changed |= widgets::slider3("Eye", &c.eye, ui_ranges::kCameraPosition);
-  changed |= widgets::slider3("Target", &c.target, ui_ranges::kCameraPosition);
+  changed |= widgets::slider3("Eye", &c.eye, ui_ranges::kCameraPosition, "%.2f", Camera{}.eye);
+  changed |= widgets::slider3("Target", &c.target, ui_ranges::kCameraPosition, "%.2f", Camera{}.target);
   changed |= widgets::slider("fovy°", &c.fovyDeg, parameters::kFovyDeg, "%.1f°");
   float nearPlane = c.nearPlane, farPlane = c.farPlane;
   if (widgets::slider("Near", &nearPlane, ui_ranges::kNearPlane, "%.3f") && nearPlane < c.farPlane) {

@@ -6,7 +6,7 @@ namespace lightlab::ui_ranges {
 
 // Slider ranges the core's parameter table (lightlab/parameters.hpp) does not
 // define, kept as data in one place so no panel holds a magic number. Files
-// may hold values beyond a slider's range; Ctrl+click types them in.
+// may hold values beyond a slider's range (keyboard focus + Enter types them in).
 
 /// α on the Material panel: logarithmic from 1 to the contract's maximum.
 inline constexpr ParameterRange kShininessSlider{parameters::kShininess.name, 1.0f, parameters::kShininess.max,

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "ui/presentation.hpp"
+
 #include "ui/teach_state.hpp"
 
 #include "lightlab/scene.hpp"
@@ -16,6 +18,16 @@ struct ScreenshotSettings {
   int width = 3840;
   int height = 2160;
   std::string folder;  ///< where screenshots go; edited in the panel
+};
+
+/// The glTF model of the selected object, for the Model file panel: the
+/// viewer fills in path and notices each frame; the panel edits the
+/// normal-generation choice, which the viewer applies to its MeshLibrary.
+struct ModelFileUi {
+  std::string path;                  ///< empty: the selected object is a built-in mesh
+  std::vector<std::string> notices;  ///< the loader's ("normals were generated", ...)
+  bool flatNormals = false;          ///< generated normals: flat, else smooth by the angle
+  float smoothingAngleDeg = 60.0f;
 };
 
 /// What the panels remember between frames that is not part of the scene.
@@ -35,6 +47,14 @@ struct UiState {
   /// Set while a point of the 3D view is dragging a light, for the panel to highlight it.
   std::optional<int> activeLight;
   TeachState teach;  ///< the Teach menu's windows and switches
+  PresentationSettings presentation;
+  ModelFileUi model;
+  bool canUndo = false;  ///< for the Edit menu
+  bool canRedo = false;
+  /// The sidebar's width and the font size it was drawn with, so a change of
+  /// UI scale (presentation mode) scales the width too.
+  float sidebarWidth = 0.0f;
+  float sidebarFontSize = 0.0f;
 };
 
 /// What the user asked for this frame; the viewer carries it out after the
@@ -48,6 +68,10 @@ struct UiActions {
   bool resetCamera = false;
   bool toggleFullScreen = false;
   bool quit = false;
+  bool undo = false;
+  bool redo = false;
+  bool presentationChanged = false;         ///< UiState::presentation was edited
+  bool modelNormalsChanged = false;         ///< UiState::model's normal choice was edited (applied on release)
   std::optional<std::string> builtinScene;  ///< id to load
 };
 

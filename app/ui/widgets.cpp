@@ -23,6 +23,20 @@ float sliderX(const ImVec2& min, const ImVec2& max, float u) {
 
 }  // namespace
 
+bool ctrlClickedNext(const char* id, float width) {
+  if (!ImGui::GetIO().KeyCtrl) {
+    return false;
+  }
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  ImGui::PushID(id);
+  const bool clicked = ImGui::InvisibleButton("##reset", ImVec2(std::max(1.0f, width), ImGui::GetFrameHeight()));
+  ImGui::PopID();
+  // The slider goes where the button went; it is not hovered under Ctrl
+  // (the button is, being first), so it never sees the click.
+  ImGui::SetCursorScreenPos(at);
+  return clicked;
+}
+
 float labelColumn() {
   return ImGui::GetFontSize() * 7.0f;
 }
@@ -49,6 +63,10 @@ bool logSlider(const char* label, float* value, const ParameterRange& range, std
   char shown[64];
   std::snprintf(shown, sizeof shown, *value < 10.0f ? "%.2f" : (*value < 1000.0f ? "%.1f" : "%.0f"),
                 static_cast<double>(*value));
+  if (ctrlClickedNext("##log", ImGui::GetContentRegionAvail().x)) {
+    *value = range.defaultValue;
+    changed = true;
+  }
   ImGui::SetNextItemWidth(-1.0f);
   if (ImGui::SliderFloat("##log", &u, 0.0f, 1.0f, shown, ImGuiSliderFlags_NoInput)) {
     *value = logSliderToValue(range, u);
@@ -100,12 +118,28 @@ bool logSlider(const char* label, float* value, const ParameterRange& range, std
   return changed;
 }
 
-bool slider(const char* label, float* value, const ParameterRange& range, const char* format) {
+bool slider(const char* label, float* value, const ParameterRange& range, const char* format,
+            std::optional<float> resetTo) {
+  if (ctrlClickedNext(label, ImGui::CalcItemWidth())) {
+    const float reset = resetTo.value_or(range.defaultValue);
+    const bool changed = *value != reset;
+    *value = reset;
+    ImGui::SliderFloat(label, value, range.min, range.max, format);  // drawn, not hovered
+    return changed;
+  }
   return ImGui::SliderFloat(label, value, range.min, range.max, format,
                             range.logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
 }
 
-bool slider3(const char* label, glm::vec3* value, const ParameterRange& range, const char* format) {
+bool slider3(const char* label, glm::vec3* value, const ParameterRange& range, const char* format,
+             std::optional<glm::vec3> resetTo) {
+  if (ctrlClickedNext(label, ImGui::CalcItemWidth())) {
+    const glm::vec3 reset = resetTo.value_or(glm::vec3(range.defaultValue));
+    const bool changed = *value != reset;
+    *value = reset;
+    ImGui::SliderFloat3(label, &value->x, range.min, range.max, format);
+    return changed;
+  }
   return ImGui::SliderFloat3(label, &value->x, range.min, range.max, format);
 }
 

@@ -4,6 +4,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <optional>
 #include <span>
 
 namespace lightlab::widgets {
@@ -18,13 +19,24 @@ struct SliderBand {
 
 /// A slider that moves in log space through core's logSliderToValue over
 /// `range`; shows the value, and marks `bands` and decade ticks under it.
-/// Ctrl+click is off (it would type the slider position); use the field
-/// beside it for an exact value. Returns true when the value changed.
+/// Ctrl+click resets it to range.defaultValue (typing the slider position
+/// would make no sense); use the field beside it for an exact value.
+/// Returns true when the value changed.
 bool logSlider(const char* label, float* value, const ParameterRange& range, std::span<const SliderBand> bands);
 
-/// SliderFloat over a ParameterRange.
-bool slider(const char* label, float* value, const ParameterRange& range, const char* format = "%.2f");
-bool slider3(const char* label, glm::vec3* value, const ParameterRange& range, const char* format = "%.2f");
+/// SliderFloat over a ParameterRange. Ctrl+click resets the value to
+/// `resetTo`, or range.defaultValue (each component for slider3); the caller
+/// checks the result as for any other change.
+bool slider(const char* label, float* value, const ParameterRange& range, const char* format = "%.2f",
+            std::optional<float> resetTo = std::nullopt);
+bool slider3(const char* label, glm::vec3* value, const ParameterRange& range, const char* format = "%.2f",
+             std::optional<glm::vec3> resetTo = std::nullopt);
+
+/// Call just before a slider `width` pixels wide (no SetNextItemWidth in
+/// between): true when it was Ctrl+clicked. While Ctrl is held an invisible
+/// button over the slider's frame takes the click, because Dear ImGui 1.86
+/// turns a Ctrl+click on a slider into text input and offers no hook.
+bool ctrlClickedNext(const char* id, float width);
 
 /// An RGB colour with values in [0,1] (reflectances).
 bool colour3(const char* label, glm::vec3* value);

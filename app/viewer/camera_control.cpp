@@ -73,8 +73,16 @@ Camera zoom(const Camera& camera, float wheelSteps) {
   if (distance < kMinDistance) {
     return c;
   }
-  const float next = std::max(distance * std::pow(0.9f, wheelSteps), 0.05f);
+  const float next = std::max(distance * std::pow(0.9f, wheelSteps), kMinDistance * 2.0f);
   c.eye = camera.target + offset * (next / distance);
+  // Keep the target between near and far whatever the model's size (a framed
+  // 1 cm model has near and far of a few cm): they follow the distance when
+  // the target would leave their bracket.
+  const float ratio = next / distance;
+  if (next > 0.8f * camera.farPlane || next < 1.25f * camera.nearPlane) {
+    c.nearPlane = camera.nearPlane * ratio;
+    c.farPlane = camera.farPlane * ratio;
+  }
   c.frame = false;
   return c;
 }

@@ -54,10 +54,10 @@ std::optional<std::vector<ScriptCommand>> loadScript(const std::filesystem::path
         *error = where + "expected set key.path=value";
         return std::nullopt;
       }
-    } else if (word == "open") {
-      c.kind = ScriptCommand::Kind::Open;
+    } else if (word == "open" || word == "drop") {
+      c.kind = word == "open" ? ScriptCommand::Kind::Open : ScriptCommand::Kind::Drop;
       if (argument.empty()) {
-        *error = where + "expected open FILE";
+        *error = where + "expected " + word + " FILE";
         return std::nullopt;
       }
     } else if (word == "frames" || word == "sleep") {
@@ -81,7 +81,7 @@ std::optional<std::vector<ScriptCommand>> loadScript(const std::filesystem::path
     } else if (word == "quit") {
       c.kind = ScriptCommand::Kind::Quit;
     } else {
-      *error = where + "unknown command '" + word + "' (key, set, open, frames, sleep, quit)";
+      *error = where + "unknown command '" + word + "' (key, set, open, drop, frames, sleep, quit)";
       return std::nullopt;
     }
     commands.push_back(c);

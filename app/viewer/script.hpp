@@ -14,7 +14,12 @@ namespace lightlab {
 ///   key CHORD        press a key as the keyboard would: F12, Ctrl+S, Tab, ...
 ///   set PATH=VALUE   change the scene as a slider would, with the scene
 ///                    file's rules: set objects[0].material.shininess=128
-///   open FILE        open a scene (.json, LightLab .png, builtin:ID), as a drop does
+///                    (one undo step, as a slider drag is)
+///   open FILE        open a scene (.json, LightLab .png, builtin:ID) or a model
+///                    (.gltf, .glb), as File ▸ Open does
+///   drop FILE        hand FILE to the window's drop callback, exactly as if
+///                    it were dropped onto the window (X drag-and-drop cannot
+///                    be driven under Xvfb)
 ///   frames N         draw N frames before the next command
 ///   sleep SECONDS    wait before the next command
 ///   quit             close the window (state is saved as on a normal close)
@@ -24,7 +29,7 @@ namespace lightlab {
 ///
 /// A command waits until screenshots still being written are on disk.
 struct ScriptCommand {
-  enum class Kind { Key, Set, Open, Frames, Sleep, Quit, Teach };
+  enum class Kind { Key, Set, Open, Drop, Frames, Sleep, Quit, Teach };
   Kind kind = Kind::Frames;
   std::string argument;
   int line = 0;

@@ -16,10 +16,13 @@
 #include "ui/ui_state.hpp"
 #include "viewer/camera_control.hpp"
 #include "viewer/light_picking.hpp"
+#include "viewer/model_open.hpp"
 #include "viewer/screenshot_files.hpp"
 #include "viewer/script.hpp"
+#include "viewer/shader_watcher.hpp"
 #include "viewer/signal_watcher.hpp"
 #include "viewer/teach_tools.hpp"
+#include "viewer/undo_history.hpp"
 #include "viewer/viewer_settings.hpp"
 #include "window/window.hpp"
 
@@ -32,6 +35,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <future>
 #include <iostream>
 
@@ -88,6 +92,11 @@ struct ViewerApp::State {
 
   std::vector<KeyEvent> keys;
   std::vector<std::string> drops;
+  // The window's drop callback; `drop FILE` in a script calls it too.
+  std::function<void(const std::vector<std::string>&)> onDrop;
+  UndoHistory undo;
+  int sceneGeneration = 0;  // counts setScene(): an open is not an undo step
+  ShaderWatcher shaderWatcher;
   std::uint64_t seenEvents = 0;
   int framesToDraw = kFramesAfterInput;
   double changedAt = -1.0;  // time of the last unsaved scene change
@@ -114,16 +123,25 @@ struct ViewerApp::State {
   // --- scenes -----------------------------------------------------------
 
   void setScene(const Scene& s, const fs::path& base, std::string name) {
-    scene = s;
-    loadedScene = s;
+    // glTF paths absolute in memory: saving elsewhere keeps naming the same file.
+    scene = absoluteGltfPaths(s, base);
+    loadedScene = scene;
     sceneBase = base;
+    undo.clear();
+    ++sceneGeneration;
     resetSceneUiState(ui);
     ui.sceneName = std::move(name);
     window->setTitle("LightLab - " + ui.sceneName);
     changedAt = now();
   }
 
+  // A .gltf / .glb: the object's mesh becomes the model (its material, the
+  // camera framed on it); anything else opens as a scene. File ▸ Open,
+  // Ctrl+O, a drop, the command line and `open` in a script all come here.
   bool openScene(const std::string& input) {
+    if (isModelFile(input)) {
+      return openModel(input);
+    }
     const SceneParseResult parsed = loadSceneInput(input);
     if (!parsed.ok()) {
       notices.error("Could not open " + input + ":\n" + parsed.describe(), now());
@@ -148,6 +166,25 @@ struct ViewerApp::State {
     return true;
   }
 
+  bool openModel(const std::string& input) {
+    const ModelOpenResult r =
+        sceneWithModel(scene, sceneBase, fs::path(input), static_cast<std::size_t>(ui.selectedObject), meshes,
+                       viewViewport().aspect());
+    std::string said;
+    for (const std::string& n : r.notices) {
+      said += "\n" + n;
+    }
+    if (!r.scene) {
+      notices.error("Could not open " + input + "; the scene stays as it was:\n" + r.error + said, now());
+      return false;
+    }
+    setScene(*r.scene, sceneBase, fs::path(input).filename().string());
+    std::error_code ec;
+    settings.lastFile = fs::absolute(fs::path(input), ec).string();
+    notices.info("Opened the model " + input + said, now());
+    return true;
+  }
+
   void openBuiltin(const std::string& id) {
     for (const BuiltinScene& b : builtinScenes()) {
       if (b.id == id) {
@@ -159,7 +196,9 @@ struct ViewerApp::State {
   }
 
   void saveScene(const fs::path& path) {
-    if (auto problem = writeTextAtomically(path, sceneToJson(scene))) {
+    std::error_code folderError;
+    const fs::path folder = fs::absolute(path, folderError).parent_path();
+    if (auto problem = writeTextAtomically(path, sceneToJson(gltfPathsForFolder(scene, folder)))) {
       notices.error("Scene not saved: " + *problem, now());
       return;
     }
@@ -193,6 +232,22 @@ struct ViewerApp::State {
         break;
       case Key::F1: ui.helpOpen = !ui.helpOpen; break;
       case Key::F5: reloadShaders(); break;
+      case Key::F9:
+        if (!e.repeat) {
+          ui.presentation.on = !ui.presentation.on;
+          applyPresentation();
+        }
+        break;
+      case Key::Z:
+        if (!typing && m.ctrl) {
+          m.shift ? redoEdit() : undoEdit();
+        }
+        break;
+      case Key::Y:
+        if (!typing && m.ctrl) {
+          redoEdit();
+        }
+        break;
       case Key::F11:
         if (!e.repeat) {
           window->setFullScreen(!window->fullScreen());
@@ -239,7 +294,7 @@ struct ViewerApp::State {
     dialogMode = mode;
     fs::path start = settings.lastFile.empty() ? fs::path() : fs::path(settings.lastFile);
     if (mode == FileDialog::Mode::Open) {
-      fileDialog.open(mode, start, {".json", ".png"});
+      fileDialog.open(mode, start, {".json", ".png", ".gltf", ".glb"});
     } else {
       if (!start.empty() && start.extension() != ".json") {
         start.replace_extension(".json");
@@ -268,6 +323,57 @@ struct ViewerApp::State {
   }
 
   void sceneChanged() { changedAt = now(); }
+
+  // --- undo, presentation, models -----------------------------------------
+
+  EditSnapshot snapshot() const { return EditSnapshot{scene, ui.matchHighlight, ui.phongShininess}; }
+
+  void applySnapshot(const EditSnapshot& s) {
+    scene = s.scene;
+    ui.matchHighlight = s.matchHighlight;
+    ui.phongShininess = s.phongShininess;
+    sceneChanged();
+    framesToDraw = std::max(framesToDraw, 2);
+  }
+
+  void undoEdit() {
+    if (auto s = undo.undo(snapshot())) {
+      applySnapshot(*s);
+    }
+  }
+
+  void redoEdit() {
+    if (auto s = undo.redo(snapshot())) {
+      applySnapshot(*s);
+    }
+  }
+
+  void applyPresentation() {
+    imgui.setAppearance(presentation::uiScale(ui.presentation), presentation::highContrast(ui.presentation));
+    framesToDraw = std::max(framesToDraw, kFramesAfterInput);
+  }
+
+  void applyModelNormals() {
+    GltfLoadOptions o = meshes.gltfOptions();
+    o.normals = ui.model.flatNormals ? NormalGeneration::Flat : NormalGeneration::Smooth;
+    o.smoothingAngleDeg = std::clamp(ui.model.smoothingAngleDeg, 0.0f, 180.0f);
+    meshes.forgetGltfModels();  // the old variants are not needed again
+    meshes.setGltfOptions(o);
+  }
+
+  // What the Model file panel shows for the selected object.
+  void updateModelUi() {
+    const auto i =
+        static_cast<std::size_t>(std::clamp(ui.selectedObject, 0, static_cast<int>(scene.objects.size()) - 1));
+    if (const auto* ref = std::get_if<GltfMeshRef>(&scene.objects[i].mesh)) {
+      const ResolvedMesh& r = meshes.resolve(*ref, sceneBase);
+      ui.model.path = (sceneBase / ref->path).lexically_normal().string();
+      ui.model.notices = r.notices;
+    } else {
+      ui.model.path.clear();
+      ui.model.notices.clear();
+    }
+  }
 
   // Orbit, pan, zoom and light dragging in the 3D view. Mouse positions
   // are window coordinates; the view's Viewport is in the same units.
@@ -347,7 +453,7 @@ struct ViewerApp::State {
 
   // --- rendering --------------------------------------------------------
 
-  void reloadShaders() {
+  void reloadShaders(const std::string& why = {}) {
     std::string error;
     if (!renderer) {
       renderer = SceneRenderer::create(ShaderFileSource::fromEnvironment(), &error);
@@ -359,7 +465,7 @@ struct ViewerApp::State {
       notices.error("Shader reload failed; the last good shaders stay:\n" + error, now());
       return;
     }
-    notices.info("Shaders reloaded", now());
+    notices.info("Shaders reloaded" + why, now());
   }
 
   RenderOptions renderOptions() const {
@@ -524,12 +630,15 @@ struct ViewerApp::State {
         if (!o || !parsed.ok()) {
           notices.error(where + ": " + (o ? parsed.describe() : "expected key.path=value"), now());
         } else {
+          const EditSnapshot before = snapshot();
           scene = *parsed.scene;
+          undo.push(before, snapshot());
           sceneChanged();
         }
         break;
       }
       case ScriptCommand::Kind::Open: openScene(c.argument); break;
+      case ScriptCommand::Kind::Drop: onDrop({c.argument}); break;
       case ScriptCommand::Kind::Frames: scriptFrames = static_cast<int>(std::stod(c.argument)); break;
       case ScriptCommand::Kind::Sleep: scriptSleepUntil = now() + std::stod(c.argument); break;
       case ScriptCommand::Kind::Quit: window->requestClose(); break;
@@ -556,6 +665,9 @@ struct ViewerApp::State {
     if (!writes.empty()) {
       earliest(0.25);  // the worker wakes us; this is only a safety net
     }
+    if (const double poll = shaderWatcher.secondsToNextPoll(window->timeSeconds()); poll >= 0.0) {
+      earliest(poll);  // a wake-up that draws nothing unless a shader file changed
+    }
     return t;
   }
 
@@ -574,6 +686,11 @@ struct ViewerApp::State {
     const WindowSize windowSize = window->windowSize();
     imgui.beginFrame();
     const Scene before = scene;
+    const EditSnapshot editBefore = snapshot();
+    const int generation = sceneGeneration;
+    updateModelUi();
+    ui.canUndo = undo.canUndo();
+    ui.canRedo = undo.canRedo();
     UiActions actions;
     bool changed = false;
     float top = 0.0f, left = 0.0f;
@@ -593,6 +710,7 @@ struct ViewerApp::State {
     }
     view = ViewRect{left, top, std::max(1.0f, static_cast<float>(windowSize.width) - left),
                     std::max(1.0f, static_cast<float>(windowSize.height) - top)};
+    const Camera cameraAfterPanels = scene.camera;
     handleViewMouse();
     changed |= teach.frame(scene, ui, meshes, sceneBase, view,
                            drag == Drag::Orbit && ImGui::IsMouseClicked(ImGuiMouseButton_Left));
@@ -626,6 +744,24 @@ struct ViewerApp::State {
     if (changed || scene != before) {
       sceneChanged();
     }
+    if (generation == sceneGeneration) {
+      // Camera moves with the mouse or F / R are not undo steps.
+      EditSnapshot editAfter = snapshot();
+      editAfter.scene.camera = cameraAfterPanels;
+      undo.observe(editBefore, editAfter, ImGui::IsAnyItemActive() || drag == Drag::Light);
+    }
+    if (actions.undo) {
+      undoEdit();
+    }
+    if (actions.redo) {
+      redoEdit();
+    }
+    if (actions.presentationChanged) {
+      applyPresentation();
+    }
+    if (actions.modelNormalsChanged) {
+      applyModelNormals();
+    }
 
     drawView(framebuffer, windowSize);
     captureScreenshot(false, framebuffer);
@@ -653,15 +789,21 @@ bool ViewerApp::init() {
   s.ui.screenshot.customSize = s.settings.screenshotCustomSize;
   s.ui.screenshot.width = std::clamp(s.settings.screenshotWidth, 1, ui_ranges::kMaxScreenshotWidth);
   s.ui.screenshot.height = std::clamp(s.settings.screenshotHeight, 1, ui_ranges::kMaxScreenshotHeight);
+  s.ui.presentation.on = s.settings.presentation;
+  s.ui.presentation.scale = presentation::nearestScale(s.settings.presentationScale);
+  s.ui.presentation.highContrast = s.settings.highContrast;
+  s.ui.model.flatNormals = s.settings.gltfFlatNormals;
+  s.ui.model.smoothingAngleDeg = s.settings.gltfSmoothingAngleDeg;
+  s.applyModelNormals();
+  s.imgui.setAppearance(presentation::uiScale(s.ui.presentation), presentation::highContrast(s.ui.presentation));
 
   WindowSettings ws;
   ws.size = {s.settings.windowWidth, s.settings.windowHeight};
   ws.maximised = s.settings.maximised;
   WindowCallbacks callbacks;
   callbacks.onKey = [&s](const KeyEvent& e) { s.keys.push_back(e); };
-  callbacks.onDrop = [&s](const std::vector<std::string>& paths) {
-    s.drops.insert(s.drops.end(), paths.begin(), paths.end());
-  };
+  s.onDrop = [&s](const std::vector<std::string>& paths) { s.drops.insert(s.drops.end(), paths.begin(), paths.end()); };
+  callbacks.onDrop = s.onDrop;
   callbacks.onContentScale = [&s](float scale) { s.imgui.setContentScale(scale); };
   std::string error;
   s.window = Window::create(ws, std::move(callbacks), &error);
@@ -694,6 +836,7 @@ bool ViewerApp::init() {
   }
 
   s.renderer = SceneRenderer::create(ShaderFileSource::fromEnvironment(), &error);
+  s.shaderWatcher = ShaderWatcher(ShaderFileSource::fromEnvironment().folder());
   if (!s.renderer) {
     s.notices.error("Shaders failed to build (fix them and press F5):\n" + error, t);
   }
@@ -758,6 +901,10 @@ bool ViewerApp::update() {
     }
   }
   s.collectWrites();
+  if (s.shaderWatcher.poll(s.now())) {
+    s.reloadShaders(" (a file in " + s.shaderWatcher.folder()->string() + " changed)");
+    s.framesToDraw = std::max(s.framesToDraw, 1);
+  }
   s.runScript();
   s.autosave(false);
   if (s.window->shouldClose()) {
@@ -801,6 +948,11 @@ void ViewerApp::shutdown() {
   s.settings.screenshotHeight = s.ui.screenshot.height;
   s.settings.sceneFolder = s.sceneBase.string();
   s.settings.sceneName = s.ui.sceneName;
+  s.settings.presentation = s.ui.presentation.on;
+  s.settings.presentationScale = s.ui.presentation.scale;
+  s.settings.highContrast = s.ui.presentation.highContrast;
+  s.settings.gltfFlatNormals = s.ui.model.flatNormals;
+  s.settings.gltfSmoothingAngleDeg = s.ui.model.smoothingAngleDeg;
   if (auto problem = s.config.saveSettings(s.settings)) {
     std::cerr << "lightlab: " << *problem << "\n";
   }

@@ -100,6 +100,17 @@ ViewerSettings ConfigStore::loadSettings(std::vector<std::string>* notices) cons
     readKey(j, "scene_folder", r.sceneFolder);
     readKey(j, "last_file", r.lastFile);
     readKey(j, "scene_name", r.sceneName);
+    readKey(j, "presentation", r.presentation);
+    readKey(j, "presentation_scale", r.presentationScale);
+    readKey(j, "high_contrast", r.highContrast);
+    readKey(j, "gltf_flat_normals", r.gltfFlatNormals);
+    readKey(j, "gltf_smoothing_angle_deg", r.gltfSmoothingAngleDeg);
+    if (!(r.presentationScale >= 1.0f && r.presentationScale <= 4.0f)) {
+      throw std::runtime_error("presentation_scale out of range");
+    }
+    if (!(r.gltfSmoothingAngleDeg >= 0.0f && r.gltfSmoothingAngleDeg <= 180.0f)) {
+      throw std::runtime_error("gltf_smoothing_angle_deg out of range");
+    }
     if (r.windowWidth < 1 || r.windowHeight < 1 || r.windowWidth > 100000 || r.windowHeight > 100000) {
       throw std::runtime_error("window size out of range");
     }
@@ -137,6 +148,11 @@ std::optional<std::string> ConfigStore::saveSettings(const ViewerSettings& s) co
       {"scene_folder", s.sceneFolder},
       {"last_file", s.lastFile},
       {"scene_name", s.sceneName},
+      {"presentation", s.presentation},
+      {"presentation_scale", s.presentationScale},
+      {"high_contrast", s.highContrast},
+      {"gltf_flat_normals", s.gltfFlatNormals},
+      {"gltf_smoothing_angle_deg", s.gltfSmoothingAngleDeg},
   };
   return writeTextAtomically(settingsPath(), j.dump(2) + "\n");
 }

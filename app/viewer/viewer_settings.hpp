@@ -20,9 +20,14 @@ struct ViewerSettings {
   bool screenshotCustomSize = false;
   int screenshotWidth = 3840;
   int screenshotHeight = 2160;
-  std::string sceneFolder;  ///< the last scene's folder: relative glTF paths resolve there
-  std::string lastFile;     ///< last scene file opened or saved (for the file dialog)
-  std::string sceneName;    ///< the last scene's name, shown in the title
+  std::string sceneFolder;    ///< the last scene's folder: relative glTF paths resolve there
+  std::string lastFile;       ///< last scene file opened or saved (for the file dialog)
+  std::string sceneName;      ///< the last scene's name, shown in the title
+  bool presentation = false;  ///< presentation mode (ui/presentation.hpp)
+  float presentationScale = 1.5f;
+  bool highContrast = true;
+  bool gltfFlatNormals = false;  ///< generated normals of glTF models: flat, else smooth
+  float gltfSmoothingAngleDeg = 60.0f;
 };
 
 /// $XDG_CONFIG_HOME/lightlab, or ~/.config/lightlab. Not created here.

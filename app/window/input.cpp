@@ -9,12 +9,13 @@ namespace lightlab {
 
 namespace {
 
-constexpr std::array<std::pair<Key, const char*>, 12> kKeyNames{{
+constexpr std::array<std::pair<Key, const char*>, 15> kKeyNames{{
     {Key::Tab, "Tab"},
     {Key::Escape, "Esc"},
     {Key::Home, "Home"},
     {Key::F1, "F1"},
     {Key::F5, "F5"},
+    {Key::F9, "F9"},
     {Key::F11, "F11"},
     {Key::F12, "F12"},
     {Key::F, "F"},
@@ -22,6 +23,8 @@ constexpr std::array<std::pair<Key, const char*>, 12> kKeyNames{{
     {Key::Q, "Q"},
     {Key::R, "R"},
     {Key::S, "S"},
+    {Key::Y, "Y"},
+    {Key::Z, "Z"},
 }};
 
 std::string lower(std::string s) {

@@ -12,6 +12,7 @@ enum class Key {
   Home,
   F1,
   F5,
+  F9,
   F11,
   F12,
   F,
@@ -19,6 +20,8 @@ enum class Key {
   Q,
   R,
   S,
+  Y,
+  Z,
 };
 
 struct KeyMods {

@@ -34,6 +34,7 @@ Key translateKey(int key) {
     case GLFW_KEY_HOME: return Key::Home;
     case GLFW_KEY_F1: return Key::F1;
     case GLFW_KEY_F5: return Key::F5;
+    case GLFW_KEY_F9: return Key::F9;
     case GLFW_KEY_F11: return Key::F11;
     case GLFW_KEY_F12: return Key::F12;
     case GLFW_KEY_F: return Key::F;
@@ -41,6 +42,8 @@ Key translateKey(int key) {
     case GLFW_KEY_Q: return Key::Q;
     case GLFW_KEY_R: return Key::R;
     case GLFW_KEY_S: return Key::S;
+    case GLFW_KEY_Y: return Key::Y;
+    case GLFW_KEY_Z: return Key::Z;
     default: return Key::Unknown;
   }
 }

@@ -1,0 +1,108 @@
+#include "viewer/model_open.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cctype>
+
+namespace lightlab {
+
+namespace fs = std::filesystem;
+
+bool isModelFile(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == ".gltf" || ext == ".glb";
+}
+
+namespace {
+
+// A box's centre and bounding-sphere radius; an empty box counts as the
+// slides' cube, [-1,1]³.
+void sphereOf(const Aabb& box, glm::vec3* centre, float* radius) {
+  if (box.empty()) {
+    *centre = glm::vec3(0.0f);
+    *radius = std::sqrt(3.0f);
+    return;
+  }
+  *centre = box.centre();
+  *radius = std::max(0.5f * glm::length(box.extent()), 1e-6f);
+}
+
+}  // namespace
+
+ModelOpenResult sceneWithModel(const Scene& current, const fs::path& currentBase, const fs::path& modelPath,
+                               std::size_t selectedObject, MeshLibrary& meshes, float aspect) {
+  ModelOpenResult result;
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(modelPath, ec).lexically_normal();
+  if (ec) {
+    result.error = modelPath.string() + ": " + ec.message();
+    return result;
+  }
+  const Aabb oldBounds = meshes.sceneBounds(current, currentBase);
+  // Opened on purpose: read the file again even if an earlier version is cached.
+  meshes.forgetGltfModels();
+  const GltfMeshRef ref{absolute.string()};
+  const ResolvedMesh& resolved = meshes.resolve(ref, fs::path());
+  result.notices = resolved.notices;
+  if (!resolved.error.empty()) {
+    result.error = resolved.error;
+    return result;
+  }
+
+  Scene scene = current;
+  SceneObject object;
+  object.mesh = ref;
+  const std::size_t keep = std::min(selectedObject, current.objects.size() - 1);
+  object.material = resolved.modelMaterial.value_or(current.objects[keep].material);
+  scene.objects = {object};
+
+  glm::vec3 oldCentre, newCentre;
+  float oldRadius = 1.0f, newRadius = 1.0f;
+  sphereOf(oldBounds, &oldCentre, &oldRadius);
+  sphereOf(resolved.bounds, &newCentre, &newRadius);
+  const float s = newRadius / oldRadius;
+  for (Light& l : scene.lights) {
+    if (l.type == LightType::Point) {
+      l.position = newCentre + (l.position - oldCentre) * s;
+    }
+  }
+  scene.camera = framedOn(current.camera, resolved.bounds, aspect);
+  scene.camera.frame = false;
+  result.scene = std::move(scene);
+  return result;
+}
+
+Scene absoluteGltfPaths(const Scene& scene, const fs::path& base) {
+  Scene out = scene;
+  std::error_code ec;
+  const fs::path from = fs::absolute(base, ec).lexically_normal();
+  for (SceneObject& o : out.objects) {
+    auto* ref = std::get_if<GltfMeshRef>(&o.mesh);
+    if (ref && !fs::path(ref->path).is_absolute()) {
+      ref->path = (from / ref->path).lexically_normal().string();
+    }
+  }
+  return out;
+}
+
+Scene gltfPathsForFolder(const Scene& scene, const fs::path& folder) {
+  Scene out = scene;
+  std::error_code ec;
+  const fs::path to = fs::absolute(folder, ec).lexically_normal();
+  for (SceneObject& o : out.objects) {
+    auto* ref = std::get_if<GltfMeshRef>(&o.mesh);
+    if (!ref || !fs::path(ref->path).is_absolute()) {
+      continue;
+    }
+    const fs::path relative = fs::path(ref->path).lexically_normal().lexically_relative(to);
+    const bool below = !relative.empty() && *relative.begin() != "..";
+    if (below) {
+      ref->path = relative.generic_string();
+    }
+  }
+  return out;
+}
+
+}  // namespace lightlab

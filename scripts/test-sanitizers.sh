@@ -14,4 +14,10 @@ cmake --build build-asan -j"$(nproc)"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-ctest --test-dir build-asan --output-on-failure --no-tests=error -j"$(nproc)" "$@"
+ctest --test-dir build-asan --output-on-failure --no-tests=error -j"$(nproc)" -LE e2e "$@"
+# The viewer under Xvfb: glfwTerminate closes the X display and Mesa unloads
+# its GLX driver before LeakSanitizer runs, so the driver's own exit-time
+# allocations have no symbols left to suppress them by. Leak checking is off
+# for these tests only; every other ASan and UBSan check stays fatal, and the
+# code they share with the headless tests is leak-checked above.
+ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" ctest --test-dir build-asan --output-on-failure --no-tests=error -L e2e "$@"

@@ -1,5 +1,7 @@
 #include "render/mesh_library.hpp"
 
+#include <algorithm>
+
 namespace lightlab {
 
 const ResolvedMesh& MeshLibrary::resolve(const MeshSource& source, const std::filesystem::path& baseFolder) {
@@ -47,6 +49,17 @@ const ResolvedMesh& MeshLibrary::resolve(const MeshSource& source, const std::fi
     entry.resolved.modelMaterial = model.material;
   }
   return it->second.resolved;
+}
+
+void MeshLibrary::setTessellation(Tessellation t) {
+  if (t.segments == m_tessellation.segments && t.rings == m_tessellation.rings) {
+    return;
+  }
+  m_tessellation = t;
+  // Curved built-ins carry their tessellation in the key: "builtin:sphere:64x32".
+  std::erase_if(m_entries, [](const auto& item) {
+    return item.first.starts_with("builtin:") && std::count(item.first.begin(), item.first.end(), ':') == 2;
+  });
 }
 
 void MeshLibrary::forgetGltfModels() {

@@ -55,7 +55,10 @@ class MeshLibrary {
   /// ResolvedMesh references obtained before are invalid afterwards.
   void forgetGltfModels();
 
-  void setTessellation(Tessellation t) { m_tessellation = t; }
+  /// Changes the tessellation of the curved built-ins and drops the meshes
+  /// built at the old one (a slider would otherwise keep every step's mesh).
+  /// ResolvedMesh references obtained before are invalid afterwards.
+  void setTessellation(Tessellation t);
   Tessellation tessellation() const { return m_tessellation; }
 
   /// World bounds of all objects of `scene`, for the contract's camera.frame.

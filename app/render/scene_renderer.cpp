@@ -23,7 +23,16 @@ struct SceneRenderer::Impl {
   gl::Program perFragmentTerms;
   gl::Program perVertexTerms;
   std::string termError;  // why they failed to build (not retried until the next reload)
-  std::map<std::string, gl::MeshBuffer> buffers;
+  // GPU copies of meshes by MeshPart::key, with the draw that last used
+  // them. A copy unused for kEvictAfterDraws draws is deleted, so swapping
+  // meshes, tessellations or reloaded glTF models never accumulates GPU memory.
+  struct CachedBuffer {
+    gl::MeshBuffer buffer;
+    std::uint64_t lastUsed = 0;
+  };
+  static constexpr std::uint64_t kEvictAfterDraws = 120;
+  std::map<std::string, CachedBuffer> buffers;
+  std::uint64_t drawCount = 0;
   gl::MeshBuffer markerMesh;
   gl::MeshBuffer lineMesh;
 
@@ -70,9 +79,14 @@ struct SceneRenderer::Impl {
   const gl::MeshBuffer& bufferFor(const MeshPart& part) {
     auto it = buffers.find(part.key);
     if (it == buffers.end()) {
-      it = buffers.emplace(part.key, gl::MeshBuffer(*part.mesh)).first;
+      it = buffers.emplace(part.key, CachedBuffer{gl::MeshBuffer(*part.mesh), 0}).first;
     }
-    return it->second;
+    it->second.lastUsed = drawCount;
+    return it->second.buffer;
+  }
+
+  void evictUnusedBuffers() {
+    std::erase_if(buffers, [this](const auto& entry) { return entry.second.lastUsed + kEvictAfterDraws < drawCount; });
   }
 
   static void setLights(const gl::Program& p, const Scene& scene) {
@@ -232,6 +246,8 @@ RenderReport SceneRenderer::draw(const Scene& scene, const Camera& camera, MeshL
     }
   }
   glUseProgram(0);
+  d.evictUnusedBuffers();
+  ++d.drawCount;
   return report;
 }
 

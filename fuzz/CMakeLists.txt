@@ -13,3 +13,8 @@ add_executable(gltf_fuzzer gltf_fuzzer.cpp)
 target_compile_options(gltf_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 target_link_options(gltf_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(gltf_fuzzer PRIVATE LightLab::Assets lightlab_warnings)
+
+add_executable(scene_fuzzer scene_fuzzer.cpp)
+target_compile_options(scene_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+target_link_options(scene_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(scene_fuzzer PRIVATE LightLab::Core lightlab_warnings)

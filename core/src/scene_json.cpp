@@ -6,10 +6,13 @@
 
 #include <glm/geometric.hpp>
 
+#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <fstream>
+#include <cstdio>
+#include <cstring>
 #include <initializer_list>
+#include <memory>
 #include <sstream>
 #include <system_error>
 
@@ -38,6 +41,10 @@ std::string SceneParseResult::describe() const {
 }
 
 namespace {
+
+// Scene files are kilobytes; anything this large is not one, and reading it
+// whole would only waste memory.
+constexpr std::size_t kMaxSceneFileBytes = 64u << 20;
 
 const char* typeName(const json& j) {
   switch (j.type()) {
@@ -726,16 +733,29 @@ SceneParseResult loadSceneFile(const std::filesystem::path& path, const std::vec
   if (std::filesystem::is_directory(path, ec)) {
     return SceneParseResult{std::nullopt, {SceneError{name, "", "is a folder, expected a scene file (.json)"}}};
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    return SceneParseResult{std::nullopt, {SceneError{name, "", "cannot be read (permission denied?)"}}};
+  // C stdio rather than iostreams: ferror() tells a failed read (an I/O
+  // error, /proc/self/mem) from the end of the file, which a filebuf cannot.
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(name.c_str(), "rb"), &std::fclose);
+  if (!file) {
+    const int err = errno;
+    return SceneParseResult{std::nullopt, {SceneError{name, "", std::string("cannot be read: ") + std::strerror(err)}}};
   }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) {
-    return SceneParseResult{std::nullopt, {SceneError{name, "", "read error"}}};
+  std::string text;
+  char chunk[65536];
+  while (const std::size_t n = std::fread(chunk, 1, sizeof chunk, file.get())) {
+    text.append(chunk, n);
+    if (text.size() > kMaxSceneFileBytes) {
+      return SceneParseResult{std::nullopt,
+                              {SceneError{name, "",
+                                          "is larger than " + std::to_string(kMaxSceneFileBytes >> 20) +
+                                              " MiB; a scene file is a few kilobytes of JSON"}}};
+    }
   }
-  return parseScene(buffer.str(), name, overrides);
+  if (std::ferror(file.get())) {
+    const int err = errno;
+    return SceneParseResult{std::nullopt, {SceneError{name, "", std::string("read error: ") + std::strerror(err)}}};
+  }
+  return parseScene(text, name, overrides);
 }
 
 std::optional<SceneOverride> parseOverride(std::string_view text) {

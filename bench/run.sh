@@ -28,7 +28,7 @@ bash bench/render_latency.sh build-bench 15 "$results/render_latency.json"
 if [ -x bench/viewer_idle.sh ]; then
   echo
   echo "== viewer idle CPU"
-  bash bench/viewer_idle.sh build-bench "$results/viewer_idle.json"
+  bash bench/viewer_idle.sh build-bench/app/lightlab 10 | tee "$results/viewer_idle.txt"
 fi
 if [ -x build-bench/bench/lightlab_load_time_bench ]; then
   echo

@@ -22,10 +22,12 @@ DebugState& state() {
 
 void GLAPIENTRY onMessage(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei length, const GLchar* message,
                           const void* user) {
-  (void)source;
   (void)id;
   auto* s = static_cast<DebugState*>(const_cast<void*>(user));
-  if (severity == GL_DEBUG_SEVERITY_NOTIFICATION) {
+  // Compile and link failures reach the user through Program::build, with
+  // file names and lines; a shader being edited for hot reload is not a GL
+  // error of LightLab's.
+  if (severity == GL_DEBUG_SEVERITY_NOTIFICATION || source == GL_DEBUG_SOURCE_SHADER_COMPILER) {
     return;
   }
   const bool isError = type == GL_DEBUG_TYPE_ERROR || severity == GL_DEBUG_SEVERITY_HIGH;

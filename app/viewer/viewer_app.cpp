@@ -984,6 +984,12 @@ int runViewer(const ViewerOptions& options) {
   while (app.update()) {
   }
   app.shutdown();
+  // Tests set LIGHTLAB_FAIL_ON_GL_ERRORS so that any GL error or
+  // high-severity KHR_debug message during the run fails the test.
+  if (std::getenv("LIGHTLAB_FAIL_ON_GL_ERRORS") && gl::debugErrorCount() > 0) {
+    std::cerr << "lightlab: " << gl::debugErrorCount() << " GL error(s) during the run\n";
+    return 3;
+  }
   return 0;
 }
 

@@ -10,6 +10,7 @@ add_test(NAME viewer_e2e
 set_tests_properties(viewer_e2e PROPERTIES
   TIMEOUT 120
   SKIP_RETURN_CODE 77
+  ENVIRONMENT "LIGHTLAB_FAIL_ON_GL_ERRORS=1"
   LABELS "e2e")
 add_test(NAME viewer_tools_e2e
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_tools_e2e.py --lightlab $<TARGET_FILE:lightlab>
@@ -17,10 +18,12 @@ add_test(NAME viewer_tools_e2e
 set_tests_properties(viewer_tools_e2e PROPERTIES
   TIMEOUT 120
   SKIP_RETURN_CODE 77
+  ENVIRONMENT "LIGHTLAB_FAIL_ON_GL_ERRORS=1"
   LABELS "e2e")
 add_test(NAME teach_e2e
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/teach_e2e.py --lightlab $<TARGET_FILE:lightlab>)
 set_tests_properties(teach_e2e PROPERTIES
   TIMEOUT 120
   SKIP_RETURN_CODE 77
+  ENVIRONMENT "LIGHTLAB_FAIL_ON_GL_ERRORS=1"
   LABELS "e2e")

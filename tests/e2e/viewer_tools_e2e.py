@@ -78,6 +78,8 @@ class Viewer:
     def finish(self, what):
         code = self.proc.wait(timeout=30)
         self.stderr.close()
+        if code != 0:
+            print(open(self.stderr_path).read()[-2000:], file=sys.stderr)
         check(code == 0, what + " exited cleanly")
 
     def kill(self):

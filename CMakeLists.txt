@@ -15,6 +15,13 @@ option(LIGHTLAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(LIGHTLAB_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(LIGHTLAB_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 
+# Rebuilds (CI's several configurations, a developer's fresh build trees)
+# reuse earlier compilations when ccache is installed.
+find_program(LIGHTLAB_CCACHE ccache)
+if(LIGHTLAB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${LIGHTLAB_CCACHE}")
+endif()
+
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 # Warnings live in an INTERFACE target that every project target links,

@@ -4,13 +4,14 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git ccache
   libglfw3-dev libglm-dev libimgui-dev libtinygltf-dev libstb-dev
   nlohmann-json3-dev libepoxy-dev libegl-dev libgl-dev libgles-dev libcli11-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libgl1-mesa-dri libegl-mesa0 libglx-mesa0 mesa-utils-bin
   xvfb xauth xdotool x11-utils imagemagick fonts-dejavu-core
   glslang-tools
+  clang clang-tidy clang-format libclang-rt-14-dev
 )
 
 missing=()

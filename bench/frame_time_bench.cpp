@@ -46,8 +46,10 @@ Scene sceneWith(BuiltinMesh mesh, int lightCount) {
   s.camera.eye = {2.0f, 2.0f, 4.0f};
   s.lights.clear();
   for (int i = 0; i < lightCount; ++i) {
+    // Four lights to a row, rows stepping back from the camera.
+    const int column = i % 4, row = i / 4;
     Light l;
-    l.position = {4.0f * static_cast<float>(i % 4) - 6.0f, 3.0f, 4.0f - 2.0f * static_cast<float>(i / 4)};
+    l.position = {4.0f * static_cast<float>(column) - 6.0f, 3.0f, 4.0f - 2.0f * static_cast<float>(row)};
     l.ambient = glm::vec3(0.02f);
     l.attenuation = {1.0f, 0.02f, 0.01f};
     s.lights.push_back(l);

@@ -27,7 +27,7 @@ int componentCount(int type) {
     case TINYGLTF_TYPE_SCALAR: return 1;
     case TINYGLTF_TYPE_VEC2: return 2;
     case TINYGLTF_TYPE_VEC3: return 3;
-    case TINYGLTF_TYPE_VEC4: return 4;
+    case TINYGLTF_TYPE_VEC4:
     case TINYGLTF_TYPE_MAT2: return 4;
     case TINYGLTF_TYPE_MAT3: return 9;
     case TINYGLTF_TYPE_MAT4: return 16;
@@ -264,21 +264,21 @@ std::string readFloatAccessor(const tinygltf::Model& model, int index, int compo
     return where + ": count " + std::to_string(a.count) + " is too large";
   }
   out.assign(static_cast<std::size_t>(*total), 0.0f);
+  const auto n = static_cast<std::size_t>(components);
+  const auto compSize = static_cast<std::size_t>(c.compSize);
   if (a.bufferView >= 0) {
     for (std::size_t i = 0; i < a.count; ++i) {
       const std::uint8_t* element = elements.bytes.data() + i * elements.stride;
-      for (int k = 0; k < components; ++k) {
-        out[i * static_cast<std::size_t>(components) + static_cast<std::size_t>(k)] =
-            decodeComponent(element + k * c.compSize, a.componentType, a.normalized);
+      for (std::size_t k = 0; k < n; ++k) {
+        out[i * n + k] = decodeComponent(element + k * compSize, a.componentType, a.normalized);
       }
     }
   }
   // Without a bufferView the values start as zeros (glTF 2.0 §3.6.2.3).
   if (a.sparse.isSparse) {
     return forEachSparse(model, a, where, c.elementSize, [&](std::size_t target, const std::uint8_t* value) {
-      for (int k = 0; k < components; ++k) {
-        out[target * static_cast<std::size_t>(components) + static_cast<std::size_t>(k)] =
-            decodeComponent(value + k * c.compSize, a.componentType, a.normalized);
+      for (std::size_t k = 0; k < n; ++k) {
+        out[target * n + k] = decodeComponent(value + k * compSize, a.componentType, a.normalized);
       }
     });
   }

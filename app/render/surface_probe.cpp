@@ -57,7 +57,7 @@ std::optional<ProbeReading> readProbe(const Scene& scene, MeshLibrary& meshes, c
   std::array<glm::vec3, 3> worldPositions{}, worldNormals{};
   glm::vec3 objectPosition(0.0f), objectNormal(0.0f);
   for (std::size_t k = 0; k < 3; ++k) {
-    const std::uint32_t index = m.indices[3 * anchor.triangle + k];
+    const std::uint32_t index = m.indices[3 * static_cast<std::size_t>(anchor.triangle) + k];
     objectPosition += b[static_cast<int>(k)] * m.positions[index];
     objectNormal += b[static_cast<int>(k)] * m.normals[index];
     // As phong.vert: world = M·p, normal = N·n + offset (per vertex).

@@ -36,7 +36,9 @@ SignalWatcher::SignalWatcher(std::function<void()> onSignal) : m_onSignal(std::m
 
 SignalWatcher::~SignalWatcher() {
   m_stopping.store(true);
-  pthread_kill(m_thread.native_handle(), SIGTERM);  // blocked there: sigwait returns it
+  // SIGTERM is blocked in every thread and the watcher waits for it with
+  // sigwait: this wakes the watcher, it does not kill it.
+  pthread_kill(m_thread.native_handle(), SIGTERM);  // NOLINT(bugprone-bad-signal-to-kill-thread)
   m_thread.join();
 }
 

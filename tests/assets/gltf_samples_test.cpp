@@ -135,16 +135,17 @@ TEST(GltfSamples, SimpleSparseAccessorSubstitutesTheSparseValues) {
   const auto& positions = r.model->meshes[0].mesh.positions;
   int substituted = 0;
   for (int i = 0; i < count; ++i) {
+    const auto entry = static_cast<std::size_t>(i);
     std::uint32_t target = 0;
     if (idxType == 5123) {
       std::uint16_t v;
-      std::memcpy(&v, idx.data() + 2 * i, 2);
+      std::memcpy(&v, idx.data() + 2 * entry, 2);
       target = v;
     } else {
-      std::memcpy(&target, idx.data() + 4 * i, 4);
+      std::memcpy(&target, idx.data() + 4 * entry, 4);
     }
     glm::vec3 expected;
-    std::memcpy(&expected, val.data() + 12 * i, 12);
+    std::memcpy(&expected, val.data() + 12 * entry, 12);
     ASSERT_LT(target, positions.size());
     EXPECT_EQ(positions[target], expected) << "sparse entry " << i;
     substituted += expected.y != 0.0f ? 1 : 0;

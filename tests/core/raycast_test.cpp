@@ -26,7 +26,7 @@ TEST(Raycast, HitsCubeFrontFace) {
   EXPECT_TRUE(vecNear(hit->objectNormal, {0, 0, 1}, 1e-5f));
   EXPECT_NEAR(hit->barycentric.x + hit->barycentric.y + hit->barycentric.z, 1.0f, 1e-5f);
   // The barycentric weights reproduce the hit point from the triangle.
-  const std::uint32_t* idx = &cube.indices[3 * hit->triangle];
+  const std::uint32_t* idx = &cube.indices[3 * static_cast<std::size_t>(hit->triangle)];
   const glm::vec3 p = hit->barycentric.x * cube.positions[idx[0]] + hit->barycentric.y * cube.positions[idx[1]] +
                       hit->barycentric.z * cube.positions[idx[2]];
   EXPECT_TRUE(vecNear(p, hit->objectPosition, 1e-5f));

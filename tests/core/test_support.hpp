@@ -22,7 +22,7 @@ inline glm::mat4 rows4(const std::array<float, 16>& r) {
   glm::mat4 m(0.0f);
   for (int row = 0; row < 4; ++row) {
     for (int col = 0; col < 4; ++col) {
-      m[col][row] = r[static_cast<std::size_t>(4 * row + col)];
+      m[col][row] = r[static_cast<std::size_t>(row) * 4 + static_cast<std::size_t>(col)];
     }
   }
   return m;
@@ -33,7 +33,7 @@ inline glm::mat3 rows3(const std::array<float, 9>& r) {
   glm::mat3 m(0.0f);
   for (int row = 0; row < 3; ++row) {
     for (int col = 0; col < 3; ++col) {
-      m[col][row] = r[static_cast<std::size_t>(3 * row + col)];
+      m[col][row] = r[static_cast<std::size_t>(row) * 3 + static_cast<std::size_t>(col)];
     }
   }
   return m;

@@ -5,6 +5,7 @@
 
 #include "cpu_reference.hpp"
 #include "gl_test_environment.hpp"
+#include "row_major_index.hpp"
 
 #include "image/png_file.hpp"
 #include "render/offscreen_render.hpp"
@@ -31,6 +32,7 @@ namespace fs = std::filesystem;
 
 constexpr int kWidth = 200;
 constexpr int kHeight = 150;
+constexpr std::size_t kPixelCount = static_cast<std::size_t>(kWidth) * kHeight;
 constexpr int kTolerance = 3;   // per channel, out of 255
 constexpr int kEdgeMargin = 2;  // pixels kept away from silhouettes and face edges
 
@@ -199,7 +201,7 @@ Comparison compare(const RgbaImage& gpu, const ReferenceImage& cpu, const std::v
   Comparison c;
   for (int y = 0; y < cpu.height; ++y) {
     for (int x = 0; x < cpu.width; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y * cpu.width + x);
+      const std::size_t i = rowMajorIndex(x, y, cpu.width);
       if (!mask[i]) {
         continue;
       }
@@ -230,14 +232,14 @@ fs::path writeDifferenceImage(const std::string& name, const RgbaImage& gpu, con
   RgbaImage out;
   out.width = cpu.width * 3;
   out.height = cpu.height;
-  out.pixels.assign(static_cast<std::size_t>(out.width * out.height * 4), 255);
+  out.pixels.assign(static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height) * 4, 255);
   for (int y = 0; y < cpu.height; ++y) {
     for (int x = 0; x < cpu.width; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y * cpu.width + x);
+      const std::size_t i = rowMajorIndex(x, y, cpu.width);
       for (int ch = 0; ch < 3; ++ch) {
         const int g = gpu.pixels[i * 4 + ch], r = cpu.rgba[i * 4 + ch];
         const auto at = [&](int panel) {
-          return static_cast<std::size_t>((y * out.width + panel * cpu.width + x) * 4 + ch);
+          return rowMajorIndex(panel * cpu.width + x, y, out.width) * 4 + static_cast<std::size_t>(ch);
         };
         out.pixels[at(0)] = static_cast<std::uint8_t>(g);
         out.pixels[at(1)] = static_cast<std::uint8_t>(r);
@@ -268,7 +270,7 @@ Rendered renderBoth(SceneRenderer& renderer, const Scene& scene) {
   EXPECT_TRUE(gpu) << error;
   EXPECT_TRUE(report.problems.empty());
   Rendered r;
-  r.gpu = gpu.value_or(RgbaImage{kWidth, kHeight, std::vector<std::uint8_t>(kWidth * kHeight * 4, 0)});
+  r.gpu = gpu.value_or(RgbaImage{kWidth, kHeight, std::vector<std::uint8_t>(kPixelCount * 4, 0)});
   r.cpu =
       renderReference(scene, scene.camera, meshesOf(scene, meshes.tessellation()), flatFacesOf(scene), kWidth, kHeight);
   r.mask = interiorMask(r.cpu, kEdgeMargin);
@@ -293,7 +295,7 @@ TEST_P(Agreement, GpuMatchesCoreWithin3Of255) {
   const Rendered r = renderBoth(*renderer, c.scene);
   EXPECT_EQ(glDebugErrors(), errorsBefore);
   // The comparison must look at the object, not only at the background.
-  EXPECT_GT(r.comparison.covered, static_cast<std::size_t>(kWidth * kHeight / 50)) << "object barely visible";
+  EXPECT_GT(r.comparison.covered, kPixelCount / 50) << "object barely visible";
   if (r.comparison.worst > kTolerance) {
     const fs::path file = writeDifferenceImage(c.name, r.gpu, r.cpu, r.mask);
     ADD_FAILURE() << c.name << ": " << r.comparison.failing << " of " << r.comparison.compared
@@ -408,7 +410,7 @@ TEST(VertexShading, EqualsFragmentShadingAtVerticesAndDiffersInsideTriangles) {
     const int x = static_cast<int>(w.x), y = static_cast<int>(w.y);
     // The pixel whose centre is nearest the vertex: both shadings evaluate the
     // equation almost exactly there.
-    const std::size_t at = static_cast<std::size_t>((y * kWidth + x) * 4);
+    const std::size_t at = rowMajorIndex(x, y, kWidth) * 4;
     for (int ch = 0; ch < 3; ++ch) {
       EXPECT_NEAR(f->pixels[at + ch], v->pixels[at + ch], 6) << "vertex " << i << " at (" << x << ", " << y << ")";
     }

@@ -1,4 +1,5 @@
 #include "cpu_reference.hpp"
+#include "row_major_index.hpp"
 
 #include "lightlab/raycast.hpp"
 #include "lightlab/shading.hpp"
@@ -20,7 +21,7 @@ class ScreenBins {
  public:
   static constexpr int kCell = 8;
   ScreenBins(int width, int height) : m_cols((width + kCell - 1) / kCell), m_rows((height + kCell - 1) / kCell) {
-    m_cells.resize(static_cast<std::size_t>(m_cols * m_rows));
+    m_cells.resize(static_cast<std::size_t>(m_cols) * static_cast<std::size_t>(m_rows));
   }
   void add(std::uint32_t triangle, glm::vec2 lo, glm::vec2 hi) {
     const int x0 = std::clamp(static_cast<int>(std::floor(lo.x)) / kCell - 1, 0, m_cols - 1);
@@ -29,12 +30,12 @@ class ScreenBins {
     const int y1 = std::clamp(static_cast<int>(std::floor(hi.y)) / kCell + 1, 0, m_rows - 1);
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
-        m_cells[static_cast<std::size_t>(y * m_cols + x)].push_back(triangle);
+        m_cells[rowMajorIndex(x, y, m_cols)].push_back(triangle);
       }
     }
   }
   const std::vector<std::uint32_t>& at(int px, int py) const {
-    return m_cells[static_cast<std::size_t>((py / kCell) * m_cols + px / kCell)];
+    return m_cells[rowMajorIndex(px / kCell, py / kCell, m_cols)];
   }
 
  private:
@@ -92,8 +93,9 @@ ReferenceImage renderReference(const Scene& scene, const Camera& camera, const s
   ReferenceImage image;
   image.width = width;
   image.height = height;
-  image.rgba.assign(static_cast<std::size_t>(width * height * 4), 255);
-  image.faceId.assign(static_cast<std::size_t>(width * height), -1);
+  const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  image.rgba.assign(pixels * 4, 255);
+  image.faceId.assign(pixels, -1);
   for (int py = 0; py < height; ++py) {
     for (int px = 0; px < width; ++px) {
       const Ray ray = rayThroughPixel(camera, viewport, {static_cast<float>(px) + 0.5f, static_cast<float>(py) + 0.5f});
@@ -112,7 +114,7 @@ ReferenceImage renderReference(const Scene& scene, const Camera& camera, const s
           best = *hit;
         }
       }
-      const std::size_t pixel = static_cast<std::size_t>(py * width + px);
+      const std::size_t pixel = rowMajorIndex(px, py, width);
       glm::vec3 colour = scene.background;
       if (bestObject >= 0) {
         const PreparedObject& o = objects[static_cast<std::size_t>(bestObject)];
@@ -143,7 +145,7 @@ std::vector<bool> interiorMask(const ReferenceImage& image, int margin) {
   std::vector<bool> mask(image.faceId.size(), false);
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
-      const std::int32_t id = image.faceId[static_cast<std::size_t>(y * image.width + x)];
+      const std::int32_t id = image.faceId[rowMajorIndex(x, y, image.width)];
       bool interior = true;
       for (int dy = -margin; dy <= margin && interior; ++dy) {
         for (int dx = -margin; dx <= margin && interior; ++dx) {
@@ -151,10 +153,10 @@ std::vector<bool> interiorMask(const ReferenceImage& image, int margin) {
           if (nx < 0 || ny < 0 || nx >= image.width || ny >= image.height) {
             continue;
           }
-          interior = image.faceId[static_cast<std::size_t>(ny * image.width + nx)] == id;
+          interior = image.faceId[rowMajorIndex(nx, ny, image.width)] == id;
         }
       }
-      mask[static_cast<std::size_t>(y * image.width + x)] = interior;
+      mask[rowMajorIndex(x, y, image.width)] = interior;
     }
   }
   return mask;

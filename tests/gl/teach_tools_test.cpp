@@ -5,6 +5,7 @@
 // claim. Each check also runs a case where it must fail, so none is vacuous.
 
 #include "gl_test_environment.hpp"
+#include "row_major_index.hpp"
 
 #include "gl/framebuffer.hpp"
 #include "render/comparison_renderer.hpp"
@@ -68,7 +69,7 @@ RgbaImage render(const Scene& scene, MeshLibrary& meshes, const RenderOptions& o
 }
 
 int channelAt(const RgbaImage& image, int x, int y, int c) {
-  return image.pixels[static_cast<std::size_t>((y * image.width + x) * 4 + c)];
+  return image.pixels[rowMajorIndex(x, y, image.width) * 4 + static_cast<std::size_t>(c)];
 }
 
 // ---- The probe's read-out equals the pixel ----------------------------
@@ -138,7 +139,8 @@ ProbeComparison compareProbes(const Scene& rendered, const Scene& probed, const 
   ProbeComparison result;
   for (int y = 3; y < kHeight; y += 6) {
     for (int x = 3; x < kWidth; x += 6) {
-      const auto anchor = pickSurface(probed, meshes, ".", camera, viewport, {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f});
+      const auto anchor = pickSurface(probed, meshes, ".", camera, viewport,
+                                      {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f});
       if (!anchor) {
         continue;
       }
@@ -421,7 +423,7 @@ TEST(ComparisonViews, SplitShowsEachSceneOnItsSide) {
   std::size_t wrongSide = 0;
   for (int y = 0; y < kHeight; ++y) {
     for (int x = 0; x < kWidth; ++x) {
-      const std::size_t i = static_cast<std::size_t>((y * kWidth + x) * 4);
+      const std::size_t i = rowMajorIndex(x, y, kWidth) * 4;
       const RgbaImage& expected = x < split ? left : right;
       for (std::size_t c = 0; c < 3; ++c) {
         wrongSide += pixels[i + c] != expected.pixels[i + c] ? 1 : 0;
@@ -453,7 +455,7 @@ TEST(ComparisonViews, DifferenceViewMeasuresTheLargestDifference) {
   // The heat map: black where equal (background), bright at the maximum.
   const std::vector<std::uint8_t> heat = target.readRgba();
   EXPECT_EQ(heat[0] + heat[1] + heat[2], 0);
-  const std::size_t at = static_cast<std::size_t>((expected.y * kWidth + expected.x) * 4);
+  const std::size_t at = rowMajorIndex(expected.x, expected.y, kWidth) * 4;
   EXPECT_GT(heat[at] + heat[at + 1] + heat[at + 2], 150);
 
   difference->draw(*sharedRenderer(), phong, phong, phong.camera, meshes, ".", {kWidth, kHeight}, {}, 1.0f);

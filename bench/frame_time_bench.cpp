@@ -131,9 +131,9 @@ int main(int argc, char** argv) {
        << ",\n  \"width\": 1280,\n  \"height\": 720,\n  \"results\": [\n";
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& r = rows[i];
-    json << "    {\"geometry\": \"" << r.geometry << "\", \"lights\": " << r.lights
-         << ", \"lighting_ms\": " << r.lightingMs << ", \"passthrough_ms\": " << r.passThroughMs
-         << ", \"ratio\": " << r.lightingMs / r.passThroughMs << "}" << (i + 1 < rows.size() ? "," : "") << "\n";
+    json << R"(    {"geometry": ")" << r.geometry << R"(", "lights": )" << r.lights << R"(, "lighting_ms": )"
+         << r.lightingMs << R"(, "passthrough_ms": )" << r.passThroughMs << R"(, "ratio": )"
+         << r.lightingMs / r.passThroughMs << "}" << (i + 1 < rows.size() ? "," : "") << "\n";
   }
   json << "  ]\n}\n";
   std::cout << "\nwritten " << jsonPath << "\n";

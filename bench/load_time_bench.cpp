@@ -161,8 +161,8 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < timings.size(); ++i) {
     const Timing& t = timings[i];
     std::printf("%-28s %10zu %10.2f %16.2f\n", t.name.c_str(), t.triangles, t.loadMs, t.firstFrameMs);
-    json << "    {\"file\": \"" << t.name << "\", \"triangles\": " << t.triangles << ", \"load_ms\": " << t.loadMs
-         << ", \"first_frame_ms\": " << t.firstFrameMs << "}" << (i + 1 < timings.size() ? "," : "") << "\n";
+    json << R"(    {"file": ")" << t.name << R"(", "triangles": )" << t.triangles << R"(, "load_ms": )" << t.loadMs
+         << R"(, "first_frame_ms": )" << t.firstFrameMs << "}" << (i + 1 < timings.size() ? "," : "") << "\n";
   }
   json << "  ]\n}\n";
   fs::remove_all(folder);

@@ -258,7 +258,7 @@ class Extractor {
       return e;
     }
     std::map<int, std::size_t> meshSlot;  // file mesh index -> out.meshes index (or npos: nothing to draw)
-    constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+    constexpr auto kNone = static_cast<std::size_t>(-1);
     for (GltfInstance& instance : instances) {
       const int fileMesh = static_cast<int>(instance.mesh);
       auto [it, inserted] = meshSlot.try_emplace(fileMesh, kNone);
@@ -293,7 +293,7 @@ class Extractor {
                           " primitive(s) of points or lines were skipped (only triangles are drawn)");
     }
     if (!m_model.animations.empty() || !m_model.skins.empty() || m_morphTargets) {
-      m_notices.push_back("animations, skins and morph targets are not applied (the rest pose is drawn)");
+      m_notices.emplace_back("animations, skins and morph targets are not applied (the rest pose is drawn)");
     }
     return material(out);
   }
@@ -311,12 +311,12 @@ class Extractor {
         }
         m_drawAllMeshes = true;
         sceneIndex = -1;
-        m_notices.push_back("the file has no scenes and no nodes; each mesh is drawn once, untransformed");
+        m_notices.emplace_back("the file has no scenes and no nodes; each mesh is drawn once, untransformed");
         return {};
       }
       std::vector<bool> isChild(m_model.nodes.size(), false);
-      for (std::size_t n = 0; n < m_model.nodes.size(); ++n) {
-        for (int c : m_model.nodes[n].children) {
+      for (const auto& node : m_model.nodes) {
+        for (int c : node.children) {
           if (c >= 0 && static_cast<std::size_t>(c) < isChild.size()) {
             isChild[static_cast<std::size_t>(c)] = true;
           }
@@ -328,7 +328,7 @@ class Extractor {
         }
       }
       sceneIndex = -1;
-      m_notices.push_back("the file declares no scene; all root nodes are drawn");
+      m_notices.emplace_back("the file declares no scene; all root nodes are drawn");
       return {};
     }
     int s = m_model.defaultScene;
@@ -683,7 +683,7 @@ GltfLoadResult loadFromBytes(std::span<const std::uint8_t> bytes, const std::str
   }
   if (json.size() >= 3 && json.substr(0, 3) == "\xEF\xBB\xBF") {
     json.remove_prefix(3);
-    result.notices.push_back("the JSON starts with a UTF-8 byte order mark, which glTF forbids (ignored)");
+    result.notices.emplace_back("the JSON starts with a UTF-8 byte order mark, which glTF forbids (ignored)");
   }
 
   PreflightInput pre;

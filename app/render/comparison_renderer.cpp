@@ -101,7 +101,7 @@ RenderReport DifferenceRenderer::draw(SceneRenderer& renderer, const Scene& a, c
   }
   RenderReport report;
   if (!d.a.valid() || !d.b.valid()) {
-    report.problems.push_back("the difference view cannot create its offscreen images");
+    report.problems.emplace_back("the difference view cannot create its offscreen images");
     return report;
   }
   d.a.bind();

@@ -68,7 +68,7 @@ struct SceneRenderer::Impl {
     if (!p.valid() && termError.empty()) {
       std::vector<std::string> defines{"LIGHTLAB_TERM_MASK"};
       if (shading == ShadingMode::Vertex) {
-        defines.push_back("LIGHTLAB_PER_VERTEX");
+        defines.emplace_back("LIGHTLAB_PER_VERTEX");
       }
       p = gl::Program::build(shaders, {vertexFile, fragmentFile, defines}, &termError);
     }

@@ -84,7 +84,7 @@ void legendEntry(ImU32 colour, const char* text) {
 // same exponent and with the matched one, the half-intensity width.
 void anglePlot(float alpha, bool examples, bool zoom) {
   const double phi0 = alpha > 0.0f ? glm::degrees(phongHalfIntensityAngle(alpha)) : 90.0;
-  const float matched = static_cast<float>(matchedBlinnPhongExponent(alpha));
+  const auto matched = static_cast<float>(matchedBlinnPhongExponent(alpha));
   float maxDeg = 90.0f;
   if (zoom) {
     maxDeg = std::clamp(static_cast<float>(phi0) * 4.0f, 2.0f, 90.0f);
@@ -127,7 +127,7 @@ void anglePlot(float alpha, bool examples, bool zoom) {
   curve(draw, plot, blinnAt, matched, kMatchedColour, 4.0f);
   curve(draw, plot, phongAt, alpha, kPhongColour, 2.0f);
   // Half-intensity: where Phong (and the matched Blinn-Phong) fall to 1/2.
-  const float half = static_cast<float>(phi0);
+  const auto half = static_cast<float>(phi0);
   if (half <= maxDeg) {
     draw->AddLine(plot.at(half, 0.0f), plot.at(half, 0.5f), IM_COL32(255, 90, 90, 255), 2.0f);
     draw->AddCircleFilled(plot.at(half, 0.5f), 4.0f, IM_COL32(255, 90, 90, 255));

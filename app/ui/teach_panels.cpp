@@ -295,7 +295,7 @@ void viewLabels(const Scene& scene, const UiState& ui, TeachState& teach, const 
         text(ImVec2(tip.x - size * 0.2f, tip.y - size * 0.5f), a.colour, name, false);
       }
     }
-    const std::size_t li = static_cast<std::size_t>(teach.probeLight);
+    const auto li = static_cast<std::size_t>(teach.probeLight);
     if (li < r.lights.size()) {
       const LightContribution& c = r.lights[li].c;
       char angles[96];

@@ -4,11 +4,9 @@
 
 #include <glm/vec2.hpp>
 
-namespace lightlab {
-
 /// Mouse camera moves on a core Camera, as the viewer's 3D view applies
 /// them. Pure functions: no window, no GL.
-namespace camera_control {
+namespace lightlab::camera_control {
 
 /// Turns the eye about the target: `deltaPixels` of mouse motion; a drag
 /// across the view's height turns by about 180°. The eye keeps its
@@ -23,5 +21,4 @@ Camera pan(const Camera& camera, glm::vec2 deltaPixels, const Viewport& viewport
 /// wheel step; never onto the target.
 Camera zoom(const Camera& camera, float wheelSteps);
 
-}  // namespace camera_control
-}  // namespace lightlab
+}  // namespace lightlab::camera_control

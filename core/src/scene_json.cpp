@@ -169,7 +169,7 @@ class SceneReader {
     }
     // A finite double may still overflow the float the scene stores (1e39):
     // that would put an infinity into the scene, which files must not do.
-    const float f = static_cast<float>(v);
+    const auto f = static_cast<float>(v);
     if (!std::isfinite(f)) {
       error(path, "expected a number that fits a 32-bit float (magnitude below 3.4e38), got " + formatNumber(v));
       return false;
@@ -339,7 +339,7 @@ class SceneReader {
     if (const json* v = find(j, "direction")) {
       if (point) {
         error(join(path, "direction"),
-              "a point light has no direction (expected \"position\", or \"type\": \"directional\")");
+              R"(a point light has no direction (expected "position", or "type": "directional"))");
       } else {
         readNonZeroVec3(*v, join(path, "direction"), light.direction, "towards the light");
       }
@@ -404,7 +404,7 @@ class SceneReader {
       }
       const json* g = find(j, "gltf");
       if (!g) {
-        error(path, "expected {\"gltf\": \"path/to/model.gltf\"}");
+        error(path, R"(expected {"gltf": "path/to/model.gltf"})");
         return;
       }
       std::string file;
@@ -418,8 +418,7 @@ class SceneReader {
       return;
     }
     if (!j.is_string()) {
-      error(path,
-            std::string("expected \"cube\", \"sphere\", \"torus\", \"plane\" or {\"gltf\": path}, got ") + typeName(j));
+      error(path, std::string(R"(expected "cube", "sphere", "torus", "plane" or {"gltf": path}, got )") + typeName(j));
       return;
     }
     BuiltinMesh kind = BuiltinMesh::Cube;
@@ -442,7 +441,7 @@ class SceneReader {
       const std::string p = index(path, i);
       const json& op = j[i];
       if (!op.is_object() || op.size() != 1) {
-        error(p, "expected an object with exactly one of \"translate\", \"rotate\", \"scale\"");
+        error(p, R"(expected an object with exactly one of "translate", "rotate", "scale")");
         continue;
       }
       // Not `const auto& [key, value] = *op.items().begin()`: nlohmann's

@@ -190,8 +190,8 @@ TEST(GltfHostile, UrisThatLeaveTheModelsFolderAreRefusedUnread) {
       {"/etc/passwd", "absolute path"},
       {"file:///etc/passwd", "scheme"},
       {"http://example.com/model.bin", "scheme"},
-      {"C:\\Windows\\win.ini", "scheme or drive"},
-      {"sub\\..\\..\\outside.bin", "backslash"},
+      {R"(C:\Windows\win.ini)", "scheme or drive"},
+      {R"(sub\..\..\outside.bin)", "backslash"},
   };
   for (const auto& [uri, why] : cases) {
     TriangleModel m = triangleModel();

@@ -146,7 +146,7 @@ std::vector<std::uint8_t> makeGlb(const std::string& json, const std::vector<std
   std::vector<std::uint8_t> b = bin;
   while (b.size() % 4 != 0)
     b.push_back(0);
-  const std::uint32_t total = static_cast<std::uint32_t>(12 + 8 + j.size() + (b.empty() ? 0 : 8 + b.size()));
+  const auto total = static_cast<std::uint32_t>(12 + 8 + j.size() + (b.empty() ? 0 : 8 + b.size()));
   std::vector<std::uint8_t> out{'g', 'l', 'T', 'F'};
   u32(out, 2);
   u32(out, total);

@@ -91,7 +91,7 @@ TEST(ExponentMatch, FlatLobeMatchesFlatLobe) {
 // coplanar case of the slides).
 TEST(ExponentMatch, ShadeGivesHalfIntensityForBothModels) {
   for (const double e : {1.0, 8.0, 32.0, 128.0}) {
-    const float phi0 = static_cast<float>(phongHalfIntensityAngle(e));
+    const auto phi0 = static_cast<float>(phongHalfIntensityAngle(e));
     Material phongMat;
     phongMat.shininess = static_cast<float>(e);
     Material blinnMat;

@@ -40,7 +40,7 @@ long residentBytes() {
 // The scene of frame `i`: every control a user can move, moved.
 Scene sceneForFrame(int i) {
   Scene s = defaultScene();
-  const float t = static_cast<float>(i);
+  const auto t = static_cast<float>(i);
   const BuiltinMesh meshes[] = {BuiltinMesh::Sphere, BuiltinMesh::Cube, BuiltinMesh::Torus, BuiltinMesh::Plane};
   s.objects[0].mesh = meshes[(i / 7) % 4];
   s.objects[0].material.shininess = std::fmod(t * 3.7f, 2000.0f);

@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 
 fs::path defaultScreenshotFolder() {
   if (const char* home = std::getenv("HOME"); home && *home) {
-    const fs::path pictures = fs::path(home) / "Pictures" / "LightLab";
+    fs::path pictures = fs::path(home) / "Pictures" / "LightLab";
     std::error_code ec;
     if (fs::is_directory(pictures, ec) || fs::create_directories(pictures, ec)) {
       return pictures;

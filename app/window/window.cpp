@@ -168,10 +168,7 @@ struct Window::Impl {
     if (!d.callbacks.onDrop) {
       return;
     }
-    std::vector<std::string> list;
-    for (int i = 0; i < count; ++i) {
-      list.emplace_back(paths[i]);
-    }
+    const std::vector<std::string> list(paths, paths + count);
     d.callbacks.onDrop(list);
   }
   static void onContentScale(GLFWwindow* w, float x, float) {

@@ -448,7 +448,7 @@ class SceneReader {
       // iteration_proxy_value::operator* returns a reference to the iterator
       // itself, a temporary that dies at the end of that line.
       const auto first = op.begin();
-      const std::string key = first.key();
+      const std::string& key = first.key();  // the key lives in `op`
       const json& value = first.value();
       const std::string vp = join(p, key);
       if (key == "translate") {

@@ -31,7 +31,7 @@ TempDir::~TempDir() {
 }
 
 fs::path TempDir::write(const std::string& name, const std::string& contents) const {
-  const fs::path p = m_path / name;
+  fs::path p = m_path / name;
   fs::create_directories(p.parent_path());
   std::ofstream(p, std::ios::binary) << contents;
   return p;

@@ -250,7 +250,7 @@ fs::path writeDifferenceImage(const std::string& name, const RgbaImage& gpu, con
   }
   const fs::path folder = fs::current_path() / "agreement-failures";
   fs::create_directories(folder);
-  const fs::path file = folder / (name + ".png");
+  fs::path file = folder / (name + ".png");
   (void)writePngAtomically(file, out, "{}");
   return file;
 }
@@ -326,7 +326,7 @@ struct BrokenVariant {
 // failing the test if the text to replace is not there (so a renamed
 // variable cannot make the check pass vacuously).
 fs::path writeBrokenShaders(const BrokenVariant& v) {
-  const fs::path folder = fs::temp_directory_path() / ("lightlab-broken-" + v.name + "-" + std::to_string(::getpid()));
+  fs::path folder = fs::temp_directory_path() / ("lightlab-broken-" + v.name + "-" + std::to_string(::getpid()));
   fs::create_directories(folder);
   const ShaderFileSource shipped;
   for (const char* name : {"lighting.glsl", "phong.vert", "phong.frag", "flat_color.vert", "flat_color.frag"}) {

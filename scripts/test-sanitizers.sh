@@ -15,7 +15,10 @@ cmake --build build-asan -j"$(nproc)"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-ctest --test-dir build-asan --output-on-failure --no-tests=error -j"$(nproc)" -LE e2e "$@"
+# The soak test measures RSS, which ASan's quarantine of freed memory makes
+# meaningless; under the sanitizers LeakSanitizer checks leaks instead, and the
+# soak runs in the plain build (scripts/test.sh).
+ctest --test-dir build-asan --output-on-failure --no-tests=error -j"$(nproc)" -LE "e2e|soak" "$@"
 # The viewer under Xvfb: glfwTerminate closes the X display and Mesa unloads
 # its GLX driver before LeakSanitizer runs, so the driver's own exit-time
 # allocations have no symbols left to suppress them by. Leak checking is off

@@ -61,10 +61,8 @@ std::optional<NormalTransform> normalTransformFor(NormalTransformMode mode, cons
         return NormalTransform{n->m, glm::vec3(0.0f)};
       }
       return std::nullopt;
-    case NormalTransformMode::ModelMatrix:
-      return NormalTransform{glm::mat3(model), glm::vec3(0.0f)};
-    case NormalTransformMode::ModelMatrixW1:
-      return NormalTransform{glm::mat3(model), glm::vec3(model[3])};
+    case NormalTransformMode::ModelMatrix: return NormalTransform{glm::mat3(model), glm::vec3(0.0f)};
+    case NormalTransformMode::ModelMatrixW1: return NormalTransform{glm::mat3(model), glm::vec3(model[3])};
   }
   return std::nullopt;
 }

@@ -83,7 +83,8 @@ if [[ -s "$work/tidy-failed" ]]; then
     grep -v -E '^[0-9]+ warnings? (and [0-9]+ errors? )?generated\.$' "$work/tidy.$(echo "$file" | tr / _).log" || true
   done < <(sort "$work/tidy-failed")
 fi
-tidy_findings="$(cat "$work"/tidy.*.log 2>/dev/null | grep -E '^[^ ].*:[0-9]+:[0-9]+: (warning|error): ' | sort -u | wc -l)"
+# grep finds nothing on a clean run; that must not end the script (pipefail).
+tidy_findings="$(cat "$work"/tidy.*.log 2>/dev/null | { grep -E '^[^ ].*:[0-9]+:[0-9]+: (warning|error): ' || true; } | sort -u | wc -l)"
 
 # ---- summary --------------------------------------------------------------
 echo

@@ -57,7 +57,7 @@ class RenderCli : public ::testing::Test {
   void TearDown() override { fs::remove_all(m_dir); }
 
   fs::path write(const std::string& name, const std::string& text) {
-    const fs::path p = m_dir / name;
+    fs::path p = m_dir / name;
     std::ofstream(p) << text;
     return p;
   }
@@ -268,7 +268,7 @@ TEST_F(RenderCli, SlideSceneShowsTheRedCubeOfTheSlides) {
   const PngReadResult png = readPng(out);
   ASSERT_TRUE(png.image);
   // The centre of the image shows the cube: pure red shades (k_d = k_a = red), no green or blue.
-  const std::size_t centre = static_cast<std::size_t>((150 * 400 + 200) * 4);
+  const auto centre = static_cast<std::size_t>((150 * 400 + 200) * 4);
   EXPECT_GT(png.image->pixels[centre], 50);
   EXPECT_EQ(png.image->pixels[centre + 1], 0);
   EXPECT_EQ(png.image->pixels[centre + 2], 0);

@@ -46,6 +46,13 @@ namespace {
 // whole would only waste memory.
 constexpr std::size_t kMaxSceneFileBytes = 64u << 20;
 
+// JSON text of a value for a message. Strings from --set overrides are not
+// checked for UTF-8 by the parser; dump() would throw on them, so invalid
+// bytes are replaced instead.
+std::string dumpValue(const json& j) {
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
 const char* typeName(const json& j) {
   switch (j.type()) {
     case json::value_t::null: return "null";
@@ -91,7 +98,7 @@ class SceneReader {
     }
     if (const json* v = find(root, "version")) {
       if (!v->is_number_integer() || v->get<long long>() != kSceneVersion) {
-        error("version", "expected 1 (the only version of the contract), got " + v->dump());
+        error("version", "expected 1 (the only version of the contract), got " + dumpValue(*v));
       }
     }
     if (const json* v = find(root, "background")) {
@@ -154,7 +161,7 @@ class SceneReader {
     }
     const double v = j.get<double>();
     if (!std::isfinite(v)) {
-      error(path, "expected a finite number, got " + j.dump());
+      error(path, "expected a finite number, got " + dumpValue(j));
       return false;
     }
     const bool belowMin = range.minExclusive ? !(v > range.min) : v < range.min;
@@ -820,7 +827,7 @@ std::string sceneToJson(const Scene& scene) {
     objects.push_back(std::move(jo));
   }
   root["objects"] = std::move(objects);
-  return root.dump(2) + "\n";
+  return root.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace lightlab

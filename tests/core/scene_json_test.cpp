@@ -514,6 +514,18 @@ TEST(SceneJsonRoundTrip, LightSwitchedBetweenTypesKeepsItsMeaning) {
   EXPECT_FALSE(turned == directional);
 }
 
+// Found by the scene fuzzer: an override's bytes are not UTF-8-checked by the
+// JSON parser, and turning them into messages or files must not throw.
+TEST(SceneOverride, InvalidUtf8ValueGivesErrorsNotExceptions) {
+  const SceneParseResult version = parseScene("{}", "x", {SceneOverride{"version", "\x8f"}});
+  EXPECT_FALSE(version.ok());
+  ASSERT_FALSE(version.errors.empty());
+  EXPECT_EQ(version.errors[0].keyPath, "version");
+  const SceneParseResult path = parseScene("{}", "x", {SceneOverride{"objects[0].mesh.gltf", "model\xff.glb"}});
+  ASSERT_TRUE(path.ok()) << path.describe();
+  EXPECT_NO_THROW((void)sceneToJson(*path.scene));
+}
+
 // Shortest round-tripping decimals: 0.1f is written as 0.1, not as the
 // double nearest to it (0.10000000149011612).
 TEST(SceneJsonRoundTrip, WritesShortestDecimals) {

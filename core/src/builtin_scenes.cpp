@@ -1,5 +1,7 @@
 #include "lightlab/builtin_scenes.hpp"
 
+#include <utility>
+
 #include "lightlab/exponent_match.hpp"
 
 namespace lightlab {
@@ -29,38 +31,33 @@ Light whiteLight(LightType type) {
   return l;
 }
 
-Scene slidesTranslatedRotatedCube() {
+// Both slide examples: perspective 30°, near 1, far 100, looking at the
+// origin; per-vertex shading; one white light; the red cube placed by
+// `transforms`. Only the eye, the light's kind and the transforms differ.
+Scene slidesCubeScene(glm::vec3 eye, LightType light, TransformStack transforms) {
   Scene s;
-  s.camera.eye = {-7.0f, 2.5f, 6.0f};
+  s.camera.eye = eye;
   s.camera.target = {0.0f, 0.0f, 0.0f};
   s.camera.fovyDeg = 30.0f;
   s.camera.nearPlane = 1.0f;
   s.camera.farPlane = 100.0f;
   s.lighting.shading = ShadingMode::Vertex;
-  s.lights = {whiteLight(LightType::Directional)};
+  s.lights = {whiteLight(light)};
   SceneObject cube;
   cube.mesh = BuiltinMesh::Cube;
-  cube.transforms = {Translate{{0.0f, 1.0f, 0.0f}}, Rotate{90.0f, {0.0f, 0.0f, 1.0f}}};
+  cube.transforms = std::move(transforms);
   cube.material = slidesRedCube();
   s.objects = {cube};
   return s;
 }
 
+Scene slidesTranslatedRotatedCube() {
+  return slidesCubeScene({-7.0f, 2.5f, 6.0f}, LightType::Directional,
+                         {Translate{{0.0f, 1.0f, 0.0f}}, Rotate{90.0f, {0.0f, 0.0f, 1.0f}}});
+}
+
 Scene slidesPointLightedCube() {
-  Scene s;
-  s.camera.eye = {6.0f, 6.0f, 14.0f};
-  s.camera.target = {0.0f, 0.0f, 0.0f};
-  s.camera.fovyDeg = 30.0f;
-  s.camera.nearPlane = 1.0f;
-  s.camera.farPlane = 100.0f;
-  s.lighting.shading = ShadingMode::Vertex;
-  s.lights = {whiteLight(LightType::Point)};
-  SceneObject cube;
-  cube.mesh = BuiltinMesh::Cube;
-  cube.transforms = {Rotate{90.0f, {0.0f, 1.0f, 0.0f}}};
-  cube.material = slidesRedCube();
-  s.objects = {cube};
-  return s;
+  return slidesCubeScene({6.0f, 6.0f, 14.0f}, LightType::Point, {Rotate{90.0f, {0.0f, 1.0f, 0.0f}}});
 }
 
 Scene phongSphere() {

@@ -16,9 +16,37 @@ namespace {
 using json = nlohmann::json;
 namespace fs = std::filesystem;
 
-struct TooDeep : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+// The byte offset where `text` nests arrays and objects deeper than
+// `maxDepth`, or nullopt. A linear scan that skips strings: nlohmann's
+// callback parser could check depth too, but its end_object scans the
+// parent for discarded values, which is quadratic in an array of objects
+// (100 000 nodes took seconds, and minutes under the sanitizers).
+std::optional<std::size_t> tooDeepAt(std::string_view text, int maxDepth) {
+  int depth = 0;
+  bool inString = false;
+  bool escaped = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      if (escaped) {
+        escaped = false;
+      } else if (c == '\\') {
+        escaped = true;
+      } else if (c == '"') {
+        inString = false;
+      }
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > maxDepth) {
+        return i;
+      }
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return std::nullopt;
+}
 
 std::string at(const char* collection, std::size_t i) {
   return std::string(collection) + "[" + std::to_string(i) + "]";
@@ -345,18 +373,13 @@ struct Checker {
 PreflightResult preflightGltfJson(const PreflightInput& input) {
   PreflightResult result;
   json root;
-  try {
-    const int maxDepth = input.maxJsonDepth;
-    const json::parser_callback_t limitDepth = [maxDepth](int depth, json::parse_event_t, json&) {
-      if (depth > maxDepth) {
-        throw TooDeep("JSON: nested deeper than " + std::to_string(maxDepth) + " levels");
-      }
-      return true;
-    };
-    root = json::parse(input.json.begin(), input.json.end(), limitDepth);
-  } catch (const TooDeep& e) {
-    result.error = e.what();
+  if (const auto offset = tooDeepAt(input.json, input.maxJsonDepth)) {
+    result.error = "JSON: nested deeper than " + std::to_string(input.maxJsonDepth) + " levels (at byte " +
+                   std::to_string(*offset) + ")";
     return result;
+  }
+  try {
+    root = json::parse(input.json.begin(), input.json.end());
   } catch (const json::exception& e) {
     // nlohmann's message carries the byte position ("at line 3, column 7").
     std::string what = e.what();

@@ -58,6 +58,11 @@ TEST(GltfHostile, DeeplyNestedJsonIsRefusedBeforeTinygltfRecursesOnIt) {
   std::string text = doc.dump();
   text.insert(text.size() - 1, R"(, "extras": )" + deep);
   EXPECT_TRUE(failsWith(loadGltf(dir.write("deep.gltf", text)), "nested deeper"));
+  // Brackets inside strings (with escaped quotes) are text, not nesting.
+  json shallow = triangleModel().doc;
+  shallow["asset"]["extras"] = {{"note", "\"" + std::string(200, '[') + "\\"}};
+  const GltfLoadResult r = loadGltf(dir.write("shallow.gltf", shallow.dump()));
+  EXPECT_TRUE(r.ok()) << r.error;
 }
 
 TEST(GltfHostile, EveryTruncationOfAGlbIsAnError) {

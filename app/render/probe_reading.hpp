@@ -21,9 +21,12 @@ namespace lightlab {
 struct SurfaceAnchor {
   std::size_t object = 0;
   std::size_t part = 0;
-  std::string partKey;  ///< the mesh the triangle belongs to (retessellating drops the anchor)
+  std::string partKey;  ///< the mesh the triangle belongs to
   std::uint32_t triangle = 0;
   glm::vec3 barycentric{1.0f / 3.0f};
+  /// The point in the part's object space: where followSurface() looks for
+  /// it again when the mesh under it is retessellated or replaced.
+  glm::vec3 partPosition{0.0f};
   friend bool operator==(const SurfaceAnchor&, const SurfaceAnchor&) = default;
 };
 
@@ -72,5 +75,8 @@ struct ProbeArrow {
   unsigned int colour = 0;  ///< RGBA, 0xAABBGGRR as ImGui's IM_COL32
 };
 std::vector<ProbeArrow> probeArrows(const ProbeReading& reading, std::size_t light, float length);
+/// How long the arrows are drawn: a fixed share of the view's height at the
+/// probed point, so they read the same at any zoom. `fovyDeg` of the camera.
+float probeArrowLength(const ProbeReading& reading, float fovyDeg);
 
 }  // namespace lightlab

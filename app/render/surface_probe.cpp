@@ -3,8 +3,10 @@
 #include "lightlab/raycast.hpp"
 
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace lightlab {
 
@@ -26,11 +28,37 @@ std::optional<SurfaceAnchor> pickSurface(const Scene& scene, MeshLibrary& meshes
       const auto hit = intersect(ray, *part.mesh, *inverse);
       if (hit && hit->t > 0.0f && (!best || hit->t < bestT)) {
         bestT = hit->t;
-        best = SurfaceAnchor{i, p, part.key, hit->triangle, hit->barycentric};
+        best = SurfaceAnchor{i, p, part.key, hit->triangle, hit->barycentric, hit->objectPosition};
       }
     }
   }
   return best;
+}
+
+std::optional<SurfaceAnchor> followSurface(const Scene& scene, MeshLibrary& meshes,
+                                           const std::filesystem::path& baseFolder, const SurfaceAnchor& anchor) {
+  if (anchor.object >= scene.objects.size()) {
+    return std::nullopt;
+  }
+  const ResolvedMesh& mesh = meshes.resolve(scene.objects[anchor.object].mesh, baseFolder);
+  if (anchor.part >= mesh.parts.size()) {
+    return std::nullopt;
+  }
+  const MeshPart& part = mesh.parts[anchor.part];
+  if (part.key == anchor.partKey) {
+    return anchor;
+  }
+  const auto nearest = closestPoint(*part.mesh, anchor.partPosition);
+  if (!nearest) {
+    return std::nullopt;
+  }
+  SurfaceAnchor moved = anchor;
+  moved.partKey = part.key;
+  moved.triangle = nearest->triangle;
+  moved.barycentric = nearest->barycentric;
+  // partPosition stays where the point was placed, so going back to the
+  // first mesh finds the original point, not one that drifted.
+  return moved;
 }
 
 std::optional<ProbeReading> readProbe(const Scene& scene, MeshLibrary& meshes, const std::filesystem::path& baseFolder,
@@ -112,6 +140,10 @@ std::optional<ProbeReading> readProbe(const Scene& scene, MeshLibrary& meshes, c
 }  // namespace lightlab
 
 namespace lightlab {
+
+float probeArrowLength(const ProbeReading& reading, float fovyDeg) {
+  return 0.22f * glm::length(reading.position - reading.eye) * std::tan(glm::radians(fovyDeg) * 0.5f) * 2.0f;
+}
 
 std::vector<ProbeArrow> probeArrows(const ProbeReading& reading, std::size_t light, float length) {
   std::vector<ProbeArrow> arrows;

@@ -198,6 +198,9 @@ bool TeachTools::frame(Scene& scene, UiState& ui, MeshLibrary& meshes, const fs:
   }
   t.probeReading.reset();
   if (t.probe) {
+    t.probe = followSurface(scene, meshes, baseFolder, *t.probe);
+  }
+  if (t.probe) {
     t.probeReading = readProbe(scene, meshes, baseFolder, camera, *t.probe, options);
   }
   t.hoverReading.reset();
@@ -280,8 +283,7 @@ RenderReport TeachTools::draw(SceneRenderer& renderer, const Scene& scene, UiSta
   }
   if (t.probeOpen && t.probe) {
     if (const auto r = readProbe(scene, meshes, baseFolder, camera, *t.probe, options)) {
-      const float length =
-          0.22f * glm::length(r->position - camera.eye) * std::tan(glm::radians(camera.fovyDeg) * 0.5f) * 2.0f;
+      const float length = probeArrowLength(*r, camera.fovyDeg);
       std::vector<OverlayArrow> arrows;
       for (const ProbeArrow& a : probeArrows(*r, static_cast<std::size_t>(t.probeLight), length)) {
         const ImVec4 c = ImGui::ColorConvertU32ToFloat4(a.colour);

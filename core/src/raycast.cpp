@@ -56,7 +56,65 @@ void testTriangle(const ObjectRay& ray, const TriangleMesh& mesh, std::size_t tr
   best = hit;
 }
 
+// The weights of the point of triangle (a, b, c) nearest to p: the region of
+// the triangle's plane p projects into (a vertex, an edge or the inside)
+// decides which feature is nearest.
+glm::vec3 nearestWeights(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+  const glm::vec3 ab = b - a, ac = c - a, ap = p - a;
+  const float d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+  if (d1 <= 0.0f && d2 <= 0.0f) {
+    return {1, 0, 0};
+  }
+  const glm::vec3 bp = p - b;
+  const float d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+  if (d3 >= 0.0f && d4 <= d3) {
+    return {0, 1, 0};
+  }
+  const float vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0f && d1 >= 0.0f && d3 <= 0.0f) {
+    const float v = d1 / (d1 - d3);  // on edge ab
+    return {1.0f - v, v, 0};
+  }
+  const glm::vec3 cp = p - c;
+  const float d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+  if (d6 >= 0.0f && d5 <= d6) {
+    return {0, 0, 1};
+  }
+  const float vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0f && d2 >= 0.0f && d6 <= 0.0f) {
+    const float w = d2 / (d2 - d6);  // on edge ac
+    return {1.0f - w, 0, w};
+  }
+  const float va = d3 * d6 - d5 * d4;
+  if (va <= 0.0f && (d4 - d3) >= 0.0f && (d5 - d6) >= 0.0f) {
+    const float w = (d4 - d3) / ((d4 - d3) + (d5 - d6));  // on edge bc
+    return {0, 1.0f - w, w};
+  }
+  const float sum = va + vb + vc;
+  if (!(std::abs(sum) > 0.0f)) {
+    return {1, 0, 0};  // a degenerate triangle: its first corner
+  }
+  const float v = vb / sum, w = vc / sum;
+  return {1.0f - v - w, v, w};
+}
+
 }  // namespace
+
+std::optional<MeshPoint> closestPoint(const TriangleMesh& mesh, const glm::vec3& objectPoint) {
+  std::optional<MeshPoint> best;
+  for (std::size_t tri = 0; tri < mesh.triangleCount(); ++tri) {
+    const glm::vec3& a = mesh.positions[mesh.indices[3 * tri]];
+    const glm::vec3& b = mesh.positions[mesh.indices[3 * tri + 1]];
+    const glm::vec3& c = mesh.positions[mesh.indices[3 * tri + 2]];
+    const glm::vec3 weights = nearestWeights(objectPoint, a, b, c);
+    const glm::vec3 q = weights.x * a + weights.y * b + weights.z * c;
+    const float distance = glm::length(q - objectPoint);
+    if (!best || distance < best->distance) {
+      best = MeshPoint{static_cast<std::uint32_t>(tri), weights, q, distance};
+    }
+  }
+  return best;
+}
 
 std::optional<MeshHit> intersect(const Ray& worldRay, const TriangleMesh& mesh, const glm::mat4& inverseModel) {
   const ObjectRay ray = toObjectSpace(worldRay, inverseModel);

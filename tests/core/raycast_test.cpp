@@ -8,6 +8,8 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 namespace lightlab {
@@ -112,6 +114,71 @@ TEST(Raycast, HitsShearedCubeAtExpectedPointAndNormal) {
     EXPECT_TRUE(vecNear(hit->objectNormal, face, 1e-5f)) << "trial " << trial;
     EXPECT_TRUE(vecNear(glm::normalize(nm->apply(hit->objectNormal)), worldNormal, 1e-5f)) << "trial " << trial;
   }
+}
+
+// Nearest points of the cube: straight off a face, beyond an edge and
+// beyond a corner each find the feature the geometry says.
+TEST(ClosestPoint, FaceEdgeAndCornerOfTheCube) {
+  const TriangleMesh cube = makeCube();
+  const auto face = closestPoint(cube, {0.3f, -0.2f, 3.0f});
+  ASSERT_TRUE(face.has_value());
+  EXPECT_TRUE(vecNear(face->objectPosition, {0.3f, -0.2f, 1.0f}, 1e-5f));
+  EXPECT_NEAR(face->distance, 2.0f, 1e-5f);
+  const auto edge = closestPoint(cube, {2.0f, 2.0f, 0.25f});
+  ASSERT_TRUE(edge.has_value());
+  EXPECT_TRUE(vecNear(edge->objectPosition, {1.0f, 1.0f, 0.25f}, 1e-5f));
+  const auto corner = closestPoint(cube, {2.0f, -3.0f, 4.0f});
+  ASSERT_TRUE(corner.has_value());
+  EXPECT_TRUE(vecNear(corner->objectPosition, {1.0f, -1.0f, 1.0f}, 1e-5f));
+  EXPECT_NEAR(corner->distance, std::sqrt(1.0f + 4.0f + 9.0f), 1e-5f);
+  // The weights reproduce the point from its triangle.
+  const std::uint32_t* idx = &cube.indices[3 * static_cast<std::size_t>(face->triangle)];
+  const glm::vec3 p = face->barycentric.x * cube.positions[idx[0]] + face->barycentric.y * cube.positions[idx[1]] +
+                      face->barycentric.z * cube.positions[idx[2]];
+  EXPECT_TRUE(vecNear(p, face->objectPosition, 1e-5f));
+  EXPECT_FALSE(closestPoint(TriangleMesh{}, {0, 0, 0}).has_value());
+}
+
+// Against brute force: no sample of any triangle is nearer than the answer,
+// for points inside, outside and near a coarse sphere (every region of the
+// nearest-feature test is met).
+TEST(ClosestPoint, NoSampledSurfacePointIsNearer) {
+  const TriangleMesh sphere = makeSphere({6, 4});
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> coord(-1.6f, 1.6f);
+  constexpr int kSteps = 12;
+  for (int trial = 0; trial < 40; ++trial) {
+    const glm::vec3 p(coord(rng), coord(rng), coord(rng));
+    const auto nearest = closestPoint(sphere, p);
+    ASSERT_TRUE(nearest.has_value());
+    EXPECT_NEAR(glm::length(nearest->objectPosition - p), nearest->distance, 1e-5f);
+    float sampled = 1e9f;
+    for (std::size_t tri = 0; tri < sphere.triangleCount(); ++tri) {
+      const glm::vec3& a = sphere.positions[sphere.indices[3 * tri]];
+      const glm::vec3& b = sphere.positions[sphere.indices[3 * tri + 1]];
+      const glm::vec3& c = sphere.positions[sphere.indices[3 * tri + 2]];
+      for (int i = 0; i <= kSteps; ++i) {
+        for (int j = 0; i + j <= kSteps; ++j) {
+          const float u = static_cast<float>(i) / kSteps, v = static_cast<float>(j) / kSteps;
+          sampled = std::min(sampled, glm::length((1.0f - u - v) * a + u * b + v * c - p));
+        }
+      }
+    }
+    EXPECT_LE(nearest->distance, sampled + 1e-5f) << "trial " << trial;
+  }
+}
+
+// The probe's use: a point of a coarse sphere is found again on a finer one
+// within the difference of the two tessellations.
+TEST(ClosestPoint, FindsTheSamePointAfterRetessellation) {
+  const TriangleMesh coarse = makeSphere({8, 4});
+  const TriangleMesh fine = makeSphere({64, 32});
+  const std::uint32_t* idx = &coarse.indices[3 * 5];
+  const glm::vec3 onCoarse = (coarse.positions[idx[0]] + coarse.positions[idx[1]] + coarse.positions[idx[2]]) / 3.0f;
+  const auto again = closestPoint(fine, onCoarse);
+  ASSERT_TRUE(again.has_value());
+  EXPECT_LT(again->distance, 0.2f);
+  EXPECT_GT(glm::dot(glm::normalize(again->objectPosition), glm::normalize(onCoarse)), 0.99f);
 }
 
 }  // namespace

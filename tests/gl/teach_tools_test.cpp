@@ -211,13 +211,41 @@ TEST(ProbeReadout, StaysOnTheSameSurfacePointWhenTheObjectMoves) {
   EXPECT_NEAR(glm::distance(sum, after->shading.unclamped), 0.0f, 1e-5f);
 }
 
-TEST(ProbeReadout, DropsAnAnchorWhoseMeshWasRetessellated) {
+// The tessellation slider: the old anchor names a triangle of a mesh that is
+// gone (readProbe refuses it), and followSurface finds the same point on the
+// new mesh, and the original one again on the way back.
+TEST(ProbeReadout, FollowsThePointWhenTheMeshIsRetessellated) {
   const Scene scene = defaultScene();
   MeshLibrary meshes;
   const auto anchor = pickSurface(scene, meshes, ".", scene.camera, {kWidth, kHeight}, {100.5f, 75.5f});
   ASSERT_TRUE(anchor);
+  const auto before = readProbe(scene, meshes, ".", scene.camera, *anchor);
+  ASSERT_TRUE(before);
+  EXPECT_EQ(followSurface(scene, meshes, ".", *anchor), anchor) << "an anchor on the current mesh must not move";
+
   meshes.setTessellation({16, 8});
   EXPECT_FALSE(readProbe(scene, meshes, ".", scene.camera, *anchor));
+  const auto coarse = followSurface(scene, meshes, ".", *anchor);
+  ASSERT_TRUE(coarse);
+  EXPECT_NE(coarse->partKey, anchor->partKey);
+  const auto onCoarse = readProbe(scene, meshes, ".", scene.camera, *coarse);
+  ASSERT_TRUE(onCoarse);
+  // A 16×8 sphere lies within 1 − cos(π/8) ≈ 0.08 of the unit sphere.
+  EXPECT_LT(glm::distance(onCoarse->objectPosition, before->objectPosition), 0.08f);
+  EXPECT_GT(glm::dot(glm::normalize(onCoarse->normal), glm::normalize(before->normal)), 0.95f);
+
+  meshes.setTessellation({});
+  const auto back = followSurface(scene, meshes, ".", *coarse);
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->partKey, anchor->partKey);
+  EXPECT_EQ(back->triangle, anchor->triangle);
+  const auto again = readProbe(scene, meshes, ".", scene.camera, *back);
+  ASSERT_TRUE(again);
+  EXPECT_LT(glm::distance(again->objectPosition, before->objectPosition), 1e-4f);
+
+  Scene removed = scene;
+  removed.objects.clear();
+  EXPECT_FALSE(followSurface(removed, meshes, ".", *anchor)) << "a probe on a removed object is dropped";
 }
 
 // ---- The shininess sweep ---------------------------------------------

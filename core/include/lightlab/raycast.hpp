@@ -33,4 +33,15 @@ std::optional<MeshHit> intersect(const Ray& worldRay, const TriangleMesh& mesh, 
 std::optional<MeshHit> intersect(const Ray& worldRay, const TriangleMesh& mesh, const glm::mat4& inverseModel,
                                  std::span<const std::uint32_t> candidateTriangles);
 
+/// The point of a mesh nearest to `objectPoint` (both in the mesh's object
+/// space), as the triangle it lies on and its weights there: how the vector
+/// probe finds "the same point" again after the mesh is retessellated.
+struct MeshPoint {
+  std::uint32_t triangle = 0;
+  glm::vec3 barycentric{0.0f};
+  glm::vec3 objectPosition{0.0f};
+  float distance = 0.0f;
+};
+std::optional<MeshPoint> closestPoint(const TriangleMesh& mesh, const glm::vec3& objectPoint);
+
 }  // namespace lightlab

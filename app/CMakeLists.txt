@@ -29,6 +29,7 @@ add_library(lightlab_app_lib STATIC
   gl/texture_target.cpp
   headless/egl_context.cpp
   headless/render_command.cpp
+  image/label_painter.cpp
   image/png_file.cpp
   render/comparison_renderer.cpp
   render/mesh_library.cpp
@@ -37,13 +38,14 @@ add_library(lightlab_app_lib STATIC
   render/scene_renderer.cpp
   render/shader_source.cpp
   render/surface_probe.cpp
+  render/view_labels.cpp
   scene_input.cpp
   "${embedded_cpp}"
 )
 target_include_directories(lightlab_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/render)
 target_link_libraries(lightlab_app_lib
   PUBLIC LightLab::Core LightLab::Assets PkgConfig::EPOXY PkgConfig::EGL PNG::PNG
-  PRIVATE lightlab_warnings)
+  PRIVATE PkgConfig::STB lightlab_warnings)
 if(LIGHTLAB_SHADERS_FROM_SOURCE)
   target_compile_definitions(lightlab_app_lib PRIVATE LIGHTLAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 endif()

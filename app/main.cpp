@@ -46,6 +46,9 @@ int main(int argc, char** argv) {
   renderApp->add_option("--sweep", render.sweep,
                         "One image per value, e.g. objects[0].material.shininess=1,10,100 (named after the value)");
   renderApp->add_flag("--light-markers", render.lightMarkers, "Draw point lights as small spheres, as the viewer does");
+  renderApp->add_flag("--labels", render.labels,
+                      "Write each object's exponent under it (α for Phong, e for Blinn-Phong), as the viewer "
+                      "labels the shininess sweep: for handouts");
   renderApp->add_flag("-v,--verbose", render.verbose, "Print the GL renderer in use");
 
   try {

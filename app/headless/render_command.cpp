@@ -1,15 +1,18 @@
 #include "headless/render_command.hpp"
 
 #include "headless/egl_context.hpp"
+#include "image/label_painter.hpp"
 #include "image/png_file.hpp"
 #include "render/offscreen_render.hpp"
 #include "render/scene_renderer.hpp"
+#include "render/view_labels.hpp"
 #include "scene_input.hpp"
 
 #include "lightlab/scene_json.hpp"
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 namespace lightlab {
 
@@ -151,6 +154,14 @@ int runRenderCommand(const RenderCommand& cmd) {
     return 1;
   }
 
+  std::optional<LabelPainter> painter;
+  if (cmd.labels) {
+    painter = LabelPainter::load(labelFontPath(), &error);
+    if (!painter) {
+      std::cerr << "lightlab render: --labels: " << error << "\n";
+      return 1;
+    }
+  }
   MeshLibrary meshes;
   RenderOptions options;
   options.drawLightMarkers = cmd.lightMarkers;
@@ -164,8 +175,8 @@ int runRenderCommand(const RenderCommand& cmd) {
     }
     const Scene& scene = *parsed.scene;
     RenderReport report;
-    const auto image = renderOffscreen(*renderer, scene, meshes, job.input.parent_path(), cmd.width, cmd.height,
-                                       options, &report, &error);
+    auto image = renderOffscreen(*renderer, scene, meshes, job.input.parent_path(), cmd.width, cmd.height, options,
+                                 &report, &error);
     if (!image) {
       std::cerr << job.input.string() << ": " << error << "\n";
       ++failures;
@@ -177,6 +188,11 @@ int runRenderCommand(const RenderCommand& cmd) {
       }
       ++failures;
       continue;
+    }
+    if (painter) {
+      const Viewport viewport{cmd.width, cmd.height};
+      const Camera camera = effectiveCamera(scene, meshes, job.input.parent_path(), viewport.aspect());
+      painter->paint(*image, exponentLabels(scene, camera, viewport), defaultLabelHeight(cmd.height));
     }
     if (auto problem = writePngAtomically(job.output, *image, sceneToJson(scene))) {
       std::cerr << *problem << "\n";

@@ -14,6 +14,7 @@ struct RenderCommand {
   std::vector<std::string> sets;  ///< "key.path=value"
   std::string sweep;              ///< "key.path=v1,v2,..." (empty: none)
   bool lightMarkers = false;
+  bool labels = false;  ///< each object's exponent under it, as the viewer's sweep labels
   bool verbose = false;
 };
 

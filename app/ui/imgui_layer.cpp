@@ -1,5 +1,6 @@
 #include "ui/imgui_layer.hpp"
 
+#include "image/label_painter.hpp"
 #include "ui/presentation.hpp"
 #include "window/window.hpp"
 
@@ -12,10 +13,10 @@ namespace lightlab {
 
 namespace {
 
-// DejaVu Sans (Debian's fonts-dejavu-core): readable on a projector and it
-// has the Greek letters and symbols the equation uses. ImGui's own pixel
-// font is the fallback when it is missing.
-constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+// DejaVu Sans (labelFontPath(), Debian's fonts-dejavu-core): readable on a
+// projector and it has the Greek letters and symbols the equation uses, and
+// screenshots paint their labels with it too. ImGui's own pixel font is the
+// fallback when it is missing.
 constexpr float kFontPixels = 16.0f;
 
 const ImWchar* glyphRanges() {
@@ -100,8 +101,8 @@ void ImGuiLayer::buildFonts(float scale) {
   config.OversampleV = 2;
   std::error_code ec;
   ImFont* font = nullptr;
-  if (std::filesystem::exists(kFontPath, ec)) {
-    font = io.Fonts->AddFontFromFileTTF(kFontPath, kFontPixels * scale, &config, glyphRanges());
+  if (std::filesystem::exists(labelFontPath(), ec)) {
+    font = io.Fonts->AddFontFromFileTTF(labelFontPath().c_str(), kFontPixels * scale, &config, glyphRanges());
   }
   if (!font) {
     ImFontConfig fallback;

@@ -5,6 +5,7 @@
 #include "ui/widgets.hpp"
 
 #include "lightlab/exponent_match.hpp"
+#include "render/view_labels.hpp"
 
 #include <imgui.h>
 
@@ -15,7 +16,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <span>
 #include <string>
+#include <vector>
 
 namespace lightlab {
 
@@ -241,97 +244,73 @@ bool comparisonWindow(Scene& scene, UiState& ui, TeachState& teach) {
   return false;
 }
 
-void viewLabels(const Scene& scene, const UiState& ui, TeachState& teach, const ViewOverlay& view) {
-  ImDrawList* draw = ImGui::GetBackgroundDrawList();
-  ImFont* font = ImGui::GetFont();
-  const float size = ImGui::GetFontSize() * 1.4f;
-  const Viewport viewport{std::max(1, static_cast<int>(view.rect.width)),
-                          std::max(1, static_cast<int>(view.rect.height))};
-  const auto toWindow = [&](const glm::vec3& world, glm::vec3* out) {
-    const glm::vec3 p = project(view.camera, viewport, world);
-    *out = glm::vec3(view.rect.x + p.x, view.rect.y + p.y, p.z);
-    return p.z >= 0.0f && p.z <= 1.0f;
-  };
-  const auto text = [&](ImVec2 at, ImU32 colour, const char* s, bool centred) {
-    const ImVec2 extent = font->CalcTextSizeA(size, 1e30f, 0.0f, s);
-    if (centred) {
-      at.x -= extent.x * 0.5f;
-    }
-    draw->AddRectFilled(ImVec2(at.x - 3, at.y - 1), ImVec2(at.x + extent.x + 3, at.y + extent.y + 1),
-                        IM_COL32(0, 0, 0, 150), 3.0f);
-    draw->AddText(font, size, at, colour, s);
-  };
-  draw->PushClipRect(ImVec2(view.rect.x, view.rect.y),
-                     ImVec2(view.rect.x + view.rect.width, view.rect.y + view.rect.height), true);
+std::vector<ViewLabel> viewLabelsFor(const Scene& scene, const UiState& ui, const TeachState& teach,
+                                     const Camera& camera, Viewport viewport, float textHeight) {
+  std::vector<ViewLabel> labels;
   if (teach.labels && scene.objects.size() > 1) {
-    const bool blinn = scene.lighting.model == LightingModel::BlinnPhong;
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-      const glm::mat4 m = scene.objects[i].modelMatrix();
-      const glm::vec3 centre(m * glm::vec4(0, 0, 0, 1));
-      const glm::vec3 below = centre - glm::vec3(0.0f, 1.02f * glm::length(glm::vec3(m[1])), 0.0f);
-      glm::vec3 at;
-      if (!toWindow(below, &at)) {
-        continue;
-      }
-      char label[48];
-      const float e = scene.objects[i].material.shininess;
-      if (blinn && ui.matchHighlight && i < ui.phongShininess.size()) {
-        std::snprintf(label, sizeof label, "e' = %.4g (α %.4g)", static_cast<double>(e),
-                      static_cast<double>(ui.phongShininess[i]));
-      } else {
-        std::snprintf(label, sizeof label, blinn ? "e = %.4g" : "α = %.4g", static_cast<double>(e));
-      }
-      text(ImVec2(at.x, at.y), IM_COL32(255, 255, 255, 255), label, true);
-    }
+    const bool matched = scene.lighting.model == LightingModel::BlinnPhong && ui.matchHighlight;
+    labels = exponentLabels(scene, camera, viewport,
+                            matched ? std::span<const float>(ui.phongShininess) : std::span<const float>());
   }
   if (teach.probeOpen && teach.probeReading) {
     const ProbeReading& r = *teach.probeReading;
-    const float length =
-        0.22f * glm::length(r.position - view.camera.eye) * std::tan(glm::radians(view.camera.fovyDeg) * 0.5f) * 2.0f;
-    for (const ProbeArrow& a : probeArrows(r, static_cast<std::size_t>(teach.probeLight), length)) {
-      glm::vec3 tip;
-      if (toWindow(a.to + 0.08f * (a.to - a.from), &tip)) {
-        const char name[2] = {a.name, 0};
-        text(ImVec2(tip.x - size * 0.2f, tip.y - size * 0.5f), a.colour, name, false);
-      }
+    const auto more = probeLabels(r, static_cast<std::size_t>(teach.probeLight), probeArrowLength(r, camera.fovyDeg),
+                                  camera, viewport, textHeight);
+    labels.insert(labels.end(), more.begin(), more.end());
+  }
+  if (teach.split != SplitMode::Off) {
+    const std::size_t index = selected(scene, ui);
+    const float alpha = phongShininess(scene, ui, index);
+    char left[64], right[64];
+    if (teach.split == SplitMode::Models) {
+      std::snprintf(left, sizeof left, "Phong  α = %.4g", static_cast<double>(alpha));
+      const double e = teach.splitMatched ? matchedBlinnPhongExponent(alpha) : alpha;
+      std::snprintf(right, sizeof right, "Blinn-Phong  e = %.4g%s", e, teach.splitMatched ? " (matched)" : "");
+    } else {
+      std::snprintf(left, sizeof left, "Per vertex (Gouraud)");
+      std::snprintf(right, sizeof right, "Per fragment (Phong shading)");
     }
-    const auto li = static_cast<std::size_t>(teach.probeLight);
-    if (li < r.lights.size()) {
-      const LightContribution& c = r.lights[li].c;
-      char angles[96];
-      std::snprintf(angles, sizeof angles, "θ(n,l) %.1f°  φ(r,v) %.1f°  ψ(n,h) %.1f°",
-                    static_cast<double>(c.angleNLDeg()), static_cast<double>(c.angleRVDeg()),
-                    static_cast<double>(c.angleNHDeg()));
-      // In the view's bottom-left corner, clear of the arrows.
-      text(ImVec2(view.rect.x + size * 0.5f, view.rect.y + view.rect.height - size * 1.6f),
-           IM_COL32(255, 255, 255, 255), angles, false);
+    const auto more = splitCaptions(left, right, teach.divider, viewport, textHeight);
+    labels.insert(labels.end(), more.begin(), more.end());
+  }
+  return labels;
+}
+
+float viewLabelHeight() {
+  return ImGui::GetFontSize() * 1.4f;
+}
+
+void viewLabels(const Scene& scene, const UiState& ui, TeachState& teach, const ViewOverlay& view) {
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  ImFont* font = ImGui::GetFont();
+  const float size = viewLabelHeight();
+  const Viewport viewport{std::max(1, static_cast<int>(view.rect.width)),
+                          std::max(1, static_cast<int>(view.rect.height))};
+  draw->PushClipRect(ImVec2(view.rect.x, view.rect.y),
+                     ImVec2(view.rect.x + view.rect.width, view.rect.y + view.rect.height), true);
+  // Placed as image/label_painter.cpp places them in screenshots.
+  for (const ViewLabel& label : viewLabelsFor(scene, ui, teach, view.camera, viewport, size)) {
+    const ImVec2 extent = font->CalcTextSizeA(size, 1e30f, 0.0f, label.text.c_str());
+    float x = label.at.x;
+    if (label.align == LabelAlign::Centre) {
+      x -= extent.x * 0.5f;
+    } else if (label.align == LabelAlign::Right) {
+      x -= extent.x;
     }
+    x = std::clamp(x, 3.0f, std::max(3.0f, view.rect.width - extent.x - 3.0f));
+    const float y = std::clamp(label.at.y, 1.0f, std::max(1.0f, view.rect.height - size - 1.0f));
+    const ImVec2 at(view.rect.x + x, view.rect.y + y);
+    draw->AddRectFilled(ImVec2(at.x - 3, at.y - 1), ImVec2(at.x + extent.x + 3, at.y + extent.y + 1),
+                        IM_COL32(0, 0, 0, 150), 3.0f);
+    draw->AddText(font, size, at, label.colour, label.text.c_str());
   }
   draw->PopClipRect();
 
-  // The split view: what each side shows, and a divider to drag.
+  // The split view's divider to drag.
   if (teach.split == SplitMode::Off) {
     return;
   }
-  const std::size_t index = selected(scene, ui);
-  const float alpha = phongShininess(scene, ui, index);
-  char left[64], right[64];
-  if (teach.split == SplitMode::Models) {
-    std::snprintf(left, sizeof left, "Phong  α = %.4g", static_cast<double>(alpha));
-    const double e = teach.splitMatched ? matchedBlinnPhongExponent(alpha) : alpha;
-    std::snprintf(right, sizeof right, "Blinn-Phong  e = %.4g%s", e, teach.splitMatched ? " (matched)" : "");
-  } else {
-    std::snprintf(left, sizeof left, "Per vertex (Gouraud)");
-    std::snprintf(right, sizeof right, "Per fragment (Phong shading)");
-  }
   const float x = view.rect.x + teach.divider * view.rect.width;
-  const float y = view.rect.y + ImGui::GetFontSize() * 0.6f;
-  const ImVec2 rightExtent = font->CalcTextSizeA(size, 1e30f, 0.0f, right);
-  text(ImVec2(x - font->CalcTextSizeA(size, 1e30f, 0.0f, left).x - 12.0f, y), IM_COL32(255, 255, 255, 255), left,
-       false);
-  text(ImVec2(std::min(x + 12.0f, view.rect.x + view.rect.width - rightExtent.x - 6.0f), y),
-       IM_COL32(255, 255, 255, 255), right, false);
-
   const float grip = ImGui::GetFontSize() * 0.8f;
   ImGui::SetNextWindowPos(ImVec2(x - grip, view.rect.y));
   ImGui::SetNextWindowSize(ImVec2(2.0f * grip, view.rect.height));

@@ -8,6 +8,9 @@
 #include "ui/ui_state.hpp"
 
 #include "lightlab/scene.hpp"
+#include "render/view_labels.hpp"
+
+#include <vector>
 
 namespace lightlab {
 
@@ -32,8 +35,17 @@ struct ViewOverlay {
   Camera camera;  ///< as drawn
 };
 
-/// Labels over the view: α per object, the probe's arrow names and angles,
-/// the split view's sides with the draggable divider.
+/// The labels the view shows now (α per object of a sweep, the probe's arrow
+/// names and angles, the split view's captions), laid out for a `viewport`
+/// drawn with `camera`: what viewLabels draws and screenshots paint.
+std::vector<ViewLabel> viewLabelsFor(const Scene& scene, const UiState& ui, const TeachState& teach,
+                                     const Camera& camera, Viewport viewport, float textHeight);
+/// The labels' text height on screen (1.4× the UI font, so it scales with
+/// presentation mode).
+float viewLabelHeight();
+
+/// Labels over the view (viewLabelsFor), and the split view's draggable
+/// divider.
 void viewLabels(const Scene& scene, const UiState& ui, TeachState& teach, const ViewOverlay& view);
 
 }  // namespace lightlab

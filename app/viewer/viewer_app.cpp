@@ -3,6 +3,7 @@
 #include "gl/debug_output.hpp"
 #include "gl/framebuffer.hpp"
 #include "gl/gl.hpp"
+#include "image/label_painter.hpp"
 #include "image/png_file.hpp"
 #include "render/mesh_library.hpp"
 #include "render/offscreen_render.hpp"
@@ -12,6 +13,7 @@
 #include "ui/imgui_layer.hpp"
 #include "ui/notices.hpp"
 #include "ui/panels.hpp"
+#include "ui/teach_panels.hpp"
 #include "ui/ui_ranges.hpp"
 #include "ui/ui_state.hpp"
 #include "viewer/camera_control.hpp"
@@ -106,6 +108,7 @@ struct ViewerApp::State {
   float dragDepth = 0.0f;
 
   bool screenshotRequested = false;
+  std::optional<LabelPainter> labelPainter;  // loaded with the first labelled screenshot
   std::vector<PendingWrite> writes;
 
   std::vector<ScriptCommand> script;
@@ -566,6 +569,9 @@ struct ViewerApp::State {
       notices.error("Screenshot not taken: " + error, now());
       return;
     }
+    if (!afterPanels) {
+      paintViewLabels(*image, /*teachOverlays=*/!s.customSize);
+    }
     const auto path = reserveScreenshotPath(screenshotFolder(), std::chrono::system_clock::now(), &error);
     if (!path) {
       notices.error("Screenshot not saved: " + error, now());
@@ -582,6 +588,34 @@ struct ViewerApp::State {
           return problem;
         });
     writes.push_back(std::move(pending));
+  }
+
+  // The text the view shows over the 3D image (ImGui draws it on screen)
+  // painted into a screenshot of the view, scaled with the image. A render
+  // at a chosen size has no probe arrows or split view, so only the
+  // exponent labels then.
+  void paintViewLabels(RgbaImage& image, bool teachOverlays) {
+    const Viewport vp{image.width, image.height};
+    const float height = viewLabelHeight() * static_cast<float>(image.height) / std::max(1.0f, view.height);
+    const Camera camera = effectiveCamera(scene, meshes, sceneBase, vp.aspect());
+    TeachState shown = ui.teach;
+    if (!teachOverlays) {
+      shown.probeOpen = false;
+      shown.split = SplitMode::Off;
+    }
+    const std::vector<ViewLabel> labels = viewLabelsFor(scene, ui, shown, camera, vp, height);
+    if (labels.empty()) {
+      return;
+    }
+    if (!labelPainter) {
+      std::string error;
+      labelPainter = LabelPainter::load(labelFontPath(), &error);
+      if (!labelPainter) {
+        notices.error("Screenshot labels not drawn: " + error, now());
+        return;
+      }
+    }
+    labelPainter->paint(image, labels, height);
   }
 
   void collectWrites() {

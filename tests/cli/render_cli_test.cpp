@@ -10,12 +10,15 @@
 
 #include <png.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -246,6 +249,53 @@ TEST_F(RenderCli, SweepWritesOneImagePerValueAndHighlightShrinks) {
   const PngReadResult png = readPng(m_dir / "default-shininess-50.png", false);
   ASSERT_TRUE(png.sceneJson);
   EXPECT_EQ(parseScene(*png.sceneJson, "chunk").scene->objects[0].material.shininess, 50.0f);
+}
+
+// The handout: --labels writes α under each sphere of the sweep; the upper
+// part of the image (the spheres) is the same as without labels, the band
+// under them is not. The PNG still restores the scene.
+TEST_F(RenderCli, LabelsWriteTheSweepExponentsUnderTheSpheres) {
+  const std::string size = " --width 800 --height 320";
+  RunResult r = run("render builtin:shininess-sweep -o " + q(m_dir / "plain.png") + size);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  r = run("render builtin:shininess-sweep --labels -o " + q(m_dir / "labelled.png") + size);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const PngReadResult plain = readPng(m_dir / "plain.png");
+  const PngReadResult labelled = readPng(m_dir / "labelled.png");
+  ASSERT_TRUE(plain.image && labelled.image);
+  ASSERT_TRUE(labelled.sceneJson);
+  EXPECT_TRUE(parseScene(*labelled.sceneJson, "chunk").ok());
+  const RgbaImage& a = *plain.image;
+  const RgbaImage& b = *labelled.image;
+  std::vector<int> changedPerRow(static_cast<std::size_t>(a.height), 0);
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    if (a.pixels[i] != b.pixels[i]) {
+      ++changedPerRow[i / 4 / static_cast<std::size_t>(a.width)];
+    }
+  }
+  // The sweep is two rows of five spheres: two bands of changed rows, each
+  // about a label high (defaultLabelHeight(320) ≈ 10 px), and between them
+  // and above them the spheres untouched.
+  std::vector<std::pair<int, int>> bands;  // first and last row
+  for (int y = 0; y < a.height; ++y) {
+    if (changedPerRow[static_cast<std::size_t>(y)] == 0) {
+      continue;
+    }
+    if (bands.empty() || bands.back().second != y - 1) {
+      bands.emplace_back(y, y);
+    } else {
+      bands.back().second = y;
+    }
+  }
+  ASSERT_EQ(bands.size(), 2u) << "--labels should add one band of labels under each row of spheres";
+  for (const auto& [first, last] : bands) {
+    EXPECT_GE(last - first + 1, 9);
+    EXPECT_LE(last - first + 1, 16);
+  }
+  EXPECT_GT(bands[0].first, a.height / 4) << "labels over the first row of spheres";
+  // Five labels side by side: the busiest row crosses five boxes.
+  const int busiest = *std::max_element(changedPerRow.begin(), changedPerRow.end());
+  EXPECT_GT(busiest, 5 * 20);
 }
 
 TEST_F(RenderCli, SetOverridesAreValidatedLikeFiles) {

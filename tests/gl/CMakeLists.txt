@@ -2,6 +2,7 @@
 add_executable(lightlab_gl_tests
   agreement_test.cpp
   teach_tools_test.cpp
+  view_labels_test.cpp
   cpu_reference.cpp
   gl_test_environment.cpp
 )

@@ -1,0 +1,181 @@
+#include "image/label_painter.hpp"
+
+#include <stb_truetype.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <iterator>
+#include <vector>
+
+namespace lightlab {
+
+struct LabelPainter::Font {
+  std::vector<unsigned char> data;  // stbtt_fontinfo points into it
+  stbtt_fontinfo info{};
+};
+
+namespace {
+
+// The box behind each label, as the viewer's: black at 150/255, 3 px around.
+constexpr float kBoxAlpha = 150.0f / 255.0f;
+constexpr float kPadX = 3.0f;
+constexpr float kPadY = 1.0f;
+constexpr float kRounding = 3.0f;
+
+// UTF-8 to code points; a malformed byte becomes U+FFFD.
+std::vector<char32_t> codePoints(std::string_view s) {
+  std::vector<char32_t> out;
+  for (std::size_t i = 0; i < s.size();) {
+    const auto b = static_cast<unsigned char>(s[i]);
+    const int length = b < 0x80 ? 1 : (b >> 5) == 6 ? 2 : (b >> 4) == 14 ? 3 : (b >> 3) == 30 ? 4 : 0;
+    if (length == 0 || i + static_cast<std::size_t>(length) > s.size()) {
+      out.push_back(U'\uFFFD');
+      ++i;
+      continue;
+    }
+    char32_t c = length == 1 ? b : b & (0x7F >> length);
+    for (int k = 1; k < length; ++k) {
+      c = (c << 6) | (static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]) & 0x3F);
+    }
+    out.push_back(c);
+    i += static_cast<std::size_t>(length);
+  }
+  return out;
+}
+
+// Blends `colour` (RGB 0…255) over pixel (x, y) with opacity a in [0, 1].
+void blend(RgbaImage& image, int x, int y, const float colour[3], float a) {
+  if (x < 0 || y < 0 || x >= image.width || y >= image.height || a <= 0.0f) {
+    return;
+  }
+  std::uint8_t* p =
+      &image
+           .pixels[(static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(x)) *
+                   4];
+  for (int c = 0; c < 3; ++c) {
+    const float v = colour[c] * a + static_cast<float>(p[c]) * (1.0f - a);
+    p[c] = static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+  }
+  p[3] = 255;
+}
+
+// Coverage of pixel (x, y) by a rectangle with rounded corners, by the
+// distance of the pixel centre from the nearest corner circle.
+float roundedRectCoverage(float x0, float y0, float x1, float y1, float px, float py) {
+  const float cx = std::clamp(px, x0 + kRounding, x1 - kRounding);
+  const float cy = std::clamp(py, y0 + kRounding, y1 - kRounding);
+  const float d = std::hypot(px - cx, py - cy) - kRounding;
+  return std::clamp(0.5f - d, 0.0f, 1.0f);
+}
+
+}  // namespace
+
+const std::filesystem::path& labelFontPath() {
+  static const std::filesystem::path path = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+  return path;
+}
+
+std::optional<LabelPainter> LabelPainter::load(const std::filesystem::path& font, std::string* error) {
+  std::ifstream in(font, std::ios::binary);
+  if (!in) {
+    *error = font.string() + ": cannot open the label font (Debian package fonts-dejavu-core)";
+    return std::nullopt;
+  }
+  auto f = std::make_shared<Font>();
+  f->data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  const int offset = f->data.size() > 12 ? stbtt_GetFontOffsetForIndex(f->data.data(), 0) : -1;
+  if (offset < 0 || stbtt_InitFont(&f->info, f->data.data(), offset) == 0) {
+    *error = font.string() + ": not a TrueType font";
+    return std::nullopt;
+  }
+  return LabelPainter(std::move(f));
+}
+
+float LabelPainter::width(std::string_view text, float height) const {
+  const stbtt_fontinfo& info = m_font->info;
+  const float scale = stbtt_ScaleForPixelHeight(&info, height);
+  const std::vector<char32_t> cps = codePoints(text);
+  float x = 0.0f;
+  for (std::size_t i = 0; i < cps.size(); ++i) {
+    int advance = 0, bearing = 0;
+    stbtt_GetCodepointHMetrics(&info, static_cast<int>(cps[i]), &advance, &bearing);
+    x += static_cast<float>(advance) * scale;
+    if (i + 1 < cps.size()) {
+      x += static_cast<float>(
+               stbtt_GetCodepointKernAdvance(&info, static_cast<int>(cps[i]), static_cast<int>(cps[i + 1]))) *
+           scale;
+    }
+  }
+  return x;
+}
+
+void LabelPainter::paint(RgbaImage& image, std::span<const ViewLabel> labels, float height) const {
+  const stbtt_fontinfo& info = m_font->info;
+  const float scale = stbtt_ScaleForPixelHeight(&info, height);
+  int ascent = 0, descent = 0, gap = 0;
+  stbtt_GetFontVMetrics(&info, &ascent, &descent, &gap);
+  const auto w = static_cast<float>(image.width), h = static_cast<float>(image.height);
+  std::vector<unsigned char> glyph;
+  for (const ViewLabel& label : labels) {
+    const float textWidth = width(label.text, height);
+    float x = label.at.x;
+    if (label.align == LabelAlign::Centre) {
+      x -= textWidth * 0.5f;
+    } else if (label.align == LabelAlign::Right) {
+      x -= textWidth;
+    }
+    // Inside the image, as the viewer keeps labels inside the view.
+    x = std::clamp(x, kPadX, std::max(kPadX, w - textWidth - kPadX));
+    const float y = std::clamp(label.at.y, kPadY, std::max(kPadY, h - height - kPadY));
+
+    const float black[3] = {0.0f, 0.0f, 0.0f};
+    const float bx0 = x - kPadX, by0 = y - kPadY, bx1 = x + textWidth + kPadX, by1 = y + height + kPadY;
+    for (int py = static_cast<int>(std::floor(by0)); py < static_cast<int>(std::ceil(by1)); ++py) {
+      for (int px = static_cast<int>(std::floor(bx0)); px < static_cast<int>(std::ceil(bx1)); ++px) {
+        const float a =
+            roundedRectCoverage(bx0, by0, bx1, by1, static_cast<float>(px) + 0.5f, static_cast<float>(py) + 0.5f);
+        blend(image, px, py, black, kBoxAlpha * a);
+      }
+    }
+
+    const float colour[3] = {static_cast<float>(label.colour & 0xFFu), static_cast<float>((label.colour >> 8) & 0xFFu),
+                             static_cast<float>((label.colour >> 16) & 0xFFu)};
+    const float opacity = static_cast<float>((label.colour >> 24) & 0xFFu) / 255.0f;
+    const float baseline = y + static_cast<float>(ascent) * scale;
+    const std::vector<char32_t> cps = codePoints(label.text);
+    float pen = x;
+    for (std::size_t i = 0; i < cps.size(); ++i) {
+      const int cp = static_cast<int>(cps[i]);
+      const float fx = pen - std::floor(pen);
+      const float fy = baseline - std::floor(baseline);
+      int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+      stbtt_GetCodepointBitmapBoxSubpixel(&info, cp, scale, scale, fx, fy, &x0, &y0, &x1, &y1);
+      const int gw = x1 - x0, gh = y1 - y0;
+      if (gw > 0 && gh > 0) {
+        glyph.assign(static_cast<std::size_t>(gw) * static_cast<std::size_t>(gh), 0);
+        stbtt_MakeCodepointBitmapSubpixel(&info, glyph.data(), gw, gh, gw, scale, scale, fx, fy, cp);
+        const int ox = static_cast<int>(std::floor(pen)) + x0;
+        const int oy = static_cast<int>(std::floor(baseline)) + y0;
+        for (int gy = 0; gy < gh; ++gy) {
+          for (int gx = 0; gx < gw; ++gx) {
+            const float coverage =
+                static_cast<float>(
+                    glyph[static_cast<std::size_t>(gy) * static_cast<std::size_t>(gw) + static_cast<std::size_t>(gx)]) /
+                255.0f;
+            blend(image, ox + gx, oy + gy, colour, coverage * opacity);
+          }
+        }
+      }
+      int advance = 0, bearing = 0;
+      stbtt_GetCodepointHMetrics(&info, cp, &advance, &bearing);
+      pen += static_cast<float>(advance) * scale;
+      if (i + 1 < cps.size()) {
+        pen += static_cast<float>(stbtt_GetCodepointKernAdvance(&info, cp, static_cast<int>(cps[i + 1]))) * scale;
+      }
+    }
+  }
+}
+
+}  // namespace lightlab

@@ -1,0 +1,53 @@
+#pragma once
+
+// The text over the 3D view: each object's exponent (the shininess sweep),
+// the probe's arrow names and angles, the split view's captions. Laid out in
+// the view's own pixels (y down) from plain data, so the viewer draws them
+// with ImGui and screenshots and `lightlab render --labels` paint the same
+// text at the same places (image/label_painter.hpp). No GL, no ImGui.
+
+#include "lightlab/camera.hpp"
+#include "lightlab/scene.hpp"
+#include "render/probe_reading.hpp"
+
+#include <glm/vec2.hpp>
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace lightlab {
+
+enum class LabelAlign { Left, Centre, Right };
+
+struct ViewLabel {
+  glm::vec2 at{0.0f};                 ///< top of the text; its left end, centre or right end as `align` says
+  std::string text;                   ///< UTF-8
+  unsigned int colour = 0xFFFFFFFFu;  ///< RGBA as 0xAABBGGRR (ImGui's IM_COL32)
+  LabelAlign align = LabelAlign::Left;
+};
+
+/// The label height for an image of `height` pixels when nothing else says:
+/// the viewer's at a 720-pixel-high view, in proportion elsewhere.
+float defaultLabelHeight(int height);
+
+/// "α = …" (Phong) or "e = …" (Blinn-Phong) centred under each object.
+/// `matchedFrom`, when not empty, holds the Phong α each Blinn-Phong
+/// exponent was matched from ("e' = … (α …)"). Objects behind the camera
+/// get none.
+std::vector<ViewLabel> exponentLabels(const Scene& scene, const Camera& camera, Viewport viewport,
+                                      std::span<const float> matchedFrom = {});
+
+/// The probe's arrow names at their tips and its angles for `light` in the
+/// view's bottom-left corner. `arrowLength` as the arrows are drawn
+/// (probeArrowLength).
+std::vector<ViewLabel> probeLabels(const ProbeReading& reading, std::size_t light, float arrowLength,
+                                   const Camera& camera, Viewport viewport, float textHeight);
+
+/// The split view's two captions either side of the divider at `divider`
+/// (0…1 of the width), near the top.
+std::vector<ViewLabel> splitCaptions(const std::string& left, const std::string& right, float divider,
+                                     Viewport viewport, float textHeight);
+
+}  // namespace lightlab

@@ -15,7 +15,10 @@ Starts its own Xvfb (on a free display, -displayfd), runs the real
  4. closes the window, starts the viewer again with no scene and a
     --script that screenshots, raises the shininess and screenshots: the
     first image equals step 3's (the last scene was restored), the second has
-    a smaller highlight.
+    a smaller highlight;
+ 5. opens the shininess sweep by script, F12: the screenshot carries the α
+    labels the view shows (painted under each sphere, the spheres
+    themselves equal to a headless render without labels).
 
 Set LIGHTLAB_E2E_KEEP=1 to keep the temporary folder (screenshots) for a look.
 Needs Xvfb, xdotool and ImageMagick's convert. Exits 77 (CTest: skipped)
@@ -329,6 +332,7 @@ def main():
         check(viewer.wait(timeout=30) == 0, "scripted run finished")
         new = [n for n in pngs(shots) if n not in seen]
         check(len(new) == 2, f"scripted run wrote two screenshots ({new})")
+        seen.update(new)
         img4, img5 = read_rgb(os.path.join(shots, new[0])), read_rgb(os.path.join(shots, new[1]))
         worst, count = compare(img3, img4)
         check(count <= vw * vh // 1000, f"the last scene was restored on restart ({count} pixels differ)")
@@ -337,6 +341,46 @@ def main():
         check(n5 < n4 * 0.7, f"higher shininess, smaller highlight ({n4} -> {n5} pixels)")
         check(png_scene(os.path.join(shots, new[1]))["objects"][0]["material"]["shininess"] == 400,
               "the screenshot's scene has the new shininess")
+
+        # 5. The sweep's α labels are in the screenshot, under each sphere, and nowhere on a sphere.
+        script = os.path.join(tmp, "sweep.txt")
+        with open(script, "w") as f:
+            f.write("open builtin:shininess-sweep\nframes 3\nkey F12\nquit\n")
+        viewer = subprocess.Popen([args.lightlab, "--script", script], env=env)
+        check(viewer.wait(timeout=30) == 0, "scripted sweep run finished")
+        new = [n for n in pngs(shots) if n not in seen]
+        check(len(new) == 1, f"the sweep run wrote one screenshot ({new})")
+        shot6 = os.path.join(shots, new[0])
+        img6 = read_rgb(shot6)
+        sw, sh, labelled = img6
+        plain = os.path.join(tmp, "sweep-plain.png")
+        subprocess.run([args.lightlab, "render", shot6, "-o", plain, "--width", str(sw), "--height", str(sh)],
+                       env=env, check=True, capture_output=True)
+        _, _, unlabelled = read_rgb(plain)
+        sweep = png_scene(shot6)
+
+        def changed(x0, y0, x1, y1):
+            n = 0
+            for y in range(max(0, int(y0)), min(sh, int(y1))):
+                for x in range(max(0, int(x0)), min(sw, int(x1))):
+                    i = (y * sw + x) * 3
+                    n += labelled[i:i + 3] != unlabelled[i:i + 3]
+            return n
+
+        labelled_spheres = 0
+        for obj in sweep["objects"]:
+            centre = obj["transforms"][0]["translate"]
+            cx, cy = project(sweep["camera"], sw, sh, centre)
+            _, bottom = project(sweep["camera"], sw, sh, [centre[0], centre[1] - 1.0, centre[2]])
+            radius = bottom - cy
+            if not (radius < cx < sw - radius):
+                continue  # cut off by a narrow view
+            check(changed(cx - 0.6 * radius, cy - 0.9 * radius, cx + 0.6 * radius, bottom - 2) == 0,
+                  f"the sphere at ({cx:.0f}, {cy:.0f}) is not painted over")
+            under = changed(cx - radius, bottom, cx + radius, bottom + 0.5 * radius)
+            check(under > 30, f"a label under the sphere at ({cx:.0f}, {cy:.0f}) ({under} pixels)")
+            labelled_spheres += 1
+        check(labelled_spheres >= 6, f"{labelled_spheres} spheres checked for labels")
     finally:
         if viewer and viewer.poll() is None:
             viewer.kill()

@@ -15,7 +15,13 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEB
 cmake --build build-asan -j"$(nproc)"
 # Mesa's llvmpipe and the system libraries keep some allocations until exit;
 # the suppressions name only those libraries, never LightLab's code.
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+# intercept_tls_get_addr=0: GCC 12's runtime (fixed in GCC 14 / LLVM 17)
+# misreads a dynamic TLS block of a dlopen'ed library (Mesa's driver) as an
+# old glibc header when its address happens to end in the header's size, and
+# LeakSanitizer's tracer then dies with "Tracer caught signal 11" after a
+# passing test: seen here on 2 of 53 GL tests in one run, none in 4 runs with
+# the option.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:intercept_tls_get_addr=0"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # The soak test measures RSS, which ASan's quarantine of freed memory makes

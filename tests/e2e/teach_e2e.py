@@ -43,11 +43,11 @@ def pixel(image, x, y):
     return p[i], p[i + 1], p[i + 2]
 
 
-def compare_columns(a, b, x0, x1):
-    """(worst channel difference, pixels differing by more than 2) over columns [x0, x1)."""
+def compare_columns(a, b, x0, x1, rows=None):
+    """(worst channel difference, pixels differing by more than 2) over columns [x0, x1) (of rows [y0, y1))."""
     (w, h, pa), (_, _, pb) = a, b
     worst = count = 0
-    for y in range(h):
+    for y in range(*(rows or (0, h))):
         for x in range(x0, x1):
             i = (y * w + x) * 3
             d = max(abs(pa[i + c] - pb[i + c]) for c in range(3))
@@ -176,8 +176,13 @@ def main():
         yellow = sum(1 for y in range(max(0, py - 120), min(vh, py + 120)) for x in range(max(0, px - 120), min(vw, px + 120))
                      if (lambda p: p[0] > 220 and 190 < p[1] < 245 and p[2] < 90)(pixel(arrows, x, y)))
         check(yellow > 30, f"the normal n is drawn in its legend colour ({yellow} yellow pixels)")
-        far = compare_columns(plain, arrows, 0, max(1, px - 200))
+        # The angles θ, φ, ψ are written in the view's bottom-left corner (in
+        # the screenshot too); above them, far from the point, nothing changed.
+        angles_top = vh - 50
+        far = compare_columns(plain, arrows, 0, max(1, px - 200), rows=(0, angles_top))
         check(far[1] == 0, "nothing changed away from the probe")
+        corner = compare_columns(plain, arrows, 0, min(vw, 300), rows=(angles_top, vh))
+        check(corner[1] > 100, f"the angles are written in the bottom-left corner ({corner[1]} pixels)")
         viewer.close()
         check(viewer.proc.returncode == 0, "the viewer closed cleanly")
 
@@ -195,9 +200,16 @@ def main():
         blinn = headless("blinn.png", vw, vh, "lighting.model=blinn-phong",
                          f"objects[0].material.shininess={matched_exponent(alpha):.6f}")
         half = round(0.5 * vw)
-        worst, count = compare_columns(split, phong, 0, half - 1)
+        # The captions ("Phong α = …", "Blinn-Phong e = …") sit in a band at
+        # the top, either side of the divider, in the screenshot as on screen.
+        captions = 50
+        left_caption = compare_columns(split, phong, 0, half - 1, rows=(0, captions))[1]
+        right_caption = compare_columns(split, blinn, half + 1, vw, rows=(0, captions))[1]
+        check(left_caption > 100 and right_caption > 100,
+              f"both sides are captioned ({left_caption} and {right_caption} pixels of text)")
+        worst, count = compare_columns(split, phong, 0, half - 1, rows=(captions, vh))
         check(count <= vw * vh // 1000 and worst <= 8, f"left half is Phong (max diff {worst}, {count} pixels > 2)")
-        worst, count = compare_columns(split, blinn, half + 1, vw)
+        worst, count = compare_columns(split, blinn, half + 1, vw, rows=(captions, vh))
         check(count <= vw * vh // 1000 and worst <= 8,
               f"right half is Blinn-Phong with e' = {matched_exponent(alpha):.3f} (max diff {worst}, {count} pixels)")
         differs = compare_columns(phong, blinn, 0, vw)[1]
@@ -214,10 +226,10 @@ def main():
         viewer.xdo("mousemove", str(viewer.x + viewer.w - 20), str(viewer.y + viewer.h - 20))
         time.sleep(0.3)
         moved = screenshot(viewer)
-        worst, count = compare_columns(moved, blinn, target + 3, vw)
+        worst, count = compare_columns(moved, blinn, target + 3, vw, rows=(captions, vh))
         check(count <= vw * vh // 1000, f"after dragging the divider to x = {target}, Blinn-Phong starts there "
                                         f"({count} pixels differ)")
-        worst, count = compare_columns(moved, phong, 0, target - 3)
+        worst, count = compare_columns(moved, phong, 0, target - 3, rows=(captions, vh))
         check(count <= vw * vh // 1000, "and Phong is left of it")
         check(compare_columns(moved, split, 0, vw)[1] > 50, "the dragged divider changed the image")
         viewer.close()

@@ -192,8 +192,18 @@ def main():
 
         # 3. Undo / redo of the α slider with the mouse, Ctrl+click reset.
         v = run([scene_path], "slider")
-        wid = wait_for(lambda: subprocess.run(["xdotool", "search", "--onlyvisible", "--name", "LightLab"], env=env,
-                                              capture_output=True, text=True).stdout.split(), "the window")[0]
+
+        def window():
+            if v.proc.poll() is not None:  # say why instead of waiting for a window that will not come
+                fail(f"the viewer exited with {v.proc.returncode} before its window appeared:\n{v.log()[-2000:]}")
+            return subprocess.run(["xdotool", "search", "--onlyvisible", "--name", "LightLab"], env=env,
+                                  capture_output=True, text=True).stdout.split()
+
+        try:
+            wid = wait_for(window, "the window", timeout=30)[0]
+        except SystemExit:
+            print(f"viewer running: {v.proc.poll() is None}; its stderr:\n{v.log()[-2000:]}", file=sys.stderr)
+            raise
         geometry = dict(line.split("=") for line in subprocess.run(
             ["xdotool", "getwindowgeometry", "--shell", wid], env=env, capture_output=True, text=True,
             check=True).stdout.split())

@@ -68,6 +68,7 @@ add_library(lightlab_viewer_lib STATIC
   ui/teach_panels.cpp
   ui/widgets.cpp
   viewer/camera_control.cpp
+  viewer/frame_log.cpp
   viewer/light_picking.cpp
   viewer/model_open.cpp
   viewer/screenshot_files.cpp

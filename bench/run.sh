@@ -30,6 +30,9 @@ if [ -x bench/viewer_idle.sh ]; then
   echo "== viewer idle CPU"
   bash bench/viewer_idle.sh build-bench/app/lightlab 10 | tee "$results/viewer_idle.txt"
 fi
+echo
+echo "== viewer frames per second while the α slider is dragged (Xvfb, 1280x720 window)"
+python3 bench/viewer_frames.py --lightlab build-bench/app/lightlab --json "$results/viewer_frames.json"
 if [ -x build-bench/bench/lightlab_load_time_bench ]; then
   echo
   echo "== glTF load time"

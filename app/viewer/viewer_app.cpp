@@ -17,6 +17,7 @@
 #include "ui/ui_ranges.hpp"
 #include "ui/ui_state.hpp"
 #include "viewer/camera_control.hpp"
+#include "viewer/frame_log.hpp"
 #include "viewer/light_picking.hpp"
 #include "viewer/model_open.hpp"
 #include "viewer/screenshot_files.hpp"
@@ -109,6 +110,7 @@ struct ViewerApp::State {
 
   bool screenshotRequested = false;
   std::optional<LabelPainter> labelPainter;  // loaded with the first labelled screenshot
+  FrameLog frameLog = FrameLog::fromEnvironment();
   std::vector<PendingWrite> writes;
 
   std::vector<ScriptCommand> script;
@@ -953,6 +955,7 @@ bool ViewerApp::update() {
   if (s.framesToDraw > 0 || s.drag != Drag::None) {
     s.framesToDraw = std::max(0, s.framesToDraw - 1);
     s.frame();
+    s.frameLog.frameDrawn();
   }
   return true;
 }

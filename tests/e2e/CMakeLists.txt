@@ -1,5 +1,7 @@
 # End-to-end tests of the viewer window under Xvfb (tier 4: the real binary,
-# driven by xdotool). Each starts and stops its own X server.
+# driven by xdotool). Each starts and stops its own X server; they take turns
+# (RESOURCE_LOCK): two at once lost their display now and then in CI, and
+# their timing checks want the CPU besides.
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND)
   message(STATUS "tests/e2e: no python3, the viewer end-to-end test is not registered")
@@ -11,6 +13,7 @@ set_tests_properties(viewer_e2e PROPERTIES
   TIMEOUT 120
   SKIP_RETURN_CODE 77
   ENVIRONMENT "LIGHTLAB_FAIL_ON_GL_ERRORS=1"
+  RESOURCE_LOCK xvfb
   LABELS "e2e")
 add_test(NAME viewer_tools_e2e
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_tools_e2e.py --lightlab $<TARGET_FILE:lightlab>
@@ -19,6 +22,7 @@ set_tests_properties(viewer_tools_e2e PROPERTIES
   TIMEOUT 120
   SKIP_RETURN_CODE 77
   ENVIRONMENT "LIGHTLAB_FAIL_ON_GL_ERRORS=1"
+  RESOURCE_LOCK xvfb
   LABELS "e2e")
 add_test(NAME teach_e2e
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/teach_e2e.py --lightlab $<TARGET_FILE:lightlab>)
@@ -26,4 +30,5 @@ set_tests_properties(teach_e2e PROPERTIES
   TIMEOUT 120
   SKIP_RETURN_CODE 77
   ENVIRONMENT "LIGHTLAB_FAIL_ON_GL_ERRORS=1"
+  RESOURCE_LOCK xvfb
   LABELS "e2e")

@@ -173,22 +173,35 @@ def highlight(image, threshold=250):
 # --- processes --------------------------------------------------------------
 
 def start_xvfb():
-    read_fd, write_fd = os.pipe()
-    proc = subprocess.Popen(["Xvfb", "-displayfd", str(write_fd), "-screen", "0", "1280x800x24", "-nolisten", "tcp"],
-                            pass_fds=(write_fd,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    os.close(write_fd)
-    number = b""
-    deadline = time.time() + TIMEOUT
-    while not number.endswith(b"\n") and time.time() < deadline:
-        chunk = os.read(read_fd, 16)
-        if not chunk:
-            break
-        number += chunk
-    os.close(read_fd)
-    if not number.strip():
+    """An Xvfb on a free display (-displayfd), checked to accept a client
+    before it is used; started again (up to three times) when it does not."""
+    for attempt in range(3):
+        log = tempfile.TemporaryFile()
+        read_fd, write_fd = os.pipe()
+        proc = subprocess.Popen(["Xvfb", "-displayfd", str(write_fd), "-screen", "0", "1280x800x24", "-nolisten",
+                                 "tcp"], pass_fds=(write_fd,), stdout=subprocess.DEVNULL, stderr=log)
+        os.close(write_fd)
+        number = b""
+        deadline = time.time() + TIMEOUT
+        while not number.endswith(b"\n") and time.time() < deadline:
+            chunk = os.read(read_fd, 16)
+            if not chunk:
+                break
+            number += chunk
+        os.close(read_fd)
+        display = ":" + number.decode().strip()
+        for _ in range(20):
+            if number.strip() and proc.poll() is None and subprocess.run(
+                    ["xdotool", "getdisplaygeometry"], env=dict(os.environ, DISPLAY=display),
+                    capture_output=True).returncode == 0:
+                return proc, display
+            time.sleep(0.1)
         proc.kill()
-        fail("Xvfb did not start")
-    return proc, ":" + number.decode().strip()
+        proc.wait()
+        log.seek(0)
+        print(f"Xvfb on '{display}' did not accept a client (attempt {attempt + 1}): "
+              f"{log.read().decode(errors='replace')[-500:]}", file=sys.stderr)
+    fail("Xvfb did not start")
 
 
 def wait_for(predicate, what, timeout=TIMEOUT):

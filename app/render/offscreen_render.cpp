@@ -5,9 +5,8 @@
 
 namespace lightlab {
 
-std::optional<RgbaImage> renderOffscreen(SceneRenderer& renderer, const Scene& scene, MeshLibrary& meshes,
-                                         const std::filesystem::path& baseFolder, int width, int height,
-                                         const RenderOptions& options, RenderReport* report, std::string* error) {
+std::optional<RgbaImage> drawOffscreen(int width, int height, const std::function<void(Viewport)>& draw,
+                                       std::string* error) {
   gl::Framebuffer target(width, height);
   if (!target.valid()) {
     GLint maxSize = 0;
@@ -17,15 +16,25 @@ std::optional<RgbaImage> renderOffscreen(SceneRenderer& renderer, const Scene& s
     return std::nullopt;
   }
   target.bind();
-  const Viewport viewport{width, height};
-  const Camera camera = effectiveCamera(scene, meshes, baseFolder, viewport.aspect());
-  RenderReport r = renderer.draw(scene, camera, meshes, baseFolder, viewport, options);
-  if (report) {
-    *report = std::move(r);
-  }
+  draw(Viewport{width, height});
   RgbaImage image{width, height, target.readRgba()};
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return image;
+}
+
+std::optional<RgbaImage> renderOffscreen(SceneRenderer& renderer, const Scene& scene, MeshLibrary& meshes,
+                                         const std::filesystem::path& baseFolder, int width, int height,
+                                         const RenderOptions& options, RenderReport* report, std::string* error) {
+  return drawOffscreen(
+      width, height,
+      [&](Viewport viewport) {
+        const Camera camera = effectiveCamera(scene, meshes, baseFolder, viewport.aspect());
+        RenderReport r = renderer.draw(scene, camera, meshes, baseFolder, viewport, options);
+        if (report) {
+          *report = std::move(r);
+        }
+      },
+      error);
 }
 
 }  // namespace lightlab

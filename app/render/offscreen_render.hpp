@@ -3,6 +3,7 @@
 #include "image/png_file.hpp"
 #include "render/scene_renderer.hpp"
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -14,5 +15,11 @@ namespace lightlab {
 std::optional<RgbaImage> renderOffscreen(SceneRenderer& renderer, const Scene& scene, MeshLibrary& meshes,
                                          const std::filesystem::path& baseFolder, int width, int height,
                                          const RenderOptions& options, RenderReport* report, std::string* error);
+
+/// Runs `draw` with a new width×height framebuffer bound and reads it back
+/// (top row first): the same target for callers that draw more than one
+/// scene into it (the viewer's split views in a screenshot at a chosen size).
+std::optional<RgbaImage> drawOffscreen(int width, int height, const std::function<void(Viewport)>& draw,
+                                       std::string* error);
 
 }  // namespace lightlab

@@ -8,6 +8,7 @@
 #include "render/mesh_library.hpp"
 #include "render/offscreen_render.hpp"
 #include "render/scene_renderer.hpp"
+#include "render/surface_probe.hpp"
 #include "scene_input.hpp"
 #include "ui/file_dialog.hpp"
 #include "ui/imgui_layer.hpp"
@@ -553,8 +554,7 @@ struct ViewerApp::State {
       }
       const int w = std::clamp(s.width, 1, ui_ranges::kMaxScreenshotWidth);
       const int h = std::clamp(s.height, 1, ui_ranges::kMaxScreenshotHeight);
-      RenderReport report;
-      image = renderOffscreen(*renderer, scene, meshes, sceneBase, w, h, renderOptions(), &report, &error);
+      image = renderViewAt(w, h, &error);
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
       glViewport(0, 0, framebuffer.width, framebuffer.height);
     } else if (afterPanels) {
@@ -572,7 +572,7 @@ struct ViewerApp::State {
       return;
     }
     if (!afterPanels) {
-      paintViewLabels(*image, /*teachOverlays=*/!s.customSize);
+      paintViewLabels(*image);
     }
     const auto path = reserveScreenshotPath(screenshotFolder(), std::chrono::system_clock::now(), &error);
     if (!path) {
@@ -592,18 +592,28 @@ struct ViewerApp::State {
     writes.push_back(std::move(pending));
   }
 
+  // The view as it is drawn now (split or difference view, probe arrows,
+  // normals) at a chosen size, for a screenshot bigger than the window.
+  std::optional<RgbaImage> renderViewAt(int width, int height, std::string* error) {
+    return drawOffscreen(
+        width, height,
+        [&](Viewport vp) {
+          const Camera camera = effectiveCamera(scene, meshes, sceneBase, vp.aspect());
+          teach.draw(*renderer, scene, ui, camera, meshes, sceneBase, vp, renderOptions());
+        },
+        error);
+  }
+
   // The text the view shows over the 3D image (ImGui draws it on screen)
-  // painted into a screenshot of the view, scaled with the image. A render
-  // at a chosen size has no probe arrows or split view, so only the
-  // exponent labels then.
-  void paintViewLabels(RgbaImage& image, bool teachOverlays) {
+  // painted into a screenshot of the view, scaled with the image.
+  void paintViewLabels(RgbaImage& image) {
     const Viewport vp{image.width, image.height};
     const float height = viewLabelHeight() * static_cast<float>(image.height) / std::max(1.0f, view.height);
     const Camera camera = effectiveCamera(scene, meshes, sceneBase, vp.aspect());
     TeachState shown = ui.teach;
-    if (!teachOverlays) {
-      shown.probeOpen = false;
-      shown.split = SplitMode::Off;
+    if (shown.probeOpen && shown.probe) {
+      // Read with this image's camera (a framed camera depends on the aspect).
+      shown.probeReading = readProbe(scene, meshes, sceneBase, camera, *shown.probe, renderOptions());
     }
     const std::vector<ViewLabel> labels = viewLabelsFor(scene, ui, shown, camera, vp, height);
     if (labels.empty()) {

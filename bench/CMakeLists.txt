@@ -1,4 +1,4 @@
-# Benchmarks: run them all with `bash bench/run.sh` (docs in bench/README.md).
+# Benchmarks: run them all with `bash bench/run.sh` (bench/README.md lists them).
 find_package(benchmark REQUIRED)
 
 add_executable(lightlab_core_bench core_shading_bench.cpp)

@@ -4,17 +4,22 @@
 #      third_party/ (style: .clang-format).
 #   2. clang-tidy 14 on every tracked .cpp of core/, app/, tests/, bench/ and
 #      fuzz/ (checks: .clang-tidy; headers are checked through the sources
-#      that include them, by its HeaderFilterRegex), with the compile
-#      database of an existing build folder. Sources that folder does not
-#      build (benchmarks, fuzz targets) are skipped with a note.
-# Usage: scripts/lint.sh [BUILD_DIR]   (default build/, as scripts/build.sh
-# configures it; CMAKE_EXPORT_COMPILE_COMMANDS is on in CMakeLists.txt)
+#      that include them, by its HeaderFilterRegex).
+# Usage: scripts/lint.sh [BUILD_DIR]
+#   With no argument it configures build-lint/ with clang and every part on
+#   (tests, benchmarks, fuzz targets) for its compile database only; nothing
+#   is built. With BUILD_DIR it uses that tree's compile_commands.json and
+#   skips, with a note, the sources that tree does not build.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
-build="${1:-build}"
-build="$(cd "$build" 2>/dev/null && pwd)" || {
-  echo "lint: build folder '${1:-build}' does not exist; run scripts/build.sh first" >&2
+if [[ $# -eq 0 ]]; then
+  CC=clang CXX=clang++ cmake -S . -B build-lint -G Ninja -DLIGHTLAB_BUILD_TESTS=ON -DLIGHTLAB_BUILD_BENCHMARKS=ON \
+    -DLIGHTLAB_BUILD_FUZZERS=ON >/dev/null
+  set -- build-lint
+fi
+build="$(cd "$1" 2>/dev/null && pwd)" || {
+  echo "lint: build folder '$1' does not exist; run scripts/build.sh first" >&2
   exit 2
 }
 db="$build/compile_commands.json"

@@ -173,7 +173,7 @@ TEST(ClosestPoint, NoSampledSurfacePointIsNearer) {
 TEST(ClosestPoint, FindsTheSamePointAfterRetessellation) {
   const TriangleMesh coarse = makeSphere({8, 4});
   const TriangleMesh fine = makeSphere({64, 32});
-  const std::uint32_t* idx = &coarse.indices[3 * 5];
+  const std::uint32_t* idx = &coarse.indices[std::size_t{3} * 5];
   const glm::vec3 onCoarse = (coarse.positions[idx[0]] + coarse.positions[idx[1]] + coarse.positions[idx[2]]) / 3.0f;
   const auto again = closestPoint(fine, onCoarse);
   ASSERT_TRUE(again.has_value());

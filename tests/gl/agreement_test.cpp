@@ -6,6 +6,7 @@
 #include "cpu_reference.hpp"
 #include "gl_test_environment.hpp"
 #include "row_major_index.hpp"
+#include "test_scenes.hpp"
 
 #include "image/png_file.hpp"
 #include "render/offscreen_render.hpp"
@@ -52,49 +53,6 @@ struct AgreementCase {
 // Readable names in CTest's list instead of GoogleTest's byte dumps.
 void PrintTo(const AgreementCase& c, std::ostream* os) {
   *os << c.name;
-}
-
-Light pointLight(glm::vec3 position, glm::vec3 colour = glm::vec3(1.0f), glm::vec3 att = {1, 0, 0}) {
-  Light l;
-  l.type = LightType::Point;
-  l.position = position;
-  l.ambient = glm::vec3(0.1f);
-  l.diffuse = l.specular = colour;
-  l.attenuation = att;
-  return l;
-}
-
-Light directionalLight(glm::vec3 towards, glm::vec3 colour = glm::vec3(1.0f)) {
-  Light l;
-  l.type = LightType::Directional;
-  l.direction = towards;
-  l.ambient = glm::vec3(0.1f);
-  l.diffuse = l.specular = colour;
-  return l;
-}
-
-SceneObject object(BuiltinMesh mesh, TransformStack transforms = {}, float shininess = 32.0f) {
-  SceneObject o;
-  o.mesh = mesh;
-  o.transforms = std::move(transforms);
-  o.material.ka = glm::vec3(0.3f, 0.2f, 0.1f);
-  o.material.kd = glm::vec3(0.7f, 0.4f, 0.3f);
-  o.material.ks = glm::vec3(0.9f);
-  o.material.shininess = shininess;
-  return o;
-}
-
-Scene base(std::vector<SceneObject> objects, std::vector<Light> lights, glm::vec3 eye = {3.0f, 2.5f, 5.0f}) {
-  Scene s;
-  s.background = glm::vec3(0.05f, 0.1f, 0.15f);
-  s.camera.eye = eye;
-  s.camera.target = glm::vec3(0.0f);
-  s.camera.fovyDeg = 40.0f;
-  s.camera.nearPlane = 0.5f;
-  s.camera.farPlane = 50.0f;
-  s.objects = std::move(objects);
-  s.lights = std::move(lights);
-  return s;
 }
 
 Scene blinn(Scene s) {

@@ -6,6 +6,7 @@
 
 #include "gl_test_environment.hpp"
 #include "row_major_index.hpp"
+#include "test_scenes.hpp"
 
 #include "gl/framebuffer.hpp"
 #include "render/comparison_renderer.hpp"
@@ -28,37 +29,6 @@ namespace {
 
 constexpr int kWidth = 200;
 constexpr int kHeight = 150;
-
-Light pointLight(glm::vec3 position, glm::vec3 att = {1, 0, 0}) {
-  Light l;
-  l.position = position;
-  l.ambient = glm::vec3(0.1f);
-  l.attenuation = att;
-  return l;
-}
-
-SceneObject object(BuiltinMesh mesh, TransformStack transforms, float shininess = 32.0f) {
-  SceneObject o;
-  o.mesh = mesh;
-  o.transforms = std::move(transforms);
-  o.material.ka = glm::vec3(0.3f, 0.2f, 0.1f);
-  o.material.kd = glm::vec3(0.7f, 0.4f, 0.3f);
-  o.material.ks = glm::vec3(0.9f);
-  o.material.shininess = shininess;
-  return o;
-}
-
-Scene base(std::vector<SceneObject> objects, std::vector<Light> lights, glm::vec3 eye = {3.0f, 2.5f, 5.0f}) {
-  Scene s;
-  s.background = glm::vec3(0.05f, 0.1f, 0.15f);
-  s.camera.eye = eye;
-  s.camera.fovyDeg = 40.0f;
-  s.camera.nearPlane = 0.5f;
-  s.camera.farPlane = 50.0f;
-  s.objects = std::move(objects);
-  s.lights = std::move(lights);
-  return s;
-}
 
 RgbaImage render(const Scene& scene, MeshLibrary& meshes, const RenderOptions& options = {}, int width = kWidth,
                  int height = kHeight) {
@@ -91,7 +61,7 @@ std::vector<ProbeCase> probeCases() {
   cases.push_back({"two_lights_torus_attenuated", *findBuiltinScene("two-lights-torus"), {}, {}});
   {
     Scene s = base({object(BuiltinMesh::Cube, {Rotate{35.0f, {1, 1, 0}}, Scale{{1.8f, 0.5f, 1.0f}}}, 16.0f)},
-                   {pointLight({1.5f, 3, 3}, {1.0f, 0.2f, 0.05f})});
+                   {pointLight({1.5f, 3, 3}, glm::vec3(1.0f), {1.0f, 0.2f, 0.05f})});
     s.lighting.model = LightingModel::BlinnPhong;
     cases.push_back({"cube_nonuniform_blinn_attenuated", s, {}, {}});
   }

@@ -20,10 +20,8 @@ import argparse
 import json
 import math
 import os
-import shutil
 import subprocess
 import sys
-import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -91,17 +89,9 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--lightlab", required=True)
     args = parser.parse_args()
-    for tool in ("Xvfb", "xdotool", "convert", "identify"):
-        if not shutil.which(tool):
-            print(f"skipped: {tool} is not installed (scripts/install-deps.sh)")
-            return 77
-
-    tmp = tempfile.mkdtemp(prefix="lightlab-teach-e2e-")
-    home = os.path.join(tmp, "home")
-    shots = os.path.join(home, "Pictures", "LightLab")
-    os.makedirs(home)
-    env = dict(os.environ, HOME=home, XDG_CONFIG_HOME=os.path.join(tmp, "config"))
-    env.pop("WAYLAND_DISPLAY", None)
+    if e2e.tools_missing():
+        return 77
+    tmp, shots, env = e2e.sandbox("lightlab-teach-e2e-")
     alpha = 40
     scene = {
         "version": 1,
@@ -238,13 +228,7 @@ def main():
         if viewer and viewer.proc.poll() is None:
             viewer.proc.kill()
             viewer.proc.wait()
-        xvfb.terminate()
-        try:
-            xvfb.wait(timeout=5)
-        except subprocess.TimeoutExpired:
-            xvfb.kill()
-        if not os.environ.get("LIGHTLAB_E2E_KEEP"):
-            shutil.rmtree(tmp, ignore_errors=True)
+        e2e.tear_down(xvfb, tmp)
     print("teach tools end-to-end: all checks passed")
     return 0
 

@@ -204,6 +204,41 @@ def start_xvfb():
     fail("Xvfb did not start")
 
 
+# --- the sandbox every e2e script runs in ------------------------------------
+
+def tools_missing():
+    """True (after saying which) when a tool the e2e tests drive is not installed."""
+    for tool in ("Xvfb", "xdotool", "convert", "identify"):
+        if not shutil.which(tool):
+            print(f"skipped: {tool} is not installed (scripts/install-deps.sh)")
+            return True
+    return False
+
+
+def sandbox(prefix):
+    """A temporary folder with its own HOME (screenshots land in its default
+    folder) and config folder: (tmp, shots, env)."""
+    tmp = tempfile.mkdtemp(prefix=prefix)
+    home = os.path.join(tmp, "home")
+    os.makedirs(home)
+    env = dict(os.environ, HOME=home, XDG_CONFIG_HOME=os.path.join(tmp, "config"))
+    env.pop("WAYLAND_DISPLAY", None)
+    return tmp, os.path.join(home, "Pictures", "LightLab"), env
+
+
+def tear_down(xvfb, tmp):
+    """Stops the X server and removes the sandbox (kept with LIGHTLAB_E2E_KEEP=1)."""
+    xvfb.terminate()
+    try:
+        xvfb.wait(timeout=5)
+    except subprocess.TimeoutExpired:
+        xvfb.kill()
+    if os.environ.get("LIGHTLAB_E2E_KEEP"):
+        print("kept " + tmp)
+    else:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
 def wait_for(predicate, what, timeout=TIMEOUT):
     deadline = time.time() + timeout
     while time.time() < deadline:
@@ -230,17 +265,9 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--lightlab", required=True)
     args = parser.parse_args()
-    for tool in ("Xvfb", "xdotool", "convert", "identify"):
-        if not shutil.which(tool):
-            print(f"skipped: {tool} is not installed (scripts/install-deps.sh)")
-            return 77
-
-    tmp = tempfile.mkdtemp(prefix="lightlab-e2e-")
-    home = os.path.join(tmp, "home")
-    shots = os.path.join(home, "Pictures", "LightLab")  # the default screenshot folder
-    os.makedirs(home)
-    env = dict(os.environ, HOME=home, XDG_CONFIG_HOME=os.path.join(tmp, "config"))
-    env.pop("WAYLAND_DISPLAY", None)
+    if tools_missing():
+        return 77
+    tmp, shots, env = sandbox("lightlab-e2e-")
 
     scene = {
         "version": 1,
@@ -398,13 +425,7 @@ def main():
         if viewer and viewer.poll() is None:
             viewer.kill()
             viewer.wait()
-        xvfb.terminate()
-        try:
-            xvfb.wait(timeout=5)
-        except subprocess.TimeoutExpired:
-            xvfb.kill()
-        if not os.environ.get("LIGHTLAB_E2E_KEEP"):
-            shutil.rmtree(tmp, ignore_errors=True)
+        tear_down(xvfb, tmp)
     print("viewer end-to-end: all checks passed")
     return 0
 

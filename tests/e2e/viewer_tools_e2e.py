@@ -27,10 +27,10 @@ import re
 import shutil
 import subprocess
 import sys
-import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import viewer_e2e as e2e  # noqa: E402
 from viewer_e2e import (TIMEOUT, check, compare, fail, png_scene, pngs, read_rgb,  # noqa: E402
                         start_xvfb, wait_for)
 
@@ -110,18 +110,10 @@ def main():
     parser.add_argument("--lightlab", required=True)
     parser.add_argument("--shaders", required=True, help="the source tree's shaders/ (copied for hot reload)")
     args = parser.parse_args()
-    for tool in ("Xvfb", "xdotool", "convert", "identify"):
-        if not shutil.which(tool):
-            print(f"skipped: {tool} is not installed (scripts/install-deps.sh)")
-            return 77
-
-    tmp = tempfile.mkdtemp(prefix="lightlab-tools-e2e-")
-    home = os.path.join(tmp, "home")
-    shots = os.path.join(home, "Pictures", "LightLab")
-    config = os.path.join(tmp, "config")
-    os.makedirs(home)
-    env = dict(os.environ, HOME=home, XDG_CONFIG_HOME=config)
-    env.pop("WAYLAND_DISPLAY", None)
+    if e2e.tools_missing():
+        return 77
+    tmp, shots, env = e2e.sandbox("lightlab-tools-e2e-")
+    config = env["XDG_CONFIG_HOME"]
     env.pop("LIGHTLAB_SHADER_DIR", None)
 
     scene = {
@@ -309,15 +301,7 @@ def main():
     finally:
         for v in viewers:
             v.kill()
-        xvfb.terminate()
-        try:
-            xvfb.wait(timeout=5)
-        except subprocess.TimeoutExpired:
-            xvfb.kill()
-        if not os.environ.get("LIGHTLAB_E2E_KEEP"):
-            shutil.rmtree(tmp, ignore_errors=True)
-        else:
-            print("kept " + tmp)
+        e2e.tear_down(xvfb, tmp)
     print("viewer tools end-to-end: all checks passed")
     return 0
 

@@ -72,6 +72,21 @@ float roundedRectCoverage(float x0, float y0, float x1, float y1, float px, floa
 
 }  // namespace
 
+void paintDivider(RgbaImage& image, float x, float lineWidth, unsigned int colour) {
+  const float rgb[3] = {static_cast<float>(colour & 0xFFu), static_cast<float>((colour >> 8) & 0xFFu),
+                        static_cast<float>((colour >> 16) & 0xFFu)};
+  const float opacity = static_cast<float>((colour >> 24) & 0xFFu) / 255.0f;
+  const float x0 = x - 0.5f * lineWidth, x1 = x + 0.5f * lineWidth;
+  for (int px = static_cast<int>(std::floor(x0)); px < static_cast<int>(std::ceil(x1)); ++px) {
+    // The share of the pixel column the line covers.
+    const float cover =
+        std::clamp(std::min(x1, static_cast<float>(px + 1)) - std::max(x0, static_cast<float>(px)), 0.0f, 1.0f);
+    for (int py = 0; py < image.height; ++py) {
+      blend(image, px, py, rgb, cover * opacity);
+    }
+  }
+}
+
 const std::filesystem::path& labelFontPath() {
   static const std::filesystem::path path = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
   return path;

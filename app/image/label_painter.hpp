@@ -21,6 +21,11 @@ namespace lightlab {
 /// The font the viewer and the painter use (Debian's fonts-dejavu-core).
 const std::filesystem::path& labelFontPath();
 
+/// The split view's divider: a vertical line `lineWidth` pixels wide centred
+/// on column `x`, in `colour` (0xAABBGGRR) blended over the image, as the
+/// viewer draws it between the two halves.
+void paintDivider(RgbaImage& image, float x, float lineWidth, unsigned int colour);
+
 class LabelPainter {
  public:
   /// Reads the font; nullopt with `error` naming the file when it cannot.

@@ -628,6 +628,10 @@ struct ViewerApp::State {
       }
     }
     labelPainter->paint(image, labels, height);
+    if (shown.split != SplitMode::Off && !shown.difference) {
+      const float scale = static_cast<float>(image.height) / std::max(1.0f, view.height);
+      paintDivider(image, shown.divider * static_cast<float>(image.width), 2.0f * scale, 0xC8FFFFFFu);
+    }
   }
 
   void collectWrites() {

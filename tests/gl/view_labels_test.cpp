@@ -119,6 +119,18 @@ TEST(LabelPainter, WiderTextForMoreDigitsAndLabelsKeptInsideTheImage) {
   EXPECT_GT(k.x1, 30);
 }
 
+TEST(LabelPainter, DividerIsAThinLineDownTheWholeImage) {
+  const RgbaImage before = grey(100, 40, 0);
+  RgbaImage image = before;
+  paintDivider(image, 50.0f, 2.0f, 0xC8FFFFFFu);
+  const Box box = changedBox(before, image);
+  EXPECT_EQ(box.x0, 49);
+  EXPECT_EQ(box.x1, 50);
+  EXPECT_EQ(box.y0, 0);
+  EXPECT_EQ(box.y1, 39);
+  EXPECT_EQ(at(image, 49, 20), 200);  // white at 200/255 over black
+}
+
 TEST(LabelPainter, MissingOrBrokenFontIsAClearError) {
   std::string error;
   EXPECT_FALSE(LabelPainter::load("no-such-font.ttf", &error));

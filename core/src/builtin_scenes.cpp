@@ -114,7 +114,9 @@ Scene shininessSweep(LightingModel model) {
   s.background = glm::vec3(0.08f, 0.09f, 0.11f);
   s.camera.eye = {0.0f, 0.0f, 40.0f};
   s.camera.target = {0.0f, 0.0f, 0.0f};
-  s.camera.fovyDeg = 11.0f;
+  // Wide enough for the grid and its labels in the viewer's default view
+  // (about 4:3 beside the panels), not only in a 16:9 render.
+  s.camera.fovyDeg = 14.5f;
   s.camera.nearPlane = 30.0f;
   s.camera.farPlane = 50.0f;
   s.lighting.model = model;

@@ -18,12 +18,6 @@ struct LabelPainter::Font {
 
 namespace {
 
-// The box behind each label, as the viewer's: black at 150/255, 3 px around.
-constexpr float kBoxAlpha = 150.0f / 255.0f;
-constexpr float kPadX = 3.0f;
-constexpr float kPadY = 1.0f;
-constexpr float kRounding = 3.0f;
-
 // UTF-8 to code points; a malformed byte becomes U+FFFD.
 std::vector<char32_t> codePoints(std::string_view s) {
   std::vector<char32_t> out;
@@ -45,6 +39,34 @@ std::vector<char32_t> codePoints(std::string_view s) {
   return out;
 }
 
+// A label colour (0xAABBGGRR) as RGB 0…255 and an opacity in [0, 1].
+struct Colour {
+  float rgb[3];
+  float opacity;
+};
+Colour unpack(unsigned int c) {
+  return {{static_cast<float>(c & 0xFFu), static_cast<float>((c >> 8) & 0xFFu), static_cast<float>((c >> 16) & 0xFFu)},
+          static_cast<float>((c >> 24) & 0xFFu) / 255.0f};
+}
+
+// Walks the pen along `cps` at `scale`, kerning included: calls
+// glyph(codePoint, penX) for each, penX from 0; returns the total advance.
+template <typename GlyphFn>
+float layOut(const stbtt_fontinfo& info, const std::vector<char32_t>& cps, float scale, GlyphFn glyph) {
+  float pen = 0.0f;
+  for (std::size_t i = 0; i < cps.size(); ++i) {
+    const int cp = static_cast<int>(cps[i]);
+    glyph(cp, pen);
+    int advance = 0, bearing = 0;
+    stbtt_GetCodepointHMetrics(&info, cp, &advance, &bearing);
+    pen += static_cast<float>(advance) * scale;
+    if (i + 1 < cps.size()) {
+      pen += static_cast<float>(stbtt_GetCodepointKernAdvance(&info, cp, static_cast<int>(cps[i + 1]))) * scale;
+    }
+  }
+  return pen;
+}
+
 // Blends `colour` (RGB 0…255) over pixel (x, y) with opacity a in [0, 1].
 void blend(RgbaImage& image, int x, int y, const float colour[3], float a) {
   if (x < 0 || y < 0 || x >= image.width || y >= image.height || a <= 0.0f) {
@@ -64,25 +86,23 @@ void blend(RgbaImage& image, int x, int y, const float colour[3], float a) {
 // Coverage of pixel (x, y) by a rectangle with rounded corners, by the
 // distance of the pixel centre from the nearest corner circle.
 float roundedRectCoverage(float x0, float y0, float x1, float y1, float px, float py) {
-  const float cx = std::clamp(px, x0 + kRounding, x1 - kRounding);
-  const float cy = std::clamp(py, y0 + kRounding, y1 - kRounding);
-  const float d = std::hypot(px - cx, py - cy) - kRounding;
+  const float cx = std::clamp(px, x0 + kLabelRounding, x1 - kLabelRounding);
+  const float cy = std::clamp(py, y0 + kLabelRounding, y1 - kLabelRounding);
+  const float d = std::hypot(px - cx, py - cy) - kLabelRounding;
   return std::clamp(0.5f - d, 0.0f, 1.0f);
 }
 
 }  // namespace
 
 void paintDivider(RgbaImage& image, float x, float lineWidth, unsigned int colour) {
-  const float rgb[3] = {static_cast<float>(colour & 0xFFu), static_cast<float>((colour >> 8) & 0xFFu),
-                        static_cast<float>((colour >> 16) & 0xFFu)};
-  const float opacity = static_cast<float>((colour >> 24) & 0xFFu) / 255.0f;
+  const Colour c = unpack(colour);
   const float x0 = x - 0.5f * lineWidth, x1 = x + 0.5f * lineWidth;
   for (int px = static_cast<int>(std::floor(x0)); px < static_cast<int>(std::ceil(x1)); ++px) {
     // The share of the pixel column the line covers.
     const float cover =
         std::clamp(std::min(x1, static_cast<float>(px + 1)) - std::max(x0, static_cast<float>(px)), 0.0f, 1.0f);
     for (int py = 0; py < image.height; ++py) {
-      blend(image, px, py, rgb, cover * opacity);
+      blend(image, px, py, c.rgb, cover * c.opacity);
     }
   }
 }
@@ -110,20 +130,7 @@ std::optional<LabelPainter> LabelPainter::load(const std::filesystem::path& font
 
 float LabelPainter::width(std::string_view text, float height) const {
   const stbtt_fontinfo& info = m_font->info;
-  const float scale = stbtt_ScaleForPixelHeight(&info, height);
-  const std::vector<char32_t> cps = codePoints(text);
-  float x = 0.0f;
-  for (std::size_t i = 0; i < cps.size(); ++i) {
-    int advance = 0, bearing = 0;
-    stbtt_GetCodepointHMetrics(&info, static_cast<int>(cps[i]), &advance, &bearing);
-    x += static_cast<float>(advance) * scale;
-    if (i + 1 < cps.size()) {
-      x += static_cast<float>(
-               stbtt_GetCodepointKernAdvance(&info, static_cast<int>(cps[i]), static_cast<int>(cps[i + 1]))) *
-           scale;
-    }
-  }
-  return x;
+  return layOut(info, codePoints(text), stbtt_ScaleForPixelHeight(&info, height), [](int, float) {});
 }
 
 void LabelPainter::paint(RgbaImage& image, std::span<const ViewLabel> labels, float height) const {
@@ -131,65 +138,50 @@ void LabelPainter::paint(RgbaImage& image, std::span<const ViewLabel> labels, fl
   const float scale = stbtt_ScaleForPixelHeight(&info, height);
   int ascent = 0, descent = 0, gap = 0;
   stbtt_GetFontVMetrics(&info, &ascent, &descent, &gap);
-  const auto w = static_cast<float>(image.width), h = static_cast<float>(image.height);
+  const glm::vec2 size(static_cast<float>(image.width), static_cast<float>(image.height));
   std::vector<unsigned char> glyph;
   for (const ViewLabel& label : labels) {
-    const float textWidth = width(label.text, height);
-    float x = label.at.x;
-    if (label.align == LabelAlign::Centre) {
-      x -= textWidth * 0.5f;
-    } else if (label.align == LabelAlign::Right) {
-      x -= textWidth;
-    }
-    // Inside the image, as the viewer keeps labels inside the view.
-    x = std::clamp(x, kPadX, std::max(kPadX, w - textWidth - kPadX));
-    const float y = std::clamp(label.at.y, kPadY, std::max(kPadY, h - height - kPadY));
+    const std::vector<char32_t> cps = codePoints(label.text);
+    const float textWidth = layOut(info, cps, scale, [](int, float) {});
+    const glm::vec2 at = labelTopLeft(label, textWidth, height, size);
 
     const float black[3] = {0.0f, 0.0f, 0.0f};
-    const float bx0 = x - kPadX, by0 = y - kPadY, bx1 = x + textWidth + kPadX, by1 = y + height + kPadY;
+    const float bx0 = at.x - kLabelPadX, by0 = at.y - kLabelPadY;
+    const float bx1 = at.x + textWidth + kLabelPadX, by1 = at.y + height + kLabelPadY;
     for (int py = static_cast<int>(std::floor(by0)); py < static_cast<int>(std::ceil(by1)); ++py) {
       for (int px = static_cast<int>(std::floor(bx0)); px < static_cast<int>(std::ceil(bx1)); ++px) {
         const float a =
             roundedRectCoverage(bx0, by0, bx1, by1, static_cast<float>(px) + 0.5f, static_cast<float>(py) + 0.5f);
-        blend(image, px, py, black, kBoxAlpha * a);
+        blend(image, px, py, black, static_cast<float>(kLabelBoxAlpha) / 255.0f * a);
       }
     }
 
-    const float colour[3] = {static_cast<float>(label.colour & 0xFFu), static_cast<float>((label.colour >> 8) & 0xFFu),
-                             static_cast<float>((label.colour >> 16) & 0xFFu)};
-    const float opacity = static_cast<float>((label.colour >> 24) & 0xFFu) / 255.0f;
-    const float baseline = y + static_cast<float>(ascent) * scale;
-    const std::vector<char32_t> cps = codePoints(label.text);
-    float pen = x;
-    for (std::size_t i = 0; i < cps.size(); ++i) {
-      const int cp = static_cast<int>(cps[i]);
+    const Colour colour = unpack(label.colour);
+    const float baseline = at.y + static_cast<float>(ascent) * scale;
+    layOut(info, cps, scale, [&](int cp, float penX) {
+      const float pen = at.x + penX;
       const float fx = pen - std::floor(pen);
       const float fy = baseline - std::floor(baseline);
       int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
       stbtt_GetCodepointBitmapBoxSubpixel(&info, cp, scale, scale, fx, fy, &x0, &y0, &x1, &y1);
       const int gw = x1 - x0, gh = y1 - y0;
-      if (gw > 0 && gh > 0) {
-        glyph.assign(static_cast<std::size_t>(gw) * static_cast<std::size_t>(gh), 0);
-        stbtt_MakeCodepointBitmapSubpixel(&info, glyph.data(), gw, gh, gw, scale, scale, fx, fy, cp);
-        const int ox = static_cast<int>(std::floor(pen)) + x0;
-        const int oy = static_cast<int>(std::floor(baseline)) + y0;
-        for (int gy = 0; gy < gh; ++gy) {
-          for (int gx = 0; gx < gw; ++gx) {
-            const float coverage =
-                static_cast<float>(
-                    glyph[static_cast<std::size_t>(gy) * static_cast<std::size_t>(gw) + static_cast<std::size_t>(gx)]) /
-                255.0f;
-            blend(image, ox + gx, oy + gy, colour, coverage * opacity);
-          }
+      if (gw <= 0 || gh <= 0) {
+        return;  // a space
+      }
+      glyph.assign(static_cast<std::size_t>(gw) * static_cast<std::size_t>(gh), 0);
+      stbtt_MakeCodepointBitmapSubpixel(&info, glyph.data(), gw, gh, gw, scale, scale, fx, fy, cp);
+      const int ox = static_cast<int>(std::floor(pen)) + x0;
+      const int oy = static_cast<int>(std::floor(baseline)) + y0;
+      for (int gy = 0; gy < gh; ++gy) {
+        for (int gx = 0; gx < gw; ++gx) {
+          const float coverage =
+              static_cast<float>(
+                  glyph[static_cast<std::size_t>(gy) * static_cast<std::size_t>(gw) + static_cast<std::size_t>(gx)]) /
+              255.0f;
+          blend(image, ox + gx, oy + gy, colour.rgb, coverage * colour.opacity);
         }
       }
-      int advance = 0, bearing = 0;
-      stbtt_GetCodepointHMetrics(&info, cp, &advance, &bearing);
-      pen += static_cast<float>(advance) * scale;
-      if (i + 1 < cps.size()) {
-        pen += static_cast<float>(stbtt_GetCodepointKernAdvance(&info, cp, static_cast<int>(cps[i + 1]))) * scale;
-      }
-    }
+    });
   }
 }
 

@@ -29,6 +29,17 @@ std::string formatted(const char* format, double a, double b = 0.0) {
 
 }  // namespace
 
+glm::vec2 labelTopLeft(const ViewLabel& label, float textWidth, float textHeight, glm::vec2 viewSize) {
+  float x = label.at.x;
+  if (label.align == LabelAlign::Centre) {
+    x -= textWidth * 0.5f;
+  } else if (label.align == LabelAlign::Right) {
+    x -= textWidth;
+  }
+  return {std::clamp(x, kLabelPadX, std::max(kLabelPadX, viewSize.x - textWidth - kLabelPadX)),
+          std::clamp(label.at.y, kLabelPadY, std::max(kLabelPadY, viewSize.y - textHeight - kLabelPadY))};
+}
+
 float defaultLabelHeight(int height) {
   // The viewer draws labels at 1.4× its 16-pixel font.
   return std::max(10.0f, 22.4f * static_cast<float>(height) / 720.0f);

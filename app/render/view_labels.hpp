@@ -28,6 +28,18 @@ struct ViewLabel {
   LabelAlign align = LabelAlign::Left;
 };
 
+/// The dark box behind each label's text: this much larger than the text on
+/// each side, rounded, and this opaque.
+inline constexpr float kLabelPadX = 3.0f;
+inline constexpr float kLabelPadY = 1.0f;
+inline constexpr float kLabelRounding = 3.0f;
+inline constexpr unsigned int kLabelBoxAlpha = 150;  ///< of 255
+
+/// Where a label's text goes (top-left corner) once it is `textWidth` wide
+/// and `textHeight` high: aligned as it asks, then moved inside the view
+/// with its box. The viewer and the painter both place labels by this.
+glm::vec2 labelTopLeft(const ViewLabel& label, float textWidth, float textHeight, glm::vec2 viewSize);
+
 /// The label height for an image of `height` pixels when nothing else says:
 /// the viewer's at a 720-pixel-high view, in proportion elsewhere.
 float defaultLabelHeight(int height);

@@ -288,20 +288,14 @@ void viewLabels(const Scene& scene, const UiState& ui, TeachState& teach, const 
                           std::max(1, static_cast<int>(view.rect.height))};
   draw->PushClipRect(ImVec2(view.rect.x, view.rect.y),
                      ImVec2(view.rect.x + view.rect.width, view.rect.y + view.rect.height), true);
-  // Placed as image/label_painter.cpp places them in screenshots.
+  // Placed as image/label_painter.cpp places them in screenshots (labelTopLeft).
   for (const ViewLabel& label : viewLabelsFor(scene, ui, teach, view.camera, viewport, size)) {
     const ImVec2 extent = font->CalcTextSizeA(size, 1e30f, 0.0f, label.text.c_str());
-    float x = label.at.x;
-    if (label.align == LabelAlign::Centre) {
-      x -= extent.x * 0.5f;
-    } else if (label.align == LabelAlign::Right) {
-      x -= extent.x;
-    }
-    x = std::clamp(x, 3.0f, std::max(3.0f, view.rect.width - extent.x - 3.0f));
-    const float y = std::clamp(label.at.y, 1.0f, std::max(1.0f, view.rect.height - size - 1.0f));
-    const ImVec2 at(view.rect.x + x, view.rect.y + y);
-    draw->AddRectFilled(ImVec2(at.x - 3, at.y - 1), ImVec2(at.x + extent.x + 3, at.y + extent.y + 1),
-                        IM_COL32(0, 0, 0, 150), 3.0f);
+    const glm::vec2 topLeft = labelTopLeft(label, extent.x, size, glm::vec2(view.rect.width, view.rect.height));
+    const ImVec2 at(view.rect.x + topLeft.x, view.rect.y + topLeft.y);
+    draw->AddRectFilled(ImVec2(at.x - kLabelPadX, at.y - kLabelPadY),
+                        ImVec2(at.x + extent.x + kLabelPadX, at.y + extent.y + kLabelPadY),
+                        IM_COL32(0, 0, 0, kLabelBoxAlpha), kLabelRounding);
     draw->AddText(font, size, at, label.colour, label.text.c_str());
   }
   draw->PopClipRect();

@@ -7,7 +7,6 @@
 // is dragged; nothing is written otherwise.
 
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 
 namespace lightlab {
@@ -17,7 +16,6 @@ class FrameLog {
   /// The log LIGHTLAB_FRAME_LOG asks for, or an inactive one.
   static FrameLog fromEnvironment();
 
-  bool active() const { return m_file != nullptr; }
   /// Records that a frame was just finished (swapped).
   void frameDrawn();
 

@@ -482,6 +482,13 @@ struct ViewerApp::State {
     return o;
   }
 
+  // The 3D view as it is now (plain, split or difference view, probe
+  // arrows, normals) into the bound framebuffer, `vp` pixels.
+  RenderReport drawViewContent(Viewport vp) {
+    const Camera camera = effectiveCamera(scene, meshes, sceneBase, vp.aspect());
+    return teach.draw(*renderer, scene, ui, camera, meshes, sceneBase, vp, renderOptions());
+  }
+
   // Draws the scene into the view's framebuffer at `pixels` and copies it
   // into the window at the view's place.
   void drawView(WindowSize framebuffer, WindowSize windowSize) {
@@ -507,10 +514,7 @@ struct ViewerApp::State {
       }
     }
     viewTarget.bind();
-    const Viewport vp{w, h};
-    const Camera camera = effectiveCamera(scene, meshes, sceneBase, vp.aspect());
-    const RenderReport report = teach.draw(*renderer, scene, ui, camera, meshes, sceneBase, vp, renderOptions());
-    reportProblems(report);
+    reportProblems(drawViewContent(Viewport{w, h}));
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     glBlitFramebuffer(0, 0, w, h, x, y, x + w, y + h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -596,12 +600,7 @@ struct ViewerApp::State {
   // normals) at a chosen size, for a screenshot bigger than the window.
   std::optional<RgbaImage> renderViewAt(int width, int height, std::string* error) {
     return drawOffscreen(
-        width, height,
-        [&](Viewport vp) {
-          const Camera camera = effectiveCamera(scene, meshes, sceneBase, vp.aspect());
-          teach.draw(*renderer, scene, ui, camera, meshes, sceneBase, vp, renderOptions());
-        },
-        error);
+        width, height, [&](Viewport vp) { drawViewContent(vp); }, error);
   }
 
   // The text the view shows over the 3D image (ImGui draws it on screen)

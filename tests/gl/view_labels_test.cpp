@@ -16,10 +16,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 namespace lightlab {
 namespace {
@@ -138,9 +141,12 @@ TEST(LabelPainter, MissingOrBrokenFontIsAClearError) {
   EXPECT_FALSE(LabelPainter::load("no-such-font.ttf", &error));
   EXPECT_NE(error.find("no-such-font.ttf"), std::string::npos) << error;
   EXPECT_NE(error.find("fonts-dejavu-core"), std::string::npos) << error;
-  { std::ofstream("not-a-font.ttf") << "this is text, not a font"; }
-  EXPECT_FALSE(LabelPainter::load("not-a-font.ttf", &error));
+  const std::filesystem::path text =
+      std::filesystem::temp_directory_path() / ("lightlab-not-a-font-" + std::to_string(::getpid()) + ".ttf");
+  std::ofstream(text) << "this is text, not a font";
+  EXPECT_FALSE(LabelPainter::load(text, &error));
   EXPECT_NE(error.find("not a TrueType font"), std::string::npos) << error;
+  std::filesystem::remove(text);
 }
 
 // The sweep's labels: one per sphere with its α, centred under the sphere's

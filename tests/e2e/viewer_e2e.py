@@ -174,12 +174,15 @@ def highlight(image, threshold=250):
 
 def start_xvfb():
     """An Xvfb on a free display (-displayfd), checked to accept a client
-    before it is used; started again (up to three times) when it does not."""
+    before it is used; started again (up to three times) when it does not.
+    -noreset: by default an X server resets when its last client leaves, and
+    a viewer connecting just then (after an xdotool call or the previous
+    viewer closed) fails with "Failed to open display"."""
     for attempt in range(3):
         log = tempfile.TemporaryFile()
         read_fd, write_fd = os.pipe()
         proc = subprocess.Popen(["Xvfb", "-displayfd", str(write_fd), "-screen", "0", "1280x800x24", "-nolisten",
-                                 "tcp"], pass_fds=(write_fd,), stdout=subprocess.DEVNULL, stderr=log)
+                                 "tcp", "-noreset"], pass_fds=(write_fd,), stdout=subprocess.DEVNULL, stderr=log)
         os.close(write_fd)
         number = b""
         deadline = time.time() + TIMEOUT

@@ -368,32 +368,38 @@ def main():
         # 4. Close; start again with no scene: the last one comes back. Then raise α by script.
         xdo("key", "ctrl+q")
         check(viewer.wait(timeout=TIMEOUT) == 0, "Ctrl+Q closed the viewer cleanly")
-        script = os.path.join(tmp, "shininess.txt")
-        with open(script, "w") as f:
-            f.write("frames 3\nkey F12\nset objects[0].material.shininess=400\nframes 2\nkey F12\nquit\n")
-        viewer = subprocess.Popen([args.lightlab, "--script", script], env=env)
-        check(viewer.wait(timeout=30) == 0, "scripted run finished")
-        new = [n for n in pngs(shots) if n not in seen]
-        check(len(new) == 2, f"scripted run wrote two screenshots ({new})")
-        seen.update(new)
-        img4, img5 = read_rgb(os.path.join(shots, new[0])), read_rgb(os.path.join(shots, new[1]))
+        def scripted_run(name, commands, screenshots, *scene):
+            """Runs the viewer (on `scene`, or the last one) with a --script;
+            the paths of the `screenshots` new screenshots it wrote."""
+            script = os.path.join(tmp, name + ".txt")
+            with open(script, "w") as f:
+                f.write("\n".join(commands + ["quit"]) + "\n")
+            run = subprocess.Popen([args.lightlab, *scene, "--script", script], env=env)
+            try:
+                code = run.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                run.kill()
+                run.wait()
+                fail(f"the {name} run did not finish within 30 s")
+            check(code == 0, f"the {name} run finished")
+            new = [n for n in pngs(shots) if n not in seen]
+            check(len(new) == screenshots, f"the {name} run wrote {screenshots} screenshot(s) ({new})")
+            seen.update(new)
+            return [os.path.join(shots, n) for n in new]
+
+        shot4, shot5 = scripted_run("shininess", ["frames 3", "key F12", "set objects[0].material.shininess=400",
+                                                  "frames 2", "key F12"], 2)
+        img4, img5 = read_rgb(shot4), read_rgb(shot5)
         worst, count = compare(img3, img4)
         check(count <= vw * vh // 1000, f"the last scene was restored on restart ({count} pixels differ)")
         _, _, n4 = highlight(img4)
         _, _, n5 = highlight(img5)
         check(n5 < n4 * 0.7, f"higher shininess, smaller highlight ({n4} -> {n5} pixels)")
-        check(png_scene(os.path.join(shots, new[1]))["objects"][0]["material"]["shininess"] == 400,
+        check(png_scene(shot5)["objects"][0]["material"]["shininess"] == 400,
               "the screenshot's scene has the new shininess")
 
         # 5. The sweep's α labels are in the screenshot, under each sphere, and nowhere on a sphere.
-        script = os.path.join(tmp, "sweep.txt")
-        with open(script, "w") as f:
-            f.write("open builtin:shininess-sweep\nframes 3\nkey F12\nquit\n")
-        viewer = subprocess.Popen([args.lightlab, "--script", script], env=env)
-        check(viewer.wait(timeout=30) == 0, "scripted sweep run finished")
-        new = [n for n in pngs(shots) if n not in seen]
-        check(len(new) == 1, f"the sweep run wrote one screenshot ({new})")
-        shot6 = os.path.join(shots, new[0])
+        shot6, = scripted_run("sweep", ["open builtin:shininess-sweep", "frames 3", "key F12"], 1)
         img6 = read_rgb(shot6)
         sw, sh, labelled = img6
         plain = os.path.join(tmp, "sweep-plain.png")

@@ -67,6 +67,7 @@ add_library(lightlab_viewer_lib STATIC
   ui/shininess_explorer.cpp
   ui/teach_panels.cpp
   ui/widgets.cpp
+  platform/desktop_platform.cpp
   viewer/camera_control.cpp
   viewer/frame_log.cpp
   viewer/light_picking.cpp
@@ -77,6 +78,7 @@ add_library(lightlab_viewer_lib STATIC
   viewer/signal_watcher.cpp
   viewer/teach_tools.cpp
   viewer/undo_history.cpp
+  viewer/run_viewer.cpp
   viewer/viewer_app.cpp
   viewer/viewer_settings.cpp
   window/input.cpp

@@ -10,6 +10,7 @@ add_library(lightlab_core STATIC
   src/raycast.cpp
   src/scene.cpp
   src/scene_json.cpp
+  src/scene_link.cpp
   src/shading.cpp
   src/transform.cpp
 )

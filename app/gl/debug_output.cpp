@@ -20,6 +20,7 @@ DebugState& state() {
   return s;
 }
 
+#ifndef LIGHTLAB_GL_ES
 void GLAPIENTRY onMessage(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei length, const GLchar* message,
                           const void* user) {
   (void)id;
@@ -40,9 +41,17 @@ void GLAPIENTRY onMessage(GLenum source, GLenum type, GLuint id, GLenum severity
   }
 }
 
+#endif
+
 }  // namespace
 
 bool enableDebugOutput(std::function<void(bool, const std::string&)> sink) {
+#ifdef LIGHTLAB_GL_ES
+  // WebGL2 has no KHR_debug; the browser's console reports GL errors itself.
+  (void)sink;
+  (void)state();
+  return false;
+#else
   if (!(epoxy_gl_version() >= 43 || epoxy_has_gl_extension("GL_KHR_debug"))) {
     return false;
   }
@@ -51,6 +60,7 @@ bool enableDebugOutput(std::function<void(bool, const std::string&)> sink) {
   glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
   glDebugMessageCallback(onMessage, &state());
   return true;
+#endif
 }
 
 int debugErrorCount() {

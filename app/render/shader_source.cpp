@@ -87,10 +87,22 @@ bool appendFile(const ShaderFileSource& source, const std::string& name, int dep
 
 }  // namespace
 
+GlslDialect buildGlslDialect() {
+#ifdef __EMSCRIPTEN__
+  return GlslDialect::Es300;
+#else
+  return GlslDialect::Core330;
+#endif
+}
+
 std::optional<AssembledStage> assembleStage(const ShaderFileSource& source, std::string_view mainFile,
-                                            const std::vector<std::string>& defines, std::string* error) {
+                                            const std::vector<std::string>& defines, std::string* error,
+                                            GlslDialect dialect) {
   AssembledStage stage;
-  stage.text = "#version 330 core\n";
+  // highp everywhere: the contract's numbers (a highlight at α = 1000) need
+  // full float precision, which mediump does not promise.
+  stage.text = dialect == GlslDialect::Es300 ? "#version 300 es\nprecision highp float;\nprecision highp int;\n"
+                                             : "#version 330 core\n";
   for (const std::string& d : defines) {
     stage.text += "#define " + d + "\n";
   }

@@ -30,6 +30,15 @@ class ShaderFileSource {
   std::optional<std::filesystem::path> m_folder;
 };
 
+/// The GLSL a stage is assembled for: desktop OpenGL 3.3 core, or OpenGL ES
+/// 3.0 as WebGL2 runs it. The shader files are the same; only the preamble
+/// differs (ES needs `#version 300 es` and default precisions, which must
+/// come before any `#line`).
+enum class GlslDialect { Core330, Es300 };
+
+/// The dialect of this build's GL: Es300 in the browser build, else Core330.
+GlslDialect buildGlslDialect();
+
 /// One shader stage ready for glShaderSource: the version line, the feature
 /// defines, then each file behind its own `#line 1 N`, includes expanded in
 /// place. `fileNames[N]` names source string N so compile logs can point at
@@ -46,7 +55,8 @@ struct StageAssemblyError {
 /// Assembles `mainFile` with `#include "x.glsl"` lines resolved through
 /// `source`. Returns an error naming the file and line of a bad include.
 std::optional<AssembledStage> assembleStage(const ShaderFileSource& source, std::string_view mainFile,
-                                            const std::vector<std::string>& defines, std::string* error);
+                                            const std::vector<std::string>& defines, std::string* error,
+                                            GlslDialect dialect = buildGlslDialect());
 
 /// Rewrites a GLSL compiler log so that Mesa's "N:L(C): error" prefixes read
 /// "file.glsl:L:C: error".

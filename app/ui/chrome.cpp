@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <string>
+#include <string_view>
 
 namespace lightlab {
 
@@ -57,12 +58,21 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
   }
   if (ImGui::BeginMenu("File")) {
     actions.openScene |= ImGui::MenuItem("Open scene or model...", "Ctrl+O");
-    actions.saveScene |= ImGui::MenuItem("Save scene as...", "Ctrl+Shift+S");
+    actions.saveScene |=
+        ImGui::MenuItem(ui.platform.browser ? "Save scene (download)" : "Save scene as...", "Ctrl+Shift+S");
+    if (ui.platform.sceneLinks) {
+      actions.copyLink |= ImGui::MenuItem("Copy link to this scene");
+      widgets::tooltip("A web address that opens exactly this scene: for a course page, a mail or a chat");
+    }
     ImGui::Separator();
     actions.takeScreenshot |= ImGui::MenuItem("Screenshot", "F12");
-    actions.reloadShaders |= ImGui::MenuItem("Reload shaders", "F5");
-    ImGui::Separator();
-    actions.quit |= ImGui::MenuItem("Quit", "Ctrl+Q");
+    if (!ui.platform.browser) {
+      actions.reloadShaders |= ImGui::MenuItem("Reload shaders", "F5");
+    }
+    if (ui.platform.quit) {
+      ImGui::Separator();
+      actions.quit |= ImGui::MenuItem("Quit", "Ctrl+Q");
+    }
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
@@ -122,16 +132,20 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
 
 void screenshotPanel(UiState& ui, UiActions& actions, int viewWidth, int viewHeight) {
   ScreenshotSettings& s = ui.screenshot;
-  ImGui::TextUnformatted("Folder");
-  const float defaultWidth = ImGui::CalcTextSize("Default").x + 2.0f * ImGui::GetStyle().FramePadding.x;
-  ImGui::SetNextItemWidth(-(defaultWidth + ImGui::GetStyle().ItemSpacing.x));
-  ImGui::InputTextWithHint("##folder", "~/Pictures/LightLab", &s.folder);
-  widgets::tooltip("Screenshots are saved here as lightlab-DATE-TIME.png, never over an existing file");
-  ImGui::SameLine();
-  if (ImGui::Button("Default")) {
-    s.folder.clear();
+  if (ui.platform.screenshotFolder) {
+    ImGui::TextUnformatted("Folder");
+    const float defaultWidth = ImGui::CalcTextSize("Default").x + 2.0f * ImGui::GetStyle().FramePadding.x;
+    ImGui::SetNextItemWidth(-(defaultWidth + ImGui::GetStyle().ItemSpacing.x));
+    ImGui::InputTextWithHint("##folder", "~/Pictures/LightLab", &s.folder);
+    widgets::tooltip("Screenshots are saved here as lightlab-DATE-TIME.png, never over an existing file");
+    ImGui::SameLine();
+    if (ImGui::Button("Default")) {
+      s.folder.clear();
+    }
+    widgets::tooltip("~/Pictures/LightLab (or the current folder)");
+  } else {
+    ImGui::TextWrapped("Screenshots are downloads, named lightlab-DATE-TIME.png, each carrying its scene.");
   }
-  widgets::tooltip("~/Pictures/LightLab (or the current folder)");
 
   char viewLabel[64];
   std::snprintf(viewLabel, sizeof viewLabel, "View size (%d × %d)", viewWidth, viewHeight);
@@ -246,6 +260,10 @@ void helpWindow(UiState& ui) {
       ImGui::TableSetupColumn("Does");
       ImGui::TableHeadersRow();
       for (const Shortcut& s : kShortcuts) {
+        const std::string_view keys(s.keys);
+        if (ui.platform.browser && (keys == "Ctrl+Q" || keys == "F5")) {
+          continue;  // no quitting a page; its shaders are built in
+        }
         ImGui::TableNextRow();
         ImGui::TableSetColumnIndex(0);
         ImGui::TextUnformatted(s.keys);
@@ -253,6 +271,13 @@ void helpWindow(UiState& ui) {
         ImGui::TextUnformatted(s.what);
       }
       ImGui::EndTable();
+    }
+    if (ui.platform.browser) {
+      // Browsers keep some keys for themselves (F12 opens the developer
+      // tools in several; F11 and F1 in some): the menus do the same.
+      ImGui::TextUnformatted("In a browser: Ctrl+S takes a screenshot where F12 opens the developer tools;");
+      ImGui::TextUnformatted("View > Full screen where F11 is the browser's; Help > Shortcuts where F1 is.");
+      ImGui::TextUnformatted("One finger orbits, two fingers pinch to zoom on a touch screen.");
     }
     ImGui::TextDisabled("Press F1 or Esc to close.");
   }

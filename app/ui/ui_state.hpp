@@ -30,8 +30,19 @@ struct ModelFileUi {
   float smoothingAngleDeg = 60.0f;
 };
 
+/// What the platform offers that the menus show or leave out (set once by
+/// the viewer from its Platform): the browser hands scenes on as links, puts
+/// screenshots in its downloads and has no Quit; the desktop the reverse.
+struct PlatformUi {
+  bool browser = false;
+  bool sceneLinks = false;
+  bool screenshotFolder = true;
+  bool quit = true;
+};
+
 /// What the panels remember between frames that is not part of the scene.
 struct UiState {
+  PlatformUi platform;
   bool panelsVisible = true;
   bool helpOpen = false;
   bool aboutOpen = false;
@@ -63,6 +74,7 @@ struct UiActions {
   bool takeScreenshot = false;
   bool openScene = false;
   bool saveScene = false;
+  bool copyLink = false;  ///< File ▸ Copy link (the browser's scene links)
   bool reloadShaders = false;
   bool frameCamera = false;
   bool resetCamera = false;

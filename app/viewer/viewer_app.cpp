@@ -5,12 +5,12 @@
 #include "gl/gl.hpp"
 #include "image/label_painter.hpp"
 #include "image/png_file.hpp"
+#include "platform/platform.hpp"
 #include "render/mesh_library.hpp"
 #include "render/offscreen_render.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/surface_probe.hpp"
 #include "scene_input.hpp"
-#include "ui/file_dialog.hpp"
 #include "ui/imgui_layer.hpp"
 #include "ui/notices.hpp"
 #include "ui/panels.hpp"
@@ -24,7 +24,6 @@
 #include "viewer/screenshot_files.hpp"
 #include "viewer/script.hpp"
 #include "viewer/shader_watcher.hpp"
-#include "viewer/signal_watcher.hpp"
 #include "viewer/teach_tools.hpp"
 #include "viewer/undo_history.hpp"
 #include "viewer/viewer_settings.hpp"
@@ -32,6 +31,7 @@
 
 #include "lightlab/builtin_scenes.hpp"
 #include "lightlab/scene_json.hpp"
+#include "lightlab/scene_link.hpp"
 
 #include <imgui.h>
 
@@ -76,7 +76,8 @@ struct PendingWrite {
 
 struct ViewerApp::State {
   ViewerOptions options;
-  ConfigStore config{configFolder()};
+  Platform platform = makePlatform();
+  ConfigStore config{platform.settings->folder()};
   ViewerSettings settings;
   std::unique_ptr<Window> window;
   ImGuiLayer imgui;
@@ -89,8 +90,6 @@ struct ViewerApp::State {
   fs::path sceneBase;
   UiState ui;
   Notices notices;
-  FileDialog fileDialog;
-  FileDialog::Mode dialogMode = FileDialog::Mode::Open;
   bool showLightMarkers = true;
   TeachTools teach;  // the Teach menu's tools (probe, comparisons, lessons)
 
@@ -212,20 +211,20 @@ struct ViewerApp::State {
     settings.lastFile = fs::absolute(path, ec).string();
     ui.sceneName = path.filename().string();
     window->setTitle("LightLab - " + ui.sceneName);
-    notices.info("Scene saved: " + path.string(), now());
+    notices.info("Scene saved: " + platform.exports->deliver(path), now());
   }
 
   // --- input ------------------------------------------------------------
 
   void onKey(const KeyEvent& e) {
-    if (fileDialog.isOpen()) {
+    if (platform.files->choosing()) {
       return;  // the dialog has the keyboard
     }
     const bool typing = imgui.wantsTextInput();
     const KeyMods& m = e.mods;
     switch (e.key) {
       case Key::Tab:
-        if (!typing && !m.ctrl && !e.repeat) {
+        if (!typing && !m.ctrl && !e.repeat && !options.embed) {
           ui.panelsVisible = !ui.panelsVisible;
         }
         break;
@@ -266,14 +265,14 @@ struct ViewerApp::State {
         break;
       case Key::S:
         if (m.ctrl && m.shift) {
-          openDialog(FileDialog::Mode::Save);
+          openDialog(FileChooser::Purpose::Save);
         } else if (m.ctrl && !e.repeat) {
           screenshotRequested = true;
         }
         break;
       case Key::O:
         if (m.ctrl) {
-          openDialog(FileDialog::Mode::Open);
+          openDialog(FileChooser::Purpose::Open);
         }
         break;
       case Key::Q:
@@ -296,17 +295,27 @@ struct ViewerApp::State {
     }
   }
 
-  void openDialog(FileDialog::Mode mode) {
-    dialogMode = mode;
+  void openDialog(FileChooser::Purpose purpose) {
     fs::path start = settings.lastFile.empty() ? fs::path() : fs::path(settings.lastFile);
-    if (mode == FileDialog::Mode::Open) {
-      fileDialog.open(mode, start, {".json", ".png", ".gltf", ".glb"});
+    if (purpose == FileChooser::Purpose::Open) {
+      // .bin and images: a .gltf's buffers, chosen together with it in a browser.
+      platform.files->beginOpen(start, {".json", ".png", ".gltf", ".glb", ".bin", ".jpg", ".jpeg"});
     } else {
       if (!start.empty() && start.extension() != ".json") {
         start.replace_extension(".json");
       }
-      fileDialog.open(mode, start.empty() ? fs::path("scene.json") : start, {".json"});
+      platform.files->beginSave(start.empty() ? fs::path("scene.json") : start, {".json"});
     }
+  }
+
+  // File ▸ Copy link: the page's address with the scene in its fragment.
+  void copySceneLink() {
+    if (platform.linkBase.empty()) {
+      return;
+    }
+    const std::string link = platform.linkBase + "#" + sceneLinkFragment(sceneToJson(scene));
+    platform.clipboard->copy(link);
+    notices.info("Link to this scene copied (" + std::to_string(link.size()) + " characters)", now());
   }
 
   Viewport viewViewport() const {
@@ -536,7 +545,9 @@ struct ViewerApp::State {
   // --- screenshots ------------------------------------------------------
 
   fs::path screenshotFolder() const {
-    return ui.screenshot.folder.empty() ? defaultScreenshotFolder() : expandHome(ui.screenshot.folder);
+    return ui.screenshot.folder.empty() || !platform.exports->folderChoosable()
+               ? platform.exports->defaultScreenshotFolder()
+               : expandHome(ui.screenshot.folder);
   }
 
   // Captures the image for a requested screenshot. Called at the point of
@@ -583,16 +594,22 @@ struct ViewerApp::State {
       notices.error("Screenshot not saved: " + error, now());
       return;
     }
-    // Encoding an 8K PNG takes seconds: a worker writes it, the loop goes on.
-    Window* w = window.get();
     PendingWrite pending;
     pending.path = *path;
-    pending.result =
-        std::async(std::launch::async, [w, target = *path, img = std::move(*image), json = sceneToJson(scene)]() {
-          auto problem = writePngAtomically(target, img, json);
-          w->wakeUp();
-          return problem;
-        });
+    if (platform.exports->backgroundWrites()) {
+      // Encoding an 8K PNG takes seconds: a worker writes it, the loop goes on.
+      Window* w = window.get();
+      pending.result =
+          std::async(std::launch::async, [w, target = *path, img = std::move(*image), json = sceneToJson(scene)]() {
+            auto problem = writePngAtomically(target, img, json);
+            w->wakeUp();
+            return problem;
+          });
+    } else {
+      std::promise<std::optional<std::string>> done;
+      done.set_value(writePngAtomically(*path, *image, sceneToJson(scene)));
+      pending.result = done.get_future();
+    }
     writes.push_back(std::move(pending));
   }
 
@@ -646,7 +663,7 @@ struct ViewerApp::State {
         notices.error("Screenshot not saved: " + *problem, now());
       } else {
         ui.lastScreenshot = it->path.string();
-        notices.info("Screenshot saved: " + it->path.string(), now());
+        notices.info("Screenshot saved: " + platform.exports->deliver(it->path), now());
         std::cout << "screenshot: " << it->path.string() << std::endl;
       }
       framesToDraw = std::max(framesToDraw, 1);
@@ -721,6 +738,9 @@ struct ViewerApp::State {
   }
 
   void autosave(bool force) {
+    if (options.embed) {
+      return;  // an embedded view must not change what the full page opens with
+    }
     if (changedAt < 0.0 || (!force && now() - changedAt < kAutosaveDelaySeconds)) {
       return;
     }
@@ -728,6 +748,7 @@ struct ViewerApp::State {
     if (auto problem = config.saveLastScene(scene)) {
       notices.error("Could not keep the scene for next time: " + *problem, now());
     }
+    platform.settings->written();
   }
 
   void frame() {
@@ -750,11 +771,11 @@ struct ViewerApp::State {
     }
     helpWindow(ui);
     aboutWindow(ui);
-    if (auto chosen = fileDialog.draw()) {
-      if (dialogMode == FileDialog::Mode::Open) {
-        openScene(chosen->string());
+    if (auto chosen = platform.files->poll()) {
+      if (chosen->purpose == FileChooser::Purpose::Open) {
+        openScene(chosen->path.string());
       } else {
-        saveScene(*chosen);
+        saveScene(chosen->path);
       }
     }
     view = ViewRect{left, top, std::max(1.0f, static_cast<float>(windowSize.width) - left),
@@ -769,10 +790,13 @@ struct ViewerApp::State {
       openBuiltin(*actions.builtinScene);
     }
     if (actions.openScene) {
-      openDialog(FileDialog::Mode::Open);
+      openDialog(FileChooser::Purpose::Open);
     }
     if (actions.saveScene) {
-      openDialog(FileDialog::Mode::Save);
+      openDialog(FileChooser::Purpose::Save);
+    }
+    if (actions.copyLink) {
+      copySceneLink();
     }
     if (actions.reloadShaders) {
       reloadShaders();
@@ -832,7 +856,11 @@ bool ViewerApp::init() {
   State& s = *m_state;
   std::vector<std::string> startNotices;
   s.settings = s.config.loadSettings(&startNotices);
-  s.ui.panelsVisible = s.settings.panelsVisible;
+  s.ui.platform.browser = s.platform.inBrowser;
+  s.ui.platform.quit = !s.platform.inBrowser;
+  s.ui.platform.sceneLinks = !s.platform.linkBase.empty();
+  s.ui.platform.screenshotFolder = s.platform.exports->folderChoosable();
+  s.ui.panelsVisible = s.settings.panelsVisible && !s.options.embed;
   s.ui.screenshot.folder = s.settings.screenshotFolder;
   s.ui.screenshot.withPanels = s.settings.screenshotWithPanels;
   s.ui.screenshot.customSize = s.settings.screenshotCustomSize;
@@ -880,6 +908,9 @@ bool ViewerApp::init() {
                            ec.message());
   }
   const double t = s.now();
+  if (s.options.embed) {
+    startNotices.clear();  // an embedded view shows the scene, not the viewer's housekeeping
+  }
   for (const std::string& n : startNotices) {
     s.notices.info(n, t);
   }
@@ -892,10 +923,26 @@ bool ViewerApp::init() {
 
   // The scene: the one asked for, else the last one, else the default.
   bool opened = false;
-  if (!s.options.sceneFile.empty()) {
+  bool fallBackToDefault = false;  // an asked-for scene that is broken opens the default, not the last
+  if (!s.options.sceneText.empty()) {
+    const SceneParseResult parsed = parseScene(s.options.sceneText, s.options.sceneTextOrigin);
+    if (parsed.ok()) {
+      std::error_code cwd;
+      s.setScene(*parsed.scene, fs::current_path(cwd), s.options.sceneTextOrigin);
+      opened = true;
+    } else {
+      for (const SceneError& e : parsed.errors) {
+        std::cerr << "lightlab: " << e.describe() << "\n";
+      }
+      s.notices.error("The " + s.options.sceneTextOrigin + " holds no valid scene; the default scene is open:\n" +
+                          parsed.describe(),
+                      t);
+      fallBackToDefault = true;
+    }
+  } else if (!s.options.sceneFile.empty()) {
     opened = s.openScene(s.options.sceneFile);
   }
-  if (!opened) {
+  if (!opened && !fallBackToDefault) {
     std::vector<std::string> sceneNotices;
     if (auto last = s.config.loadLastScene(&sceneNotices)) {
       s.setScene(*last, s.settings.sceneFolder.empty() ? fs::current_path(ec) : fs::path(s.settings.sceneFolder),
@@ -973,16 +1020,12 @@ bool ViewerApp::update() {
   return true;
 }
 
-void ViewerApp::shutdown() {
+void ViewerApp::saveState() {
   State& s = *m_state;
-  if (!s.window) {
-    return;
+  if (!s.window || s.options.embed) {
+    return;  // an embedded view must not change what the full page opens with
   }
-  for (PendingWrite& w : s.writes) {
-    w.result.wait();
-  }
-  s.collectWrites();
-  s.changedAt = s.changedAt < 0.0 ? 0.0 : s.changedAt;  // always keep the scene on exit
+  s.changedAt = s.changedAt < 0.0 ? 0.0 : s.changedAt;  // always keep the scene
   s.autosave(true);
   const WindowSize size = s.window->restorableSize();
   if (!size.empty() && !s.window->maximised()) {
@@ -1006,6 +1049,22 @@ void ViewerApp::shutdown() {
   if (auto problem = s.config.saveSettings(s.settings)) {
     std::cerr << "lightlab: " << *problem << "\n";
   }
+  if (ImGui::GetCurrentContext() && ImGui::GetIO().IniFilename) {
+    ImGui::SaveIniSettingsToDisk(ImGui::GetIO().IniFilename);
+  }
+  s.platform.settings->written();
+}
+
+void ViewerApp::shutdown() {
+  State& s = *m_state;
+  if (!s.window) {
+    return;
+  }
+  for (PendingWrite& w : s.writes) {
+    w.result.wait();
+  }
+  s.collectWrites();
+  saveState();
   if (s.windowToWake) {
     s.windowToWake->store(nullptr);
   }
@@ -1014,33 +1073,6 @@ void ViewerApp::shutdown() {
   s.renderer.reset();
   s.imgui.shutdown();
   s.window.reset();
-}
-
-int runViewer(const ViewerOptions& options) {
-  // Ctrl+C or kill closes the window as the close button does (state saved).
-  std::atomic<bool> interrupted{false};
-  std::atomic<Window*> toWake{nullptr};
-  SignalWatcher signals([&] {
-    interrupted.store(true);
-    if (toWake.load()) {
-      toWake.load()->wakeUp();
-    }
-  });
-  ViewerApp app(options);
-  app.setInterruptFlag(&interrupted, &toWake);
-  if (!app.init()) {
-    return 1;
-  }
-  while (app.update()) {
-  }
-  app.shutdown();
-  // Tests set LIGHTLAB_FAIL_ON_GL_ERRORS so that any GL error or
-  // high-severity KHR_debug message during the run fails the test.
-  if (std::getenv("LIGHTLAB_FAIL_ON_GL_ERRORS") && gl::debugErrorCount() > 0) {
-    std::cerr << "lightlab: " << gl::debugErrorCount() << " GL error(s) during the run\n";
-    return 3;
-  }
-  return 0;
 }
 
 }  // namespace lightlab

@@ -11,6 +11,15 @@ class Window;
 struct ViewerOptions {
   std::string sceneFile;   ///< scene (.json), LightLab PNG or builtin:ID to open; empty: last scene or the default
   std::string scriptFile;  ///< --script: commands to run once the window is up (see viewer/script.hpp)
+  /// A scene given as JSON text (the web page's #scene= link), opened in
+  /// place of sceneFile; `sceneTextOrigin` names it in messages. When it is
+  /// invalid, its errors are shown (and written to stderr, one a line) and
+  /// the default scene opens.
+  std::string sceneText;
+  std::string sceneTextOrigin = "scene link";
+  /// Only the 3D view, no menus or panels (the web page's ?ui=0, for an
+  /// iframe in slides); orbiting and zooming still work. Settings are not saved.
+  bool embed = false;
 };
 
 /// The interactive lighting explorer: a window, the panels, the 3D view.
@@ -28,6 +37,9 @@ class ViewerApp {
   /// One turn: waits for input (or a timer), then draws if needed. False
   /// once the window should close.
   bool update();
+  /// Keeps the settings and the scene for the next start (shutdown() does
+  /// too; a web page, which is never shut down, calls it when hidden).
+  void saveState();
   void shutdown();
 
   /// While `interrupted` is set, update() returns false (after a clean
@@ -40,7 +52,8 @@ class ViewerApp {
 };
 
 /// Opens the interactive window and runs until it is closed. Returns the
-/// process exit code.
+/// process exit code. The desktop's loop (viewer/run_viewer.cpp); the web
+/// page runs ViewerApp from the browser's animation frames (web/).
 int runViewer(const ViewerOptions& options);
 
 }  // namespace lightlab

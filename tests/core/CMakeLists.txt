@@ -6,6 +6,7 @@ add_executable(lightlab_core_tests
   shading_test.cpp
   transform_test.cpp
   scene_json_test.cpp
+  scene_link_test.cpp
   test_support.hpp
 )
 target_link_libraries(lightlab_core_tests PRIVATE LightLab::Core GTest::gtest_main lightlab_warnings)

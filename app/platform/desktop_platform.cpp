@@ -1,0 +1,69 @@
+// The desktop's side of the platform seams: the ImGui file dialog, files
+// that stay where they were written, settings under $XDG_CONFIG_HOME, and
+// the system clipboard through GLFW (which Dear ImGui's backend talks to).
+#include "platform/platform.hpp"
+
+#include "ui/file_dialog.hpp"
+#include "viewer/screenshot_files.hpp"
+#include "viewer/viewer_settings.hpp"
+
+#include <imgui.h>
+
+namespace lightlab {
+
+namespace {
+
+class DialogFileChooser final : public FileChooser {
+ public:
+  void beginOpen(const std::filesystem::path& start, const std::vector<std::string>& extensions) override {
+    m_purpose = Purpose::Open;
+    m_dialog.open(FileDialog::Mode::Open, start, extensions);
+  }
+  void beginSave(const std::filesystem::path& suggested, const std::vector<std::string>& extensions) override {
+    m_purpose = Purpose::Save;
+    m_dialog.open(FileDialog::Mode::Save, suggested, extensions);
+  }
+  bool choosing() const override { return m_dialog.isOpen(); }
+  std::optional<Choice> poll() override {
+    if (auto chosen = m_dialog.draw()) {
+      return Choice{m_purpose, *chosen};
+    }
+    return std::nullopt;
+  }
+
+ private:
+  FileDialog m_dialog;
+  Purpose m_purpose = Purpose::Open;
+};
+
+class FolderExports final : public ExportTarget {
+ public:
+  std::filesystem::path defaultScreenshotFolder() const override { return lightlab::defaultScreenshotFolder(); }
+  bool folderChoosable() const override { return true; }
+  bool backgroundWrites() const override { return true; }
+  std::string deliver(const std::filesystem::path& path) override { return path.string(); }
+};
+
+class XdgSettings final : public SettingsStorage {
+ public:
+  std::filesystem::path folder() const override { return configFolder(); }
+  void written() override {}  // the files are the storage
+};
+
+class SystemClipboard final : public Clipboard {
+ public:
+  void copy(const std::string& text) override { ImGui::SetClipboardText(text.c_str()); }
+};
+
+}  // namespace
+
+Platform makePlatform() {
+  Platform p;
+  p.files = std::make_unique<DialogFileChooser>();
+  p.exports = std::make_unique<FolderExports>();
+  p.settings = std::make_unique<XdgSettings>();
+  p.clipboard = std::make_unique<SystemClipboard>();
+  return p;
+}
+
+}  // namespace lightlab

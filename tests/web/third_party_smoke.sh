@@ -11,7 +11,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 
 sources="${LIGHTLAB_WEB_SOURCES:-build-web/sources}"
-build=build-web-smoke
+build="build-web-smoke"
 node="${NODE:-node}"
 
 for tool in emcmake emcc cmake ninja "$node"; do

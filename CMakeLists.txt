@@ -23,6 +23,8 @@ if(LIGHTLAB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+# bin/, share/applications/, share/man/, ... as a distribution expects them.
+include(GNUInstallDirs)
 
 # Warnings live in an INTERFACE target that every project target links,
 # so third-party headers keep their own flags and nothing is directory-wide.
@@ -37,6 +39,10 @@ add_subdirectory(third_party)
 add_subdirectory(core)
 if(LIGHTLAB_BUILD_APP)
   add_subdirectory(app)
+  if(NOT EMSCRIPTEN)
+    # Desktop entry, icon, MIME type, man page, and CPack's .deb.
+    add_subdirectory(packaging)
+  endif()
 endif()
 
 if(LIGHTLAB_BUILD_TESTS)

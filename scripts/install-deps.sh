@@ -12,6 +12,8 @@ packages=(
   xvfb xauth xdotool x11-utils imagemagick fonts-dejavu-core
   glslang-tools
   clang clang-tidy clang-format libclang-rt-14-dev
+  # the .deb (scripts/package.sh) and its checks (tests/packaging)
+  dpkg-dev file librsvg2-bin desktop-file-utils shared-mime-info man-db groff-base
 )
 
 missing=()

@@ -218,15 +218,15 @@ bool materialPanel(Scene& scene, UiState& ui) {
   objectChooser(scene, ui);
   const std::size_t index = selectedIndex(scene, ui);
   Material& m = scene.objects[index].material;
-  changed |= widgets::colour3("k_a ambient", &m.ka);
-  changed |= widgets::colour3("k_d diffuse", &m.kd);
-  changed |= widgets::colour3("k_s specular", &m.ks);
+  changed |= widgets::colour3("k_a ambient", &m.ka, parameters::kReflectance);
+  changed |= widgets::colour3("k_d diffuse", &m.kd, parameters::kReflectance);
+  changed |= widgets::colour3("k_s specular", &m.ks, parameters::kReflectance);
   // The lecture's scalar k_s: scales the specular colour, keeping its hue.
   const float peak = std::max({m.ks.x, m.ks.y, m.ks.z});
   float ks = peak;
   if (widgets::slider("k_s", &ks, parameters::kReflectance, "%.2f", Material{}.ks.x)) {
     m.ks = peak > 1e-4f ? m.ks * (ks / peak) : glm::vec3(ks);
-    m.ks = glm::clamp(m.ks, 0.0f, 1.0f);
+    m.ks = glm::clamp(m.ks, parameters::kReflectance.min, parameters::kReflectance.max);
     changed = true;
   }
   widgets::helpMarker("The lecture's single specular coefficient. It scales the k_s colour above.");
@@ -449,7 +449,7 @@ bool cameraPanel(Scene& scene, UiState&, UiActions& actions) {
   if (ImGui::Button("Reset camera (R)")) {
     actions.resetCamera = true;
   }
-  changed |= widgets::colour3("Background", &scene.background);
+  changed |= widgets::colour3("Background", &scene.background, parameters::kBackground);
   ImGui::TextDisabled("Drag: orbit · Shift+drag or middle: pan · wheel: zoom");
   return changed;
 }

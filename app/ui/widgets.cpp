@@ -12,6 +12,11 @@ namespace lightlab::widgets {
 
 namespace {
 
+// A typed-in value, kept within what a scene file may hold.
+float keepInFileLimits(float value, const ParameterRange& range) {
+  return static_cast<float>(std::clamp(static_cast<double>(value), range.fileMin(), range.fileMax()));
+}
+
 // Where ImGui's horizontal slider puts the grab centre for position u in
 // [0,1] (imgui_widgets.cpp, SliderBehaviorT: 2 px padding, GrabMinSize grab).
 float sliderX(const ImVec2& min, const ImVec2& max, float u) {
@@ -127,8 +132,12 @@ bool slider(const char* label, float* value, const ParameterRange& range, const 
     ImGui::SliderFloat(label, value, range.min, range.max, format);  // drawn, not hovered
     return changed;
   }
-  return ImGui::SliderFloat(label, value, range.min, range.max, format,
-                            range.logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
+  const bool changed = ImGui::SliderFloat(label, value, range.min, range.max, format,
+                                          range.logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
+  if (changed) {
+    *value = keepInFileLimits(*value, range);
+  }
+  return changed;
 }
 
 bool slider3(const char* label, glm::vec3* value, const ParameterRange& range, const char* format,
@@ -140,13 +149,19 @@ bool slider3(const char* label, glm::vec3* value, const ParameterRange& range, c
     ImGui::SliderFloat3(label, &value->x, range.min, range.max, format);
     return changed;
   }
-  return ImGui::SliderFloat3(label, &value->x, range.min, range.max, format);
+  const bool changed = ImGui::SliderFloat3(label, &value->x, range.min, range.max, format);
+  if (changed) {
+    for (int c = 0; c < 3; ++c) {
+      (*value)[c] = keepInFileLimits((*value)[c], range);
+    }
+  }
+  return changed;
 }
 
-bool colour3(const char* label, glm::vec3* value) {
+bool colour3(const char* label, glm::vec3* value, const ParameterRange& range) {
   const bool changed = ImGui::ColorEdit3(label, &value->x, ImGuiColorEditFlags_Float);
   if (changed) {
-    *value = glm::clamp(*value, 0.0f, 1.0f);
+    *value = glm::clamp(*value, range.min, range.max);
   }
   return changed;
 }

@@ -26,7 +26,9 @@ bool logSlider(const char* label, float* value, const ParameterRange& range, std
 
 /// SliderFloat over a ParameterRange. Ctrl+click resets the value to
 /// `resetTo`, or range.defaultValue (each component for slider3); the caller
-/// checks the result as for any other change.
+/// checks the result as for any other change. A value typed in (keyboard
+/// focus + Enter) may go past the slider's ends but is kept within what a
+/// scene file may hold (range.fileMin(), fileMax()), so a saved scene loads.
 bool slider(const char* label, float* value, const ParameterRange& range, const char* format = "%.2f",
             std::optional<float> resetTo = std::nullopt);
 bool slider3(const char* label, glm::vec3* value, const ParameterRange& range, const char* format = "%.2f",
@@ -38,8 +40,8 @@ bool slider3(const char* label, glm::vec3* value, const ParameterRange& range, c
 /// turns a Ctrl+click on a slider into text input and offers no hook.
 bool ctrlClickedNext(const char* id, float width);
 
-/// An RGB colour with values in [0,1] (reflectances).
-bool colour3(const char* label, glm::vec3* value);
+/// An RGB colour with each component in [range.min, range.max] (reflectances, the background).
+bool colour3(const char* label, glm::vec3* value, const ParameterRange& range);
 /// An RGB intensity ≥ 0 (L_a, L_d, L_s), beyond 1 allowed up to range.max.
 bool intensity3(const char* label, glm::vec3* value, const ParameterRange& range);
 

@@ -78,10 +78,16 @@ struct Range {
   double max;
   bool minExclusive = false;
 };
+// The contract's structural limits: any finite number (positions,
+// directions), or > 0 (near and far, which a perspective needs).
 constexpr Range kAnyFinite{-HUGE_VAL, HUGE_VAL};
-constexpr Range kNonNegative{0.0, HUGE_VAL};
 constexpr Range kPositive{0.0, HUGE_VAL, true};
-constexpr Range kUnit{0.0, 1.0};
+
+// A parameter's limits come from its row of the table (lightlab/parameters.hpp),
+// which the viewer's sliders read too.
+constexpr Range inFile(const ParameterRange& p) {
+  return Range{p.fileMin(), p.fileMax()};
+}
 
 // Walks one JSON document, filling a Scene and collecting every error with
 // the key path where it occurred. Each reader returns false on error so its
@@ -102,7 +108,7 @@ class SceneReader {
       }
     }
     if (const json* v = find(root, "background")) {
-      readVec3(*v, "background", scene.background, Range{0.0, 1.0}, true);
+      readVec3(*v, "background", scene.background, inFile(parameters::kBackground), true);
     }
     if (const json* v = find(root, "camera")) {
       readCamera(*v, "camera", scene.camera);
@@ -264,10 +270,7 @@ class SceneReader {
     if (const json* v = find(j, "up"))
       readNonZeroVec3(*v, join(path, "up"), cam.up, "the camera's up direction");
     if (const json* v = find(j, "fovy_deg")) {
-      readNumber(*v, join(path, "fovy_deg"), cam.fovyDeg, Range{0.0, 180.0, true});
-      if (cam.fovyDeg >= 180.0f) {
-        error(join(path, "fovy_deg"), "expected a number less than 180");
-      }
+      readNumber(*v, join(path, "fovy_deg"), cam.fovyDeg, inFile(parameters::kFovyDeg));
     }
     bool nearOk = true;
     if (const json* v = find(j, "near"))
@@ -352,18 +355,18 @@ class SceneReader {
       }
     }
     if (const json* v = find(j, "ambient"))
-      readVec3(*v, join(path, "ambient"), light.ambient, kNonNegative, true);
+      readVec3(*v, join(path, "ambient"), light.ambient, inFile(parameters::kLightIntensity), true);
     if (const json* v = find(j, "diffuse"))
-      readVec3(*v, join(path, "diffuse"), light.diffuse, kNonNegative, true);
+      readVec3(*v, join(path, "diffuse"), light.diffuse, inFile(parameters::kLightIntensity), true);
     if (const json* v = find(j, "specular"))
-      readVec3(*v, join(path, "specular"), light.specular, kNonNegative, true);
+      readVec3(*v, join(path, "specular"), light.specular, inFile(parameters::kLightIntensity), true);
     if (const json* v = find(j, "attenuation")) {
       const std::string p = join(path, "attenuation");
       if (!point) {
         error(p, "only point lights are attenuated");
       } else {
         glm::vec3 k(1.0f, 0.0f, 0.0f);
-        if (readVec3(*v, p, k, kNonNegative, false)) {
+        if (readVec3(*v, p, k, inFile(parameters::kAttenuation), false)) {
           if (k == glm::vec3(0.0f)) {
             error(p, "expected [a, b, c] not all zero (1/(a + b·d + c·d²) would be infinite)");
           } else {
@@ -468,7 +471,7 @@ class SceneReader {
           continue;
         bool ok = true;
         if (const json* a = find(value, "angle_deg"))
-          ok = readNumber(*a, join(vp, "angle_deg"), r.angleDeg, kAnyFinite) && ok;
+          ok = readNumber(*a, join(vp, "angle_deg"), r.angleDeg, inFile(parameters::kAngleDeg)) && ok;
         else {
           error(vp, "expected \"angle_deg\"");
           ok = false;
@@ -511,14 +514,13 @@ class SceneReader {
       return;
     }
     if (const json* v = find(j, "ka"))
-      readVec3(*v, join(path, "ka"), m.ka, kUnit, true);
+      readVec3(*v, join(path, "ka"), m.ka, inFile(parameters::kReflectance), true);
     if (const json* v = find(j, "kd"))
-      readVec3(*v, join(path, "kd"), m.kd, kUnit, true);
+      readVec3(*v, join(path, "kd"), m.kd, inFile(parameters::kReflectance), true);
     if (const json* v = find(j, "ks"))
-      readVec3(*v, join(path, "ks"), m.ks, kUnit, true);
+      readVec3(*v, join(path, "ks"), m.ks, inFile(parameters::kReflectance), true);
     if (const json* v = find(j, "shininess")) {
-      readNumber(*v, join(path, "shininess"), m.shininess,
-                 Range{parameters::kShininess.min, parameters::kShininess.max});
+      readNumber(*v, join(path, "shininess"), m.shininess, inFile(parameters::kShininess));
     }
   }
 

@@ -2,6 +2,7 @@ add_executable(lightlab_core_tests
   camera_test.cpp
   exponent_match_test.cpp
   mesh_test.cpp
+  parameters_test.cpp
   raycast_test.cpp
   shading_test.cpp
   transform_test.cpp

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "lightlab/parameters.hpp"
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -27,7 +29,7 @@ struct Camera {
   glm::vec3 eye{-7.0f, 2.5f, 6.0f};
   glm::vec3 target{0.0f};
   glm::vec3 up{0.0f, 1.0f, 0.0f};
-  float fovyDeg = 30.0f;
+  float fovyDeg = parameters::kFovyDeg.defaultValue;
   float nearPlane = 1.0f;
   float farPlane = 100.0f;
   /// Contract's "frame": fit target/eye/near/far to the objects' world bounds

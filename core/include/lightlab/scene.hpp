@@ -4,6 +4,7 @@
 #include "lightlab/light.hpp"
 #include "lightlab/material.hpp"
 #include "lightlab/mesh.hpp"
+#include "lightlab/parameters.hpp"
 #include "lightlab/shading.hpp"
 #include "lightlab/transform.hpp"
 
@@ -44,7 +45,7 @@ struct LightingSettings {
 /// A scene of the contract (../shared/scene-contract.md, docs/scene-format.md).
 struct Scene {
   int version = 1;
-  glm::vec3 background{0.0f};
+  glm::vec3 background{parameters::kBackground.defaultValue};
   Camera camera;
   LightingSettings lighting;
   std::vector<Light> lights{Light{}};

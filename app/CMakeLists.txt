@@ -36,6 +36,7 @@ add_library(lightlab_app_lib STATIC
   render/offscreen_render.cpp
   render/overlay_renderer.cpp
   render/scene_renderer.cpp
+  render/shader_constants.cpp
   render/shader_source.cpp
   render/surface_probe.cpp
   render/view_labels.cpp

@@ -7,6 +7,7 @@
 
 #include "gl/gl.hpp"
 #include "image/png_file.hpp"
+#include "render/shader_constants.hpp"
 #include "render/shader_source.hpp"
 
 #include "lightlab/builtin_scenes.hpp"
@@ -69,7 +70,7 @@ int main(int argc, char** argv) {
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
 
   const ShaderFileSource shaders;
-  const std::vector<std::string> defines = {"LIGHTLAB_PER_VERTEX"};
+  const std::vector<std::string> defines = shaderConstantDefines({"LIGHTLAB_PER_VERTEX"});
   const GLuint program = glCreateProgram();
   glAttachShader(program, compile(GL_VERTEX_SHADER, assembleStage(shaders, "phong.vert", defines, nullptr)->text));
   glAttachShader(program, compile(GL_FRAGMENT_SHADER, assembleStage(shaders, "phong.frag", defines, nullptr)->text));
@@ -111,9 +112,9 @@ int main(int argc, char** argv) {
   glUniformMatrix3fv(loc("u_NormalMatrix"), 1, GL_FALSE, glm::value_ptr(normal));
   glUniform3f(loc("u_NormalOffset"), 0, 0, 0);
   glUniform3fv(loc("u_EyePosition"), 1, glm::value_ptr(scene.camera.eye));
-  glUniform1i(loc("u_LightingModel"), 0);
+  glUniform1i(loc("u_LightingModel"), shaderValue(LightingModel::Phong));
   glUniform1i(loc("u_LightCount"), 1);
-  glUniform1i(loc("u_Lights[0].type"), 0);
+  glUniform1i(loc("u_Lights[0].type"), shaderValue(LightType::Point));
   glUniform3fv(loc("u_Lights[0].position"), 1, glm::value_ptr(light.position));
   glUniform3fv(loc("u_Lights[0].ambient"), 1, glm::value_ptr(light.ambient));
   glUniform3fv(loc("u_Lights[0].diffuse"), 1, glm::value_ptr(light.diffuse));

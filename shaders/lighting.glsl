@@ -1,12 +1,10 @@
 // The contract's lighting equation (../shared/scene-contract.md, "The
 // equation"), the same arithmetic as core/src/shading.cpp. Included by
 // phong.vert (per-vertex shading) and phong.frag (per-fragment shading).
-
-const int kMaxLights = 8;
-const int kLightPoint = 0;
-const int kLightDirectional = 1;
-const int kModelPhong = 0;
-const int kModelBlinnPhong = 1;
+//
+// LIGHTLAB_MAX_LIGHTS, LIGHTLAB_LIGHT_*, LIGHTLAB_MODEL_* and LIGHTLAB_TERM_*
+// are #defines that the C++ side makes from its enums
+// (app/render/shader_constants.hpp); no integer of theirs is written here.
 
 struct Light {
   int type;
@@ -18,7 +16,7 @@ struct Light {
   vec3 attenuation;  // a, b, c of 1/(a + b d + c d^2)
 };
 
-uniform Light u_Lights[kMaxLights];
+uniform Light u_Lights[LIGHTLAB_MAX_LIGHTS];
 uniform int u_LightCount;
 uniform vec3 u_Ka;
 uniform vec3 u_Kd;
@@ -31,10 +29,8 @@ uniform vec3 u_EyePosition;
 #ifdef LIGHTLAB_TERM_MASK
 // Term isolation (the viewer's Teach tools), compiled only into the
 // programs that need it, so the default programs stay exactly as they are.
-const int kTermAmbient = 1;
-const int kTermDiffuse = 2;
-const int kTermSpecular = 3;
-const int kTermAttenuation = 4;  // att of light u_TermLight, as a scalar in every channel
+// LIGHTLAB_TERM_ATTENUATION shows att of light u_TermLight, as a scalar in
+// every channel.
 uniform int u_TermMask;
 uniform int u_TermLight;
 #endif
@@ -52,7 +48,7 @@ float specularPower(float s, float alpha) {
 }
 
 float attenuationFactor(Light light, float d) {
-  if (light.type != kLightPoint) return 1.0;
+  if (light.type != LIGHTLAB_LIGHT_POINT) return 1.0;
   float denominator = light.attenuation.x + light.attenuation.y * d + light.attenuation.z * d * d;
   return denominator > 0.0 ? 1.0 / denominator : 0.0;
 }
@@ -66,7 +62,7 @@ vec3 shadePoint(vec3 p, vec3 normal) {
     Light light = u_Lights[i];
     vec3 l;
     float att;
-    if (light.type == kLightPoint) {
+    if (light.type == LIGHTLAB_LIGHT_POINT) {
       vec3 toLight = light.position - p;
       l = safeNormalize(toLight);
       att = attenuationFactor(light, length(toLight));
@@ -76,7 +72,7 @@ vec3 shadePoint(vec3 p, vec3 normal) {
     }
     float nDotL = dot(n, l);
     float s;
-    if (u_LightingModel == kModelPhong) {
+    if (u_LightingModel == LIGHTLAB_MODEL_PHONG) {
       vec3 r = 2.0 * nDotL * n - l;
       s = max(dot(r, v), 0.0);
     } else {
@@ -88,13 +84,13 @@ vec3 shadePoint(vec3 p, vec3 normal) {
     vec3 diffuse = att * (u_Kd * light.diffuse * max(nDotL, 0.0));
     vec3 specular = att * (u_Ks * light.specular * (spec * u_SpecularScale));
 #ifdef LIGHTLAB_TERM_MASK
-    if (u_TermMask == kTermAmbient) {
+    if (u_TermMask == LIGHTLAB_TERM_AMBIENT) {
       sum += ambient;
-    } else if (u_TermMask == kTermDiffuse) {
+    } else if (u_TermMask == LIGHTLAB_TERM_DIFFUSE) {
       sum += diffuse;
-    } else if (u_TermMask == kTermSpecular) {
+    } else if (u_TermMask == LIGHTLAB_TERM_SPECULAR) {
       sum += specular;
-    } else if (u_TermMask == kTermAttenuation) {
+    } else if (u_TermMask == LIGHTLAB_TERM_ATTENUATION) {
       sum += i == u_TermLight ? vec3(att) : vec3(0.0);
     } else {
       sum += ambient + diffuse + specular;

@@ -20,7 +20,7 @@ void main() {
   vec3 color = shadePoint(v_WorldPosition, v_WorldNormal);
 #endif
 #ifdef LIGHTLAB_TERM_MASK
-  if (u_TermMask == kTermAttenuation) {
+  if (u_TermMask == LIGHTLAB_TERM_ATTENUATION) {
     color = heatMap(color.r);
   }
 #endif

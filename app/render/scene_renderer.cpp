@@ -3,6 +3,7 @@
 #include "gl/gl.hpp"
 #include "gl/mesh_buffer.hpp"
 #include "gl/program.hpp"
+#include "render/shader_constants.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -38,12 +39,13 @@ struct SceneRenderer::Impl {
 
   bool build(std::string* error) {
     std::string problem;
-    gl::Program fragment = gl::Program::build(shaders, {vertexFile, fragmentFile, {}}, &problem);
+    gl::Program fragment = gl::Program::build(shaders, {vertexFile, fragmentFile, shaderConstantDefines()}, &problem);
     if (!fragment.valid()) {
       *error = problem;
       return false;
     }
-    gl::Program vertex = gl::Program::build(shaders, {vertexFile, fragmentFile, {"LIGHTLAB_PER_VERTEX"}}, &problem);
+    gl::Program vertex = gl::Program::build(
+        shaders, {vertexFile, fragmentFile, shaderConstantDefines({"LIGHTLAB_PER_VERTEX"})}, &problem);
     if (!vertex.valid()) {
       *error = problem;
       return false;
@@ -70,7 +72,7 @@ struct SceneRenderer::Impl {
       if (shading == ShadingMode::Vertex) {
         defines.emplace_back("LIGHTLAB_PER_VERTEX");
       }
-      p = gl::Program::build(shaders, {vertexFile, fragmentFile, defines}, &termError);
+      p = gl::Program::build(shaders, {vertexFile, fragmentFile, shaderConstantDefines(defines)}, &termError);
     }
     *error = termError;
     return p.valid() ? &p : nullptr;
@@ -95,7 +97,7 @@ struct SceneRenderer::Impl {
     for (int i = 0; i < count; ++i) {
       const Light& l = scene.lights[static_cast<std::size_t>(i)];
       const std::string base = "u_Lights[" + std::to_string(i) + "].";
-      p.set(base + "type", l.type == LightType::Point ? 0 : 1);
+      p.set(base + "type", shaderValue(l.type));
       p.set(base + "position", l.position);
       p.set(base + "direction", l.direction);
       p.set(base + "ambient", l.ambient);
@@ -156,7 +158,7 @@ RenderReport SceneRenderer::draw(const Scene& scene, const Camera& camera, MeshL
   Impl& d = *m_impl;
   glViewport(0, 0, viewport.width, viewport.height);
   glClearColor(scene.background.x, scene.background.y, scene.background.z, 1.0f);
-  glClearDepth(1.0);
+  glClearDepthf(1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -176,12 +178,12 @@ RenderReport SceneRenderer::draw(const Scene& scene, const Camera& camera, MeshL
   const gl::Program& program = *chosen;
   program.use();
   if (chosen != &d.perVertex && chosen != &d.perFragment) {
-    program.set("u_TermMask", static_cast<int>(options.terms));
+    program.set("u_TermMask", shaderValue(options.terms));
     program.set("u_TermLight", options.termLight);
   }
   program.set("u_ViewProjectionMatrix", viewProjection);
   program.set("u_EyePosition", camera.eye);
-  program.set("u_LightingModel", scene.lighting.model == LightingModel::Phong ? 0 : 1);
+  program.set("u_LightingModel", shaderValue(scene.lighting.model));
   Impl::setLights(program, scene);
 
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {

@@ -31,6 +31,7 @@ add_library(lightlab_app_lib STATIC
   headless/render_command.cpp
   image/label_painter.cpp
   image/png_file.cpp
+  io/atomic_file.cpp
   render/comparison_renderer.cpp
   render/mesh_library.cpp
   render/offscreen_render.cpp

@@ -1,5 +1,7 @@
 #include "image/png_file.hpp"
 
+#include "io/atomic_file.hpp"
+
 #include <png.h>
 
 #include <cerrno>
@@ -7,10 +9,6 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <system_error>
-
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace lightlab {
 
@@ -75,61 +73,17 @@ bool encode(std::FILE* file, const RgbaImage& image, const std::string& sceneJso
 
 std::optional<std::string> writePngAtomically(const std::filesystem::path& path, const RgbaImage& image,
                                               const std::string& sceneJson) {
-  const std::string name = path.string();
   if (image.width <= 0 || image.height <= 0 ||
       image.pixels.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4) {
-    return name + ": cannot write: image has no pixels";
+    return path.string() + ": cannot write: image has no pixels";
   }
-  std::filesystem::path folder = path.parent_path();
-  if (folder.empty()) {
-    folder = ".";
-  }
-  std::error_code ec;
-  if (!std::filesystem::is_directory(folder, ec)) {
-    return name + ": cannot write: folder '" + folder.string() + "' does not exist";
-  }
-  if (std::filesystem::is_directory(path, ec)) {
-    return name + ": cannot write: is a folder";
-  }
-  std::string temp = (folder / ("." + path.filename().string() + ".XXXXXX")).string();
-  const int fd = mkstemp(temp.data());
-  if (fd < 0) {
-    return name + ": cannot write into '" + folder.string() + "': " + std::strerror(errno);
-  }
-  std::FILE* file = fdopen(fd, "wb");
-  if (!file) {
-    const int err = errno;
-    close(fd);
-    std::remove(temp.c_str());
-    return name + ": cannot write: " + std::strerror(err);
-  }
-  char message[256] = {0};
-  bool ok = encode(file, image, sceneJson, message, sizeof message);
-  int err = 0;
-  if (ok && (std::fflush(file) != 0 || fsync(fileno(file)) != 0)) {
-    err = errno;
-    ok = false;
-    std::snprintf(message, sizeof message, "%s", std::strerror(err));
-  }
-  if (std::fclose(file) != 0 && ok) {
-    ok = false;
-    std::snprintf(message, sizeof message, "%s", std::strerror(errno));
-  }
-  // mkstemp makes the file 0600; a picture should be as readable as any file.
-  if (ok) {
-    const mode_t mask = umask(0);
-    umask(mask);
-    chmod(temp.c_str(), 0666 & ~mask);
-  }
-  if (ok && std::rename(temp.c_str(), name.c_str()) != 0) {
-    ok = false;
-    std::snprintf(message, sizeof message, "%s", std::strerror(errno));
-  }
-  if (!ok) {
-    std::remove(temp.c_str());
-    return name + ": cannot write: " + message;
-  }
-  return std::nullopt;
+  return writeFileAtomically(path, [&](std::FILE* file) -> std::optional<std::string> {
+    char message[256] = {0};
+    if (!encode(file, image, sceneJson, message, sizeof message)) {
+      return std::string(message);
+    }
+    return std::nullopt;
+  });
 }
 
 bool looksLikePng(const std::filesystem::path& path) {

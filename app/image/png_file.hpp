@@ -18,10 +18,10 @@ struct RgbaImage {
 };
 
 /// Writes `image` as an 8-bit RGB PNG with `sceneJson` in an iTXt chunk
-/// (keyword lightlab:scene, uncompressed UTF-8). The file is written under a
-/// temporary name in the same folder and renamed over `path` only when
-/// complete, so a failed write leaves no partial file. Returns an error
-/// message naming the file and the reason, or nullopt on success.
+/// (keyword lightlab:scene, uncompressed UTF-8), through writeFileAtomically
+/// (io/atomic_file.hpp): a failed write leaves no partial file and an
+/// existing one untouched. Returns an error message naming the file and the
+/// reason, or nullopt on success.
 std::optional<std::string> writePngAtomically(const std::filesystem::path& path, const RgbaImage& image,
                                               const std::string& sceneJson);
 

@@ -1,16 +1,13 @@
 #include "viewer/viewer_settings.hpp"
 
+#include "io/atomic_file.hpp"
 #include "lightlab/scene_json.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include <cerrno>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <sstream>
-
-#include <unistd.h>
 
 namespace lightlab {
 
@@ -26,36 +23,18 @@ fs::path configFolder() {
   return fs::path(".lightlab");
 }
 
-std::optional<std::string> writeTextAtomically(const fs::path& path, const std::string& text) {
+namespace {
+
+// The config folder may not exist yet (a first run); a scene saved by the
+// user goes only into a folder that exists.
+std::optional<std::string> writeIntoFolder(const fs::path& path, const std::string& text) {
   std::error_code ec;
   fs::create_directories(path.parent_path(), ec);
   if (ec) {
     return "cannot create " + path.parent_path().string() + ": " + ec.message();
   }
-  const fs::path temp = path.string() + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      return "cannot write " + temp.string() + ": " + std::strerror(errno);
-    }
-    out << text;
-    out.flush();
-    if (!out) {
-      const std::string reason = std::strerror(errno);
-      out.close();
-      fs::remove(temp, ec);
-      return "cannot write " + temp.string() + ": " + reason;
-    }
-  }
-  fs::rename(temp, path, ec);
-  if (ec) {
-    fs::remove(temp, ec);
-    return "cannot rename to " + path.string() + ": " + ec.message();
-  }
-  return std::nullopt;
+  return writeTextAtomically(path, text);
 }
-
-namespace {
 
 std::optional<std::string> readText(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -154,11 +133,11 @@ std::optional<std::string> ConfigStore::saveSettings(const ViewerSettings& s) co
       {"gltf_flat_normals", s.gltfFlatNormals},
       {"gltf_smoothing_angle_deg", s.gltfSmoothingAngleDeg},
   };
-  return writeTextAtomically(settingsPath(), j.dump(2) + "\n");
+  return writeIntoFolder(settingsPath(), j.dump(2) + "\n");
 }
 
 std::optional<std::string> ConfigStore::saveLastScene(const Scene& scene) const {
-  return writeTextAtomically(lastScenePath(), sceneToJson(scene));
+  return writeIntoFolder(lastScenePath(), sceneToJson(scene));
 }
 
 }  // namespace lightlab

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "io/atomic_file.hpp"  // writeTextAtomically, for the viewer's File ▸ Save as well
 #include "lightlab/scene.hpp"
 
 #include <filesystem>
@@ -49,17 +50,14 @@ class ConfigStore {
   /// nullopt: no saved scene (first run) or an unusable one (notice added).
   std::optional<Scene> loadLastScene(std::vector<std::string>* notices) const;
 
-  /// Written to a temporary file and renamed, so a crash never leaves half a
-  /// file. Return an error message, or nullopt on success.
+  /// Written with writeTextAtomically (io/atomic_file.hpp), so a crash never
+  /// leaves half a file; the folder is created first. Return an error
+  /// message, or nullopt on success.
   std::optional<std::string> saveSettings(const ViewerSettings& settings) const;
   std::optional<std::string> saveLastScene(const Scene& scene) const;
 
  private:
   std::filesystem::path m_folder;
 };
-
-/// Writes `text` to `path` through a temporary file in the same folder and
-/// a rename. Creates the folder. Returns an error message naming the file.
-std::optional<std::string> writeTextAtomically(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace lightlab

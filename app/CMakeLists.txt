@@ -26,7 +26,6 @@ add_library(lightlab_app_lib STATIC
   gl/framebuffer.cpp
   gl/mesh_buffer.cpp
   gl/program.cpp
-  gl/texture_target.cpp
   headless/egl_context.cpp
   headless/render_command.cpp
   image/label_painter.cpp

@@ -1,28 +1,92 @@
 #include "gl/framebuffer.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <utility>
 
 namespace lightlab::gl {
 
-Framebuffer::Framebuffer(int width, int height) : m_width(width), m_height(height) {
+namespace {
+
+GLuint boundName(GLenum binding) {
+  GLint name = 0;
+  glGetIntegerv(binding, &name);
+  return static_cast<GLuint>(name);
+}
+
+// The bindings a Framebuffer touches outside bind(), put back as they were
+// when this goes out of scope (the binding rule in framebuffer.hpp).
+class KeepBindings {
+ public:
+  KeepBindings()
+      : m_draw(boundName(GL_DRAW_FRAMEBUFFER_BINDING)),
+        m_read(boundName(GL_READ_FRAMEBUFFER_BINDING)),
+        m_renderbuffer(boundName(GL_RENDERBUFFER_BINDING)),
+        m_texture(boundName(GL_TEXTURE_BINDING_2D)) {}
+  ~KeepBindings() {
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_draw);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m_read);
+    glBindRenderbuffer(GL_RENDERBUFFER, m_renderbuffer);
+    glBindTexture(GL_TEXTURE_2D, m_texture);
+  }
+  KeepBindings(const KeepBindings&) = delete;
+  KeepBindings& operator=(const KeepBindings&) = delete;
+
+ private:
+  GLuint m_draw;
+  GLuint m_read;
+  GLuint m_renderbuffer;
+  GLuint m_texture;
+};
+
+GLuint newRenderbuffer(GLenum format, int width, int height) {
+  GLuint name = 0;
+  glGenRenderbuffers(1, &name);
+  glBindRenderbuffer(GL_RENDERBUFFER, name);
+  glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+  return name;
+}
+
+GLuint newColourTexture(int width, int height) {
+  GLuint name = 0;
+  glGenTextures(1, &name);
+  glBindTexture(GL_TEXTURE_2D, name);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  // Nearest: the composite samples texel centres one to one.
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return name;
+}
+
+}  // namespace
+
+Framebuffer::Framebuffer(int width, int height, ColourStorage colour)
+    : m_storage(colour), m_width(width), m_height(height) {
   GLint maxSize = 0;
-  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);  // the depth buffer is a renderbuffer either way
+  if (colour == ColourStorage::Texture) {
+    GLint maxTexture = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
+    maxSize = std::min(maxSize, maxTexture);
+  }
   if (width <= 0 || height <= 0 || width > maxSize || height > maxSize) {
     return;
   }
-  glGenRenderbuffers(1, &m_colour);
-  glBindRenderbuffer(GL_RENDERBUFFER, m_colour);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-  glGenRenderbuffers(1, &m_depth);
-  glBindRenderbuffer(GL_RENDERBUFFER, m_depth);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+  const KeepBindings keep;
+  m_colour =
+      colour == ColourStorage::Texture ? newColourTexture(width, height) : newRenderbuffer(GL_RGBA8, width, height);
+  m_depth = newRenderbuffer(GL_DEPTH_COMPONENT24, width, height);
   glGenFramebuffers(1, &m_fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, m_fbo);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m_colour);
+  if (colour == ColourStorage::Texture) {
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_colour, 0);
+  } else {
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m_colour);
+  }
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_depth);
   const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (!complete || glGetError() != GL_NO_ERROR) {
     release();
   }
@@ -36,6 +100,7 @@ Framebuffer::Framebuffer(Framebuffer&& o) noexcept
     : m_fbo(std::exchange(o.m_fbo, 0)),
       m_colour(std::exchange(o.m_colour, 0)),
       m_depth(std::exchange(o.m_depth, 0)),
+      m_storage(o.m_storage),
       m_width(o.m_width),
       m_height(o.m_height) {}
 
@@ -45,6 +110,7 @@ Framebuffer& Framebuffer::operator=(Framebuffer&& o) noexcept {
     m_fbo = std::exchange(o.m_fbo, 0);
     m_colour = std::exchange(o.m_colour, 0);
     m_depth = std::exchange(o.m_depth, 0);
+    m_storage = o.m_storage;
     m_width = o.m_width;
     m_height = o.m_height;
   }
@@ -54,7 +120,9 @@ Framebuffer& Framebuffer::operator=(Framebuffer&& o) noexcept {
 void Framebuffer::release() {
   if (m_fbo)
     glDeleteFramebuffers(1, &m_fbo);
-  if (m_colour)
+  if (m_colour && m_storage == ColourStorage::Texture)
+    glDeleteTextures(1, &m_colour);
+  else if (m_colour)
     glDeleteRenderbuffers(1, &m_colour);
   if (m_depth)
     glDeleteRenderbuffers(1, &m_depth);
@@ -67,10 +135,9 @@ void Framebuffer::bind() const {
 }
 
 std::vector<std::uint8_t> Framebuffer::readRgba() const {
+  const KeepBindings keep;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, m_fbo);
-  auto pixels = readPixelsTopDown(0, 0, m_width, m_height);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  return pixels;
+  return readPixelsTopDown(0, 0, m_width, m_height);
 }
 
 std::vector<std::uint8_t> readPixelsTopDown(int x, int y, int width, int height) {

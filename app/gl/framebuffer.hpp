@@ -7,14 +7,26 @@
 
 namespace lightlab::gl {
 
-/// An offscreen RGBA8 colour + 24-bit depth target, for headless renders and
-/// for screenshots larger than the window. Move-only.
+/// What holds a Framebuffer's colour: a renderbuffer (read back or blitted:
+/// headless renders, screenshots, the viewer's view), or a texture that a
+/// later pass samples (the difference view composites two of them).
+enum class ColourStorage { Renderbuffer, Texture };
+
+/// An offscreen RGBA8 colour + 24-bit depth target. Move-only. Written to
+/// OpenGL ES 3.0 as well as desktop GL 3.3 (the browser build uses it too).
+///
+/// The binding rule: only bind() changes what is bound. Creating a target
+/// and readRgba() leave the draw and read framebuffers, the renderbuffer and
+/// the 2D texture bound as they found them, so either may happen while
+/// another target is bound (the difference view creates its images inside
+/// the viewer's view target).
 class Framebuffer {
  public:
   Framebuffer() = default;
   /// Creates a width×height target; valid() is false if the driver refuses
-  /// (size beyond GL_MAX_RENDERBUFFER_SIZE, out of memory).
-  Framebuffer(int width, int height);
+  /// (a side beyond GL_MAX_RENDERBUFFER_SIZE or, for a texture,
+  /// GL_MAX_TEXTURE_SIZE; out of memory).
+  Framebuffer(int width, int height, ColourStorage colour = ColourStorage::Renderbuffer);
   ~Framebuffer();
   Framebuffer(Framebuffer&& other) noexcept;
   Framebuffer& operator=(Framebuffer&& other) noexcept;
@@ -24,6 +36,11 @@ class Framebuffer {
   bool valid() const { return m_fbo != 0; }
   int width() const { return m_width; }
   int height() const { return m_height; }
+  ColourStorage colourStorage() const { return m_storage; }
+  /// The colour texture (ColourStorage::Texture; nearest filtering, clamped
+  /// to the edge), or 0 for a renderbuffer target.
+  GLuint texture() const { return m_storage == ColourStorage::Texture ? m_colour : 0; }
+  /// Binds it as the draw and read framebuffer, with a viewport over all of it.
   void bind() const;
 
   /// RGBA8 rows top to bottom (as image files store them).
@@ -32,8 +49,9 @@ class Framebuffer {
  private:
   void release();
   GLuint m_fbo = 0;
-  GLuint m_colour = 0;
+  GLuint m_colour = 0;  ///< a renderbuffer or a texture, as m_storage says
   GLuint m_depth = 0;
+  ColourStorage m_storage = ColourStorage::Renderbuffer;
   int m_width = 0;
   int m_height = 0;
 };

@@ -1,8 +1,8 @@
 #include "render/comparison_renderer.hpp"
 
+#include "gl/framebuffer.hpp"
 #include "gl/gl.hpp"
 #include "gl/program.hpp"
-#include "gl/texture_target.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -67,8 +67,8 @@ DifferenceMeasure measureDifference(std::span<const std::uint8_t> a, std::span<c
 
 struct DifferenceRenderer::Impl {
   gl::Program composite;
-  gl::TextureTarget a;
-  gl::TextureTarget b;
+  gl::Framebuffer a;  // the two scenes' images, sampled by the composite
+  gl::Framebuffer b;
   GLuint vao = 0;
 };
 
@@ -96,8 +96,8 @@ RenderReport DifferenceRenderer::draw(SceneRenderer& renderer, const Scene& a, c
   GLint target = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
   if (!d.a.valid() || d.a.width() != viewport.width || d.a.height() != viewport.height) {
-    d.a = gl::TextureTarget(viewport.width, viewport.height);
-    d.b = gl::TextureTarget(viewport.width, viewport.height);
+    d.a = gl::Framebuffer(viewport.width, viewport.height, gl::ColourStorage::Texture);
+    d.b = gl::Framebuffer(viewport.width, viewport.height, gl::ColourStorage::Texture);
   }
   RenderReport report;
   if (!d.a.valid() || !d.b.valid()) {

@@ -1,6 +1,7 @@
 # GL tier: renders headless through EGL (llvmpipe in CI) and compares with core.
 add_executable(lightlab_gl_tests
   agreement_test.cpp
+  framebuffer_test.cpp
   teach_tools_test.cpp
   view_labels_test.cpp
   cpu_reference.cpp

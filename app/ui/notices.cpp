@@ -30,10 +30,6 @@ void Notices::error(std::string text, double now) {
   }
 }
 
-bool Notices::hasErrors() const {
-  return std::any_of(m_notices.begin(), m_notices.end(), [](const Notice& n) { return n.isError; });
-}
-
 double Notices::secondsToNextChange(double now) const {
   double next = -1.0;
   for (const Notice& n : m_notices) {

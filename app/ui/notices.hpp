@@ -21,7 +21,6 @@ class Notices {
   /// Seconds until the next change to show (a fade step or an expiry);
   /// negative when nothing will change by itself.
   double secondsToNextChange(double now) const;
-  bool hasErrors() const;
 
  private:
   struct Notice {

@@ -26,7 +26,6 @@ SignalWatcher::SignalWatcher(std::function<void()> onSignal) : m_onSignal(std::m
       if (sigwait(&waitFor, &signal) != 0 || m_stopping.load()) {
         return;
       }
-      m_signalled.store(true);
       if (m_onSignal) {
         m_onSignal();
       }

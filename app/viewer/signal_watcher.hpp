@@ -19,11 +19,8 @@ class SignalWatcher {
   SignalWatcher(const SignalWatcher&) = delete;
   SignalWatcher& operator=(const SignalWatcher&) = delete;
 
-  bool signalled() const { return m_signalled.load(); }
-
  private:
   std::function<void()> m_onSignal;
-  std::atomic<bool> m_signalled{false};
   std::atomic<bool> m_stopping{false};
   std::thread m_thread;
 };

@@ -47,7 +47,6 @@ class UndoHistory {
 
   bool canUndo() const { return !m_undo.empty() || m_editStart.has_value(); }
   bool canRedo() const { return !m_redo.empty(); }
-  std::size_t undoSteps() const { return m_undo.size(); }
   /// Forgets everything (a new scene was opened).
   void clear();
 

@@ -1,5 +1,6 @@
 # The lighting core: pure C++20 over GLM. No GL, GLFW, EGL or ImGui here;
-# tests/check_core_purity.cmake enforces that in CI.
+# cmake/CheckCorePurity.cmake (CTest core.IncludesNoGraphicsHeaders, in
+# tests/core/CMakeLists.txt) enforces that in CI.
 add_library(lightlab_core STATIC
   src/builtin_scenes.cpp
   src/camera.cpp

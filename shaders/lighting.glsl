@@ -1,4 +1,4 @@
-// The contract's lighting equation (../shared/scene-contract.md, "The
+// The contract's lighting equation (docs/scene-contract.md, "The
 // equation"), the same arithmetic as core/src/shading.cpp. Included by
 // phong.vert (per-vertex shading) and phong.frag (per-fragment shading).
 //

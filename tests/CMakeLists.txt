@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_subdirectory(core)
+add_subdirectory(docs)
 if(LIGHTLAB_BUILD_APP)
   add_subdirectory(assets)
   add_subdirectory(gl)

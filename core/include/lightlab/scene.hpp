@@ -42,7 +42,7 @@ struct LightingSettings {
   friend bool operator==(const LightingSettings&, const LightingSettings&) = default;
 };
 
-/// A scene of the contract (../shared/scene-contract.md, docs/scene-format.md).
+/// A scene of the contract (docs/scene-contract.md, docs/scene-format.md).
 struct Scene {
   int version = 1;
   glm::vec3 background{parameters::kBackground.defaultValue};

@@ -35,7 +35,19 @@ target_compile_options(lightlab_warnings INTERFACE
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
   $<$<BOOL:${LIGHTLAB_WARNINGS_AS_ERRORS}>:-Werror>)
 
-add_subdirectory(third_party)
+if(EMSCRIPTEN)
+  # The browser build (scripts/build-web.sh): the viewer only, its libraries
+  # compiled from Debian's sources. Exceptions are on everywhere: a hostile
+  # file's parse error must reach the error message, not abort the page, and
+  # -fexceptions is an ABI choice every object must share.
+  enable_language(C)
+  set(LIGHTLAB_BUILD_TESTS OFF CACHE BOOL "" FORCE)
+  add_compile_options(-fexceptions)
+  add_link_options(-fexceptions)
+  add_subdirectory(third_party/web)
+else()
+  add_subdirectory(third_party)
+endif()
 add_subdirectory(core)
 if(LIGHTLAB_BUILD_APP)
   add_subdirectory(app)

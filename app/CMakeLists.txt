@@ -19,15 +19,14 @@ add_custom_command(
 
 add_subdirectory(assets)
 
-# Everything but main(): the GL wrappers, the renderer, headless rendering,
-# image files. Tests link this too.
-add_library(lightlab_app_lib STATIC
+# The source lists are shared with the browser build (web/), which
+# compiles the same files but for the desktop-only ones named apart here.
+# The GL wrappers, the renderer, image files: everything both builds draw with.
+set(LIGHTLAB_RENDER_SOURCES
   gl/debug_output.cpp
   gl/framebuffer.cpp
   gl/mesh_buffer.cpp
   gl/program.cpp
-  headless/egl_context.cpp
-  headless/render_command.cpp
   image/label_painter.cpp
   image/png_file.cpp
   io/atomic_file.cpp
@@ -41,22 +40,16 @@ add_library(lightlab_app_lib STATIC
   render/surface_probe.cpp
   render/view_labels.cpp
   scene_input.cpp
-  "${embedded_cpp}"
 )
-target_include_directories(lightlab_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/render)
-target_link_libraries(lightlab_app_lib
-  PUBLIC LightLab::Core LightLab::Assets PkgConfig::EPOXY PkgConfig::EGL PNG::PNG
-  PRIVATE PkgConfig::STB lightlab_warnings)
-if(LIGHTLAB_SHADERS_FROM_SOURCE)
-  target_compile_definitions(lightlab_app_lib PRIVATE LIGHTLAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
-endif()
-
-# The viewer: window/ is the one place that includes GLFW, ui/ the ImGui
-# panels over a plain core Scene, viewer/ the app object that ties them up.
-find_package(Threads REQUIRED)
-add_library(lightlab_viewer_lib STATIC
+# `lightlab render`: the EGL surfaceless context (desktop only).
+set(LIGHTLAB_HEADLESS_SOURCES
+  headless/egl_context.cpp
+  headless/render_command.cpp
+)
+# The viewer: ui/ the ImGui panels over a plain core Scene, viewer/ the app
+# object that ties them up, window/ the GLFW half both windows share.
+set(LIGHTLAB_VIEWER_SOURCES
   ui/chrome.cpp
-  ui/file_dialog.cpp
   ui/imgui_layer.cpp
   ui/lighting_model.cpp
   ui/material_presets.cpp
@@ -68,7 +61,6 @@ add_library(lightlab_viewer_lib STATIC
   ui/shininess_explorer.cpp
   ui/teach_panels.cpp
   ui/widgets.cpp
-  platform/desktop_platform.cpp
   viewer/camera_control.cpp
   viewer/frame_log.cpp
   viewer/light_picking.cpp
@@ -76,15 +68,41 @@ add_library(lightlab_viewer_lib STATIC
   viewer/screenshot_files.cpp
   viewer/script.cpp
   viewer/shader_watcher.cpp
-  viewer/signal_watcher.cpp
   viewer/teach_tools.cpp
   viewer/undo_history.cpp
-  viewer/run_viewer.cpp
   viewer/viewer_app.cpp
   viewer/viewer_settings.cpp
   window/input.cpp
   window/window.cpp
 )
+# The desktop's side of the platform seams: its window, file dialog, loop.
+set(LIGHTLAB_DESKTOP_VIEWER_SOURCES
+  ui/file_dialog.cpp
+  platform/desktop_platform.cpp
+  viewer/signal_watcher.cpp
+  viewer/run_viewer.cpp
+  window/desktop_window.cpp
+)
+
+if(EMSCRIPTEN)
+  include(web/web.cmake)
+  return()
+endif()
+
+# Everything but main(): the GL wrappers, the renderer, headless rendering,
+# image files. Tests link this too.
+add_library(lightlab_app_lib STATIC ${LIGHTLAB_RENDER_SOURCES} ${LIGHTLAB_HEADLESS_SOURCES} "${embedded_cpp}")
+target_include_directories(lightlab_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/render)
+target_link_libraries(lightlab_app_lib
+  PUBLIC LightLab::Core LightLab::Assets PkgConfig::EPOXY PkgConfig::EGL PNG::PNG
+  PRIVATE PkgConfig::STB lightlab_warnings)
+if(LIGHTLAB_SHADERS_FROM_SOURCE)
+  target_compile_definitions(lightlab_app_lib PRIVATE LIGHTLAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
+endif()
+
+# The viewer: window/ is the one place that includes GLFW.
+find_package(Threads REQUIRED)
+add_library(lightlab_viewer_lib STATIC ${LIGHTLAB_VIEWER_SOURCES} ${LIGHTLAB_DESKTOP_VIEWER_SOURCES})
 target_link_libraries(lightlab_viewer_lib
   PUBLIC lightlab_app_lib LightLab::ImGui glfw
   PRIVATE nlohmann_json::nlohmann_json Threads::Threads lightlab_warnings)

@@ -12,6 +12,7 @@ add_library(lightlab_core STATIC
   src/scene.cpp
   src/scene_json.cpp
   src/scene_link.cpp
+  src/number_text.cpp
   src/shading.cpp
   src/transform.cpp
 )

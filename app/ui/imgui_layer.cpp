@@ -81,7 +81,12 @@ bool ImGuiLayer::init(Window& window, const std::filesystem::path& iniPath, floa
     ImGui::DestroyContext();
     return false;
   }
-  if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+#ifdef __EMSCRIPTEN__
+  constexpr const char* kGlslVersion = "#version 300 es";  // WebGL2
+#else
+  constexpr const char* kGlslVersion = "#version 330 core";
+#endif
+  if (!ImGui_ImplOpenGL3_Init(kGlslVersion)) {
     *error = "Dear ImGui's OpenGL 3 backend failed to start";
     window.shutdownImGui();
     ImGui::DestroyContext();

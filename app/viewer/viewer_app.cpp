@@ -112,6 +112,7 @@ struct ViewerApp::State {
   std::optional<LabelPainter> labelPainter;  // loaded with the first labelled screenshot
   FrameLog frameLog = FrameLog::fromEnvironment();
   std::vector<PendingWrite> writes;
+  std::uint64_t framesDrawn = 0;
 
   std::vector<ScriptCommand> script;
   std::size_t scriptNext = 0;
@@ -924,7 +925,13 @@ bool ViewerApp::init() {
   // The scene: the one asked for, else the last one, else the default.
   bool opened = false;
   bool fallBackToDefault = false;  // an asked-for scene that is broken opens the default, not the last
-  if (!s.options.sceneText.empty()) {
+  if (!s.options.sceneTextProblem.empty()) {
+    std::cerr << "lightlab: " << s.options.sceneTextOrigin << ": " << s.options.sceneTextProblem << "\n";
+    s.notices.error("The " + s.options.sceneTextOrigin + " holds no valid scene; the default scene is open:\n" +
+                        s.options.sceneTextProblem,
+                    t);
+    fallBackToDefault = true;
+  } else if (!s.options.sceneText.empty()) {
     const SceneParseResult parsed = parseScene(s.options.sceneText, s.options.sceneTextOrigin);
     if (parsed.ok()) {
       std::error_code cwd;
@@ -991,9 +998,16 @@ bool ViewerApp::update() {
   if (!s.drops.empty()) {
     std::vector<std::string> drops;
     drops.swap(s.drops);
-    s.openScene(drops.front());
+    // A .gltf dropped with its buffers and images: open the model, not a .bin.
+    const auto main = std::find_if(drops.begin(), drops.end(), [](const std::string& d) {
+      const std::string ext = fs::path(d).extension().string();
+      return ext == ".gltf" || ext == ".glb" || ext == ".json" || ext == ".png";
+    });
+    s.openScene(main != drops.end() ? *main : drops.front());
     if (drops.size() > 1) {
-      s.notices.info("Dropped " + std::to_string(drops.size()) + " files; opened the first", s.now());
+      s.notices.info("Dropped " + std::to_string(drops.size()) + " files; opened " +
+                         fs::path(main != drops.end() ? *main : drops.front()).filename().string(),
+                     s.now());
     }
   }
   s.collectWrites();
@@ -1016,8 +1030,13 @@ bool ViewerApp::update() {
     s.framesToDraw = std::max(0, s.framesToDraw - 1);
     s.frame();
     s.frameLog.frameDrawn();
+    ++s.framesDrawn;
   }
   return true;
+}
+
+std::uint64_t ViewerApp::framesDrawn() const {
+  return m_state->framesDrawn;
 }
 
 void ViewerApp::saveState() {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -17,6 +18,9 @@ struct ViewerOptions {
   /// the default scene opens.
   std::string sceneText;
   std::string sceneTextOrigin = "scene link";
+  /// Why the scene text could not even be read (a link that is not
+  /// base64url): shown and written to stderr like its errors; the default opens.
+  std::string sceneTextProblem;
   /// Only the 3D view, no menus or panels (the web page's ?ui=0, for an
   /// iframe in slides); orbiting and zooming still work. Settings are not saved.
   bool embed = false;
@@ -41,6 +45,9 @@ class ViewerApp {
   /// too; a web page, which is never shut down, calls it when hidden).
   void saveState();
   void shutdown();
+
+  /// Frames drawn so far (the loop draws only when something changed).
+  std::uint64_t framesDrawn() const;
 
   /// While `interrupted` is set, update() returns false (after a clean
   /// close); `windowToWake` receives the window so a signal can wake the loop.

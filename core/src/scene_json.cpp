@@ -1,5 +1,7 @@
 #include "lightlab/scene_json.hpp"
 
+#include "number_text.hpp"
+
 #include "lightlab/parameters.hpp"
 
 #include <nlohmann/json.hpp>
@@ -68,9 +70,7 @@ const char* typeName(const json& j) {
 }
 
 std::string formatNumber(double v) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
+  return number_text::shortest(v);
 }
 
 struct Range {
@@ -676,11 +676,7 @@ std::pair<std::size_t, std::size_t> lineAndColumn(std::string_view text, std::si
 // Shortest decimal that reads back as the same float: 0.2f is written "0.2",
 // not "0.20000000298023224".
 json number(float v) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  double d = 0.0;
-  std::from_chars(buf, res.ptr, d);
-  return d;
+  return number_text::shortestAsDouble(v);
 }
 json vec3(const glm::vec3& v) {
   return json::array({number(v.x), number(v.y), number(v.z)});

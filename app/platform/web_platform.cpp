@@ -1,0 +1,161 @@
+// The browser's side of the platform seams. The program sees ordinary files
+// in Emscripten's in-memory file system; this file moves them across the
+// page's edge: picked files are copied in (/uploads/N/), written files are
+// handed out as downloads (/downloads/), the settings folder (/config) is
+// mirrored into localStorage, and the clipboard is the browser's.
+#include "platform/platform.hpp"
+
+#include <emscripten.h>
+
+#include <cstdlib>
+
+namespace lightlab {
+
+namespace {
+
+// clang-format off
+// Opens the page's file picker (web/shell.html's hidden <input>); the files
+// chosen are copied into /uploads/N/ and the main one (the model or scene,
+// not its buffers) waits in Module.lightlabChosen for lightlab_take_chosen.
+EM_JS(void, lightlab_pick_files, (const char* accept), {
+  var input = document.getElementById("lightlab-open");
+  if (!input) { console.error("LightLab: the page has no #lightlab-open file input"); return; }
+  input.accept = UTF8ToString(accept);
+  input.value = "";
+  input.click();
+});
+EM_JS(char*, lightlab_take_chosen, (), {
+  var chosen = Module.lightlabChosen;
+  if (!chosen || chosen.length == 0) return 0;
+  var path = chosen.shift();
+  var size = lengthBytesUTF8(path) + 1;
+  var text = _malloc(size);
+  stringToUTF8(path, text, size);
+  return text;
+});
+// Hands a written file to the user as a download named as the file, then
+// forgets the page's copy. Each download is also listed in
+// window.lightlabDownloads (name and size), which the browser tests read.
+EM_JS(void, lightlab_download, (const char* pathText), {
+  var path = UTF8ToString(pathText);
+  var name = path.substring(path.lastIndexOf("/") + 1);
+  var data = FS.readFile(path);
+  var type = name.endsWith(".png") ? "image/png" : name.endsWith(".json") ? "application/json" : "application/octet-stream";
+  var url = URL.createObjectURL(new Blob([data], {type: type}));
+  var a = document.createElement("a");
+  a.href = url;
+  a.download = name;
+  document.body.appendChild(a);
+  a.click();
+  a.remove();
+  setTimeout(function() { URL.revokeObjectURL(url); }, 60000);
+  (window.lightlabDownloads = window.lightlabDownloads || []).push({name: name, size: data.length});
+  FS.unlink(path);
+});
+EM_JS(void, lightlab_persist_config, (), {
+  if (Module.lightlabPersistConfig) Module.lightlabPersistConfig();
+});
+EM_JS(void, lightlab_copy_text, (const char* text), {
+  var s = UTF8ToString(text);
+  window.lightlabLastCopied = s;
+  if (navigator.clipboard && navigator.clipboard.writeText) {
+    navigator.clipboard.writeText(s).catch(function(e) { Module.lightlabCopyFallback(s); });
+  } else {
+    Module.lightlabCopyFallback(s);
+  }
+});
+// clang-format on
+
+std::string joinedExtensions(const std::vector<std::string>& extensions) {
+  std::string accept;
+  for (const std::string& e : extensions) {
+    accept += (accept.empty() ? "" : ",") + e;
+  }
+  return accept;
+}
+
+class PickerFileChooser final : public FileChooser {
+ public:
+  void beginOpen(const std::filesystem::path&, const std::vector<std::string>& extensions) override {
+    lightlab_pick_files(joinedExtensions(extensions).c_str());
+  }
+  void beginSave(const std::filesystem::path& suggested, const std::vector<std::string>&) override {
+    // A download needs no choice of place: the browser asks, or puts it in
+    // its downloads folder. The file is written here, then delivered.
+    std::filesystem::path name = suggested.filename();
+    if (name.empty()) {
+      name = "scene.json";
+    }
+    std::error_code ec;
+    std::filesystem::create_directories("/downloads", ec);
+    m_pendingSave = std::filesystem::path("/downloads") / name;
+  }
+  bool choosing() const override { return false; }
+  std::optional<Choice> poll() override {
+    if (m_pendingSave) {
+      Choice c{Purpose::Save, *m_pendingSave};
+      m_pendingSave.reset();
+      return c;
+    }
+    if (char* chosen = lightlab_take_chosen()) {
+      Choice c{Purpose::Open, std::filesystem::path(chosen)};
+      std::free(chosen);
+      return c;
+    }
+    return std::nullopt;
+  }
+
+ private:
+  std::optional<std::filesystem::path> m_pendingSave;
+};
+
+class DownloadExports final : public ExportTarget {
+ public:
+  std::filesystem::path defaultScreenshotFolder() const override { return "/downloads"; }
+  bool folderChoosable() const override { return false; }
+  bool backgroundWrites() const override { return false; }
+  std::string deliver(const std::filesystem::path& path) override {
+    lightlab_download(path.c_str());
+    return path.filename().string() + " (in the browser's downloads)";
+  }
+};
+
+class LocalStorageSettings final : public SettingsStorage {
+ public:
+  std::filesystem::path folder() const override { return "/config"; }
+  void written() override { lightlab_persist_config(); }
+};
+
+class BrowserClipboard final : public Clipboard {
+ public:
+  void copy(const std::string& text) override { lightlab_copy_text(text.c_str()); }
+};
+
+// clang-format off
+EM_JS(char*, lightlab_page_address, (), {
+  var href = String(window.location.href);
+  var hash = href.indexOf("#");
+  var base = hash < 0 ? href : href.substring(0, hash);
+  var size = lengthBytesUTF8(base) + 1;
+  var text = _malloc(size);
+  stringToUTF8(base, text, size);
+  return text;
+});
+// clang-format on
+
+}  // namespace
+
+Platform makePlatform() {
+  Platform p;
+  p.files = std::make_unique<PickerFileChooser>();
+  p.exports = std::make_unique<DownloadExports>();
+  p.settings = std::make_unique<LocalStorageSettings>();
+  p.clipboard = std::make_unique<BrowserClipboard>();
+  p.inBrowser = true;
+  char* address = lightlab_page_address();
+  p.linkBase = address;
+  std::free(address);
+  return p;
+}
+
+}  // namespace lightlab

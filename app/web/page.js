@@ -1,0 +1,177 @@
+// The page's side of the platform seams (linked as --pre-js, so it runs
+// inside the module with FS in scope): picked files into the memory file
+// system, the settings folder to and from localStorage, touch and the keys
+// browsers keep for themselves, saving state when the page is hidden.
+// C++ calls these through the Module.lightlab* hooks (platform/web_platform.cpp,
+// web/web_main.cpp).
+
+var lightlabConfigFolder = "/config";
+var lightlabStorageKey = "lightlab:config/";
+
+// localStorage throws where it is off (some file:// pages, private modes):
+// the viewer then simply starts fresh each time.
+function lightlabStorage() {
+  try {
+    var s = window.localStorage;
+    s.getItem("lightlab:probe");
+    return s;
+  } catch (e) {
+    return null;
+  }
+}
+
+Module.lightlabRestoreConfig = function() {
+  try { FS.mkdir(lightlabConfigFolder); } catch (e) {}
+  var storage = lightlabStorage();
+  if (!storage) return;
+  for (var i = 0; i < storage.length; ++i) {
+    var key = storage.key(i);
+    if (key && key.indexOf(lightlabStorageKey) === 0) {
+      var name = key.substring(lightlabStorageKey.length);
+      if (name.indexOf("/") < 0 && name.length > 0) {
+        // Written as text; a corrupt value is the ConfigStore's to report.
+        FS.writeFile(lightlabConfigFolder + "/" + name, storage.getItem(key) || "");
+      }
+    }
+  }
+};
+
+Module.lightlabPersistConfig = function() {
+  var storage = lightlabStorage();
+  if (!storage) return;
+  var names;
+  try { names = FS.readdir(lightlabConfigFolder); } catch (e) { return; }
+  names.forEach(function(name) {
+    if (name === "." || name === ".." || name.indexOf(".tmp") >= 0) return;
+    try {
+      storage.setItem(lightlabStorageKey + name, FS.readFile(lightlabConfigFolder + "/" + name, {encoding: "utf8"}));
+    } catch (e) {
+      console.warn("LightLab: could not keep " + name + " in the browser's storage: " + e);
+    }
+  });
+};
+
+Module.lightlabCopyFallback = function(text) {
+  var area = document.createElement("textarea");
+  area.value = text;
+  area.style.position = "fixed";
+  area.style.opacity = "0";
+  document.body.appendChild(area);
+  area.select();
+  try { document.execCommand("copy"); } catch (e) {}
+  area.remove();
+};
+
+Module.lightlabStarted = function() {
+  var s = document.getElementById("status");
+  if (s) s.remove();
+  Module.canvas.focus();
+};
+
+// --- files picked with File ▸ Open -----------------------------------------
+// Every picked file goes into one fresh folder, so a .gltf finds the .bin
+// and images chosen with it; the main file (a model or a scene, not a
+// buffer) is what the viewer opens.
+Module.lightlabChosen = [];
+var lightlabUploads = 0;
+function lightlabMainFile(names) {
+  var order = [".gltf", ".glb", ".json", ".png"];
+  for (var k = 0; k < order.length; ++k) {
+    for (var i = 0; i < names.length; ++i) {
+      if (names[i].toLowerCase().endsWith(order[k])) return names[i];
+    }
+  }
+  return names[0];
+}
+function lightlabOpenFiles(files) {
+  if (!files || files.length === 0) return;
+  var folder = "/uploads/" + (++lightlabUploads);
+  FS.mkdirTree(folder);
+  var names = [];
+  var pending = files.length;
+  Array.prototype.forEach.call(files, function(file) {
+    var name = file.name.replace(/\//g, "_");
+    names.push(name);
+    file.arrayBuffer().then(function(data) {
+      FS.writeFile(folder + "/" + name, new Uint8Array(data));
+    }).catch(function(e) {
+      console.error("LightLab: could not read " + file.name + ": " + e);
+    }).finally(function() {
+      if (--pending === 0) Module.lightlabChosen.push(folder + "/" + lightlabMainFile(names));
+    });
+  });
+}
+document.getElementById("lightlab-open").addEventListener("change", function(e) {
+  lightlabOpenFiles(e.target.files);
+});
+
+// --- keys the browser keeps ------------------------------------------------
+// The viewer's shortcuts that are also the browser's (save page, open file,
+// reload, help, full screen) go to the viewer while the page has the focus.
+// Registered before Emscripten's GLFW listeners, which still see the keys.
+window.addEventListener("keydown", function(e) {
+  var k = e.key;
+  var ctrl = e.ctrlKey || e.metaKey;
+  if ((ctrl && (k === "s" || k === "S" || k === "o" || k === "O" || k === "z" || k === "Z" || k === "y")) ||
+      k === "F1" || k === "F5" || k === "F9" || k === "F11" || k === "F12" || k === "Tab") {
+    e.preventDefault();
+  }
+}, true);
+
+// --- touch: one finger orbits (as the left mouse button), two pinch-zoom ---
+// Emscripten's GLFW does not turn touches into the mouse, so they are
+// translated here into the mouse events it does read.
+(function() {
+  var canvas = Module.canvas;
+  var pinch = 0;
+  function mouse(type, t) {
+    canvas.dispatchEvent(new MouseEvent(type, {bubbles: true, cancelable: true, clientX: t.clientX, clientY: t.clientY,
+                                              screenX: t.screenX, screenY: t.screenY, button: 0, buttons: type === "mouseup" ? 0 : 1}));
+  }
+  function spread(touches) {
+    var dx = touches[0].clientX - touches[1].clientX, dy = touches[0].clientY - touches[1].clientY;
+    return Math.sqrt(dx * dx + dy * dy);
+  }
+  function handle(e) {
+    if (e.target !== canvas) return;
+    e.preventDefault();
+    e.stopPropagation();
+    var t = e.touches;
+    if (e.type === "touchstart") {
+      if (t.length === 1) { mouse("mousemove", t[0]); mouse("mousedown", t[0]); }
+      else if (t.length === 2) { mouse("mouseup", t[0]); pinch = spread(t); }
+    } else if (e.type === "touchmove") {
+      if (t.length === 1) mouse("mousemove", t[0]);
+      else if (t.length === 2) {
+        var now = spread(t);
+        if (pinch > 0 && Math.abs(now - pinch) > 2) {
+          var mid = {clientX: (t[0].clientX + t[1].clientX) / 2, clientY: (t[0].clientY + t[1].clientY) / 2};
+          canvas.dispatchEvent(new WheelEvent("wheel", {bubbles: true, cancelable: true, clientX: mid.clientX,
+                                                       clientY: mid.clientY, deltaY: (pinch - now) * 2, deltaMode: 0}));
+          pinch = now;
+        }
+      }
+    } else {
+      if (e.changedTouches.length > 0) mouse("mouseup", e.changedTouches[0]);
+      pinch = 0;
+    }
+  }
+  ["touchstart", "touchmove", "touchend", "touchcancel"].forEach(function(type) {
+    document.addEventListener(type, handle, {capture: true, passive: false});
+  });
+})();
+
+// --- keeping state ----------------------------------------------------------
+// A page is never shut down: settings and the scene are kept when it is
+// hidden or left.
+function lightlabSaveState() {
+  if (Module._lightlab_save_state) {
+    try { Module._lightlab_save_state(); } catch (e) { console.warn("LightLab: state not kept: " + e); }
+  }
+}
+window.addEventListener("pagehide", lightlabSaveState);
+document.addEventListener("visibilitychange", function() {
+  if (document.visibilityState === "hidden") lightlabSaveState();
+});
+// A new scene link pasted into the address bar: open it.
+window.addEventListener("hashchange", function() { window.location.reload(); });

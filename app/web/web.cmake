@@ -1,0 +1,52 @@
+# The browser build: the viewer as a static web page, WebAssembly drawing
+# with WebGL2. The same sources as the desktop's viewer (app/CMakeLists.txt's
+# lists) but the desktop-only ones; the platform seams' browser side
+# (platform/web_platform.cpp, window/web_window.cpp) and this entry point
+# take their place. Third-party libraries come from third_party/web.
+add_library(lightlab_web_app STATIC
+  ${LIGHTLAB_RENDER_SOURCES}
+  ${LIGHTLAB_VIEWER_SOURCES}
+  platform/web_platform.cpp
+  window/web_window.cpp
+  "${embedded_cpp}")
+target_include_directories(lightlab_web_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/render)
+target_link_libraries(lightlab_web_app
+  PUBLIC LightLab::Core LightLab::Assets LightLab::ImGui PNG::PNG LightLab::WebExceptions
+  PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json lightlab_warnings)
+
+# Emscripten's GLFW is a JavaScript library; WebGL2 only (the shaders are
+# GLSL ES 3.00). The font is DejaVu Sans at the path the desktop reads it
+# from, so the ImGui layer and the label painter find it unchanged.
+set(LIGHTLAB_WEB_FONT /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)
+if(NOT EXISTS "${LIGHTLAB_WEB_FONT}")
+  message(FATAL_ERROR "${LIGHTLAB_WEB_FONT} is missing: apt-get install fonts-dejavu-core")
+endif()
+set(web_link_options
+  -sUSE_GLFW=3
+  -sMIN_WEBGL_VERSION=2
+  -sMAX_WEBGL_VERSION=2
+  -sALLOW_MEMORY_GROWTH=1
+  -sMAXIMUM_MEMORY=2GB                  # an 8K screenshot is 133 MB of pixels, and its PNG more
+  -sEXPORTED_FUNCTIONS=_main,_malloc,_free,_lightlab_save_state
+  -sEXPORTED_RUNTIME_METHODS=FS,UTF8ToString,stringToUTF8,lengthBytesUTF8
+  -sMINIFY_HTML=0                       # Debian's patched HTML minifier crashes (web-notes)
+  --shell-file "${CMAKE_CURRENT_SOURCE_DIR}/web/shell.html"
+  --pre-js "${CMAKE_CURRENT_SOURCE_DIR}/web/page.js"
+  "--embed-file=${LIGHTLAB_WEB_FONT}@${LIGHTLAB_WEB_FONT}")
+
+# The site: index.html, index.js, index.wasm, for any static host.
+add_executable(lightlab_web web/web_main.cpp)
+target_link_libraries(lightlab_web PRIVATE lightlab_web_app lightlab_warnings)
+target_link_options(lightlab_web PRIVATE ${web_link_options})
+set_target_properties(lightlab_web PROPERTIES OUTPUT_NAME index SUFFIX ".html"
+  RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/site"
+  LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/web/shell.html;${CMAKE_CURRENT_SOURCE_DIR}/web/page.js")
+
+# One self-contained file (script and wasm inlined) that opens from file://
+# with no server: for a course page, a mail or a USB stick.
+add_executable(lightlab_web_single web/web_main.cpp)
+target_link_libraries(lightlab_web_single PRIVATE lightlab_web_app lightlab_warnings)
+target_link_options(lightlab_web_single PRIVATE ${web_link_options} -sSINGLE_FILE=1)
+set_target_properties(lightlab_web_single PROPERTIES OUTPUT_NAME lightlab SUFFIX ".html"
+  RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}"
+  LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/web/shell.html;${CMAKE_CURRENT_SOURCE_DIR}/web/page.js")

@@ -1,0 +1,100 @@
+// The web page's entry point: the same ViewerApp as the desktop's, run from
+// the browser's animation frames instead of a loop that sleeps. What the
+// page's address says (a scene link, ?ui=0) becomes ViewerOptions; the
+// settings folder is filled from localStorage before the app reads it.
+#include "viewer/viewer_app.hpp"
+
+#include "lightlab/scene_link.hpp"
+
+#include <emscripten.h>
+
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+namespace {
+
+// clang-format off
+EM_JS(char*, lightlab_location_part, (int which), {
+  var text = which == 0 ? String(window.location.hash) : String(window.location.search);
+  var size = lengthBytesUTF8(text) + 1;
+  var out = _malloc(size);
+  stringToUTF8(text, out, size);
+  return out;
+});
+EM_JS(void, lightlab_restore_config, (), {
+  if (Module.lightlabRestoreConfig) Module.lightlabRestoreConfig();
+});
+EM_JS(void, lightlab_frames_drawn, (double count), {
+  window.lightlabFrames = count;
+});
+EM_JS(void, lightlab_started, (), {
+  if (Module.lightlabStarted) Module.lightlabStarted();
+});
+// clang-format on
+
+std::string locationPart(int which) {
+  char* text = lightlab_location_part(which);
+  std::string s = text;
+  std::free(text);
+  return s;
+}
+
+// ?ui=0 (also among other parameters): the embed mode.
+bool embedAsked(const std::string& search) {
+  const std::string key = "ui=0";
+  for (std::size_t at = search.find(key); at != std::string::npos; at = search.find(key, at + 1)) {
+    const bool starts = at > 0 && (search[at - 1] == '?' || search[at - 1] == '&');
+    const bool ends = at + key.size() == search.size() || search[at + key.size()] == '&';
+    if (starts && ends) {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::unique_ptr<lightlab::ViewerApp>& app() {
+  static std::unique_ptr<lightlab::ViewerApp> instance;
+  return instance;
+}
+
+void oneFrame() {
+  lightlab::ViewerApp& a = *app();
+  const std::uint64_t before = a.framesDrawn();
+  a.update();
+  if (a.framesDrawn() != before) {
+    lightlab_frames_drawn(static_cast<double>(a.framesDrawn()));
+  }
+}
+
+}  // namespace
+
+extern "C" {
+// Called by the page when it is hidden or closed (web/shell.html): a page is
+// never shut down, so this is when settings and the scene are kept.
+EMSCRIPTEN_KEEPALIVE void lightlab_save_state() {
+  if (app()) {
+    app()->saveState();
+  }
+}
+}
+
+int main() {
+  lightlab_restore_config();
+  lightlab::ViewerOptions options;
+  options.embed = embedAsked(locationPart(1));
+  std::string problem;
+  if (auto json = lightlab::sceneJsonFromLinkFragment(locationPart(0), &problem)) {
+    options.sceneText = std::move(*json);
+  } else if (!problem.empty()) {
+    options.sceneTextProblem = problem;
+  }
+  app() = std::make_unique<lightlab::ViewerApp>(std::move(options));
+  if (!app()->init()) {
+    return 1;
+  }
+  lightlab_started();
+  // 0: the browser's frame rate; false: main returns and the page lives on.
+  emscripten_set_main_loop(oneFrame, 0, false);
+  return 0;
+}

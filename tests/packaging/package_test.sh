@@ -128,6 +128,18 @@ else
   fail "man -l: $(cat "$scratch/man.err")"
 fi
 
+# Every built-in scene the binary knows (its error for an unknown one names
+# them all) is listed in the man page, one tag line each.
+ids="$({ run_lightlab render builtin:no-such-scene -o x.png 2>&1 || true; } |
+  sed -n 's/.*(expected one of: \(.*\))$/\1/p')"
+if [ -z "$ids" ]; then
+  fail "lightlab render builtin:no-such-scene did not list the built-in scenes (expected one of: ...)"
+fi
+for id in ${ids//,/ }; do
+  grep -qxE "[[:space:]]+$id" "$scratch/man.txt" || fail "the man page does not list the built-in scene $id"
+done
+pass "man page lists the built-in scenes: ${ids//, / }"
+
 # --- MIME type: compile a database from the shared-mime-info base and ours
 # (in a data folder of its own, named as the search path so that
 # update-mime-database has nothing to warn about but our file; without an

@@ -1,13 +1,18 @@
+# The CPU reference (core only, no GL): shared with the browser tests' tool
+# (tests/web/cpu_reference_render.cpp).
+add_library(lightlab_cpu_reference STATIC cpu_reference.cpp)
+target_include_directories(lightlab_cpu_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lightlab_cpu_reference PUBLIC LightLab::Core PRIVATE lightlab_warnings)
+
 # GL tier: renders headless through EGL (llvmpipe in CI) and compares with core.
 add_executable(lightlab_gl_tests
   agreement_test.cpp
   framebuffer_test.cpp
   teach_tools_test.cpp
   view_labels_test.cpp
-  cpu_reference.cpp
   gl_test_environment.cpp
 )
-target_link_libraries(lightlab_gl_tests PRIVATE lightlab_app_lib GTest::gtest lightlab_warnings)
+target_link_libraries(lightlab_gl_tests PRIVATE lightlab_cpu_reference lightlab_app_lib GTest::gtest lightlab_warnings)
 gtest_discover_tests(lightlab_gl_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   PROPERTIES LABELS gl ENVIRONMENT "EGL_PLATFORM=surfaceless")

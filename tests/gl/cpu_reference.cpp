@@ -96,6 +96,7 @@ ReferenceImage renderReference(const Scene& scene, const Camera& camera, const s
   const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   image.rgba.assign(pixels * 4, 255);
   image.faceId.assign(pixels, -1);
+  image.depth.assign(pixels, std::numeric_limits<float>::infinity());
   for (int py = 0; py < height; ++py) {
     for (int px = 0; px < width; ++px) {
       const Ray ray = rayThroughPixel(camera, viewport, {static_cast<float>(px) + 0.5f, static_cast<float>(py) + 0.5f});
@@ -132,6 +133,7 @@ ReferenceImage renderReference(const Scene& scene, const Camera& camera, const s
           colour = glm::clamp(sum, 0.0f, 1.0f);
         }
         image.faceId[pixel] = bestObject * 100000 + (o.flat ? static_cast<int>(best.triangle / 2) : 0);
+        image.depth[pixel] = bestT;
       }
       for (int c = 0; c < 3; ++c) {
         image.rgba[pixel * 4 + static_cast<std::size_t>(c)] = toUnorm8(colour[c]);

@@ -18,6 +18,7 @@ struct ReferenceImage {
   int height = 0;
   std::vector<std::uint8_t> rgba;    ///< top row first
   std::vector<std::int32_t> faceId;  ///< -1 background; else which smooth face the pixel sees
+  std::vector<float> depth;          ///< the ray's distance to the hit (world units); infinity for background
 };
 
 /// `meshes[i]` is the object-space mesh of scene.objects[i]. `flatFaces[i]`

@@ -1,0 +1,244 @@
+// LightLab's web page in Debian's headless Chromium (software WebGL2 through
+// SwiftShader), driven by puppeteer-core. The site (build-web/site) is served
+// here on 127.0.0.1 at a free port; the desktop build (build/) gives the CPU
+// reference (tests/web/cpu_reference_render.cpp) and `lightlab render`.
+//
+//   node --test tests/web/web_test.mjs        (tests/web/run_web_tests.sh builds and runs it)
+//
+// Environment: LIGHTLAB_WEB_SITE (another site folder, e.g. the broken-shader
+// build), LIGHTLAB_DESKTOP_BUILD (default build/), CHROMIUM (default /usr/bin/chromium).
+
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import {after, before, describe, test} from 'node:test';
+import {pathToFileURL} from 'node:url';
+
+import * as h from './helpers.mjs';
+
+const W = 400, H = 300;
+let site, browser;
+
+before(async () => {
+  for (const f of [path.join(h.siteDir, 'index.html'), h.lightlabBinary, h.referenceTool]) {
+    assert.ok(fs.existsSync(f), `${f} is missing: run tests/web/run_web_tests.sh (it builds what the tests need)`);
+  }
+  site = await h.serveSite();
+  browser = await h.launchBrowser();
+});
+
+after(async () => {
+  await browser?.close();
+  await site?.close();
+  fs.rmSync(h.tmp, {recursive: true, force: true});
+});
+
+const link = (sceneJson, query = '?ui=0') => `${site.url}${query}#scene=${h.base64url(sceneJson)}`;
+const noErrors = (page) => assert.deepEqual(page.lightlabLog.errors, [], 'console errors');
+const bytes = (rgb) => rgb.map((v) => Math.round(v * 255));
+
+// The page's view against core's CPU reference: interior pixels within 3/255,
+// and enough of them on the object that the comparison means something.
+// Returns the comparison (callers that expect a failure look at it).
+async function agreement(page, name, sceneJson, {expectAgree = true, exclude = null} = {}) {
+  const shot = await h.screenshot(page);
+  const ref = h.cpuReference(name, sceneJson, W, H);
+  if (exclude) {
+    for (let y = exclude.y0; y <= exclude.y1; ++y) {
+      for (let x = exclude.x0; x <= exclude.x1; ++x) ref.mask.rgba[(y * W + x) * 4] = 0;
+    }
+  }
+  const background = bytes(JSON.parse(sceneJson).background ?? [0, 0, 0]);
+  const c = h.compareImages(shot, ref.image, ref.mask, background);
+  if (expectAgree && c.worst > h.kTolerance) {
+    const file = h.writeDifferenceImage(name, shot, ref.image, ref.mask);
+    assert.fail(`${name}: ${c.failing} of ${c.compared} interior pixels differ by more than ${h.kTolerance}/255; ` +
+                `worst ${c.worst}/255 at (${c.worstAt}); difference image: ${file}`);
+  }
+  assert.ok(c.covered > c.pixels / 50, `${name}: the object covers only ${c.covered} compared pixels`);
+  return c;
+}
+
+// ---- the scenes the links carry ---------------------------------------------
+
+const point = (position, colour = [1, 1, 1], attenuation = [1, 0, 0]) =>
+    ({type: 'point', position, ambient: 0.1, diffuse: colour, specular: colour, attenuation});
+const directional = (direction, colour = [1, 1, 1]) =>
+    ({type: 'directional', direction, ambient: 0.1, diffuse: colour, specular: colour});
+const object = (mesh, transforms = [], shininess = 32) =>
+    ({mesh, transforms, material: {ka: [0.3, 0.2, 0.1], kd: [0.7, 0.4, 0.3], ks: 0.9, shininess}});
+const scene = (objects, lights, {eye = [3, 2.5, 5], model = 'phong', shading = 'fragment'} = {}) => JSON.stringify({
+  version: 1,
+  background: [0.05, 0.1, 0.15],
+  camera: {eye, target: [0, 0, 0], fovy_deg: 40, near: 0.5, far: 50},
+  lighting: {model, shading},
+  lights,
+  objects,
+});
+const withLighting = (json, lighting) => {
+  const s = JSON.parse(json);
+  s.lighting = {...s.lighting, ...lighting};
+  return JSON.stringify(s);
+};
+
+function agreementScenes() {
+  const eight = [];
+  for (let i = 0; i < 8; ++i) {
+    const a = i * 0.785398;
+    eight.push(point([3 * Math.cos(a), 2, 3 * Math.sin(a)], [0.25, 0.25, 0.25], [1, 0.1, 0.02]));
+  }
+  return [
+    // Both slide scenes (per-vertex, k_s = 0), and the specular one per fragment in both models.
+    ['slides_point_lighted_cube', h.builtinSceneJson('slides-point-lighted-cube')],
+    ['slides_translated_rotated_cube', h.builtinSceneJson('slides-translated-rotated-cube')],
+    ['slides_point_lighted_cube_specular_fragment_blinn',
+     withLighting(h.builtinSceneJson('slides-point-lighted-cube-specular'),
+                  {model: 'blinn-phong', shading: 'fragment'})],
+    ['default_sphere_phong', h.builtinSceneJson('default')],
+    ['sphere_blinn_phong_32', scene([object('sphere')], [point([2, 3, 4])], {model: 'blinn-phong'})],
+    ['sphere_four_coloured_lights',
+     scene([object('sphere', [], 64)],
+           [point([3, 0, 3], [1, 0, 0]), point([-3, 0, 3], [0, 1, 0]), point([0, 3, 3], [0, 0, 1]),
+            directional([0, -1, 1], [0.5, 0.5, 0.5])])],
+    ['plane_point_attenuated',
+     scene([object('plane', [{scale: [3, 1, 3]}], 50)], [point([0.3, 1.2, 0.5], [1, 1, 1], [1, 0.5, 0.25])],
+           {eye: [0, 4, 5]})],
+    ['torus_eight_attenuated_lights',
+     scene([object('torus', [{rotate: {angle_deg: 30, axis: [1, 0, 0]}}, {scale: [1.5, 1.5, 1.5]}])], eight)],
+    ['sphere_vertex_shaded_phong', scene([object('sphere', [], 8)], [point([2, 3, 4])], {shading: 'vertex'})],
+    ['torus_vertex_shaded_blinn_attenuated',
+     scene([object('torus', [{scale: [1.5, 1.5, 1.5]}], 8)], [point([1, 2, 2], [1, 1, 1], [0.5, 0.2, 0.1])],
+           {model: 'blinn-phong', shading: 'vertex'})],
+    ['cube_nonuniform_scale_point_and_directional',
+     scene([object('cube', [{rotate: {angle_deg: 35, axis: [1, 1, 0]}}, {scale: [1.8, 0.5, 1]}], 16)],
+           [point([1.5, 3, 3], [1, 0.8, 0.6]), directional([-1, 1, 0.5], [0.3, 0.4, 1])])],
+    ['two_lights_torus', h.builtinSceneJson('two-lights-torus')],
+  ];
+}
+
+// ---- a. loads, WebGL2, no error, frames -------------------------------------
+
+test('a. the page loads with a WebGL2 context, no console error, and draws frames', {timeout: 60000}, async () => {
+  const page = await h.openPage(browser, site.url, {width: 1280, height: 720});
+  try {
+    const gl = await page.evaluate(() => {
+      const canvas = document.getElementById('canvas');
+      // getContext with the type the page created returns that context; any other type null.
+      const ctx = canvas.getContext('webgl2');
+      return {webgl2: ctx instanceof WebGL2RenderingContext, version: ctx && ctx.getParameter(ctx.VERSION),
+              width: canvas.width, height: canvas.height, status: !!document.getElementById('status')};
+    });
+    assert.ok(gl.webgl2, 'the canvas has no WebGL2 context');
+    assert.match(gl.version, /WebGL 2\.0/);
+    assert.deepEqual([gl.width, gl.height], [1280, 720], 'the canvas fills the viewport at dpr 1');
+    assert.equal(gl.status, false, 'the loading message is still shown');
+    assert.ok(await h.frames(page) > 0);
+    // The default scene with its panels: not a blank canvas.
+    const shot = await h.screenshot(page);
+    const colours = new Set();
+    for (let i = 0; i < shot.rgba.length; i += 4 * 97) colours.add(shot.rgba.readUInt32BE(i));
+    assert.ok(colours.size > 50, `the page shows only ${colours.size} colours`);
+    noErrors(page);
+  } finally {
+    await page.closeAll();
+  }
+});
+
+// ---- b. scene links against core's CPU reference -----------------------------
+
+describe('b. scene links agree with the CPU reference (interior pixels within 3/255)', () => {
+  for (const [name, json] of agreementScenes()) {
+    test(name, {timeout: 60000}, async () => {
+      const page = await h.openPage(browser, link(json), {width: W, height: H});
+      try {
+        await agreement(page, name, json);
+        noErrors(page);
+      } finally {
+        await page.closeAll();
+      }
+    });
+  }
+});
+
+// The bounding box (2 px wider) of the strongly red pixels: an error notice.
+function redBox(shot) {
+  let box = null;
+  for (let y = 0; y < shot.height; ++y) {
+    for (let x = 0; x < shot.width; ++x) {
+      const i = (y * shot.width + x) * 4;
+      const [r, g, b] = [shot.rgba[i], shot.rgba[i + 1], shot.rgba[i + 2]];
+      if (r > 90 && r > g + 50 && r > b + 50) {
+        box = box ? {x0: Math.min(box.x0, x), y0: Math.min(box.y0, y), x1: Math.max(box.x1, x), y1: Math.max(box.y1, y)}
+                  : {x0: x, y0: y, x1: x, y1: y};
+      }
+    }
+  }
+  if (!box) return null;
+  return {x0: Math.max(0, box.x0 - 2), y0: Math.max(0, box.y0 - 2), x1: Math.min(shot.width - 1, box.x1 + 2),
+          y1: Math.min(shot.height - 1, box.y1 + 2)};
+}
+
+// ---- e. bad links ------------------------------------------------------------
+
+describe('e. a bad link shows its errors and opens the default scene', () => {
+  const defaultJson = () => h.builtinSceneJson('default');
+  const cases = [
+    ['invalid JSON', '{"version": 1, "objects": [', /^lightlab: scene link: .*invalid JSON/],
+    ['a light position of 2 numbers', JSON.stringify({version: 1, lights: [{type: 'point', position: [1, 2]}]}),
+     /^lightlab: scene link: lights\[0\]\.position: /],
+  ];
+  for (const [what, text, expected] of cases) {
+    test(what, {timeout: 60000}, async () => {
+      const page = await h.openPage(browser, link(text), {width: W, height: H});
+      try {
+        const errors = page.lightlabLog.errors;
+        assert.ok(errors.some((e) => expected.test(e)), `no console error matching ${expected}: ${JSON.stringify(errors)}`);
+        assert.ok(errors.every((e) => e.includes('scene link')), `other errors: ${JSON.stringify(errors)}`);
+        // The errors are shown in the page too: a red notice over the view.
+        const notice = redBox(await h.screenshot(page));
+        assert.ok(notice, 'no error notice drawn in the page');
+        assert.ok(notice.x1 - notice.x0 > 100 && notice.y1 - notice.y0 > 30, `notice ${JSON.stringify(notice)}`);
+        // Around it, the default scene.
+        await agreement(page, `bad_link_${what.replace(/\W+/g, '_')}`, defaultJson(), {exclude: notice});
+      } finally {
+        await page.closeAll();
+      }
+    });
+  }
+});
+
+// ---- g. the single file from file:// -----------------------------------------
+
+test('g. the single-file lightlab.html opened from file:// draws the default scene', {timeout: 60000}, async () => {
+  assert.ok(fs.existsSync(h.singleFile), `${h.singleFile} is missing`);
+  const url = pathToFileURL(h.singleFile).href;
+  const page = await h.openPage(browser, `${url}?ui=0`, {width: W, height: H});
+  try {
+    assert.ok(await h.frames(page) > 0);
+    noErrors(page);
+    await agreement(page, 'single_file_default', h.builtinSceneJson('default'));
+  } finally {
+    await page.closeAll();
+  }
+});
+
+// ---- i. idle -------------------------------------------------------------------
+
+test('i. idle: no frame is drawn for 5 s without input, and input draws again', {timeout: 60000}, async () => {
+  const page = await h.openPage(browser, site.url, {width: 800, height: 600});
+  try {
+    const first = await h.frames(page);
+    assert.ok(first > 0);
+    await h.sleep(5000);
+    assert.equal(await h.frames(page), first, 'frames were drawn without input');
+    // The counter is alive: orbiting the view draws.
+    await page.mouse.move(600, 300);
+    await page.mouse.down();
+    await page.mouse.move(650, 320, {steps: 5});
+    await page.mouse.up();
+    await page.waitForFunction((n) => window.lightlabFrames > n, {polling: 200, timeout: 10000}, first);
+    noErrors(page);
+  } finally {
+    await page.closeAll();
+  }
+});

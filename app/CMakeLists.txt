@@ -27,6 +27,7 @@ set(LIGHTLAB_RENDER_SOURCES
   gl/framebuffer.cpp
   gl/mesh_buffer.cpp
   gl/program.cpp
+  gl/window_framebuffer.cpp
   image/label_painter.cpp
   image/png_file.cpp
   io/atomic_file.cpp
@@ -50,6 +51,7 @@ set(LIGHTLAB_HEADLESS_SOURCES
 # object that ties them up, window/ the GLFW half both windows share.
 set(LIGHTLAB_VIEWER_SOURCES
   ui/chrome.cpp
+  ui/commands.cpp
   ui/imgui_layer.cpp
   ui/lighting_model.cpp
   ui/material_presets.cpp
@@ -65,12 +67,14 @@ set(LIGHTLAB_VIEWER_SOURCES
   viewer/frame_log.cpp
   viewer/light_picking.cpp
   viewer/model_open.cpp
+  viewer/screenshot_capture.cpp
   viewer/screenshot_files.cpp
   viewer/script.cpp
   viewer/shader_watcher.cpp
   viewer/teach_tools.cpp
   viewer/undo_history.cpp
   viewer/viewer_app.cpp
+  viewer/view_navigation.cpp
   viewer/viewer_settings.cpp
   window/input.cpp
   window/window.cpp

@@ -20,26 +20,13 @@ namespace lightlab {
 
 namespace {
 
-struct Shortcut {
-  const char* keys;
+// What the mouse and the window do; the keys come from the command table.
+struct PointerHelp {
   const char* what;
+  const char* does;
 };
 
-constexpr Shortcut kShortcuts[] = {
-    {"Tab", "Hide / show the panels (for the projector)"},
-    {"F11", "Full screen on / off"},
-    {"Esc", "Leave full screen"},
-    {"F12, Ctrl+S", "Screenshot (settings in the Screenshot panel)"},
-    {"Ctrl+O", "Open a scene (.json, or a PNG that LightLab saved) or a glTF model (.gltf, .glb)"},
-    {"Ctrl+Shift+S", "Save the scene as JSON"},
-    {"Ctrl+Z", "Undo the last change made with the panels (a whole slider drag is one step)"},
-    {"Ctrl+Y, Ctrl+Shift+Z", "Redo"},
-    {"F9", "Presentation mode: larger UI (View menu: ×1.5 / ×2, high contrast)"},
-    {"F", "Frame the object"},
-    {"R, Home", "Reset the camera to the scene's"},
-    {"F5", "Reload shaders (errors are shown; the last good ones stay)"},
-    {"F1", "This help"},
-    {"Ctrl+Q", "Quit (the scene and layout are kept for next time)"},
+constexpr PointerHelp kPointerHelp[] = {
     {"Left drag", "Orbit the camera about its target"},
     {"Shift+left / middle drag", "Pan"},
     {"Wheel", "Zoom"},
@@ -49,6 +36,16 @@ constexpr Shortcut kShortcuts[] = {
     {"Keyboard focus + Enter on a slider", "Type a value (α also has its own field)"},
 };
 
+// A menu item for a command, with its keys from the table.
+void commandItem(UiActions& actions, Command c, bool selected = false, bool enabled = true,
+                 const char* label = nullptr) {
+  const CommandInfo& info = commandInfo(c);
+  const std::string keys = shortcutText(info);
+  if (ImGui::MenuItem(label ? label : info.menuLabel, keys.empty() ? nullptr : keys.c_str(), selected, enabled)) {
+    actions.ask(c);
+  }
+}
+
 }  // namespace
 
 float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
@@ -57,27 +54,26 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
     return height;
   }
   if (ImGui::BeginMenu("File")) {
-    actions.openScene |= ImGui::MenuItem("Open scene or model...", "Ctrl+O");
-    actions.saveScene |=
-        ImGui::MenuItem(ui.platform.browser ? "Save scene (download)" : "Save scene as...", "Ctrl+Shift+S");
+    commandItem(actions, Command::OpenScene);
+    commandItem(actions, Command::SaveScene, false, true, ui.platform.browser ? "Save scene (download)" : nullptr);
     if (ui.platform.sceneLinks) {
-      actions.copyLink |= ImGui::MenuItem("Copy link to this scene");
-      widgets::tooltip("A web address that opens exactly this scene: for a course page, a mail or a chat");
+      commandItem(actions, Command::CopyLink);
+      widgets::tooltip(commandInfo(Command::CopyLink).help);
     }
     ImGui::Separator();
-    actions.takeScreenshot |= ImGui::MenuItem("Screenshot", "F12");
+    commandItem(actions, Command::Screenshot);
     if (!ui.platform.browser) {
-      actions.reloadShaders |= ImGui::MenuItem("Reload shaders", "F5");
+      commandItem(actions, Command::ReloadShaders);
     }
     if (ui.platform.quit) {
       ImGui::Separator();
-      actions.quit |= ImGui::MenuItem("Quit", "Ctrl+Q");
+      commandItem(actions, Command::Quit);
     }
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
-    actions.undo |= ImGui::MenuItem("Undo", "Ctrl+Z", false, ui.canUndo);
-    actions.redo |= ImGui::MenuItem("Redo", "Ctrl+Y", false, ui.canRedo);
+    commandItem(actions, Command::Undo, false, ui.canUndo);
+    commandItem(actions, Command::Redo, false, ui.canRedo);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Scenes")) {
@@ -99,22 +95,18 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
-    if (ImGui::MenuItem("Panels", "Tab", ui.panelsVisible)) {
-      ui.panelsVisible = !ui.panelsVisible;
-    }
-    actions.toggleFullScreen |= ImGui::MenuItem("Full screen", "F11", fullScreen);
+    commandItem(actions, Command::TogglePanels, ui.panelsVisible);
+    commandItem(actions, Command::FullScreen, fullScreen);
     ImGui::Separator();
     actions.presentationChanged |= presentation::menuItems(ui.presentation);
     ImGui::Separator();
-    actions.frameCamera |= ImGui::MenuItem("Frame object", "F");
-    actions.resetCamera |= ImGui::MenuItem("Reset camera", "R");
+    commandItem(actions, Command::FrameCamera);
+    commandItem(actions, Command::ResetCamera);
     ImGui::EndMenu();
   }
   teachMenu(ui.teach);
   if (ImGui::BeginMenu("Help")) {
-    if (ImGui::MenuItem("Shortcuts", "F1", ui.helpOpen)) {
-      ui.helpOpen = !ui.helpOpen;
-    }
+    commandItem(actions, Command::Help, ui.helpOpen);
     if (ImGui::MenuItem("About LightLab")) {
       ui.aboutOpen = true;
     }
@@ -187,7 +179,7 @@ void screenshotPanel(UiState& ui, UiActions& actions, int viewWidth, int viewHei
   ImGui::EndDisabled();
   widgets::tooltip("The whole window as it looks (at the view's size only)");
   if (ImGui::Button("Take screenshot  (F12)", ImVec2(-1.0f, 0.0f))) {
-    actions.takeScreenshot = true;
+    actions.ask(Command::Screenshot);
   }
   if (!ui.lastScreenshot.empty()) {
     ImGui::PushTextWrapPos(0.0f);
@@ -259,16 +251,21 @@ void helpWindow(UiState& ui) {
       ImGui::TableSetupColumn("Key");
       ImGui::TableSetupColumn("Does");
       ImGui::TableHeadersRow();
-      for (const Shortcut& s : kShortcuts) {
-        const std::string_view keys(s.keys);
-        if (ui.platform.browser && (keys == "Ctrl+Q" || keys == "F5")) {
-          continue;  // no quitting a page; its shaders are built in
-        }
+      auto row = [](const char* keys, const char* does) {
         ImGui::TableNextRow();
         ImGui::TableSetColumnIndex(0);
-        ImGui::TextUnformatted(s.keys);
+        ImGui::TextUnformatted(keys);
         ImGui::TableSetColumnIndex(1);
-        ImGui::TextUnformatted(s.what);
+        ImGui::TextUnformatted(does);
+      };
+      for (const CommandInfo& c : commandTable()) {
+        const std::string keys = shortcutText(c);
+        if (!keys.empty() && !(ui.platform.browser && c.desktopOnly)) {
+          row(keys.c_str(), c.help);
+        }
+      }
+      for (const PointerHelp& p : kPointerHelp) {
+        row(p.what, p.does);
       }
       ImGui::EndTable();
     }

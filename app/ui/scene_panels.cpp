@@ -443,11 +443,11 @@ bool cameraPanel(Scene& scene, UiState&, UiActions& actions) {
     c.frame = false;
   }
   if (ImGui::Button("Frame object (F)")) {
-    actions.frameCamera = true;
+    actions.ask(Command::FrameCamera);
   }
   ImGui::SameLine();
   if (ImGui::Button("Reset camera (R)")) {
-    actions.resetCamera = true;
+    actions.ask(Command::ResetCamera);
   }
   changed |= widgets::colour3("Background", &scene.background, parameters::kBackground);
   ImGui::TextDisabled("Drag: orbit · Shift+drag or middle: pan · wheel: zoom");

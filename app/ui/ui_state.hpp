@@ -1,5 +1,6 @@
 #pragma once
 
+#include "ui/commands.hpp"
 #include "ui/presentation.hpp"
 
 #include "ui/teach_state.hpp"
@@ -71,20 +72,13 @@ struct UiState {
 /// What the user asked for this frame; the viewer carries it out after the
 /// panels are drawn, so panels never touch files, GL or the window.
 struct UiActions {
-  bool takeScreenshot = false;
-  bool openScene = false;
-  bool saveScene = false;
-  bool copyLink = false;  ///< File ▸ Copy link (the browser's scene links)
-  bool reloadShaders = false;
-  bool frameCamera = false;
-  bool resetCamera = false;
-  bool toggleFullScreen = false;
-  bool quit = false;
-  bool undo = false;
-  bool redo = false;
+  /// Menu items and buttons that ask for a command (ui/commands.hpp), in order.
+  std::vector<Command> commands;
   bool presentationChanged = false;         ///< UiState::presentation was edited
   bool modelNormalsChanged = false;         ///< UiState::model's normal choice was edited (applied on release)
   std::optional<std::string> builtinScene;  ///< id to load
+
+  void ask(Command c) { commands.push_back(c); }
 };
 
 /// The view the panels leave for the 3D scene, in window pixels.

@@ -1,5 +1,6 @@
 #include "viewer/script.hpp"
 
+#include "ui/notices.hpp"
 #include "window/input.hpp"
 
 #include <fstream>
@@ -87,6 +88,36 @@ std::optional<std::vector<ScriptCommand>> loadScript(const std::filesystem::path
     commands.push_back(c);
   }
   return commands;
+}
+
+bool ScriptRunner::step(bool ready, double now, const Hands& hands, Notices& notices) {
+  if (!running() || !ready) {
+    return false;
+  }
+  if (m_framesLeft > 0) {
+    --m_framesLeft;
+    return false;
+  }
+  if (now < m_sleepUntil) {
+    return false;
+  }
+  const ScriptCommand& c = m_commands[m_next++];
+  const std::string where = m_fileName + ":" + std::to_string(c.line);
+  std::optional<std::string> problem;
+  switch (c.kind) {
+    case ScriptCommand::Kind::Key: hands.key(parseKeyChord(c.argument.c_str())); break;
+    case ScriptCommand::Kind::Set: problem = hands.set(c.argument); break;
+    case ScriptCommand::Kind::Open: hands.open(c.argument); break;
+    case ScriptCommand::Kind::Drop: hands.drop(c.argument); break;
+    case ScriptCommand::Kind::Frames: m_framesLeft = static_cast<int>(std::stod(c.argument)); break;
+    case ScriptCommand::Kind::Sleep: m_sleepUntil = now + std::stod(c.argument); break;
+    case ScriptCommand::Kind::Quit: hands.quit(); break;
+    case ScriptCommand::Kind::Teach: problem = hands.teach(c.argument); break;
+  }
+  if (problem) {
+    notices.error(where + ": " + *problem, now);
+  }
+  return true;
 }
 
 }  // namespace lightlab

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,5 +39,40 @@ struct ScriptCommand {
 /// Reads and checks a script; nullopt with `error` naming the line at the
 /// first bad command.
 std::optional<std::vector<ScriptCommand>> loadScript(const std::filesystem::path& path, std::string* error);
+
+struct KeyEvent;
+class Notices;
+
+/// Carries a loaded script out, one command per frame, through the hands
+/// the viewer lends it (the same paths a user's key, drop or slider takes).
+class ScriptRunner {
+ public:
+  /// Each returns an error message, or nullopt when it went well.
+  struct Hands {
+    std::function<void(const KeyEvent&)> key;
+    std::function<std::optional<std::string>(const std::string& assignment)> set;
+    std::function<void(const std::string& file)> open;
+    std::function<void(const std::string& file)> drop;
+    std::function<std::optional<std::string>(const std::string& what)> teach;
+    std::function<void()> quit;
+  };
+
+  ScriptRunner() = default;
+  ScriptRunner(std::vector<ScriptCommand> commands, std::string fileName)
+      : m_commands(std::move(commands)), m_fileName(std::move(fileName)) {}
+
+  bool running() const { return m_next < m_commands.size(); }
+  /// Runs the next command if its turn has come (`ready` false holds it:
+  /// a screenshot is still being written). True when one ran. Errors are
+  /// notices naming FILE:LINE.
+  bool step(bool ready, double now, const Hands& hands, Notices& notices);
+
+ private:
+  std::vector<ScriptCommand> m_commands;
+  std::string m_fileName;
+  std::size_t m_next = 0;
+  int m_framesLeft = 0;
+  double m_sleepUntil = 0.0;
+};
 
 }  // namespace lightlab

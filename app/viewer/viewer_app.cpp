@@ -2,7 +2,7 @@
 
 #include "gl/debug_output.hpp"
 #include "gl/framebuffer.hpp"
-#include "gl/gl.hpp"
+#include "gl/window_framebuffer.hpp"
 #include "image/label_painter.hpp"
 #include "image/png_file.hpp"
 #include "platform/platform.hpp"
@@ -17,15 +17,14 @@
 #include "ui/teach_panels.hpp"
 #include "ui/ui_ranges.hpp"
 #include "ui/ui_state.hpp"
-#include "viewer/camera_control.hpp"
 #include "viewer/frame_log.hpp"
-#include "viewer/light_picking.hpp"
 #include "viewer/model_open.hpp"
-#include "viewer/screenshot_files.hpp"
+#include "viewer/screenshot_capture.hpp"
 #include "viewer/script.hpp"
 #include "viewer/shader_watcher.hpp"
 #include "viewer/teach_tools.hpp"
 #include "viewer/undo_history.hpp"
+#include "viewer/view_navigation.hpp"
 #include "viewer/viewer_settings.hpp"
 #include "window/window.hpp"
 
@@ -40,7 +39,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
-#include <future>
 #include <iostream>
 
 namespace lightlab {
@@ -54,7 +52,6 @@ namespace {
 constexpr int kFramesAfterInput = 3;
 // The last scene is saved this long after the last change (and on exit).
 constexpr double kAutosaveDelaySeconds = 2.0;
-constexpr float kMinPickRadiusPx = 10.0f;
 
 fs::path expandHome(const std::string& text) {
   if (text == "~" || text.starts_with("~/")) {
@@ -64,13 +61,6 @@ fs::path expandHome(const std::string& text) {
   }
   return fs::path(text);
 }
-
-enum class Drag { None, Orbit, Pan, Light };
-
-struct PendingWrite {
-  fs::path path;
-  std::future<std::optional<std::string>> result;
-};
 
 }  // namespace
 
@@ -104,20 +94,13 @@ struct ViewerApp::State {
   int framesToDraw = kFramesAfterInput;
   double changedAt = -1.0;  // time of the last unsaved scene change
 
-  Drag drag = Drag::None;
-  int dragLight = -1;
-  float dragDepth = 0.0f;
-
-  bool screenshotRequested = false;
+  ViewNavigation navigation;
+  ScreenshotCapture screenshots{*platform.exports};
   std::optional<LabelPainter> labelPainter;  // loaded with the first labelled screenshot
   FrameLog frameLog = FrameLog::fromEnvironment();
-  std::vector<PendingWrite> writes;
   std::uint64_t framesDrawn = 0;
 
-  std::vector<ScriptCommand> script;
-  std::size_t scriptNext = 0;
-  int scriptFrames = 0;
-  double scriptSleepUntil = 0.0;
+  ScriptRunner script;
 
   const std::atomic<bool>* interrupted = nullptr;
   std::atomic<Window*>* windowToWake = nullptr;
@@ -221,78 +204,47 @@ struct ViewerApp::State {
     if (platform.files->choosing()) {
       return;  // the dialog has the keyboard
     }
-    const bool typing = imgui.wantsTextInput();
-    const KeyMods& m = e.mods;
-    switch (e.key) {
-      case Key::Tab:
-        if (!typing && !m.ctrl && !e.repeat && !options.embed) {
+    if (auto c = commandForKey(e, imgui.wantsTextInput())) {
+      run(*c);
+    }
+  }
+
+  // Every command, from a key, a menu, a button or a script, is carried
+  // out here.
+  void run(Command c) {
+    switch (c) {
+      case Command::OpenScene: openDialog(FileChooser::Purpose::Open); break;
+      case Command::SaveScene: openDialog(FileChooser::Purpose::Save); break;
+      case Command::CopyLink: copySceneLink(); break;
+      case Command::Screenshot: screenshots.request(); break;
+      case Command::ReloadShaders: reloadShaders(); break;
+      case Command::Quit:
+        if (!platform.inBrowser) {
+          window->requestClose();
+        }
+        break;
+      case Command::Undo: undoEdit(); break;
+      case Command::Redo: redoEdit(); break;
+      case Command::TogglePanels:
+        if (!options.embed) {
           ui.panelsVisible = !ui.panelsVisible;
         }
         break;
-      case Key::Escape:
+      case Command::FullScreen: window->setFullScreen(!window->fullScreen()); break;
+      case Command::Escape:
         if (ui.helpOpen) {
           ui.helpOpen = false;
         } else if (window->fullScreen()) {
           window->setFullScreen(false);
         }
         break;
-      case Key::F1: ui.helpOpen = !ui.helpOpen; break;
-      case Key::F5: reloadShaders(); break;
-      case Key::F9:
-        if (!e.repeat) {
-          ui.presentation.on = !ui.presentation.on;
-          applyPresentation();
-        }
+      case Command::Presentation:
+        ui.presentation.on = !ui.presentation.on;
+        applyPresentation();
         break;
-      case Key::Z:
-        if (!typing && m.ctrl) {
-          m.shift ? redoEdit() : undoEdit();
-        }
-        break;
-      case Key::Y:
-        if (!typing && m.ctrl) {
-          redoEdit();
-        }
-        break;
-      case Key::F11:
-        if (!e.repeat) {
-          window->setFullScreen(!window->fullScreen());
-        }
-        break;
-      case Key::F12:
-        if (!e.repeat) {
-          screenshotRequested = true;
-        }
-        break;
-      case Key::S:
-        if (m.ctrl && m.shift) {
-          openDialog(FileChooser::Purpose::Save);
-        } else if (m.ctrl && !e.repeat) {
-          screenshotRequested = true;
-        }
-        break;
-      case Key::O:
-        if (m.ctrl) {
-          openDialog(FileChooser::Purpose::Open);
-        }
-        break;
-      case Key::Q:
-        if (m.ctrl) {
-          window->requestClose();
-        }
-        break;
-      case Key::F:
-        if (!typing && !m.ctrl) {
-          frameCamera();
-        }
-        break;
-      case Key::R:
-      case Key::Home:
-        if (!typing && !m.ctrl) {
-          resetCamera();
-        }
-        break;
-      case Key::Unknown: break;
+      case Command::FrameCamera: frameCamera(); break;
+      case Command::ResetCamera: resetCamera(); break;
+      case Command::Help: ui.helpOpen = !ui.helpOpen; break;
     }
   }
 
@@ -391,82 +343,6 @@ struct ViewerApp::State {
     }
   }
 
-  // Orbit, pan, zoom and light dragging in the 3D view. Mouse positions
-  // are window coordinates; the view's Viewport is in the same units.
-  void handleViewMouse() {
-    const ImGuiIO& io = ImGui::GetIO();
-    const glm::vec2 mouse(io.MousePos.x - view.x, io.MousePos.y - view.y);
-    const bool inView = mouse.x >= 0 && mouse.y >= 0 && mouse.x < view.width && mouse.y < view.height;
-    const Viewport vp = viewViewport();
-    if (drag == Drag::None && inView && !imgui.wantsMouse()) {
-      if (scene.camera.frame) {
-        // Interaction starts from the camera as drawn.
-        scene.camera = drawnCamera();
-        scene.camera.frame = false;
-      }
-      std::optional<int> hovered;
-      if (showLightMarkers) {
-        hovered = pickLightMarker(scene.lights, scene.camera, vp, mouse, kMinPickRadiusPx);
-      }
-      if (hovered) {
-        ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
-      }
-      if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-        if (io.KeyShift) {
-          drag = Drag::Pan;
-        } else if (hovered) {
-          drag = Drag::Light;
-          dragLight = *hovered;
-          dragDepth = lightMarkerDepth(scene.lights[static_cast<std::size_t>(dragLight)], scene.camera, vp);
-          ui.activeLight = dragLight;
-        } else {
-          drag = Drag::Orbit;
-        }
-      } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
-        drag = Drag::Pan;
-      }
-      if (io.MouseWheel != 0.0f) {
-        scene.camera = camera_control::zoom(scene.camera, io.MouseWheel);
-        sceneChanged();
-      }
-    }
-    const glm::vec2 delta(io.MouseDelta.x, io.MouseDelta.y);
-    const bool moved = delta != glm::vec2(0.0f) && io.MousePos.x > -1e30f && io.MousePosPrev.x > -1e30f;
-    switch (drag) {
-      case Drag::Orbit:
-        if (moved) {
-          scene.camera = camera_control::orbit(scene.camera, delta, vp);
-          sceneChanged();
-        }
-        if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-          drag = Drag::None;
-        }
-        break;
-      case Drag::Pan:
-        if (moved) {
-          scene.camera = camera_control::pan(scene.camera, delta, vp);
-          sceneChanged();
-        }
-        if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
-          drag = Drag::None;
-        }
-        break;
-      case Drag::Light:
-        ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
-        if (moved && dragLight >= 0 && dragLight < static_cast<int>(scene.lights.size())) {
-          Light& l = scene.lights[static_cast<std::size_t>(dragLight)];
-          l = dragLightMarker(l, scene.camera, vp, mouse, dragDepth);
-          sceneChanged();
-        }
-        if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-          drag = Drag::None;
-          ui.activeLight.reset();
-        }
-        break;
-      case Drag::None: break;
-    }
-  }
-
   // --- rendering --------------------------------------------------------
 
   void reloadShaders(const std::string& why = {}) {
@@ -507,13 +383,9 @@ struct ViewerApp::State {
     const int x = static_cast<int>(std::lround(view.x * sx));
     const int w = std::max(1, static_cast<int>(std::lround(view.width * sx)));
     const int h = std::max(1, static_cast<int>(std::lround(view.height * sy)));
-    const int yTop = static_cast<int>(std::lround(view.y * sy));
-    const int y = framebuffer.height - yTop - h;  // GL's origin is bottom-left
+    const int top = static_cast<int>(std::lround(view.y * sy));
 
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, framebuffer.width, framebuffer.height);
-    glClearColor(0.11f, 0.12f, 0.14f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl::clearWindow(framebuffer.width, framebuffer.height, 0.11f, 0.12f, 0.14f);
     if (!renderer) {
       return;
     }
@@ -525,10 +397,7 @@ struct ViewerApp::State {
     }
     viewTarget.bind();
     reportProblems(drawViewContent(Viewport{w, h}));
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, w, h, x, y, x + w, y + h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, framebuffer.width, framebuffer.height);
+    gl::copyToWindow(viewTarget, x, top, framebuffer.width, framebuffer.height);
   }
 
   std::string lastProblems;
@@ -551,67 +420,44 @@ struct ViewerApp::State {
                : expandHome(ui.screenshot.folder);
   }
 
-  // Captures the image for a requested screenshot. Called at the point of
-  // the frame where the pixels are complete: `afterPanels` false just after
-  // the 3D view was drawn, true after the panels were drawn on top.
-  void captureScreenshot(bool afterPanels, WindowSize framebuffer) {
+  ScreenshotCapture::Settings screenshotSettings() const {
     const ScreenshotSettings& s = ui.screenshot;
-    const bool wantPanels = s.withPanels && !s.customSize;
-    if (!screenshotRequested || wantPanels != afterPanels) {
-      return;
-    }
-    screenshotRequested = false;
-    std::string error;
-    std::optional<RgbaImage> image;
-    if (s.customSize) {
+    return ScreenshotCapture::Settings{s.withPanels, s.customSize,
+                                       std::clamp(s.width, 1, ui_ranges::kMaxScreenshotWidth),
+                                       std::clamp(s.height, 1, ui_ranges::kMaxScreenshotHeight), screenshotFolder()};
+  }
+
+  // Where a screenshot's pixels come from, at the two points of the frame
+  // ScreenshotCapture::capture is called.
+  ScreenshotCapture::Sources screenshotSources(WindowSize framebuffer) {
+    ScreenshotCapture::Sources sources;
+    sources.viewAt = [this, framebuffer](int w, int h, std::string* error) -> std::optional<RgbaImage> {
       if (!renderer) {
-        notices.error("Screenshot not taken: the shaders did not build", now());
-        return;
+        *error = "the shaders did not build";
+        return std::nullopt;
       }
-      const int w = std::clamp(s.width, 1, ui_ranges::kMaxScreenshotWidth);
-      const int h = std::clamp(s.height, 1, ui_ranges::kMaxScreenshotHeight);
-      image = renderViewAt(w, h, &error);
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
-      glViewport(0, 0, framebuffer.width, framebuffer.height);
-    } else if (afterPanels) {
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-      glReadBuffer(GL_BACK);
-      image = RgbaImage{framebuffer.width, framebuffer.height,
-                        gl::readPixelsTopDown(0, 0, framebuffer.width, framebuffer.height)};
-    } else if (viewTarget.valid()) {
-      image = RgbaImage{viewTarget.width(), viewTarget.height(), viewTarget.readRgba()};
-    } else {
-      error = "nothing is drawn yet";
+      auto image = renderViewAt(w, h, error);
+      gl::bindWindow(framebuffer.width, framebuffer.height);
+      return image;
+    };
+    sources.viewAsDrawn = [this]() -> std::optional<RgbaImage> {
+      if (!viewTarget.valid()) {
+        return std::nullopt;
+      }
+      return RgbaImage{viewTarget.width(), viewTarget.height(), viewTarget.readRgba()};
+    };
+    sources.window = [framebuffer]() {
+      return RgbaImage{framebuffer.width, framebuffer.height, gl::readWindow(framebuffer.width, framebuffer.height)};
+    };
+    sources.paintLabels = [this](RgbaImage& image) { paintViewLabels(image); };
+    return sources;
+  }
+
+  void captureScreenshot(bool afterPanels, WindowSize framebuffer) {
+    if (screenshots.requested()) {
+      screenshots.capture(afterPanels, screenshotSettings(), screenshotSources(framebuffer), sceneToJson(scene),
+                          notices, now());
     }
-    if (!image) {
-      notices.error("Screenshot not taken: " + error, now());
-      return;
-    }
-    if (!afterPanels) {
-      paintViewLabels(*image);
-    }
-    const auto path = reserveScreenshotPath(screenshotFolder(), std::chrono::system_clock::now(), &error);
-    if (!path) {
-      notices.error("Screenshot not saved: " + error, now());
-      return;
-    }
-    PendingWrite pending;
-    pending.path = *path;
-    if (platform.exports->backgroundWrites()) {
-      // Encoding an 8K PNG takes seconds: a worker writes it, the loop goes on.
-      Window* w = window.get();
-      pending.result =
-          std::async(std::launch::async, [w, target = *path, img = std::move(*image), json = sceneToJson(scene)]() {
-            auto problem = writePngAtomically(target, img, json);
-            w->wakeUp();
-            return problem;
-          });
-    } else {
-      std::promise<std::optional<std::string>> done;
-      done.set_value(writePngAtomically(*path, *image, sceneToJson(scene)));
-      pending.result = done.get_future();
-    }
-    writes.push_back(std::move(pending));
   }
 
   // The view as it is drawn now (split or difference view, probe arrows,
@@ -652,76 +498,49 @@ struct ViewerApp::State {
   }
 
   void collectWrites() {
-    for (auto it = writes.begin(); it != writes.end();) {
-      if (it->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
-        ++it;
-        continue;
-      }
-      const auto problem = it->result.get();
-      if (problem) {
-        std::error_code ec;
-        fs::remove(it->path, ec);  // the empty placeholder
-        notices.error("Screenshot not saved: " + *problem, now());
-      } else {
-        ui.lastScreenshot = it->path.string();
-        notices.info("Screenshot saved: " + platform.exports->deliver(it->path), now());
-        std::cout << "screenshot: " << it->path.string() << std::endl;
-      }
+    if (auto saved = screenshots.collect(notices, now())) {
+      ui.lastScreenshot = saved->string();
       framesToDraw = std::max(framesToDraw, 1);
-      it = writes.erase(it);
     }
   }
 
   // --- script -----------------------------------------------------------
 
-  bool scriptRunning() const { return scriptNext < script.size(); }
+  ScriptRunner::Hands scriptHands() {
+    ScriptRunner::Hands h;
+    h.key = [this](const KeyEvent& e) { onKey(e); };
+    h.set = [this](const std::string& assignment) -> std::optional<std::string> {
+      const auto o = parseOverride(assignment);
+      if (!o) {
+        return "expected key.path=value";
+      }
+      SceneParseResult parsed = parseScene(sceneToJson(scene), options.scriptFile, {*o});
+      if (!parsed.ok()) {
+        return parsed.describe();
+      }
+      const EditSnapshot before = snapshot();
+      scene = *parsed.scene;
+      undo.push(before, snapshot());
+      sceneChanged();
+      return std::nullopt;
+    };
+    h.open = [this](const std::string& file) { openScene(file); };
+    h.drop = [this](const std::string& file) { onDrop({file}); };
+    h.teach = [this](const std::string& what) { return teach.command(what, ui); };
+    h.quit = [this]() { window->requestClose(); };
+    return h;
+  }
 
   void runScript() {
-    if (!scriptRunning() || !writes.empty() || screenshotRequested) {
-      return;
+    if (script.step(!screenshots.busy(), now(), scriptHands(), notices)) {
+      framesToDraw = std::max(framesToDraw, 2);
     }
-    if (scriptFrames > 0) {
-      --scriptFrames;
-      return;
-    }
-    if (now() < scriptSleepUntil) {
-      return;
-    }
-    const ScriptCommand& c = script[scriptNext++];
-    const std::string where = options.scriptFile + ":" + std::to_string(c.line);
-    switch (c.kind) {
-      case ScriptCommand::Kind::Key: onKey(parseKeyChord(c.argument.c_str())); break;
-      case ScriptCommand::Kind::Set: {
-        const auto o = parseOverride(c.argument);
-        SceneParseResult parsed = o ? parseScene(sceneToJson(scene), where, {*o}) : SceneParseResult{};
-        if (!o || !parsed.ok()) {
-          notices.error(where + ": " + (o ? parsed.describe() : "expected key.path=value"), now());
-        } else {
-          const EditSnapshot before = snapshot();
-          scene = *parsed.scene;
-          undo.push(before, snapshot());
-          sceneChanged();
-        }
-        break;
-      }
-      case ScriptCommand::Kind::Open: openScene(c.argument); break;
-      case ScriptCommand::Kind::Drop: onDrop({c.argument}); break;
-      case ScriptCommand::Kind::Frames: scriptFrames = static_cast<int>(std::stod(c.argument)); break;
-      case ScriptCommand::Kind::Sleep: scriptSleepUntil = now() + std::stod(c.argument); break;
-      case ScriptCommand::Kind::Quit: window->requestClose(); break;
-      case ScriptCommand::Kind::Teach:
-        if (auto problem = teach.command(c.argument, ui)) {
-          notices.error(where + ": " + *problem, now());
-        }
-        break;
-    }
-    framesToDraw = std::max(framesToDraw, 2);
   }
 
   // --- the loop ---------------------------------------------------------
 
   double timeout() const {
-    if (framesToDraw > 0 || drag != Drag::None || scriptRunning() || screenshotRequested) {
+    if (framesToDraw > 0 || navigation.dragging() || script.running() || screenshots.requested()) {
       return 0.0;
     }
     double t = notices.secondsToNextChange(window->timeSeconds());
@@ -729,7 +548,7 @@ struct ViewerApp::State {
     if (changedAt >= 0.0) {
       earliest(std::max(0.0, changedAt + kAutosaveDelaySeconds - window->timeSeconds()));
     }
-    if (!writes.empty()) {
+    if (screenshots.busy()) {
       earliest(0.25);  // the worker wakes us; this is only a safety net
     }
     if (const double poll = shaderWatcher.secondsToNextPoll(window->timeSeconds()); poll >= 0.0) {
@@ -782,39 +601,21 @@ struct ViewerApp::State {
     view = ViewRect{left, top, std::max(1.0f, static_cast<float>(windowSize.width) - left),
                     std::max(1.0f, static_cast<float>(windowSize.height) - top)};
     const Camera cameraAfterPanels = scene.camera;
-    handleViewMouse();
-    changed |= teach.frame(scene, ui, meshes, sceneBase, view,
-                           drag == Drag::Orbit && ImGui::IsMouseClicked(ImGuiMouseButton_Left));
+    changed |=
+        navigation.handleMouse(scene, ui, view, showLightMarkers, imgui.wantsMouse(), [this] { return drawnCamera(); });
+    changed |= teach.frame(scene, ui, meshes, sceneBase, view, navigation.orbitStartedThisFrame());
     notices.draw(view, now());
 
     if (actions.builtinScene) {
       openBuiltin(*actions.builtinScene);
     }
-    if (actions.openScene) {
-      openDialog(FileChooser::Purpose::Open);
+    // Undo and redo come after this frame's edits are recorded.
+    const auto isUndo = [](Command c) { return c == Command::Undo || c == Command::Redo; };
+    for (Command c : actions.commands) {
+      if (!isUndo(c)) {
+        run(c);
+      }
     }
-    if (actions.saveScene) {
-      openDialog(FileChooser::Purpose::Save);
-    }
-    if (actions.copyLink) {
-      copySceneLink();
-    }
-    if (actions.reloadShaders) {
-      reloadShaders();
-    }
-    if (actions.frameCamera) {
-      frameCamera();
-    }
-    if (actions.resetCamera) {
-      resetCamera();
-    }
-    if (actions.toggleFullScreen) {
-      window->setFullScreen(!window->fullScreen());
-    }
-    if (actions.quit) {
-      window->requestClose();
-    }
-    screenshotRequested |= actions.takeScreenshot;
     if (changed || scene != before) {
       sceneChanged();
     }
@@ -822,13 +623,12 @@ struct ViewerApp::State {
       // Camera moves with the mouse or F / R are not undo steps.
       EditSnapshot editAfter = snapshot();
       editAfter.scene.camera = cameraAfterPanels;
-      undo.observe(editBefore, editAfter, ImGui::IsAnyItemActive() || drag == Drag::Light);
+      undo.observe(editBefore, editAfter, ImGui::IsAnyItemActive() || navigation.draggingLight());
     }
-    if (actions.undo) {
-      undoEdit();
-    }
-    if (actions.redo) {
-      redoEdit();
+    for (Command c : actions.commands) {
+      if (isUndo(c)) {
+        run(c);
+      }
     }
     if (actions.presentationChanged) {
       applyPresentation();
@@ -889,6 +689,7 @@ bool ViewerApp::init() {
     std::cerr << "lightlab: " << error << "\n";
     return false;
   }
+  s.screenshots.setWake([w = s.window.get()] { w->wakeUp(); });
   if (s.windowToWake) {
     s.windowToWake->store(s.window.get());
   }
@@ -967,7 +768,7 @@ bool ViewerApp::init() {
 
   if (!s.options.scriptFile.empty()) {
     if (auto commands = loadScript(s.options.scriptFile, &error)) {
-      s.script = std::move(*commands);
+      s.script = ScriptRunner(std::move(*commands), s.options.scriptFile);
     } else {
       s.notices.error(error, t);
     }
@@ -1020,13 +821,13 @@ bool ViewerApp::update() {
   if (s.window->shouldClose()) {
     return false;
   }
-  if (s.screenshotRequested || s.notices.secondsToNextChange(s.now()) >= 0.0) {
+  if (s.screenshots.requested() || s.notices.secondsToNextChange(s.now()) >= 0.0) {
     s.framesToDraw = std::max(s.framesToDraw, 1);
   }
   if (s.window->framebufferSize().empty()) {
     return true;  // minimised: nothing to draw into
   }
-  if (s.framesToDraw > 0 || s.drag != Drag::None) {
+  if (s.framesToDraw > 0 || s.navigation.dragging()) {
     s.framesToDraw = std::max(0, s.framesToDraw - 1);
     s.frame();
     s.frameLog.frameDrawn();
@@ -1079,9 +880,7 @@ void ViewerApp::shutdown() {
   if (!s.window) {
     return;
   }
-  for (PendingWrite& w : s.writes) {
-    w.result.wait();
-  }
+  s.screenshots.finishAll();
   s.collectWrites();
   saveState();
   if (s.windowToWake) {

@@ -1,0 +1,96 @@
+#include "ui/commands.hpp"
+
+#include <algorithm>
+
+namespace lightlab {
+
+namespace {
+
+constexpr CommandKey kNone{};
+
+// Menu order within each menu is the menus' own; this is the order of Help.
+// clang-format off
+constexpr CommandInfo kCommands[] = {
+    {Command::TogglePanels, "Panels", "Hide / show the panels (for the projector)",
+     {{Key::Tab}, kNone}, false, false, false},
+    {Command::FullScreen, "Full screen", "Full screen on / off",
+     {{Key::F11}, kNone}, true, false, false},
+    {Command::Escape, "Close", "Close Help, or leave full screen",
+     {{Key::Escape}, kNone}, true, true, false},
+    {Command::Screenshot, "Screenshot", "Screenshot (settings in the Screenshot panel)",
+     {{Key::F12}, {Key::S, true}}, true, false, false},
+    {Command::OpenScene, "Open scene or model...",
+     "Open a scene (.json, or a PNG that LightLab saved) or a glTF model (.gltf, .glb)",
+     {{Key::O, true}, {Key::O, true, true}}, true, true, false},
+    {Command::SaveScene, "Save scene as...", "Save the scene as JSON",
+     {{Key::S, true, true}, kNone}, true, true, false},
+    {Command::CopyLink, "Copy link to this scene",
+     "A web address that opens exactly this scene: for a course page, a mail or a chat",
+     {kNone, kNone}, true, true, false},
+    {Command::Undo, "Undo", "Undo the last change made with the panels (a whole slider drag is one step)",
+     {{Key::Z, true}, kNone}, false, true, false},
+    {Command::Redo, "Redo", "Redo",
+     {{Key::Y, true}, {Key::Z, true, true}}, false, true, false},
+    {Command::Presentation, "Presentation mode", "Presentation mode: larger UI (View menu: ×1.5 / ×2, high contrast)",
+     {{Key::F9}, kNone}, true, false, false},
+    {Command::FrameCamera, "Frame object", "Frame the object",
+     {{Key::F}, kNone}, false, true, false},
+    {Command::ResetCamera, "Reset camera", "Reset the camera to the scene's",
+     {{Key::R}, {Key::Home}}, false, true, false},
+    {Command::ReloadShaders, "Reload shaders", "Reload shaders (errors are shown; the last good ones stay)",
+     {{Key::F5}, kNone}, true, true, true},
+    {Command::Help, "Shortcuts", "This help",
+     {{Key::F1}, kNone}, true, true, false},
+    {Command::Quit, "Quit", "Quit (the scene and layout are kept for next time)",
+     {{Key::Q, true}, kNone}, true, true, true},
+};
+// clang-format on
+
+std::string keyText(const CommandKey& k) {
+  std::string text;
+  if (k.ctrl) {
+    text += "Ctrl+";
+  }
+  if (k.shift) {
+    text += "Shift+";
+  }
+  return text + keyName(k.key);
+}
+
+}  // namespace
+
+std::span<const CommandInfo> commandTable() {
+  return kCommands;
+}
+
+const CommandInfo& commandInfo(Command command) {
+  return *std::find_if(std::begin(kCommands), std::end(kCommands),
+                       [command](const CommandInfo& c) { return c.id == command; });
+}
+
+std::string shortcutText(const CommandInfo& info) {
+  std::string text;
+  for (const CommandKey& k : info.keys) {
+    if (k.key != Key::Unknown) {
+      text += (text.empty() ? "" : ", ") + keyText(k);
+    }
+  }
+  return text;
+}
+
+std::optional<Command> commandForKey(const KeyEvent& event, bool typing) {
+  for (const CommandInfo& c : kCommands) {
+    for (const CommandKey& k : c.keys) {
+      if (k.key == Key::Unknown || k.key != event.key || k.ctrl != event.mods.ctrl || k.shift != event.mods.shift) {
+        continue;
+      }
+      if ((typing && !c.whileTyping) || (event.repeat && !c.repeats)) {
+        return std::nullopt;
+      }
+      return c.id;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace lightlab

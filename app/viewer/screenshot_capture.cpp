@@ -1,0 +1,89 @@
+#include "viewer/screenshot_capture.hpp"
+
+#include "platform/platform.hpp"
+#include "ui/notices.hpp"
+#include "viewer/screenshot_files.hpp"
+
+#include <chrono>
+#include <iostream>
+
+namespace lightlab {
+
+void ScreenshotCapture::capture(bool afterPanels, const Settings& settings, const Sources& sources,
+                                const std::string& sceneJson, Notices& notices, double now) {
+  const bool wantPanels = settings.withPanels && !settings.customSize;
+  if (!m_requested || wantPanels != afterPanels) {
+    return;
+  }
+  m_requested = false;
+  std::string error;
+  std::optional<RgbaImage> image;
+  if (settings.customSize) {
+    image = sources.viewAt(settings.width, settings.height, &error);
+  } else if (afterPanels) {
+    image = sources.window();
+  } else {
+    image = sources.viewAsDrawn();
+    if (!image) {
+      error = "nothing is drawn yet";
+    }
+  }
+  if (!image) {
+    notices.error("Screenshot not taken: " + error, now);
+    return;
+  }
+  if (!afterPanels) {
+    sources.paintLabels(*image);
+  }
+  const auto path = reserveScreenshotPath(settings.folder, std::chrono::system_clock::now(), &error);
+  if (!path) {
+    notices.error("Screenshot not saved: " + error, now);
+    return;
+  }
+  PendingWrite pending;
+  pending.path = *path;
+  if (m_exports->backgroundWrites()) {
+    pending.result =
+        std::async(std::launch::async, [target = *path, img = std::move(*image), sceneJson, wake = m_wake]() {
+          auto problem = writePngAtomically(target, img, sceneJson);
+          if (wake) {
+            wake();
+          }
+          return problem;
+        });
+  } else {
+    std::promise<std::optional<std::string>> done;
+    done.set_value(writePngAtomically(*path, *image, sceneJson));
+    pending.result = done.get_future();
+  }
+  m_writes.push_back(std::move(pending));
+}
+
+std::optional<std::filesystem::path> ScreenshotCapture::collect(Notices& notices, double now) {
+  std::optional<std::filesystem::path> saved;
+  for (auto it = m_writes.begin(); it != m_writes.end();) {
+    if (it->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+      ++it;
+      continue;
+    }
+    if (const auto problem = it->result.get()) {
+      std::error_code ec;
+      std::filesystem::remove(it->path, ec);  // the empty placeholder
+      notices.error("Screenshot not saved: " + *problem, now);
+    } else {
+      saved = it->path;
+      std::cout << "screenshot: " << it->path.string() << std::endl;
+      notices.info("Screenshot saved: " + m_exports->deliver(it->path), now);
+    }
+    it = m_writes.erase(it);
+  }
+  return saved;
+}
+
+void ScreenshotCapture::finishAll() {
+  for (PendingWrite& w : m_writes) {
+    w.result.wait();
+  }
+}
+
+}  // namespace lightlab

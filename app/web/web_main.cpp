@@ -7,6 +7,7 @@
 #include "lightlab/scene_link.hpp"
 
 #include <emscripten.h>
+#include <sys/stat.h>
 
 #include <cstdlib>
 #include <memory>
@@ -80,6 +81,11 @@ EMSCRIPTEN_KEEPALIVE void lightlab_save_state() {
 }
 
 int main() {
+  // Emscripten 3.1.6 starts a program with umask 0777 (its syscall stub)
+  // where a POSIX process has 022: every file written through io/atomic_file
+  // (which applies the umask) would get mode 0, and the page could then
+  // neither read its settings back nor keep them in localStorage.
+  umask(022);
   lightlab_restore_config();
   lightlab::ViewerOptions options;
   options.embed = embedAsked(locationPart(1));

@@ -242,3 +242,106 @@ test('i. idle: no frame is drawn for 5 s without input, and input draws again', 
     await page.closeAll();
   }
 });
+
+// ---- d. the α slider, dragged with the mouse -------------------------------------
+
+// ImGui's slider grab colour (the theme's SliderGrab, about (61, 133, 224)).
+const isGrab = (r, g, b) => r >= 40 && r <= 100 && g >= 110 && g <= 170 && b >= 190 && b <= 250;
+
+// Connected runs of grab-coloured rows in the panel (x < panelWidth): [{y0, y1, x0, x1}].
+function grabBlobs(shot, panelWidth) {
+  const rows = [];
+  for (let y = 0; y < shot.height; ++y) {
+    let x0 = -1, x1 = -1;
+    for (let x = 0; x < panelWidth; ++x) {
+      const i = (y * shot.width + x) * 4;
+      if (isGrab(shot.rgba[i], shot.rgba[i + 1], shot.rgba[i + 2])) {
+        if (x0 < 0) x0 = x;
+        x1 = x;
+      }
+    }
+    rows.push(x0 < 0 ? null : {x0, x1});
+  }
+  const blobs = [];
+  for (let y = 0; y < rows.length; ++y) {
+    if (!rows[y]) continue;
+    const last = blobs[blobs.length - 1];
+    const wide = rows[y].x1 - rows[y].x0 > 40;
+    if (last && last.y1 === y - 1 && last.wide === wide) {
+      last.y1 = y;
+      last.x0 = Math.min(last.x0, rows[y].x0);
+      last.x1 = Math.max(last.x1, rows[y].x1);
+    } else {
+      blobs.push({y0: y, y1: y, x0: rows[y].x0, x1: rows[y].x1, wide});
+    }
+  }
+  return blobs;
+}
+
+// The α slider's grab: the one the log slider's range bar (broad highlights
+// < 100, a wide band of the same blue) lies right under.
+function alphaGrab(shot) {
+  const blobs = grabBlobs(shot, 400);
+  for (let k = 0; k + 1 < blobs.length; ++k) {
+    const g = blobs[k], bar = blobs[k + 1];
+    if (!g.wide && g.y1 - g.y0 >= 10 && g.x1 - g.x0 <= 20 && bar.wide && bar.y0 - g.y1 <= 4) {
+      return {x: (g.x0 + g.x1) / 2, y: (g.y0 + g.y1) / 2, bar};
+    }
+  }
+  return null;
+}
+
+// Pixels of the 3D view (right of the panel) brighter than 220 in every channel.
+function highlightArea(shot, fromX) {
+  let n = 0;
+  for (let y = 0; y < shot.height; ++y) {
+    for (let x = fromX; x < shot.width; ++x) {
+      const i = (y * shot.width + x) * 4;
+      if (shot.rgba[i] > 220 && shot.rgba[i + 1] > 220 && shot.rgba[i + 2] > 220) ++n;
+    }
+  }
+  return n;
+}
+
+// The scene as the page keeps it (last-scene.json, written when the state is saved).
+const keptScene = (page) => page.evaluate(() => {
+  Module._lightlab_save_state();
+  return JSON.parse(FS.readFile('/config/last-scene.json', {encoding: 'utf8'}));
+});
+
+test('d. dragging the α slider with the mouse raises α and shrinks the highlight; it is kept on reload',
+     {timeout: 90000}, async () => {
+  const page = await h.openPage(browser, site.url, {width: 1280, height: 720});
+  try {
+    const before = await h.screenshot(page);
+    const grab = alphaGrab(before);
+    assert.ok(grab, 'the α slider was not found in the panel');
+    const areaBefore = highlightArea(before, 420);
+    assert.ok(areaBefore > 200, `the default highlight has only ${areaBefore} bright pixels`);
+
+    await page.mouse.move(grab.x, grab.y);
+    await page.mouse.down();
+    await page.mouse.move(grab.x + 150, grab.y, {steps: 15});
+    await page.mouse.up();
+    await h.settle(page);
+
+    const after = await h.screenshot(page);
+    const moved = alphaGrab(after);
+    assert.ok(moved && moved.x > grab.x + 100, `the grab did not follow the mouse: ${JSON.stringify(moved)}`);
+    const alpha = (await keptScene(page)).objects[0].material.shininess;
+    assert.ok(alpha > 300, `α is ${alpha} after dragging right from 32 on the log slider`);
+    const areaAfter = highlightArea(after, 420);
+    assert.ok(areaAfter * 4 < areaBefore, `the highlight did not shrink: ${areaBefore} → ${areaAfter} bright pixels`);
+
+    // The page keeps the scene (localStorage): a reload opens it again.
+    await page.reload({waitUntil: 'load'});
+    await page.waitForFunction(() => window.lightlabFrames > 0, {polling: 200, timeout: 30000});
+    await h.settle(page);
+    assert.equal((await keptScene(page)).objects[0].material.shininess, alpha, 'α not kept across a reload');
+    assert.ok(highlightArea(await h.screenshot(page), 420) * 4 < areaBefore, 'the reloaded page shows the old highlight');
+    noErrors(page);
+    assert.deepEqual(page.lightlabLog.messages.filter((m) => m.startsWith('warn')), [], 'warnings');
+  } finally {
+    await page.closeAll();
+  }
+});

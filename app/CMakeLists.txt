@@ -67,6 +67,7 @@ set(LIGHTLAB_VIEWER_SOURCES
   viewer/frame_log.cpp
   viewer/light_picking.cpp
   viewer/model_open.cpp
+  viewer/scene_document.cpp
   viewer/screenshot_capture.cpp
   viewer/screenshot_files.cpp
   viewer/script.cpp

@@ -19,6 +19,7 @@
 #include "ui/ui_state.hpp"
 #include "viewer/frame_log.hpp"
 #include "viewer/model_open.hpp"
+#include "viewer/scene_document.hpp"
 #include "viewer/screenshot_capture.hpp"
 #include "viewer/script.hpp"
 #include "viewer/shader_watcher.hpp"
@@ -50,8 +51,6 @@ namespace {
 // After any input, draw a few frames: ImGui settles hover and layout
 // changes over a frame or two, then the loop sleeps.
 constexpr int kFramesAfterInput = 3;
-// The last scene is saved this long after the last change (and on exit).
-constexpr double kAutosaveDelaySeconds = 2.0;
 
 fs::path expandHome(const std::string& text) {
   if (text == "~" || text.starts_with("~/")) {
@@ -75,9 +74,7 @@ struct ViewerApp::State {
   MeshLibrary meshes;
   gl::Framebuffer viewTarget;
 
-  Scene scene;
-  Scene loadedScene;  // what "Reset camera" returns to
-  fs::path sceneBase;
+  SceneDocument doc;
   UiState ui;
   Notices notices;
   bool showLightMarkers = true;
@@ -87,12 +84,9 @@ struct ViewerApp::State {
   std::vector<std::string> drops;
   // The window's drop callback; `drop FILE` in a script calls it too.
   std::function<void(const std::vector<std::string>&)> onDrop;
-  UndoHistory undo;
-  int sceneGeneration = 0;  // counts setScene(): an open is not an undo step
   ShaderWatcher shaderWatcher;
   std::uint64_t seenEvents = 0;
   int framesToDraw = kFramesAfterInput;
-  double changedAt = -1.0;  // time of the last unsaved scene change
 
   ViewNavigation navigation;
   ScreenshotCapture screenshots{*platform.exports};
@@ -112,16 +106,10 @@ struct ViewerApp::State {
   // --- scenes -----------------------------------------------------------
 
   void setScene(const Scene& s, const fs::path& base, std::string name) {
-    // glTF paths absolute in memory: saving elsewhere keeps naming the same file.
-    scene = absoluteGltfPaths(s, base);
-    loadedScene = scene;
-    sceneBase = base;
-    undo.clear();
-    ++sceneGeneration;
+    doc.replace(s, base, now());
     resetSceneUiState(ui);
     ui.sceneName = std::move(name);
     window->setTitle("LightLab - " + ui.sceneName);
-    changedAt = now();
   }
 
   // A .gltf / .glb: the object's mesh becomes the model (its material, the
@@ -131,24 +119,15 @@ struct ViewerApp::State {
     if (isModelFile(input)) {
       return openModel(input);
     }
-    const SceneParseResult parsed = loadSceneInput(input);
-    if (!parsed.ok()) {
-      notices.error("Could not open " + input + ":\n" + parsed.describe(), now());
+    std::string error;
+    const auto opened = SceneDocument::read(input, &error);
+    if (!opened) {
+      notices.error("Could not open " + input + ":\n" + error, now());
       return false;
     }
-    const bool builtin = input.starts_with(kBuiltinPrefix);
-    std::error_code ec;
-    const fs::path base = builtin ? fs::current_path(ec) : fs::absolute(fs::path(input), ec).parent_path();
-    std::string name = fs::path(input).filename().string();
-    if (builtin) {
-      for (const BuiltinScene& b : builtinScenes()) {
-        if (input.substr(kBuiltinPrefix.size()) == b.id) {
-          name = std::string(b.title);
-        }
-      }
-    }
-    setScene(*parsed.scene, base, name);
-    if (!builtin) {
+    setScene(opened->scene, opened->base, opened->name);
+    if (!opened->builtin) {
+      std::error_code ec;
       settings.lastFile = fs::absolute(fs::path(input), ec).string();
     }
     notices.info("Opened " + input, now());
@@ -157,7 +136,7 @@ struct ViewerApp::State {
 
   bool openModel(const std::string& input) {
     const ModelOpenResult r =
-        sceneWithModel(scene, sceneBase, fs::path(input), static_cast<std::size_t>(ui.selectedObject), meshes,
+        sceneWithModel(doc.scene, doc.base(), fs::path(input), static_cast<std::size_t>(ui.selectedObject), meshes,
                        viewViewport().aspect());
     std::string said;
     for (const std::string& n : r.notices) {
@@ -167,7 +146,7 @@ struct ViewerApp::State {
       notices.error("Could not open " + input + "; the scene stays as it was:\n" + r.error + said, now());
       return false;
     }
-    setScene(*r.scene, sceneBase, fs::path(input).filename().string());
+    setScene(*r.scene, doc.base(), fs::path(input).filename().string());
     std::error_code ec;
     settings.lastFile = fs::absolute(fs::path(input), ec).string();
     notices.info("Opened the model " + input + said, now());
@@ -175,19 +154,13 @@ struct ViewerApp::State {
   }
 
   void openBuiltin(const std::string& id) {
-    for (const BuiltinScene& b : builtinScenes()) {
-      if (b.id == id) {
-        std::error_code ec;
-        setScene(b.scene, fs::current_path(ec), std::string(b.title));
-        return;
-      }
+    if (auto b = SceneDocument::builtin(id)) {
+      setScene(b->scene, b->base, b->name);
     }
   }
 
   void saveScene(const fs::path& path) {
-    std::error_code folderError;
-    const fs::path folder = fs::absolute(path, folderError).parent_path();
-    if (auto problem = writeTextAtomically(path, sceneToJson(gltfPathsForFolder(scene, folder)))) {
+    if (auto problem = doc.saveAs(path)) {
       notices.error("Scene not saved: " + *problem, now());
       return;
     }
@@ -266,7 +239,7 @@ struct ViewerApp::State {
     if (platform.linkBase.empty()) {
       return;
     }
-    const std::string link = platform.linkBase + "#" + sceneLinkFragment(sceneToJson(scene));
+    const std::string link = platform.linkBase + "#" + sceneLinkFragment(sceneToJson(doc.scene));
     platform.clipboard->copy(link);
     notices.info("Link to this scene copied (" + std::to_string(link.size()) + " characters)", now());
   }
@@ -276,28 +249,28 @@ struct ViewerApp::State {
                     std::max(1, static_cast<int>(std::lround(view.height)))};
   }
 
-  Camera drawnCamera() { return effectiveCamera(scene, meshes, sceneBase, viewViewport().aspect()); }
+  Camera drawnCamera() { return effectiveCamera(doc.scene, meshes, doc.base(), viewViewport().aspect()); }
 
   void frameCamera() {
     Camera c = drawnCamera();
-    scene.camera = framedOn(c, meshes.sceneBounds(scene, sceneBase), viewViewport().aspect());
-    scene.camera.frame = false;
+    doc.scene.camera = framedOn(c, meshes.sceneBounds(doc.scene, doc.base()), viewViewport().aspect());
+    doc.scene.camera.frame = false;
     sceneChanged();
   }
 
   void resetCamera() {
-    scene.camera = loadedScene.camera;
+    doc.scene.camera = doc.asOpened().camera;
     sceneChanged();
   }
 
-  void sceneChanged() { changedAt = now(); }
+  void sceneChanged() { doc.changed(now()); }
 
   // --- undo, presentation, models -----------------------------------------
 
-  EditSnapshot snapshot() const { return EditSnapshot{scene, ui.matchHighlight, ui.phongShininess}; }
+  EditSnapshot snapshot() const { return EditSnapshot{doc.scene, ui.matchHighlight, ui.phongShininess}; }
 
   void applySnapshot(const EditSnapshot& s) {
-    scene = s.scene;
+    doc.scene = s.scene;
     ui.matchHighlight = s.matchHighlight;
     ui.phongShininess = s.phongShininess;
     sceneChanged();
@@ -305,13 +278,13 @@ struct ViewerApp::State {
   }
 
   void undoEdit() {
-    if (auto s = undo.undo(snapshot())) {
+    if (auto s = doc.history().undo(snapshot())) {
       applySnapshot(*s);
     }
   }
 
   void redoEdit() {
-    if (auto s = undo.redo(snapshot())) {
+    if (auto s = doc.history().redo(snapshot())) {
       applySnapshot(*s);
     }
   }
@@ -332,10 +305,10 @@ struct ViewerApp::State {
   // What the Model file panel shows for the selected object.
   void updateModelUi() {
     const auto i =
-        static_cast<std::size_t>(std::clamp(ui.selectedObject, 0, static_cast<int>(scene.objects.size()) - 1));
-    if (const auto* ref = std::get_if<GltfMeshRef>(&scene.objects[i].mesh)) {
-      const ResolvedMesh& r = meshes.resolve(*ref, sceneBase);
-      ui.model.path = (sceneBase / ref->path).lexically_normal().string();
+        static_cast<std::size_t>(std::clamp(ui.selectedObject, 0, static_cast<int>(doc.scene.objects.size()) - 1));
+    if (const auto* ref = std::get_if<GltfMeshRef>(&doc.scene.objects[i].mesh)) {
+      const ResolvedMesh& r = meshes.resolve(*ref, doc.base());
+      ui.model.path = (doc.base() / ref->path).lexically_normal().string();
       ui.model.notices = r.notices;
     } else {
       ui.model.path.clear();
@@ -371,8 +344,8 @@ struct ViewerApp::State {
   // The 3D view as it is now (plain, split or difference view, probe
   // arrows, normals) into the bound framebuffer, `vp` pixels.
   RenderReport drawViewContent(Viewport vp) {
-    const Camera camera = effectiveCamera(scene, meshes, sceneBase, vp.aspect());
-    return teach.draw(*renderer, scene, ui, camera, meshes, sceneBase, vp, renderOptions());
+    const Camera camera = effectiveCamera(doc.scene, meshes, doc.base(), vp.aspect());
+    return teach.draw(*renderer, doc.scene, ui, camera, meshes, doc.base(), vp, renderOptions());
   }
 
   // Draws the scene into the view's framebuffer at `pixels` and copies it
@@ -455,7 +428,7 @@ struct ViewerApp::State {
 
   void captureScreenshot(bool afterPanels, WindowSize framebuffer) {
     if (screenshots.requested()) {
-      screenshots.capture(afterPanels, screenshotSettings(), screenshotSources(framebuffer), sceneToJson(scene),
+      screenshots.capture(afterPanels, screenshotSettings(), screenshotSources(framebuffer), sceneToJson(doc.scene),
                           notices, now());
     }
   }
@@ -472,13 +445,13 @@ struct ViewerApp::State {
   void paintViewLabels(RgbaImage& image) {
     const Viewport vp{image.width, image.height};
     const float height = viewLabelHeight() * static_cast<float>(image.height) / std::max(1.0f, view.height);
-    const Camera camera = effectiveCamera(scene, meshes, sceneBase, vp.aspect());
+    const Camera camera = effectiveCamera(doc.scene, meshes, doc.base(), vp.aspect());
     TeachState shown = ui.teach;
     if (shown.probeOpen && shown.probe) {
       // Read with this image's camera (a framed camera depends on the aspect).
-      shown.probeReading = readProbe(scene, meshes, sceneBase, camera, *shown.probe, renderOptions());
+      shown.probeReading = readProbe(doc.scene, meshes, doc.base(), camera, *shown.probe, renderOptions());
     }
-    const std::vector<ViewLabel> labels = viewLabelsFor(scene, ui, shown, camera, vp, height);
+    const std::vector<ViewLabel> labels = viewLabelsFor(doc.scene, ui, shown, camera, vp, height);
     if (labels.empty()) {
       return;
     }
@@ -514,13 +487,13 @@ struct ViewerApp::State {
       if (!o) {
         return "expected key.path=value";
       }
-      SceneParseResult parsed = parseScene(sceneToJson(scene), options.scriptFile, {*o});
+      SceneParseResult parsed = parseScene(sceneToJson(doc.scene), options.scriptFile, {*o});
       if (!parsed.ok()) {
         return parsed.describe();
       }
       const EditSnapshot before = snapshot();
-      scene = *parsed.scene;
-      undo.push(before, snapshot());
+      doc.scene = *parsed.scene;
+      doc.history().push(before, snapshot());
       sceneChanged();
       return std::nullopt;
     };
@@ -545,8 +518,8 @@ struct ViewerApp::State {
     }
     double t = notices.secondsToNextChange(window->timeSeconds());
     auto earliest = [&t](double s) { t = t < 0.0 ? s : std::min(t, s); };
-    if (changedAt >= 0.0) {
-      earliest(std::max(0.0, changedAt + kAutosaveDelaySeconds - window->timeSeconds()));
+    if (const double autosave = doc.secondsToAutosave(now()); autosave >= 0.0) {
+      earliest(autosave);
     }
     if (screenshots.busy()) {
       earliest(0.25);  // the worker wakes us; this is only a safety net
@@ -561,33 +534,32 @@ struct ViewerApp::State {
     if (options.embed) {
       return;  // an embedded view must not change what the full page opens with
     }
-    if (changedAt < 0.0 || (!force && now() - changedAt < kAutosaveDelaySeconds)) {
-      return;
+    std::string error;
+    if (doc.autosave(config, now(), force, &error)) {
+      if (!error.empty()) {
+        notices.error("Could not keep the scene for next time: " + error, now());
+      }
+      platform.settings->written();
     }
-    changedAt = -1.0;
-    if (auto problem = config.saveLastScene(scene)) {
-      notices.error("Could not keep the scene for next time: " + *problem, now());
-    }
-    platform.settings->written();
   }
 
   void frame() {
     const WindowSize framebuffer = window->framebufferSize();
     const WindowSize windowSize = window->windowSize();
     imgui.beginFrame();
-    const Scene before = scene;
+    const Scene before = doc.scene;
     const EditSnapshot editBefore = snapshot();
-    const int generation = sceneGeneration;
+    const int generation = doc.generation();
     updateModelUi();
-    ui.canUndo = undo.canUndo();
-    ui.canRedo = undo.canRedo();
+    ui.canUndo = doc.history().canUndo();
+    ui.canRedo = doc.history().canRedo();
     UiActions actions;
     bool changed = false;
     float top = 0.0f, left = 0.0f;
     const Viewport lastView = viewViewport();
     if (ui.panelsVisible) {
       top = mainMenuBar(ui, actions, window->fullScreen());
-      left = sidebar(scene, ui, actions, top, lastView.width, lastView.height, &changed);
+      left = sidebar(doc.scene, ui, actions, top, lastView.width, lastView.height, &changed);
     }
     helpWindow(ui);
     aboutWindow(ui);
@@ -600,10 +572,10 @@ struct ViewerApp::State {
     }
     view = ViewRect{left, top, std::max(1.0f, static_cast<float>(windowSize.width) - left),
                     std::max(1.0f, static_cast<float>(windowSize.height) - top)};
-    const Camera cameraAfterPanels = scene.camera;
-    changed |=
-        navigation.handleMouse(scene, ui, view, showLightMarkers, imgui.wantsMouse(), [this] { return drawnCamera(); });
-    changed |= teach.frame(scene, ui, meshes, sceneBase, view, navigation.orbitStartedThisFrame());
+    const Camera cameraAfterPanels = doc.scene.camera;
+    changed |= navigation.handleMouse(doc.scene, ui, view, showLightMarkers, imgui.wantsMouse(),
+                                      [this] { return drawnCamera(); });
+    changed |= teach.frame(doc.scene, ui, meshes, doc.base(), view, navigation.orbitStartedThisFrame());
     notices.draw(view, now());
 
     if (actions.builtinScene) {
@@ -616,14 +588,14 @@ struct ViewerApp::State {
         run(c);
       }
     }
-    if (changed || scene != before) {
+    if (changed || doc.scene != before) {
       sceneChanged();
     }
-    if (generation == sceneGeneration) {
+    if (generation == doc.generation()) {
       // Camera moves with the mouse or F / R are not undo steps.
       EditSnapshot editAfter = snapshot();
       editAfter.scene.camera = cameraAfterPanels;
-      undo.observe(editBefore, editAfter, ImGui::IsAnyItemActive() || navigation.draggingLight());
+      doc.history().observe(editBefore, editAfter, ImGui::IsAnyItemActive() || navigation.draggingLight());
     }
     for (Command c : actions.commands) {
       if (isUndo(c)) {
@@ -661,17 +633,8 @@ bool ViewerApp::init() {
   s.ui.platform.quit = !s.platform.inBrowser;
   s.ui.platform.sceneLinks = !s.platform.linkBase.empty();
   s.ui.platform.screenshotFolder = s.platform.exports->folderChoosable();
-  s.ui.panelsVisible = s.settings.panelsVisible && !s.options.embed;
-  s.ui.screenshot.folder = s.settings.screenshotFolder;
-  s.ui.screenshot.withPanels = s.settings.screenshotWithPanels;
-  s.ui.screenshot.customSize = s.settings.screenshotCustomSize;
-  s.ui.screenshot.width = std::clamp(s.settings.screenshotWidth, 1, ui_ranges::kMaxScreenshotWidth);
-  s.ui.screenshot.height = std::clamp(s.settings.screenshotHeight, 1, ui_ranges::kMaxScreenshotHeight);
-  s.ui.presentation.on = s.settings.presentation;
-  s.ui.presentation.scale = presentation::nearestScale(s.settings.presentationScale);
-  s.ui.presentation.highContrast = s.settings.highContrast;
-  s.ui.model.flatNormals = s.settings.gltfFlatNormals;
-  s.ui.model.smoothingAngleDeg = s.settings.gltfSmoothingAngleDeg;
+  settingsToUi(s.settings, s.ui);
+  s.ui.panelsVisible = s.ui.panelsVisible && !s.options.embed;
   s.applyModelNormals();
   s.imgui.setAppearance(presentation::uiScale(s.ui.presentation), presentation::highContrast(s.ui.presentation));
 
@@ -764,7 +727,7 @@ bool ViewerApp::init() {
   if (!opened) {
     s.setScene(defaultScene(), fs::current_path(ec), std::string(builtinScenes().front().title));
   }
-  s.changedAt = -1.0;
+  s.doc.kept();
 
   if (!s.options.scriptFile.empty()) {
     if (auto commands = loadScript(s.options.scriptFile, &error)) {
@@ -845,27 +808,15 @@ void ViewerApp::saveState() {
   if (!s.window || s.options.embed) {
     return;  // an embedded view must not change what the full page opens with
   }
-  s.changedAt = s.changedAt < 0.0 ? 0.0 : s.changedAt;  // always keep the scene
-  s.autosave(true);
+  s.autosave(true);  // always keep the scene
   const WindowSize size = s.window->restorableSize();
   if (!size.empty() && !s.window->maximised()) {
     s.settings.windowWidth = size.width;
     s.settings.windowHeight = size.height;
   }
   s.settings.maximised = s.window->maximised();
-  s.settings.panelsVisible = s.ui.panelsVisible;
-  s.settings.screenshotFolder = s.ui.screenshot.folder;
-  s.settings.screenshotWithPanels = s.ui.screenshot.withPanels;
-  s.settings.screenshotCustomSize = s.ui.screenshot.customSize;
-  s.settings.screenshotWidth = s.ui.screenshot.width;
-  s.settings.screenshotHeight = s.ui.screenshot.height;
-  s.settings.sceneFolder = s.sceneBase.string();
-  s.settings.sceneName = s.ui.sceneName;
-  s.settings.presentation = s.ui.presentation.on;
-  s.settings.presentationScale = s.ui.presentation.scale;
-  s.settings.highContrast = s.ui.presentation.highContrast;
-  s.settings.gltfFlatNormals = s.ui.model.flatNormals;
-  s.settings.gltfSmoothingAngleDeg = s.ui.model.smoothingAngleDeg;
+  uiToSettings(s.ui, s.settings);
+  s.settings.sceneFolder = s.doc.base().string();
   if (auto problem = s.config.saveSettings(s.settings)) {
     std::cerr << "lightlab: " << *problem << "\n";
   }

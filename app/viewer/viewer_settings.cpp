@@ -2,6 +2,8 @@
 
 #include "io/atomic_file.hpp"
 #include "lightlab/scene_json.hpp"
+#include "ui/presentation.hpp"
+#include "ui/ui_ranges.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -138,6 +140,35 @@ std::optional<std::string> ConfigStore::saveSettings(const ViewerSettings& s) co
 
 std::optional<std::string> ConfigStore::saveLastScene(const Scene& scene) const {
   return writeIntoFolder(lastScenePath(), sceneToJson(scene));
+}
+
+void settingsToUi(const ViewerSettings& settings, UiState& ui) {
+  ui.panelsVisible = settings.panelsVisible;
+  ui.screenshot.folder = settings.screenshotFolder;
+  ui.screenshot.withPanels = settings.screenshotWithPanels;
+  ui.screenshot.customSize = settings.screenshotCustomSize;
+  ui.screenshot.width = std::clamp(settings.screenshotWidth, 1, ui_ranges::kMaxScreenshotWidth);
+  ui.screenshot.height = std::clamp(settings.screenshotHeight, 1, ui_ranges::kMaxScreenshotHeight);
+  ui.presentation.on = settings.presentation;
+  ui.presentation.scale = presentation::nearestScale(settings.presentationScale);
+  ui.presentation.highContrast = settings.highContrast;
+  ui.model.flatNormals = settings.gltfFlatNormals;
+  ui.model.smoothingAngleDeg = settings.gltfSmoothingAngleDeg;
+}
+
+void uiToSettings(const UiState& ui, ViewerSettings& settings) {
+  settings.panelsVisible = ui.panelsVisible;
+  settings.screenshotFolder = ui.screenshot.folder;
+  settings.screenshotWithPanels = ui.screenshot.withPanels;
+  settings.screenshotCustomSize = ui.screenshot.customSize;
+  settings.screenshotWidth = ui.screenshot.width;
+  settings.screenshotHeight = ui.screenshot.height;
+  settings.sceneName = ui.sceneName;
+  settings.presentation = ui.presentation.on;
+  settings.presentationScale = ui.presentation.scale;
+  settings.highContrast = ui.presentation.highContrast;
+  settings.gltfFlatNormals = ui.model.flatNormals;
+  settings.gltfSmoothingAngleDeg = ui.model.smoothingAngleDeg;
 }
 
 }  // namespace lightlab

@@ -2,6 +2,7 @@
 
 #include "io/atomic_file.hpp"  // writeTextAtomically, for the viewer's File ▸ Save as well
 #include "lightlab/scene.hpp"
+#include "ui/ui_state.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -59,5 +60,13 @@ class ConfigStore {
  private:
   std::filesystem::path m_folder;
 };
+
+/// The settings the panels edit (panels shown, the Screenshot panel,
+/// presentation mode, glTF normals), copied into the UI at start
+/// (clamped to what the panels allow) and back when the state is kept.
+/// One place for the field list, so a new setting cannot be read but not
+/// kept.
+void settingsToUi(const ViewerSettings& settings, UiState& ui);
+void uiToSettings(const UiState& ui, ViewerSettings& settings);
 
 }  // namespace lightlab

@@ -15,7 +15,12 @@ constexpr std::size_t kMaxShown = 6;
 }  // namespace
 
 void Notices::info(std::string text, double now) {
+#ifdef __EMSCRIPTEN__
+  // In the browser stderr is the console's error stream: information is not an error.
+  std::fprintf(stdout, "lightlab: %s\n", text.c_str());
+#else
   std::fprintf(stderr, "lightlab: %s\n", text.c_str());
+#endif
   m_notices.push_back({std::move(text), false, now, m_nextId++});
   if (m_notices.size() > kMaxShown) {
     m_notices.erase(m_notices.begin());

@@ -97,7 +97,11 @@ function lightlabOpenFiles(files) {
     }).catch(function(e) {
       console.error("LightLab: could not read " + file.name + ": " + e);
     }).finally(function() {
-      if (--pending === 0) Module.lightlabChosen.push(folder + "/" + lightlabMainFile(names));
+      if (--pending === 0) {
+        Module.lightlabChosen.push(folder + "/" + lightlabMainFile(names));
+        // No input event announces it: wake the idle viewer so that it opens it now.
+        if (Module._lightlab_wake) Module._lightlab_wake();
+      }
     });
   });
 }

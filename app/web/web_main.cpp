@@ -3,12 +3,14 @@
 // page's address says (a scene link, ?ui=0) becomes ViewerOptions; the
 // settings folder is filled from localStorage before the app reads it.
 #include "viewer/viewer_app.hpp"
+#include "window/window.hpp"
 
 #include "lightlab/scene_link.hpp"
 
 #include <emscripten.h>
 #include <sys/stat.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <memory>
 #include <string>
@@ -59,6 +61,10 @@ std::unique_ptr<lightlab::ViewerApp>& app() {
   return instance;
 }
 
+// The app's window, for lightlab_wake (set by the app while it runs).
+std::atomic<lightlab::Window*> appWindow{nullptr};
+const std::atomic<bool> neverInterrupted{false};
+
 void oneFrame() {
   lightlab::ViewerApp& a = *app();
   const std::uint64_t before = a.framesDrawn();
@@ -76,6 +82,15 @@ extern "C" {
 EMSCRIPTEN_KEEPALIVE void lightlab_save_state() {
   if (app()) {
     app()->saveState();
+  }
+}
+
+// Called by the page when something arrived that no input event announces
+// (files picked in the file input, web/page.js): the next animation frame
+// draws, and so looks at it, instead of waiting for the mouse to move.
+EMSCRIPTEN_KEEPALIVE void lightlab_wake() {
+  if (lightlab::Window* w = appWindow.load()) {
+    w->wakeUp();
   }
 }
 }
@@ -96,6 +111,7 @@ int main() {
     options.sceneTextProblem = problem;
   }
   app() = std::make_unique<lightlab::ViewerApp>(std::move(options));
+  app()->setInterruptFlag(&neverInterrupted, &appWindow);
   if (!app()->init()) {
     return 1;
   }

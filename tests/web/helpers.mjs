@@ -325,3 +325,9 @@ function encodePngRgb(width, height, rgb) {
     chunk('IEND', Buffer.alloc(0)),
   ]);
 }
+
+// `lightlab render SCENE -o OUT --width W --height H` on the desktop (EGL, no display).
+export function desktopRender(scene, out, width, height) {
+  execFileSync(lightlabBinary, ['render', scene, '-o', out, '--width', String(width), '--height', String(height)],
+               {env: {...process.env, EGL_PLATFORM: 'surfaceless'}, stdio: ['ignore', 'ignore', 'pipe']});
+}

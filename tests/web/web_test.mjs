@@ -345,3 +345,207 @@ test('d. dragging the α slider with the mouse raises α and shrinks the highlig
     await page.closeAll();
   }
 });
+
+// ---- f. glTF files dropped on the canvas and picked with the file input -------
+
+const samples = path.join(h.root, 'tests/data/gltf-samples');
+const invalid = path.join(h.root, 'tests/data/gltf-invalid');
+
+// Drops files on the canvas as a browser does: dragover, then drop with a
+// DataTransfer holding them (Emscripten's GLFW reads its files).
+async function dropFiles(page, files) {
+  const payload = files.map(([name, data]) => ({name, base64: Buffer.from(data).toString('base64')}));
+  await page.evaluate((items) => {
+    const dt = new DataTransfer();
+    for (const it of items) {
+      const bin = atob(it.base64);
+      const bytes = new Uint8Array(bin.length);
+      for (let i = 0; i < bin.length; ++i) bytes[i] = bin.charCodeAt(i);
+      dt.items.add(new File([bytes], it.name));
+    }
+    const canvas = document.getElementById('canvas');
+    const at = {bubbles: true, cancelable: true, dataTransfer: dt, clientX: 800, clientY: 360};
+    canvas.dispatchEvent(new DragEvent('dragenter', at));
+    canvas.dispatchEvent(new DragEvent('dragover', at));
+    canvas.dispatchEvent(new DragEvent('drop', at));
+  }, payload);
+}
+
+// How many pixels differ by more than 8 in some channel.
+function changedPixels(a, b) {
+  let n = 0;
+  for (let i = 0; i < a.rgba.length; i += 4) {
+    if (Math.abs(a.rgba[i] - b.rgba[i]) > 8 || Math.abs(a.rgba[i + 1] - b.rgba[i + 1]) > 8 ||
+        Math.abs(a.rgba[i + 2] - b.rgba[i + 2]) > 8) {
+      ++n;
+    }
+  }
+  return n;
+}
+
+async function keepsDrawing(page) {
+  const n = await h.frames(page);
+  await page.mouse.move(800, 360);
+  await page.mouse.down();
+  await page.mouse.move(840, 380, {steps: 5});
+  await page.mouse.up();
+  await page.waitForFunction((k) => window.lightlabFrames > k, {polling: 200, timeout: 10000}, n);
+  await h.settle(page);
+}
+
+// Box.gltf split into Box.gltf and Box.bin (the sample embeds its buffer as a data: URI).
+function splitBox() {
+  const gltf = JSON.parse(fs.readFileSync(path.join(samples, 'Box.gltf'), 'utf8'));
+  const uri = gltf.buffers[0].uri;
+  const bin = Buffer.from(uri.substring(uri.indexOf(',') + 1), 'base64');
+  gltf.buffers[0].uri = 'Box.bin';
+  const folder = fs.mkdtempSync(path.join(h.tmp, 'box-'));
+  fs.writeFileSync(path.join(folder, 'Box.gltf'), JSON.stringify(gltf));
+  fs.writeFileSync(path.join(folder, 'Box.bin'), bin);
+  return [path.join(folder, 'Box.gltf'), path.join(folder, 'Box.bin')];
+}
+
+describe('f. glTF files', () => {
+  const opened = async (page, file) => {
+    await page.waitForFunction(() => window.lightlabFrames > 0, {polling: 200});
+    await h.settle(page);
+    const mesh = (await keptScene(page)).objects[0].mesh;
+    assert.equal(typeof mesh === 'object' && path.basename(mesh.gltf), file, `the object is ${JSON.stringify(mesh)}`);
+  };
+
+  test('a dropped glTF sample renders, with no error', {timeout: 60000}, async () => {
+    const page = await h.openPage(browser, site.url, {width: 1280, height: 720});
+    try {
+      const before = await h.screenshot(page);
+      await dropFiles(page, [['Duck-like Box.gltf', fs.readFileSync(path.join(samples, 'Box.gltf'))]]);
+      await page.waitForFunction(() => window.lightlabFrames > 0, {polling: 200});
+      await h.settle(page);
+      await opened(page, 'Duck-like Box.gltf');
+      const after = await h.screenshot(page);
+      const changed = changedPixels(before, after);
+      assert.ok(changed > 20000, `only ${changed} pixels changed after the drop`);
+      noErrors(page);
+    } finally {
+      await page.closeAll();
+    }
+  });
+
+  test('a .gltf with its .bin, picked together in the file input, renders', {timeout: 60000}, async () => {
+    const page = await h.openPage(browser, site.url, {width: 1280, height: 720});
+    try {
+      const before = await h.screenshot(page);
+      const input = await page.$('#lightlab-open');
+      await input.uploadFile(...splitBox());
+      await page.waitForFunction((k) => window.lightlabFrames > k, {polling: 200, timeout: 20000},
+                                 await h.frames(page));
+      await opened(page, 'Box.gltf');
+      const changed = changedPixels(before, await h.screenshot(page));
+      assert.ok(changed > 20000, `only ${changed} pixels changed after opening Box.gltf + Box.bin`);
+      noErrors(page);
+    } finally {
+      await page.closeAll();
+    }
+  });
+
+  for (const [name, bytes] of [
+    ['glb__truncated_chunk_header.glb', () => fs.readFileSync(path.join(invalid, 'glb__truncated_chunk_header.glb'))],
+    ['json__invalid_object.gltf', () => fs.readFileSync(path.join(invalid, 'json__invalid_object.gltf'))],
+    ['truncated Box.glb', () => Buffer.from('glTF\x02\x00\x00\x00\xff\xff\x00\x00', 'latin1')],
+    ['buffer__not_found.gltf', () => fs.readFileSync(path.join(invalid, 'buffer__not_found.gltf'))],
+  ]) {
+    test(`a hostile file (${name}) gives an error and the page keeps drawing`, {timeout: 60000}, async () => {
+      const page = await h.openPage(browser, site.url, {width: 1280, height: 720});
+      try {
+        const sceneBefore = await keptScene(page);
+        await dropFiles(page, [[name.replace(/ /g, '_'), bytes()]]);
+        await page.waitForFunction(() => window.lightlabFrames > 0, {polling: 200});
+        await h.sleep(500);
+        await h.settle(page);
+        const errors = page.lightlabLog.errors;
+        assert.ok(errors.length > 0, 'no error reported');
+        assert.ok(errors.some((e) => e.includes(name.replace(/ /g, '_'))), `no error names the file: ${errors}`);
+        assert.ok(!errors.some((e) => e.startsWith('pageerror')), `the page threw: ${errors}`);
+        assert.ok(redBox(await h.screenshot(page)), 'no error notice in the page');
+        assert.deepEqual((await keptScene(page)).objects, sceneBefore.objects, 'the scene changed');
+        await keepsDrawing(page);
+      } finally {
+        await page.closeAll();
+      }
+    });
+  }
+});
+
+// ---- h. a screenshot download reopens on the desktop to the same image -----------
+
+test('h. a screenshot download (Ctrl+S) is a PNG whose scene chunk renders to the same image on the desktop',
+     {timeout: 90000}, async () => {
+  const json = h.builtinSceneJson('two-lights-torus');
+  const page = await h.openPage(browser, link(json), {width: W, height: H});
+  const downloads = fs.mkdtempSync(path.join(h.tmp, 'downloads-'));
+  try {
+    const cdp = await page.createCDPSession();
+    await cdp.send('Page.setDownloadBehavior', {behavior: 'allow', downloadPath: downloads});
+    const view = await h.screenshot(page);
+    await page.keyboard.down('Control');
+    await page.keyboard.press('KeyS');
+    await page.keyboard.up('Control');
+    await page.waitForFunction(() => (window.lightlabDownloads || []).length > 0, {polling: 200, timeout: 20000});
+    const [listed] = await page.evaluate(() => window.lightlabDownloads);
+    assert.match(listed.name, /^lightlab-\d{8}-\d{6}\.png$/);
+    const file = path.join(downloads, listed.name);
+    const deadline = Date.now() + 20000;
+    while (!(fs.existsSync(file) && fs.statSync(file).size === listed.size) && Date.now() < deadline) await h.sleep(200);
+    assert.ok(fs.existsSync(file), `the download ${listed.name} did not arrive in ${downloads}`);
+    const shot = h.decodePng(fs.readFileSync(file));
+    assert.deepEqual([shot.width, shot.height], [W, H], 'the screenshot has the view\'s size');
+    // The PNG is the view the page shows.
+    const same = h.compareImages(shot, view, {rgba: Buffer.alloc(W * H * 4, 255)});
+    assert.equal(same.worst, 0, `the screenshot differs from the page's view by up to ${same.worst}/255`);
+    // Its scene chunk is the scene, and the desktop renders it to the same image.
+    const chunk = shot.text['lightlab:scene'];
+    assert.ok(chunk, 'no lightlab:scene chunk');
+    assert.deepEqual(JSON.parse(chunk), JSON.parse(json));
+    const again = path.join(h.tmp, 'again.png');
+    h.desktopRender(file, again, W, H);
+    const desktop = h.decodePng(fs.readFileSync(again));
+    const ref = h.cpuReference('screenshot_reopened', chunk, W, H);
+    const c = h.compareImages(desktop, shot, ref.mask, bytes(JSON.parse(chunk).background));
+    if (c.worst > h.kTolerance) {
+      assert.fail(`the desktop's render of the screenshot differs from it: ${c.failing} of ${c.compared} pixels; ` +
+                  `worst ${c.worst}/255 at (${c.worstAt}); ${h.writeDifferenceImage('screenshot_reopened', desktop, shot, ref.mask)}`);
+    }
+    assert.ok(c.covered > c.pixels / 50);
+    noErrors(page);
+  } finally {
+    await page.closeAll();
+  }
+});
+
+// ---- c. the comparison bites: a broken shader variant fails it ---------------------
+
+test('c. a site with a broken shader (Phong and Blinn-Phong swapped) fails the comparison', {timeout: 90000},
+     async (t) => {
+  const brokenSite = process.env.LIGHTLAB_WEB_BROKEN_SITE || path.join(h.root, 'build-web/site-variant');
+  assert.ok(fs.existsSync(path.join(brokenSite, 'index.html')),
+            `${brokenSite} is missing: tests/web/build_broken_variant.sh builds it`);
+  const variant = await h.serveSite(brokenSite);
+  try {
+    for (const [name, json] of [
+      ['broken_default_sphere_phong', h.builtinSceneJson('default')],
+      ['broken_sphere_blinn_phong_32', scene([object('sphere')], [point([2, 3, 4])], {model: 'blinn-phong'})],
+    ]) {
+      const page = await h.openPage(browser, `${variant.url}?ui=0#scene=${h.base64url(json)}`, {width: W, height: H});
+      try {
+        noErrors(page);
+        const c = await agreement(page, name, json, {expectAgree: false});
+        t.diagnostic(`${name}: ${c.failing} of ${c.compared} pixels beyond ${h.kTolerance}/255, worst ${c.worst}/255`);
+        assert.ok(c.worst > h.kTolerance && c.failing > 20, `the broken variant went unnoticed on ${name}: ` +
+                  `worst ${c.worst}/255, ${c.failing} pixels beyond the tolerance`);
+      } finally {
+        await page.closeAll();
+      }
+    }
+  } finally {
+    await variant.close();
+  }
+});

@@ -7,8 +7,7 @@ add_library(lightlab_web_app STATIC
   ${LIGHTLAB_RENDER_SOURCES}
   ${LIGHTLAB_VIEWER_SOURCES}
   platform/web_platform.cpp
-  window/web_window.cpp
-  "${embedded_cpp}")
+  window/web_window.cpp)
 target_include_directories(lightlab_web_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/render)
 target_link_libraries(lightlab_web_app
   PUBLIC LightLab::Core LightLab::Assets LightLab::ImGui PNG::PNG LightLab::WebExceptions
@@ -27,7 +26,7 @@ set(web_link_options
   -sMAX_WEBGL_VERSION=2
   -sALLOW_MEMORY_GROWTH=1
   -sMAXIMUM_MEMORY=2GB                  # an 8K screenshot is 133 MB of pixels, and its PNG more
-  -sEXPORTED_FUNCTIONS=_main,_malloc,_free,_lightlab_save_state
+  -sEXPORTED_FUNCTIONS=_main,_malloc,_free,_lightlab_save_state,_lightlab_wake
   -sEXPORTED_RUNTIME_METHODS=FS,UTF8ToString,stringToUTF8,lengthBytesUTF8
   -sMINIFY_HTML=0                       # Debian's patched HTML minifier crashes (web-notes)
   --shell-file "${CMAKE_CURRENT_SOURCE_DIR}/web/shell.html"
@@ -35,7 +34,7 @@ set(web_link_options
   "--embed-file=${LIGHTLAB_WEB_FONT}@${LIGHTLAB_WEB_FONT}")
 
 # The site: index.html, index.js, index.wasm, for any static host.
-add_executable(lightlab_web web/web_main.cpp)
+add_executable(lightlab_web web/web_main.cpp "${embedded_cpp}")
 target_link_libraries(lightlab_web PRIVATE lightlab_web_app lightlab_warnings)
 target_link_options(lightlab_web PRIVATE ${web_link_options})
 set_target_properties(lightlab_web PROPERTIES OUTPUT_NAME index SUFFIX ".html"
@@ -44,9 +43,43 @@ set_target_properties(lightlab_web PROPERTIES OUTPUT_NAME index SUFFIX ".html"
 
 # One self-contained file (script and wasm inlined) that opens from file://
 # with no server: for a course page, a mail or a USB stick.
-add_executable(lightlab_web_single web/web_main.cpp)
+add_executable(lightlab_web_single web/web_main.cpp "${embedded_cpp}")
 target_link_libraries(lightlab_web_single PRIVATE lightlab_web_app lightlab_warnings)
 target_link_options(lightlab_web_single PRIVATE ${web_link_options} -sSINGLE_FILE=1)
 set_target_properties(lightlab_web_single PROPERTIES OUTPUT_NAME lightlab SUFFIX ".html"
   RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}"
   LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/web/shell.html;${CMAKE_CURRENT_SOURCE_DIR}/web/page.js")
+
+# A variant of the site with other shaders embedded: each file in
+# LIGHTLAB_WEB_VARIANT_SHADER_DIR replaces shaders/'s of the same name, into
+# build-web/site-variant/ (target lightlab_web_variant, not built by default).
+# The browser tests embed a deliberately broken shader this way and check
+# that their comparison with the CPU reference fails
+# (tests/web/build_broken_variant.sh). Only the embedded shaders and the link
+# are redone; the link is -O1 (no wasm-opt), for speed.
+set(LIGHTLAB_WEB_VARIANT_SHADER_DIR "" CACHE PATH "Shaders replacing shaders/'s in the site variant (tests)")
+if(LIGHTLAB_WEB_VARIANT_SHADER_DIR)
+  set(variant_args "")
+  set(variant_paths "")
+  foreach(f IN LISTS LIGHTLAB_SHADER_FILES)
+    set(p "${PROJECT_SOURCE_DIR}/shaders/${f}")
+    if(EXISTS "${LIGHTLAB_WEB_VARIANT_SHADER_DIR}/${f}")
+      set(p "${LIGHTLAB_WEB_VARIANT_SHADER_DIR}/${f}")
+    endif()
+    list(APPEND variant_args "${f}=${p}")
+    list(APPEND variant_paths "${p}")
+  endforeach()
+  string(REPLACE ";" "\\;" variant_list "${variant_args}")
+  set(variant_cpp "${CMAKE_CURRENT_BINARY_DIR}/variant_embedded_shaders.cpp")
+  add_custom_command(
+    OUTPUT "${variant_cpp}"
+    COMMAND ${CMAKE_COMMAND} "-DFILES=${variant_list}" "-DOUTPUT=${variant_cpp}" -P "${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake"
+    DEPENDS ${variant_paths} "${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake"
+    COMMENT "Embedding the variant's shaders (${LIGHTLAB_WEB_VARIANT_SHADER_DIR})")
+  add_executable(lightlab_web_variant EXCLUDE_FROM_ALL web/web_main.cpp "${variant_cpp}")
+  target_link_libraries(lightlab_web_variant PRIVATE lightlab_web_app lightlab_warnings)
+  target_link_options(lightlab_web_variant PRIVATE ${web_link_options} -O1)
+  set_target_properties(lightlab_web_variant PROPERTIES OUTPUT_NAME index SUFFIX ".html"
+    RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/site-variant"
+    LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/web/shell.html;${CMAKE_CURRENT_SOURCE_DIR}/web/page.js")
+endif()

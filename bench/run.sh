@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs every benchmark and prints one table per benchmark; JSON results go to
-# bench-results/ (or $1). Builds a Release tree in build-bench/ first.
+# bench-results/ (or $1). Builds a Release tree in build-bench/ first, and the
+# web build (build-web/, scripts/build-web.sh) when it is missing.
 #   bash bench/run.sh [RESULTS_DIR] [FRAMES]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -33,6 +34,16 @@ fi
 echo
 echo "== viewer frames per second while the α slider is dragged (Xvfb, 1280x720 window)"
 python3 bench/viewer_frames.py --lightlab build-bench/app/lightlab --json "$results/viewer_frames.json"
+echo
+echo "== web page: size, navigation to first frame, fps dragging α (headless Chromium, SwiftShader WebGL2, 1280x720), beside the desktop"
+# The web build is used as it is when it is there (scripts/build-web.sh makes it).
+if [ ! -f build-web/site/index.html ] || [ ! -f build-web/lightlab.html ]; then
+  bash scripts/build-web.sh
+fi
+bash scripts/install-web-deps.sh
+[ -d tests/web/node_modules/puppeteer-core ] || (cd tests/web && npm ci --no-audit --no-fund)
+node bench/web_bench.mjs --lightlab build-bench/app/lightlab --json "$results/web.json" \
+  --desktop-json "$results/viewer_frames.json"
 if [ -x build-bench/bench/lightlab_load_time_bench ]; then
   echo
   echo "== glTF load time"

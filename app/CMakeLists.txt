@@ -19,37 +19,39 @@ add_custom_command(
 
 add_subdirectory(assets)
 
-# The source lists are shared with the browser build (web/), which
-# compiles the same files but for the desktop-only ones named apart here.
-# The GL wrappers, the renderer, image files: everything both builds draw with.
-set(LIGHTLAB_RENDER_SOURCES
+# One target per layer, the dependencies pointing one way (docs/
+# architecture.md draws them; CTest app.IncludesFollowTheLayers checks every
+# include against the same order). The lists are shared with the browser
+# build (web/web.cmake), which compiles them all but the desktop-only ones.
+set(LIGHTLAB_IO_SOURCES io/atomic_file.cpp)
+set(LIGHTLAB_GL_SOURCES
   gl/debug_output.cpp
   gl/framebuffer.cpp
   gl/mesh_buffer.cpp
   gl/program.cpp
+  gl/shader_stage.cpp
   gl/window_framebuffer.cpp
-  image/label_painter.cpp
-  image/png_file.cpp
-  io/atomic_file.cpp
+)
+set(LIGHTLAB_IMAGE_SOURCES image/png_file.cpp)
+set(LIGHTLAB_RENDER_SOURCES
   render/comparison_renderer.cpp
   render/mesh_library.cpp
   render/offscreen_render.cpp
   render/overlay_renderer.cpp
   render/scene_renderer.cpp
   render/shader_constants.cpp
+  render/shader_program.cpp
   render/shader_source.cpp
   render/surface_probe.cpp
-  render/view_labels.cpp
-  scene_input.cpp
 )
+set(LIGHTLAB_LABELS_SOURCES labels/label_painter.cpp labels/view_labels.cpp)
+set(LIGHTLAB_INPUT_SOURCES scene_input.cpp)
 # `lightlab render`: the EGL surfaceless context (desktop only).
-set(LIGHTLAB_HEADLESS_SOURCES
-  headless/egl_context.cpp
-  headless/render_command.cpp
-)
-# The viewer: ui/ the ImGui panels over a plain core Scene, viewer/ the app
-# object that ties them up, window/ the GLFW half both windows share.
-set(LIGHTLAB_VIEWER_SOURCES
+set(LIGHTLAB_HEADLESS_SOURCES headless/egl_context.cpp headless/render_command.cpp)
+# window/: the GLFW half both windows share (the desktop's and the
+# browser's own sides are in the platform lists below).
+set(LIGHTLAB_WINDOW_SOURCES window/input.cpp window/window.cpp)
+set(LIGHTLAB_UI_SOURCES
   ui/chrome.cpp
   ui/commands.cpp
   ui/imgui_layer.cpp
@@ -63,6 +65,8 @@ set(LIGHTLAB_VIEWER_SOURCES
   ui/shininess_explorer.cpp
   ui/teach_panels.cpp
   ui/widgets.cpp
+)
+set(LIGHTLAB_VIEWER_SOURCES
   viewer/camera_control.cpp
   viewer/frame_log.cpp
   viewer/light_picking.cpp
@@ -74,43 +78,55 @@ set(LIGHTLAB_VIEWER_SOURCES
   viewer/shader_watcher.cpp
   viewer/teach_tools.cpp
   viewer/undo_history.cpp
-  viewer/viewer_app.cpp
   viewer/view_navigation.cpp
+  viewer/viewer_app.cpp
   viewer/viewer_settings.cpp
-  window/input.cpp
-  window/window.cpp
 )
 # The desktop's side of the platform seams: its window, file dialog, loop.
-set(LIGHTLAB_DESKTOP_VIEWER_SOURCES
-  ui/file_dialog.cpp
-  platform/desktop_platform.cpp
-  viewer/signal_watcher.cpp
-  viewer/run_viewer.cpp
-  window/desktop_window.cpp
-)
+set(LIGHTLAB_DESKTOP_WINDOW_SOURCES window/desktop_window.cpp)
+set(LIGHTLAB_DESKTOP_UI_SOURCES ui/file_dialog.cpp)
+set(LIGHTLAB_DESKTOP_VIEWER_SOURCES platform/desktop_platform.cpp viewer/signal_watcher.cpp viewer/run_viewer.cpp)
 
 if(EMSCRIPTEN)
   include(web/web.cmake)
   return()
 endif()
 
-# Everything but main(): the GL wrappers, the renderer, headless rendering,
-# image files. Tests link this too.
-add_library(lightlab_app_lib STATIC ${LIGHTLAB_RENDER_SOURCES} ${LIGHTLAB_HEADLESS_SOURCES} "${embedded_cpp}")
-target_include_directories(lightlab_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/render)
-target_link_libraries(lightlab_app_lib
-  PUBLIC LightLab::Core LightLab::Assets PkgConfig::EPOXY PkgConfig::EGL PNG::PNG
-  PRIVATE PkgConfig::STB lightlab_warnings)
-if(LIGHTLAB_SHADERS_FROM_SOURCE)
-  target_compile_definitions(lightlab_app_lib PRIVATE LIGHTLAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
-endif()
+function(lightlab_layer name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;PUBLIC;PRIVATE")
+  add_library(lightlab_${name} STATIC ${arg_SOURCES})
+  target_include_directories(lightlab_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(lightlab_${name} PUBLIC LightLab::Core ${arg_PUBLIC} PRIVATE lightlab_warnings ${arg_PRIVATE})
+endfunction()
 
-# The viewer: window/ is the one place that includes GLFW.
+lightlab_layer(io SOURCES ${LIGHTLAB_IO_SOURCES})
+lightlab_layer(gl SOURCES ${LIGHTLAB_GL_SOURCES} PUBLIC PkgConfig::EPOXY)
+lightlab_layer(image SOURCES ${LIGHTLAB_IMAGE_SOURCES} PUBLIC lightlab_io PRIVATE PNG::PNG)
+lightlab_layer(render SOURCES ${LIGHTLAB_RENDER_SOURCES} "${embedded_cpp}"
+  PUBLIC lightlab_gl lightlab_image LightLab::Assets lightlab_io)
+target_include_directories(lightlab_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
+if(LIGHTLAB_SHADERS_FROM_SOURCE)
+  target_compile_definitions(lightlab_render PRIVATE LIGHTLAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
+endif()
+lightlab_layer(labels SOURCES ${LIGHTLAB_LABELS_SOURCES} PUBLIC lightlab_render lightlab_image PRIVATE PkgConfig::STB)
+lightlab_layer(input SOURCES ${LIGHTLAB_INPUT_SOURCES} PUBLIC lightlab_image)
+lightlab_layer(headless SOURCES ${LIGHTLAB_HEADLESS_SOURCES}
+  PUBLIC lightlab_render lightlab_labels lightlab_input PRIVATE PkgConfig::EGL)
+# window/ is the one place that includes GLFW.
+lightlab_layer(window SOURCES ${LIGHTLAB_WINDOW_SOURCES} ${LIGHTLAB_DESKTOP_WINDOW_SOURCES}
+  PUBLIC LightLab::ImGui glfw)
+lightlab_layer(ui SOURCES ${LIGHTLAB_UI_SOURCES} ${LIGHTLAB_DESKTOP_UI_SOURCES}
+  PUBLIC lightlab_window lightlab_labels lightlab_render LightLab::ImGui)
 find_package(Threads REQUIRED)
-add_library(lightlab_viewer_lib STATIC ${LIGHTLAB_VIEWER_SOURCES} ${LIGHTLAB_DESKTOP_VIEWER_SOURCES})
-target_link_libraries(lightlab_viewer_lib
-  PUBLIC lightlab_app_lib LightLab::ImGui glfw
-  PRIVATE nlohmann_json::nlohmann_json Threads::Threads lightlab_warnings)
+lightlab_layer(viewer SOURCES ${LIGHTLAB_VIEWER_SOURCES} ${LIGHTLAB_DESKTOP_VIEWER_SOURCES}
+  PUBLIC lightlab_ui lightlab_window lightlab_input lightlab_labels lightlab_render
+  PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+
+# What the tests and tools link: everything below the viewer, and the viewer.
+add_library(lightlab_app_lib INTERFACE)
+target_link_libraries(lightlab_app_lib INTERFACE lightlab_headless lightlab_labels lightlab_render lightlab_input)
+add_library(lightlab_viewer_lib INTERFACE)
+target_link_libraries(lightlab_viewer_lib INTERFACE lightlab_viewer lightlab_app_lib)
 
 add_executable(lightlab main.cpp)
 target_link_libraries(lightlab PRIVATE lightlab_viewer_lib CLI11::CLI11 lightlab_warnings)

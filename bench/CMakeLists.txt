@@ -15,5 +15,5 @@ if(LIGHTLAB_BUILD_APP)
   # The floor for `lightlab render` latency: raw EGL + GL + libpng drawing the
   # same cube with the same shader files into the same PNG, nothing else.
   add_executable(lightlab_minimal_render minimal_render.cpp)
-  target_link_libraries(lightlab_minimal_render PRIVATE lightlab_app_lib lightlab_warnings)
+  target_link_libraries(lightlab_minimal_render PRIVATE lightlab_app_lib PkgConfig::EGL lightlab_warnings)
 endif()

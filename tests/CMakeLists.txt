@@ -11,3 +11,10 @@ if(LIGHTLAB_BUILD_APP)
   add_subdirectory(soak)
   add_subdirectory(web)
 endif()
+
+# app/'s layers point one way (docs/architecture.md): a file that includes
+# against the direction, or a GL, GLFW, EGL or Emscripten header outside its
+# one layer, fails this.
+add_test(NAME app.IncludesFollowTheLayers
+  COMMAND ${CMAKE_COMMAND} -DAPP_DIR=${PROJECT_SOURCE_DIR}/app -P ${PROJECT_SOURCE_DIR}/cmake/CheckAppLayers.cmake)
+set_tests_properties(app.IncludesFollowTheLayers PROPERTIES LABELS core)

@@ -57,23 +57,18 @@ Program& Program::operator=(Program&& other) noexcept {
   return *this;
 }
 
-Program Program::build(const ShaderFileSource& source, const ProgramDescription& d, std::string* error) {
+Program Program::build(const AssembledStage& vs, std::string_view vertexName, const AssembledStage& fs,
+                       std::string_view fragmentName, std::string* error) {
   std::string problem;
-  const auto vs = assembleStage(source, d.vertexFile, d.defines, &problem);
-  const auto fs = vs ? assembleStage(source, d.fragmentFile, d.defines, &problem) : std::nullopt;
-  if (!vs || !fs) {
-    *error = problem;
-    return {};
-  }
-  const GLuint vertex = compileStage(GL_VERTEX_SHADER, *vs, &problem);
+  const GLuint vertex = compileStage(GL_VERTEX_SHADER, vs, &problem);
   if (vertex == 0) {
-    *error = "vertex stage " + d.vertexFile + " failed to compile:\n" + problem;
+    *error = "vertex stage " + std::string(vertexName) + " failed to compile:\n" + problem;
     return {};
   }
-  const GLuint fragment = compileStage(GL_FRAGMENT_SHADER, *fs, &problem);
+  const GLuint fragment = compileStage(GL_FRAGMENT_SHADER, fs, &problem);
   if (fragment == 0) {
     glDeleteShader(vertex);
-    *error = "fragment stage " + d.fragmentFile + " failed to compile:\n" + problem;
+    *error = "fragment stage " + std::string(fragmentName) + " failed to compile:\n" + problem;
     return {};
   }
   const GLuint program = glCreateProgram();
@@ -87,7 +82,8 @@ Program Program::build(const ShaderFileSource& source, const ProgramDescription&
   GLint ok = GL_FALSE;
   glGetProgramiv(program, GL_LINK_STATUS, &ok);
   if (ok != GL_TRUE) {
-    *error = d.vertexFile + " + " + d.fragmentFile + " failed to link:\n" + infoLog(program, true);
+    *error =
+        std::string(vertexName) + " + " + std::string(fragmentName) + " failed to link:\n" + infoLog(program, true);
     glDeleteProgram(program);
     return {};
   }

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "gl/gl.hpp"
-#include "render/shader_source.hpp"
+#include "gl/shader_stage.hpp"
 
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
@@ -15,14 +15,6 @@
 
 namespace lightlab::gl {
 
-/// What a program is made of: a vertex and a fragment file of shaders/ and
-/// the feature defines both stages get.
-struct ProgramDescription {
-  std::string vertexFile;
-  std::string fragmentFile;
-  std::vector<std::string> defines;
-};
-
 /// A linked GL program. Move-only; deletes its program on destruction.
 class Program {
  public:
@@ -33,9 +25,11 @@ class Program {
   Program(const Program&) = delete;
   Program& operator=(const Program&) = delete;
 
-  /// Compiles and links; on failure returns an empty Program and sets
-  /// `error` to the log with file names and lines of shaders/.
-  static Program build(const ShaderFileSource& source, const ProgramDescription& description, std::string* error);
+  /// Compiles and links the two stages; on failure returns an empty
+  /// Program and sets `error` to the log with the stages' file names and
+  /// lines. The names say which stage failed.
+  static Program build(const AssembledStage& vertex, std::string_view vertexName, const AssembledStage& fragment,
+                       std::string_view fragmentName, std::string* error);
 
   bool valid() const { return m_id != 0; }
   GLuint id() const { return m_id; }

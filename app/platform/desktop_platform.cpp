@@ -4,14 +4,42 @@
 #include "platform/platform.hpp"
 
 #include "ui/file_dialog.hpp"
-#include "viewer/screenshot_files.hpp"
-#include "viewer/viewer_settings.hpp"
 
 #include <imgui.h>
+
+#include <cstdlib>
 
 namespace lightlab {
 
 namespace {
+
+namespace fs = std::filesystem;
+
+// ~/Pictures/LightLab when it exists or can be created, else the current
+// folder.
+fs::path picturesFolder() {
+  if (const char* home = std::getenv("HOME"); home && *home) {
+    fs::path pictures = fs::path(home) / "Pictures" / "LightLab";
+    std::error_code ec;
+    if (fs::is_directory(pictures, ec) || fs::create_directories(pictures, ec)) {
+      return pictures;
+    }
+  }
+  std::error_code ec;
+  const fs::path current = fs::current_path(ec);
+  return ec ? fs::path(".") : current;
+}
+
+// $XDG_CONFIG_HOME/lightlab, or ~/.config/lightlab. Not created here.
+fs::path configFolder() {
+  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg && fs::path(xdg).is_absolute()) {
+    return fs::path(xdg) / "lightlab";
+  }
+  if (const char* home = std::getenv("HOME"); home && *home) {
+    return fs::path(home) / ".config" / "lightlab";
+  }
+  return fs::path(".lightlab");
+}
 
 class DialogFileChooser final : public FileChooser {
  public:
@@ -38,7 +66,7 @@ class DialogFileChooser final : public FileChooser {
 
 class FolderExports final : public ExportTarget {
  public:
-  std::filesystem::path defaultScreenshotFolder() const override { return lightlab::defaultScreenshotFolder(); }
+  std::filesystem::path defaultScreenshotFolder() const override { return picturesFolder(); }
   bool folderChoosable() const override { return true; }
   bool backgroundWrites() const override { return true; }
   std::string deliver(const std::filesystem::path& path) override { return path.string(); }

@@ -1,4 +1,5 @@
 #include "render/comparison_renderer.hpp"
+#include "render/shader_program.hpp"
 
 #include "gl/framebuffer.hpp"
 #include "gl/gl.hpp"
@@ -81,7 +82,7 @@ DifferenceRenderer::~DifferenceRenderer() {
 
 std::unique_ptr<DifferenceRenderer> DifferenceRenderer::create(const ShaderFileSource& shaders, std::string* error) {
   std::unique_ptr<DifferenceRenderer> r(new DifferenceRenderer());
-  r->m_impl->composite = gl::Program::build(shaders, {"fullscreen.vert", "difference.frag", {}}, error);
+  r->m_impl->composite = buildProgram(shaders, {"fullscreen.vert", "difference.frag", {}}, error);
   if (!r->m_impl->composite.valid()) {
     return nullptr;
   }

@@ -1,4 +1,5 @@
 #include "render/overlay_renderer.hpp"
+#include "render/shader_program.hpp"
 
 #include "gl/gl.hpp"
 #include "gl/program.hpp"
@@ -51,7 +52,7 @@ OverlayRenderer::~OverlayRenderer() {
 
 std::unique_ptr<OverlayRenderer> OverlayRenderer::create(const ShaderFileSource& shaders, std::string* error) {
   std::unique_ptr<OverlayRenderer> r(new OverlayRenderer());
-  r->m_impl->flat = gl::Program::build(shaders, {"flat_color.vert", "flat_color.frag", {}}, error);
+  r->m_impl->flat = buildProgram(shaders, {"flat_color.vert", "flat_color.frag", {}}, error);
   if (!r->m_impl->flat.valid()) {
     return nullptr;
   }

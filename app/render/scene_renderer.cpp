@@ -1,4 +1,5 @@
 #include "render/scene_renderer.hpp"
+#include "render/shader_program.hpp"
 
 #include "gl/gl.hpp"
 #include "gl/mesh_buffer.hpp"
@@ -39,18 +40,18 @@ struct SceneRenderer::Impl {
 
   bool build(std::string* error) {
     std::string problem;
-    gl::Program fragment = gl::Program::build(shaders, {vertexFile, fragmentFile, shaderConstantDefines()}, &problem);
+    gl::Program fragment = buildProgram(shaders, {vertexFile, fragmentFile, shaderConstantDefines()}, &problem);
     if (!fragment.valid()) {
       *error = problem;
       return false;
     }
-    gl::Program vertex = gl::Program::build(
-        shaders, {vertexFile, fragmentFile, shaderConstantDefines({"LIGHTLAB_PER_VERTEX"})}, &problem);
+    gl::Program vertex =
+        buildProgram(shaders, {vertexFile, fragmentFile, shaderConstantDefines({"LIGHTLAB_PER_VERTEX"})}, &problem);
     if (!vertex.valid()) {
       *error = problem;
       return false;
     }
-    gl::Program flatProgram = gl::Program::build(shaders, {"flat_color.vert", "flat_color.frag", {}}, &problem);
+    gl::Program flatProgram = buildProgram(shaders, {"flat_color.vert", "flat_color.frag", {}}, &problem);
     if (!flatProgram.valid()) {
       *error = problem;
       return false;
@@ -72,7 +73,7 @@ struct SceneRenderer::Impl {
       if (shading == ShadingMode::Vertex) {
         defines.emplace_back("LIGHTLAB_PER_VERTEX");
       }
-      p = gl::Program::build(shaders, {vertexFile, fragmentFile, shaderConstantDefines(defines)}, &termError);
+      p = buildProgram(shaders, {vertexFile, fragmentFile, shaderConstantDefines(defines)}, &termError);
     }
     *error = termError;
     return p.valid() ? &p : nullptr;

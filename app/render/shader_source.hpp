@@ -1,5 +1,7 @@
 #pragma once
 
+#include "gl/shader_stage.hpp"
+
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -39,15 +41,6 @@ enum class GlslDialect { Core330, Es300 };
 /// The dialect of this build's GL: Es300 in the browser build, else Core330.
 GlslDialect buildGlslDialect();
 
-/// One shader stage ready for glShaderSource: the version line, the feature
-/// defines, then each file behind its own `#line 1 N`, includes expanded in
-/// place. `fileNames[N]` names source string N so compile logs can point at
-/// the right file and line.
-struct AssembledStage {
-  std::string text;
-  std::vector<std::string> fileNames;
-};
-
 struct StageAssemblyError {
   std::string message;
 };
@@ -57,9 +50,5 @@ struct StageAssemblyError {
 std::optional<AssembledStage> assembleStage(const ShaderFileSource& source, std::string_view mainFile,
                                             const std::vector<std::string>& defines, std::string* error,
                                             GlslDialect dialect = buildGlslDialect());
-
-/// Rewrites a GLSL compiler log so that Mesa's "N:L(C): error" prefixes read
-/// "file.glsl:L:C: error".
-std::string mapCompileLog(std::string_view log, const std::vector<std::string>& fileNames);
 
 }  // namespace lightlab

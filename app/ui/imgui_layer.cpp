@@ -1,6 +1,6 @@
 #include "ui/imgui_layer.hpp"
 
-#include "image/label_painter.hpp"
+#include "labels/label_painter.hpp"
 #include "ui/presentation.hpp"
 #include "window/window.hpp"
 

@@ -5,7 +5,7 @@
 #include "ui/widgets.hpp"
 
 #include "lightlab/exponent_match.hpp"
-#include "render/view_labels.hpp"
+#include "labels/view_labels.hpp"
 
 #include <imgui.h>
 

@@ -8,7 +8,7 @@
 #include "ui/ui_state.hpp"
 
 #include "lightlab/scene.hpp"
-#include "render/view_labels.hpp"
+#include "labels/view_labels.hpp"
 
 #include <vector>
 

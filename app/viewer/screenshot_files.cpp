@@ -12,19 +12,6 @@ namespace lightlab {
 
 namespace fs = std::filesystem;
 
-fs::path defaultScreenshotFolder() {
-  if (const char* home = std::getenv("HOME"); home && *home) {
-    fs::path pictures = fs::path(home) / "Pictures" / "LightLab";
-    std::error_code ec;
-    if (fs::is_directory(pictures, ec) || fs::create_directories(pictures, ec)) {
-      return pictures;
-    }
-  }
-  std::error_code ec;
-  const fs::path current = fs::current_path(ec);
-  return ec ? fs::path(".") : current;
-}
-
 std::optional<fs::path> reserveScreenshotPath(const fs::path& folder, std::chrono::system_clock::time_point when,
                                               std::string* error) {
   std::error_code ec;

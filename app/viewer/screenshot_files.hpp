@@ -7,10 +7,6 @@
 
 namespace lightlab {
 
-/// ~/Pictures/LightLab when it exists or can be created, else the current
-/// folder. Creates the folder (only when asked to, at save time).
-std::filesystem::path defaultScreenshotFolder();
-
 /// Claims a new file name in `folder` for a screenshot taken at `when`:
 /// lightlab-YYYYMMDD-HHMMSS.png, or with -2, -3, ... when that exists. The
 /// file is created empty with O_EXCL, so two screenshots in the same second

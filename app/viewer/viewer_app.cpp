@@ -3,7 +3,7 @@
 #include "gl/debug_output.hpp"
 #include "gl/framebuffer.hpp"
 #include "gl/window_framebuffer.hpp"
-#include "image/label_painter.hpp"
+#include "labels/label_painter.hpp"
 #include "image/png_file.hpp"
 #include "platform/platform.hpp"
 #include "render/mesh_library.hpp"

@@ -15,16 +15,6 @@ namespace lightlab {
 
 namespace fs = std::filesystem;
 
-fs::path configFolder() {
-  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg && fs::path(xdg).is_absolute()) {
-    return fs::path(xdg) / "lightlab";
-  }
-  if (const char* home = std::getenv("HOME"); home && *home) {
-    return fs::path(home) / ".config" / "lightlab";
-  }
-  return fs::path(".lightlab");
-}
-
 namespace {
 
 // The config folder may not exist yet (a first run); a scene saved by the

@@ -17,7 +17,7 @@ struct ViewerSettings {
   int windowHeight = 720;
   bool maximised = false;
   bool panelsVisible = true;
-  std::string screenshotFolder;  ///< empty: defaultScreenshotFolder()
+  std::string screenshotFolder;  ///< empty: the platform's default (ExportTarget)
   bool screenshotWithPanels = false;
   bool screenshotCustomSize = false;
   int screenshotWidth = 3840;
@@ -31,9 +31,6 @@ struct ViewerSettings {
   bool gltfFlatNormals = false;  ///< generated normals of glTF models: flat, else smooth
   float gltfSmoothingAngleDeg = 60.0f;
 };
-
-/// $XDG_CONFIG_HOME/lightlab, or ~/.config/lightlab. Not created here.
-std::filesystem::path configFolder();
 
 /// The config folder's files, and reading and writing them. Reading never
 /// throws: a missing file gives defaults, a corrupt one gives defaults and a

@@ -4,7 +4,14 @@
 # (platform/web_platform.cpp, window/web_window.cpp) and this entry point
 # take their place. Third-party libraries come from third_party/web.
 add_library(lightlab_web_app STATIC
+  ${LIGHTLAB_IO_SOURCES}
+  ${LIGHTLAB_GL_SOURCES}
+  ${LIGHTLAB_IMAGE_SOURCES}
   ${LIGHTLAB_RENDER_SOURCES}
+  ${LIGHTLAB_LABELS_SOURCES}
+  ${LIGHTLAB_INPUT_SOURCES}
+  ${LIGHTLAB_WINDOW_SOURCES}
+  ${LIGHTLAB_UI_SOURCES}
   ${LIGHTLAB_VIEWER_SOURCES}
   platform/web_platform.cpp
   window/web_window.cpp)

@@ -5,9 +5,9 @@
 #include "gl_test_environment.hpp"
 #include "row_major_index.hpp"
 
-#include "image/label_painter.hpp"
+#include "labels/label_painter.hpp"
 #include "render/offscreen_render.hpp"
-#include "render/view_labels.hpp"
+#include "labels/view_labels.hpp"
 
 #include "lightlab/builtin_scenes.hpp"
 

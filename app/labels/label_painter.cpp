@@ -1,4 +1,4 @@
-#include "image/label_painter.hpp"
+#include "labels/label_painter.hpp"
 
 #include <stb_truetype.h>
 

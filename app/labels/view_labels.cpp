@@ -1,4 +1,4 @@
-#include "render/view_labels.hpp"
+#include "labels/view_labels.hpp"
 
 #include "lightlab/material.hpp"
 

@@ -4,7 +4,7 @@
 // the probe's arrow names and angles, the split view's captions. Laid out in
 // the view's own pixels (y down) from plain data, so the viewer draws them
 // with ImGui and screenshots and `lightlab render --labels` paint the same
-// text at the same places (image/label_painter.hpp). No GL, no ImGui.
+// text at the same places (labels/label_painter.hpp). No GL, no ImGui.
 
 #include "lightlab/camera.hpp"
 #include "lightlab/scene.hpp"

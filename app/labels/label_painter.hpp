@@ -1,13 +1,13 @@
 #pragma once
 
-// Paints view labels (render/view_labels.hpp) into an image on the CPU, as
+// Paints view labels (labels/view_labels.hpp) into an image on the CPU, as
 // the viewer draws them over the view: DejaVu Sans at the label height on a
 // translucent dark box. Screenshots and `lightlab render --labels` use it,
 // so an exported image carries the same text as the screen. The glyphs come
 // from Debian's stb_truetype (libstb); no GL.
 
 #include "image/png_file.hpp"
-#include "render/view_labels.hpp"
+#include "labels/view_labels.hpp"
 
 #include <filesystem>
 #include <memory>

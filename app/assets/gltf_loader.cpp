@@ -1,3 +1,9 @@
+// glTF 2.0 into core meshes. Over 600 lines on purpose: this is the one
+// place a hostile file's every range, index and node link is re-checked
+// after parsing (overflow-checked, before any byte is read), and splitting
+// the checks from the reads they guard would let the two drift apart. The
+// pieces that stand alone are beside it: the GLB container, the pre-flight,
+// the accessor reader, the URI policy, normal generation.
 #include "assets/gltf_loader.hpp"
 
 #include "assets/accessor_reader.hpp"

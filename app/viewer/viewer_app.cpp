@@ -1,3 +1,10 @@
+// The viewer's frame loop and the wiring between its parts: the scene
+// document, view navigation, screenshot capture, the script runner, the
+// command table, the panels and the platform seams each live in their own
+// files; what is left here is the order of a frame and who hands what to
+// whom. Still over 600 lines: the 3D view's drawing (plain, split or
+// difference view, its labels, its screenshot sources) is the next part to
+// move into a file of its own.
 #include "viewer/viewer_app.hpp"
 
 #include "gl/debug_output.hpp"

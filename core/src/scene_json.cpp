@@ -1,3 +1,8 @@
+// Scene files: reading with every error's key path, validation against the
+// contract and the parameter table, and writing. Over 600 lines because
+// the validator walks the whole contract (docs/scene-contract.md) key by
+// key, and keeping reader and writer together keeps each key's spelling in
+// one file.
 #include "lightlab/scene_json.hpp"
 
 #include "number_text.hpp"

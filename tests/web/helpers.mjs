@@ -47,7 +47,6 @@ export function serveSite(folder = siteDir) {
     }
     res.writeHead(200, {
       'Content-Type': mimeTypes[path.extname(file)] || 'application/octet-stream',
-      'Cache-Control': 'no-store',
     });
     fs.createReadStream(file).pipe(res);
   });
@@ -109,7 +108,7 @@ export const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 // Waits until no frame has been drawn for `quietMs` (the page draws only
 // after input or a change).
-export async function settle(page, quietMs = 600, timeoutMs = 20000) {
+export async function settle(page, quietMs = 400, timeoutMs = 20000) {
   const end = Date.now() + timeoutMs;
   let last = await frames(page);
   let since = Date.now();

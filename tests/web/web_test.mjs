@@ -146,12 +146,13 @@ test('a. the page loads with a WebGL2 context, no console error, and draws frame
 
 // ---- b. scene links against core's CPU reference -----------------------------
 
-describe('b. scene links agree with the CPU reference (interior pixels within 3/255)', () => {
+describe('b. scene links agree with the CPU reference (interior pixels within 3/255)', {concurrency: 2}, () => {
   for (const [name, json] of agreementScenes()) {
-    test(name, {timeout: 60000}, async () => {
+    test(name, {timeout: 60000}, async (t) => {
       const page = await h.openPage(browser, link(json), {width: W, height: H});
       try {
-        await agreement(page, name, json);
+        const c = await agreement(page, name, json);
+        t.diagnostic(`worst ${c.worst}/255 over ${c.compared} interior pixels, ${c.covered} of them on objects`);
         noErrors(page);
       } finally {
         await page.closeAll();

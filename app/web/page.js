@@ -122,12 +122,32 @@ window.addEventListener("keydown", function(e) {
   }
 }, true);
 
+// --- the wheel ---------------------------------------------------------------
+// Emscripten 3.1.6's GLFW hands the scroll callback the event's raw deltaY
+// (pixels, positive downwards: 100 a notch in Chrome) where GLFW means
+// steps, positive upwards (the desktop's 1 a notch). Each wheel event on the
+// canvas is replaced here by one whose deltaY is in GLFW's units, so a notch
+// zooms 10% and panels scroll a line, as on the desktop.
+window.addEventListener("wheel", function(e) {
+  if (e.target !== Module.canvas || e.lightlabSteps) return;
+  e.stopImmediatePropagation();
+  e.preventDefault();
+  var perStep = e.deltaMode === 1 ? 3 : e.deltaMode === 2 ? 1 : 100;  // lines, pages, pixels
+  var steps = new WheelEvent("wheel", {bubbles: true, cancelable: true, clientX: e.clientX, clientY: e.clientY,
+                                       screenX: e.screenX, screenY: e.screenY, shiftKey: e.shiftKey, ctrlKey: e.ctrlKey,
+                                       deltaX: -e.deltaX / perStep, deltaY: -e.deltaY / perStep, deltaMode: 0});
+  steps.lightlabSteps = true;
+  Module.canvas.dispatchEvent(steps);
+}, {capture: true, passive: false});
+
 // --- touch: one finger orbits (as the left mouse button), two pinch-zoom ---
 // Emscripten's GLFW does not turn touches into the mouse, so they are
 // translated here into the mouse events it does read.
 (function() {
   var canvas = Module.canvas;
   var pinch = 0;
+  var pressed = false;   // a mousedown was sent for the finger now down
+  var pressTicket = 0;   // cancels a press still waiting for its frames
   function mouse(type, t) {
     canvas.dispatchEvent(new MouseEvent(type, {bubbles: true, cancelable: true, clientX: t.clientX, clientY: t.clientY,
                                               screenX: t.screenX, screenY: t.screenY, button: 0, buttons: type === "mouseup" ? 0 : 1}));
@@ -142,21 +162,44 @@ window.addEventListener("keydown", function(e) {
     e.stopPropagation();
     var t = e.touches;
     if (e.type === "touchstart") {
-      if (t.length === 1) { mouse("mousemove", t[0]); mouse("mousedown", t[0]); }
-      else if (t.length === 2) { mouse("mouseup", t[0]); pinch = spread(t); }
+      if (t.length === 1) {
+        // The pointer jumps to the finger first; the press follows two
+        // frames later, once the viewer has seen it there, or the jump
+        // would count as the first move of the drag.
+        var first = {clientX: t[0].clientX, clientY: t[0].clientY, screenX: t[0].screenX, screenY: t[0].screenY};
+        mouse("mousemove", first);
+        pressed = false;
+        var ticket = ++pressTicket;
+        requestAnimationFrame(function() {
+          requestAnimationFrame(function() {
+            if (ticket === pressTicket) { mouse("mousedown", first); pressed = true; }
+          });
+        });
+      } else if (t.length === 2) {
+        ++pressTicket;  // a second finger: a pinch, not a drag
+        if (pressed) mouse("mouseup", t[0]);
+        pressed = false;
+        pinch = spread(t);
+      }
     } else if (e.type === "touchmove") {
-      if (t.length === 1) mouse("mousemove", t[0]);
+      if (t.length === 1 && pressed) mouse("mousemove", t[0]);
       else if (t.length === 2) {
+        // One wheel step zooms by 10% (viewer/camera_control), so one step
+        // per 10% change of the fingers' spread keeps the object under them.
         var now = spread(t);
-        if (pinch > 0 && Math.abs(now - pinch) > 2) {
+        var steps = pinch > 0 ? Math.round(Math.log(now / pinch) / Math.log(1.1)) : 0;
+        if (steps !== 0) {
           var mid = {clientX: (t[0].clientX + t[1].clientX) / 2, clientY: (t[0].clientY + t[1].clientY) / 2};
+          // Emscripten's GLFW reads 100 pixels of deltaY as one step, up (negative) as zooming in.
           canvas.dispatchEvent(new WheelEvent("wheel", {bubbles: true, cancelable: true, clientX: mid.clientX,
-                                                       clientY: mid.clientY, deltaY: (pinch - now) * 2, deltaMode: 0}));
-          pinch = now;
+                                                       clientY: mid.clientY, deltaY: -100 * steps, deltaMode: 0}));
+          pinch *= Math.pow(1.1, steps);
         }
       }
     } else {
-      if (e.changedTouches.length > 0) mouse("mouseup", e.changedTouches[0]);
+      ++pressTicket;
+      if (pressed && e.changedTouches.length > 0) mouse("mouseup", e.changedTouches[0]);
+      pressed = false;
       pinch = 0;
     }
   }

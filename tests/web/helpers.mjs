@@ -97,7 +97,12 @@ export async function openPage(browser, url, {width = 400, height = 300, waitFra
   page.closeAll = () => context.close();
   await page.goto(url, {waitUntil: 'load'});
   if (waitFrames) {
-    await page.waitForFunction(() => window.lightlabFrames > 0, {polling: 200, timeout: 30000});
+    try {
+      await page.waitForFunction(() => window.lightlabFrames > 0, {polling: 200, timeout: 30000});
+    } catch (e) {
+      const status = await page.evaluate(() => document.getElementById('status')?.textContent).catch(() => '?');
+      throw new Error(`${url}: no frame drawn in 30 s (status '${status}'); console: ${JSON.stringify(log.messages)}`);
+    }
     await settle(page);
   }
   return page;

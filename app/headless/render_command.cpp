@@ -1,11 +1,11 @@
 #include "headless/render_command.hpp"
 
 #include "headless/egl_context.hpp"
-#include "labels/label_painter.hpp"
 #include "image/png_file.hpp"
+#include "labels/label_painter.hpp"
+#include "labels/view_labels.hpp"
 #include "render/offscreen_render.hpp"
 #include "render/scene_renderer.hpp"
-#include "labels/view_labels.hpp"
 #include "scene_input.hpp"
 
 #include "lightlab/scene_json.hpp"

@@ -4,8 +4,8 @@
 #include "ui/panels.hpp"
 #include "ui/widgets.hpp"
 
-#include "lightlab/exponent_match.hpp"
 #include "labels/view_labels.hpp"
+#include "lightlab/exponent_match.hpp"
 
 #include <imgui.h>
 

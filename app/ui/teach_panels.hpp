@@ -7,8 +7,8 @@
 #include "ui/teach_state.hpp"
 #include "ui/ui_state.hpp"
 
-#include "lightlab/scene.hpp"
 #include "labels/view_labels.hpp"
+#include "lightlab/scene.hpp"
 
 #include <vector>
 

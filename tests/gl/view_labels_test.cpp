@@ -6,8 +6,8 @@
 #include "row_major_index.hpp"
 
 #include "labels/label_painter.hpp"
-#include "render/offscreen_render.hpp"
 #include "labels/view_labels.hpp"
+#include "render/offscreen_render.hpp"
 
 #include "lightlab/builtin_scenes.hpp"
 

@@ -246,7 +246,7 @@ struct ViewerApp::State {
     if (platform.linkBase.empty()) {
       return;
     }
-    const std::string link = platform.linkBase + "#" + sceneLinkFragment(sceneToJson(doc.scene));
+    const std::string link = platform.linkBase + "#" + sceneLinkFragment(sceneToJson(doc.scene, JsonLayout::Compact));
     platform.clipboard->copy(link);
     notices.info("Link to this scene copied (" + std::to_string(link.size()) + " characters)", now());
   }

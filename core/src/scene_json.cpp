@@ -775,7 +775,7 @@ std::optional<SceneOverride> parseOverride(std::string_view text) {
   return SceneOverride{std::string(text.substr(0, eq)), std::string(text.substr(eq + 1))};
 }
 
-std::string sceneToJson(const Scene& scene) {
+std::string sceneToJson(const Scene& scene, JsonLayout layout) {
   json root;
   root["version"] = scene.version;
   root["background"] = vec3(scene.background);
@@ -830,6 +830,9 @@ std::string sceneToJson(const Scene& scene) {
     objects.push_back(std::move(jo));
   }
   root["objects"] = std::move(objects);
+  if (layout == JsonLayout::Compact) {
+    return root.dump(-1, ' ', false, json::error_handler_t::replace);
+  }
   return root.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 

@@ -62,6 +62,17 @@ TEST(SceneLink, CarriesTheSceneExactly) {
   EXPECT_EQ(*parsed.scene, defaultScene());
 }
 
+TEST(SceneLink, CompactJsonRoundTripsAndIsShorter) {
+  for (const BuiltinScene& b : builtinScenes()) {
+    const std::string compact = sceneToJson(b.scene, JsonLayout::Compact);
+    EXPECT_EQ(compact.find_first_of("\n "), std::string::npos) << b.id;
+    EXPECT_LT(compact.size() * 3, sceneToJson(b.scene).size() * 2) << b.id << ": a link should be a third shorter";
+    const SceneParseResult parsed = parseScene(compact, "link");
+    ASSERT_TRUE(parsed.ok()) << parsed.describe();
+    EXPECT_EQ(*parsed.scene, b.scene) << b.id;
+  }
+}
+
 TEST(SceneLink, FindsTheSceneAmongOtherParameters) {
   EXPECT_EQ(sceneJsonFromLinkFragment("#a=1&scene=Zm9v&b=2", nullptr), "foo");
 }

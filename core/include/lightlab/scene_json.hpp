@@ -48,7 +48,11 @@ SceneParseResult loadSceneFile(const std::filesystem::path& path, const std::vec
 /// Parses "key.path=value" as given on a command line.
 std::optional<SceneOverride> parseOverride(std::string_view text);
 
-/// Pretty-printed JSON of the contract; parseScene(sceneToJson(s)) == s.
-std::string sceneToJson(const Scene& scene);
+/// How sceneToJson lays out its text: indented for files people read and
+/// edit, or on one line without spaces where length matters (scene links).
+enum class JsonLayout { Indented, Compact };
+
+/// JSON of the contract; parseScene(sceneToJson(s)) == s in either layout.
+std::string sceneToJson(const Scene& scene, JsonLayout layout = JsonLayout::Indented);
 
 }  // namespace lightlab

@@ -14,6 +14,8 @@
 # apt-get update runs only when something has to be installed.
 set -euo pipefail
 
+# With recommends, as the prototype that proved them here installed them
+# (web-notes.md); the desktop list stays without.
 packages=(
   emscripten chromium
   curl xz-utils bzip2 patch
@@ -21,22 +23,4 @@ packages=(
   libglm-dev nlohmann-json3-dev libstb-dev libtinygltf-dev libcli11-dev
 )
 
-missing=()
-for p in "${packages[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'ok installed'; then
-    missing+=("$p")
-  fi
-done
-
-if [ ${#missing[@]} -eq 0 ]; then
-  exit 0
-fi
-
-echo "install-web-deps: installing ${missing[*]}" >&2
-sudo_cmd=()
-if [ "$(id -u)" -ne 0 ]; then
-  sudo_cmd=(sudo)
-fi
-export DEBIAN_FRONTEND=noninteractive
-"${sudo_cmd[@]}" apt-get update -q
-"${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+bash "$(dirname "${BASH_SOURCE[0]}")/apt-install-missing.sh" install-web-deps --with-recommends "${packages[@]}"

@@ -2,6 +2,7 @@
 # cmake/CheckCorePurity.cmake (CTest core.IncludesNoGraphicsHeaders, in
 # tests/core/CMakeLists.txt) enforces that in CI.
 add_library(lightlab_core STATIC
+  src/animation.cpp
   src/builtin_scenes.cpp
   src/camera.cpp
   src/exponent_match.cpp
@@ -13,6 +14,7 @@ add_library(lightlab_core STATIC
   src/scene_json.cpp
   src/scene_link.cpp
   src/number_text.cpp
+  src/orbit.cpp
   src/shading.cpp
   src/transform.cpp
 )

@@ -1,7 +1,9 @@
 add_executable(lightlab_core_tests
+  animation_test.cpp
   camera_test.cpp
   exponent_match_test.cpp
   mesh_test.cpp
+  orbit_test.cpp
   parameters_test.cpp
   raycast_test.cpp
   shading_test.cpp

@@ -72,10 +72,12 @@ set(LIGHTLAB_VIEWER_SOURCES
   viewer/light_picking.cpp
   viewer/model_open.cpp
   viewer/scene_document.cpp
+  viewer/scene_view.cpp
   viewer/screenshot_capture.cpp
   viewer/screenshot_files.cpp
   viewer/script.cpp
   viewer/shader_watcher.cpp
+  viewer/start_scene.cpp
   viewer/teach_tools.cpp
   viewer/undo_history.cpp
   viewer/view_navigation.cpp
@@ -116,7 +118,7 @@ lightlab_layer(headless SOURCES ${LIGHTLAB_HEADLESS_SOURCES}
 lightlab_layer(window SOURCES ${LIGHTLAB_WINDOW_SOURCES} ${LIGHTLAB_DESKTOP_WINDOW_SOURCES}
   PUBLIC LightLab::ImGui glfw)
 lightlab_layer(ui SOURCES ${LIGHTLAB_UI_SOURCES} ${LIGHTLAB_DESKTOP_UI_SOURCES}
-  PUBLIC lightlab_window lightlab_labels lightlab_render LightLab::ImGui)
+  PUBLIC lightlab_window lightlab_labels lightlab_render lightlab_io LightLab::ImGui)
 find_package(Threads REQUIRED)
 lightlab_layer(viewer SOURCES ${LIGHTLAB_VIEWER_SOURCES} ${LIGHTLAB_DESKTOP_VIEWER_SOURCES}
   PUBLIC lightlab_ui lightlab_window lightlab_input lightlab_labels lightlab_render

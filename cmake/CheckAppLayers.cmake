@@ -18,7 +18,7 @@ set(layers
   "input:image"
   "headless:render,labels,image,gl,io,input"
   "window:"
-  "ui:window,labels,render"
+  "ui:window,labels,render,io"
   "platform:ui"
   "viewer:gl,image,io,labels,render,assets,ui,window,platform,input"
   "web:viewer,window,platform"

@@ -84,7 +84,7 @@ class PickerFileChooser final : public FileChooser {
     // its downloads folder. The file is written here, then delivered.
     std::filesystem::path name = suggested.filename();
     if (name.empty()) {
-      name = "scene.json";
+      name = "scene.lightlab.json";
     }
     std::error_code ec;
     std::filesystem::create_directories("/downloads", ec);

@@ -1,5 +1,6 @@
 #include "ui/imgui_layer.hpp"
 
+#include "io/atomic_file.hpp"
 #include "labels/label_painter.hpp"
 #include "ui/presentation.hpp"
 #include "window/window.hpp"
@@ -8,6 +9,8 @@
 #include <imgui.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 namespace lightlab {
 
@@ -71,7 +74,15 @@ bool ImGuiLayer::init(Window& window, const std::filesystem::path& iniPath, floa
   m_window = &window;
   ImGuiIO& io = ImGui::GetIO();
   m_iniPath = iniPath.string();
-  io.IniFilename = m_iniPath.empty() ? nullptr : m_iniPath.c_str();
+  // ImGui neither reads nor writes the file itself: saveLayout() does.
+  io.IniFilename = nullptr;
+  if (!m_iniPath.empty()) {
+    std::ifstream in(iniPath, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!text.empty()) {
+      ImGui::LoadIniSettingsFromMemory(text.data(), text.size());
+    }
+  }
   io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
   // A blinking cursor would need a frame every half second: the loop sleeps instead.
   io.ConfigInputTextCursorBlink = false;
@@ -157,6 +168,28 @@ bool ImGuiLayer::wantsTextInput() const {
   return ImGui::GetIO().WantTextInput;
 }
 
+bool ImGuiLayer::saveLayout(bool force, std::string* error) {
+  if (!m_active || m_iniPath.empty()) {
+    return false;
+  }
+  ImGuiIO& io = ImGui::GetIO();
+  if (!force && !io.WantSaveIniSettings) {
+    return false;
+  }
+  io.WantSaveIniSettings = false;
+  std::size_t size = 0;
+  const char* text = ImGui::SaveIniSettingsToMemory(&size);
+  if (auto problem = writeFileAtomically(m_iniPath, [&](std::FILE* out) -> std::optional<std::string> {
+        if (size > 0 && std::fwrite(text, 1, size, out) != size) {
+          return "cannot write";
+        }
+        return std::nullopt;
+      })) {
+    *error = *problem;
+  }
+  return true;
+}
+
 void ImGuiLayer::shutdown() {
   if (!m_active) {
     return;
@@ -164,7 +197,7 @@ void ImGuiLayer::shutdown() {
   m_active = false;
   ImGui_ImplOpenGL3_Shutdown();
   m_window->shutdownImGui();
-  ImGui::DestroyContext();  // writes imgui.ini
+  ImGui::DestroyContext();
 }
 
 }  // namespace lightlab

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace lightlab {
@@ -16,10 +17,17 @@ class ImGuiLayer {
   ImGuiLayer(const ImGuiLayer&) = delete;
   ImGuiLayer& operator=(const ImGuiLayer&) = delete;
 
-  /// Creates the context with imgui.ini at `iniPath` (empty: none), hooks
-  /// up `window`, and builds fonts for the monitor's `contentScale`.
+  /// Creates the context with the window layout read from imgui.ini at
+  /// `iniPath` (empty: none is kept), hooks up `window`, and builds fonts
+  /// for the monitor's `contentScale`.
   bool init(Window& window, const std::filesystem::path& iniPath, float contentScale, std::string* error);
   void shutdown();
+
+  /// Writes imgui.ini (through io/atomic_file, as every file LightLab
+  /// writes; ImGui's own writer could leave half a file) when ImGui says the
+  /// layout changed a few seconds ago, or always when `force`. Returns
+  /// whether it wrote, with `*error` naming the file when that failed.
+  bool saveLayout(bool force, std::string* error);
 
   /// Rebuilds fonts and sizes after the window moved to a monitor of another scale.
   void setContentScale(float contentScale);

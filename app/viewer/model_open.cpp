@@ -15,6 +15,14 @@ bool isModelFile(const fs::path& path) {
   return ext == ".gltf" || ext == ".glb";
 }
 
+const std::string& fileToOpenOfDropped(const std::vector<std::string>& dropped) {
+  const auto main = std::find_if(dropped.begin(), dropped.end(), [](const std::string& d) {
+    const std::string ext = std::filesystem::path(d).extension().string();
+    return ext == ".gltf" || ext == ".glb" || ext == ".json" || ext == ".png";
+  });
+  return main != dropped.end() ? *main : dropped.front();
+}
+
 namespace {
 
 // A box's centre and bounding-sphere radius; an empty box counts as the
@@ -103,6 +111,27 @@ Scene gltfPathsForFolder(const Scene& scene, const fs::path& folder) {
     }
   }
   return out;
+}
+
+void applyNormalChoice(const ModelFileUi& panel, MeshLibrary& meshes) {
+  GltfLoadOptions o = meshes.gltfOptions();
+  o.normals = panel.flatNormals ? NormalGeneration::Flat : NormalGeneration::Smooth;
+  o.smoothingAngleDeg = std::clamp(panel.smoothingAngleDeg, 0.0f, 180.0f);
+  meshes.forgetGltfModels();
+  meshes.setGltfOptions(o);
+}
+
+void showSelectedModel(const Scene& scene, const std::filesystem::path& base, int selectedObject, MeshLibrary& meshes,
+                       ModelFileUi& panel) {
+  const auto i = static_cast<std::size_t>(std::clamp(selectedObject, 0, static_cast<int>(scene.objects.size()) - 1));
+  if (const auto* ref = std::get_if<GltfMeshRef>(&scene.objects[i].mesh)) {
+    const ResolvedMesh& r = meshes.resolve(*ref, base);
+    panel.path = (base / ref->path).lexically_normal().string();
+    panel.notices = r.notices;
+  } else {
+    panel.path.clear();
+    panel.notices.clear();
+  }
 }
 
 }  // namespace lightlab

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "render/mesh_library.hpp"
+#include "ui/ui_state.hpp"
 
 #include "lightlab/scene.hpp"
 
@@ -14,6 +15,11 @@ namespace lightlab {
 /// True for the files File ▸ Open, Ctrl+O and a drop treat as models: .gltf
 /// and .glb (any letter case). Everything else opens as a scene.
 bool isModelFile(const std::filesystem::path& path);
+
+/// Of files dropped together (not empty), the one to open: a model, scene
+/// or PNG before the buffers and images that came with it, so a .gltf
+/// dropped with its .bin opens the model.
+const std::string& fileToOpenOfDropped(const std::vector<std::string>& dropped);
 
 struct ModelOpenResult {
   std::optional<Scene> scene;        ///< nullopt: the model did not load (see error)
@@ -44,5 +50,14 @@ Scene absoluteGltfPaths(const Scene& scene, const std::filesystem::path& base);
 /// each glTF path relative to `folder` when the model lies in that folder or
 /// below it (so the two can be moved together), else absolute.
 Scene gltfPathsForFolder(const Scene& scene, const std::filesystem::path& folder);
+
+/// The Model file panel's normals choice made the loader's: the models
+/// loaded with the old choice are forgotten (they are not needed again).
+void applyNormalChoice(const ModelFileUi& panel, MeshLibrary& meshes);
+
+/// Fills the Model file panel's path and notices for the selected object
+/// (cleared when it is a built-in mesh).
+void showSelectedModel(const Scene& scene, const std::filesystem::path& base, int selectedObject, MeshLibrary& meshes,
+                       ModelFileUi& panel);
 
 }  // namespace lightlab

@@ -2,12 +2,36 @@
 
 #include "platform/platform.hpp"
 #include "ui/notices.hpp"
+#include "ui/ui_ranges.hpp"
 #include "viewer/screenshot_files.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <iostream>
 
 namespace lightlab {
+
+namespace {
+
+std::filesystem::path expandHome(const std::string& text) {
+  if (text == "~" || text.starts_with("~/")) {
+    if (const char* home = std::getenv("HOME")) {
+      return std::filesystem::path(home) / text.substr(text.size() > 1 ? 2 : 1);
+    }
+  }
+  return std::filesystem::path(text);
+}
+
+}  // namespace
+
+ScreenshotCapture::Settings screenshotSettingsFor(const ScreenshotSettings& panel, const ExportTarget& exports) {
+  const std::filesystem::path folder =
+      panel.folder.empty() || !exports.folderChoosable() ? exports.defaultScreenshotFolder() : expandHome(panel.folder);
+  return ScreenshotCapture::Settings{panel.withPanels, panel.customSize,
+                                     std::clamp(panel.width, 1, ui_ranges::kMaxScreenshotWidth),
+                                     std::clamp(panel.height, 1, ui_ranges::kMaxScreenshotHeight), folder};
+}
 
 void ScreenshotCapture::capture(bool afterPanels, const Settings& settings, const Sources& sources,
                                 const std::string& sceneJson, Notices& notices, double now) {

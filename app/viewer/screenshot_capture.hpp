@@ -1,6 +1,7 @@
 #pragma once
 
 #include "image/png_file.hpp"
+#include "ui/ui_state.hpp"
 
 #include <filesystem>
 #include <functional>
@@ -73,5 +74,10 @@ class ScreenshotCapture {
   bool m_requested = false;
   std::vector<PendingWrite> m_writes;
 };
+
+/// The capture settings the Screenshot panel's choices mean: sizes within
+/// the panel's limits, the folder with ~ expanded, or the platform's own
+/// folder where the panel's is empty or the platform chooses it.
+ScreenshotCapture::Settings screenshotSettingsFor(const ScreenshotSettings& panel, const ExportTarget& exports);
 
 }  // namespace lightlab

@@ -1,42 +1,35 @@
 // The viewer's frame loop and the wiring between its parts: the scene
-// document, view navigation, screenshot capture, the script runner, the
-// command table, the panels and the platform seams each live in their own
-// files; what is left here is the order of a frame and who hands what to
-// whom. Still over 600 lines: the 3D view's drawing (plain, split or
-// difference view, its labels, its screenshot sources) is the next part to
-// move into a file of its own.
+// document, the start scene, view navigation, the 3D view's drawing,
+// screenshot capture, the script runner, the command table, the panels and
+// the platform seams each live in their own files; what is left here is
+// the order of a frame and who hands what to whom. About 700 lines: init()
+// wires some fifteen parts together and frame() orders them; split further,
+// the order of one frame would be spread over several files.
 #include "viewer/viewer_app.hpp"
 
 #include "gl/debug_output.hpp"
-#include "gl/framebuffer.hpp"
-#include "gl/window_framebuffer.hpp"
-#include "image/png_file.hpp"
-#include "labels/label_painter.hpp"
 #include "platform/platform.hpp"
 #include "render/mesh_library.hpp"
-#include "render/offscreen_render.hpp"
 #include "render/scene_renderer.hpp"
-#include "render/surface_probe.hpp"
 #include "scene_input.hpp"
 #include "ui/imgui_layer.hpp"
 #include "ui/notices.hpp"
 #include "ui/panels.hpp"
-#include "ui/teach_panels.hpp"
-#include "ui/ui_ranges.hpp"
 #include "ui/ui_state.hpp"
 #include "viewer/frame_log.hpp"
 #include "viewer/model_open.hpp"
 #include "viewer/scene_document.hpp"
+#include "viewer/scene_view.hpp"
 #include "viewer/screenshot_capture.hpp"
 #include "viewer/script.hpp"
 #include "viewer/shader_watcher.hpp"
+#include "viewer/start_scene.hpp"
 #include "viewer/teach_tools.hpp"
 #include "viewer/undo_history.hpp"
 #include "viewer/view_navigation.hpp"
 #include "viewer/viewer_settings.hpp"
 #include "window/window.hpp"
 
-#include "lightlab/builtin_scenes.hpp"
 #include "lightlab/scene_json.hpp"
 #include "lightlab/scene_link.hpp"
 
@@ -45,7 +38,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <functional>
 #include <iostream>
 
@@ -59,15 +51,6 @@ namespace {
 // changes over a frame or two, then the loop sleeps.
 constexpr int kFramesAfterInput = 3;
 
-fs::path expandHome(const std::string& text) {
-  if (text == "~" || text.starts_with("~/")) {
-    if (const char* home = std::getenv("HOME")) {
-      return fs::path(home) / text.substr(text.size() > 1 ? 2 : 1);
-    }
-  }
-  return fs::path(text);
-}
-
 }  // namespace
 
 struct ViewerApp::State {
@@ -79,7 +62,7 @@ struct ViewerApp::State {
   ImGuiLayer imgui;
   std::unique_ptr<SceneRenderer> renderer;
   MeshLibrary meshes;
-  gl::Framebuffer viewTarget;
+  SceneView sceneView;
 
   SceneDocument doc;
   UiState ui;
@@ -97,7 +80,6 @@ struct ViewerApp::State {
 
   ViewNavigation navigation;
   ScreenshotCapture screenshots{*platform.exports};
-  std::optional<LabelPainter> labelPainter;  // loaded with the first labelled screenshot
   FrameLog frameLog = FrameLog::fromEnvironment();
   std::uint64_t framesDrawn = 0;
 
@@ -234,10 +216,11 @@ struct ViewerApp::State {
       // .bin and images: a .gltf's buffers, chosen together with it in a browser.
       platform.files->beginOpen(start, {".json", ".png", ".gltf", ".glb", ".bin", ".jpg", ".jpeg"});
     } else {
+      // *.lightlab.json: the name the desktop's MIME type knows as a LightLab scene.
       if (!start.empty() && start.extension() != ".json") {
-        start.replace_extension(".json");
+        start.replace_extension(".lightlab.json");
       }
-      platform.files->beginSave(start.empty() ? fs::path("scene.json") : start, {".json"});
+      platform.files->beginSave(start.empty() ? fs::path("scene.lightlab.json") : start, {".json"});
     }
   }
 
@@ -301,27 +284,7 @@ struct ViewerApp::State {
     framesToDraw = std::max(framesToDraw, kFramesAfterInput);
   }
 
-  void applyModelNormals() {
-    GltfLoadOptions o = meshes.gltfOptions();
-    o.normals = ui.model.flatNormals ? NormalGeneration::Flat : NormalGeneration::Smooth;
-    o.smoothingAngleDeg = std::clamp(ui.model.smoothingAngleDeg, 0.0f, 180.0f);
-    meshes.forgetGltfModels();  // the old variants are not needed again
-    meshes.setGltfOptions(o);
-  }
-
-  // What the Model file panel shows for the selected object.
-  void updateModelUi() {
-    const auto i =
-        static_cast<std::size_t>(std::clamp(ui.selectedObject, 0, static_cast<int>(doc.scene.objects.size()) - 1));
-    if (const auto* ref = std::get_if<GltfMeshRef>(&doc.scene.objects[i].mesh)) {
-      const ResolvedMesh& r = meshes.resolve(*ref, doc.base());
-      ui.model.path = (doc.base() / ref->path).lexically_normal().string();
-      ui.model.notices = r.notices;
-    } else {
-      ui.model.path.clear();
-      ui.model.notices.clear();
-    }
-  }
+  void applyModelNormals() { applyNormalChoice(ui.model, meshes); }
 
   // --- rendering --------------------------------------------------------
 
@@ -348,132 +311,19 @@ struct ViewerApp::State {
     return o;
   }
 
-  // The 3D view as it is now (plain, split or difference view, probe
-  // arrows, normals) into the bound framebuffer, `vp` pixels.
-  RenderReport drawViewContent(Viewport vp) {
-    const Camera camera = effectiveCamera(doc.scene, meshes, doc.base(), vp.aspect());
-    return teach.draw(*renderer, doc.scene, ui, camera, meshes, doc.base(), vp, renderOptions());
-  }
-
-  // Draws the scene into the view's framebuffer at `pixels` and copies it
-  // into the window at the view's place.
-  void drawView(WindowSize framebuffer, WindowSize windowSize) {
-    const float sx = static_cast<float>(framebuffer.width) / static_cast<float>(std::max(1, windowSize.width));
-    const float sy = static_cast<float>(framebuffer.height) / static_cast<float>(std::max(1, windowSize.height));
-    const int x = static_cast<int>(std::lround(view.x * sx));
-    const int w = std::max(1, static_cast<int>(std::lround(view.width * sx)));
-    const int h = std::max(1, static_cast<int>(std::lround(view.height * sy)));
-    const int top = static_cast<int>(std::lround(view.y * sy));
-
-    gl::clearWindow(framebuffer.width, framebuffer.height, 0.11f, 0.12f, 0.14f);
-    if (!renderer) {
-      return;
-    }
-    if (!viewTarget.valid() || viewTarget.width() != w || viewTarget.height() != h) {
-      viewTarget = gl::Framebuffer(w, h);
-      if (!viewTarget.valid()) {
-        return;
-      }
-    }
-    viewTarget.bind();
-    reportProblems(drawViewContent(Viewport{w, h}));
-    gl::copyToWindow(viewTarget, x, top, framebuffer.width, framebuffer.height);
-  }
-
-  std::string lastProblems;
-  void reportProblems(const RenderReport& report) {
-    std::string text;
-    for (const std::string& p : report.problems) {
-      text += (text.empty() ? "" : "\n") + p;
-    }
-    if (!text.empty() && text != lastProblems) {
-      notices.error("Some objects cannot be drawn:\n" + text, now());
-    }
-    lastProblems = text;
+  // What the 3D view shows this frame (SceneView draws it).
+  SceneView::Shown shown() {
+    return SceneView::Shown{doc.scene, doc.base(), ui, meshes, teach, renderer.get(), renderOptions()};
   }
 
   // --- screenshots ------------------------------------------------------
 
-  fs::path screenshotFolder() const {
-    return ui.screenshot.folder.empty() || !platform.exports->folderChoosable()
-               ? platform.exports->defaultScreenshotFolder()
-               : expandHome(ui.screenshot.folder);
-  }
-
-  ScreenshotCapture::Settings screenshotSettings() const {
-    const ScreenshotSettings& s = ui.screenshot;
-    return ScreenshotCapture::Settings{s.withPanels, s.customSize,
-                                       std::clamp(s.width, 1, ui_ranges::kMaxScreenshotWidth),
-                                       std::clamp(s.height, 1, ui_ranges::kMaxScreenshotHeight), screenshotFolder()};
-  }
-
-  // Where a screenshot's pixels come from, at the two points of the frame
-  // ScreenshotCapture::capture is called.
-  ScreenshotCapture::Sources screenshotSources(WindowSize framebuffer) {
-    ScreenshotCapture::Sources sources;
-    sources.viewAt = [this, framebuffer](int w, int h, std::string* error) -> std::optional<RgbaImage> {
-      if (!renderer) {
-        *error = "the shaders did not build";
-        return std::nullopt;
-      }
-      auto image = renderViewAt(w, h, error);
-      gl::bindWindow(framebuffer.width, framebuffer.height);
-      return image;
-    };
-    sources.viewAsDrawn = [this]() -> std::optional<RgbaImage> {
-      if (!viewTarget.valid()) {
-        return std::nullopt;
-      }
-      return RgbaImage{viewTarget.width(), viewTarget.height(), viewTarget.readRgba()};
-    };
-    sources.window = [framebuffer]() {
-      return RgbaImage{framebuffer.width, framebuffer.height, gl::readWindow(framebuffer.width, framebuffer.height)};
-    };
-    sources.paintLabels = [this](RgbaImage& image) { paintViewLabels(image); };
-    return sources;
-  }
-
   void captureScreenshot(bool afterPanels, WindowSize framebuffer) {
     if (screenshots.requested()) {
-      screenshots.capture(afterPanels, screenshotSettings(), screenshotSources(framebuffer), sceneToJson(doc.scene),
+      const SceneView::Shown drawn = shown();
+      screenshots.capture(afterPanels, screenshotSettingsFor(ui.screenshot, *platform.exports),
+                          sceneView.screenshotSources(drawn, view, framebuffer, notices, now()), sceneToJson(doc.scene),
                           notices, now());
-    }
-  }
-
-  // The view as it is drawn now (split or difference view, probe arrows,
-  // normals) at a chosen size, for a screenshot bigger than the window.
-  std::optional<RgbaImage> renderViewAt(int width, int height, std::string* error) {
-    return drawOffscreen(
-        width, height, [&](Viewport vp) { drawViewContent(vp); }, error);
-  }
-
-  // The text the view shows over the 3D image (ImGui draws it on screen)
-  // painted into a screenshot of the view, scaled with the image.
-  void paintViewLabels(RgbaImage& image) {
-    const Viewport vp{image.width, image.height};
-    const float height = viewLabelHeight() * static_cast<float>(image.height) / std::max(1.0f, view.height);
-    const Camera camera = effectiveCamera(doc.scene, meshes, doc.base(), vp.aspect());
-    TeachState shown = ui.teach;
-    if (shown.probeOpen && shown.probe) {
-      // Read with this image's camera (a framed camera depends on the aspect).
-      shown.probeReading = readProbe(doc.scene, meshes, doc.base(), camera, *shown.probe, renderOptions());
-    }
-    const std::vector<ViewLabel> labels = viewLabelsFor(doc.scene, ui, shown, camera, vp, height);
-    if (labels.empty()) {
-      return;
-    }
-    if (!labelPainter) {
-      std::string error;
-      labelPainter = LabelPainter::load(labelFontPath(), &error);
-      if (!labelPainter) {
-        notices.error("Screenshot labels not drawn: " + error, now());
-        return;
-      }
-    }
-    labelPainter->paint(image, labels, height);
-    if (shown.split != SplitMode::Off && !shown.difference) {
-      const float scale = static_cast<float>(image.height) / std::max(1.0f, view.height);
-      paintDivider(image, shown.divider * static_cast<float>(image.width), 2.0f * scale, 0xC8FFFFFFu);
     }
   }
 
@@ -550,6 +400,20 @@ struct ViewerApp::State {
     }
   }
 
+  // The panels' places and sizes (imgui.ini), a few seconds after they moved.
+  void keepPanelLayout() {
+    if (options.embed) {
+      return;
+    }
+    std::string error;
+    if (imgui.saveLayout(false, &error)) {
+      if (!error.empty()) {
+        notices.error("Could not keep the panel layout for next time: " + error, now());
+      }
+      platform.settings->written();
+    }
+  }
+
   void frame() {
     const WindowSize framebuffer = window->framebufferSize();
     const WindowSize windowSize = window->windowSize();
@@ -557,7 +421,7 @@ struct ViewerApp::State {
     const Scene before = doc.scene;
     const EditSnapshot editBefore = snapshot();
     const int generation = doc.generation();
-    updateModelUi();
+    showSelectedModel(doc.scene, doc.base(), ui.selectedObject, meshes, ui.model);
     ui.canUndo = doc.history().canUndo();
     ui.canRedo = doc.history().canRedo();
     UiActions actions;
@@ -616,10 +480,11 @@ struct ViewerApp::State {
       applyModelNormals();
     }
 
-    drawView(framebuffer, windowSize);
+    sceneView.draw(shown(), view, framebuffer, windowSize, notices, now());
     captureScreenshot(false, framebuffer);
     imgui.endFrame();
     captureScreenshot(true, framebuffer);
+    keepPanelLayout();
     window->swapBuffers();
   }
 };
@@ -693,46 +558,30 @@ bool ViewerApp::init() {
     s.notices.error("Shaders failed to build (fix them and press F5):\n" + error, t);
   }
 
-  // The scene: the one asked for, else the last one, else the default.
+  // The scene (viewer/start_scene.hpp says in which order).
+  const StartText text = readStartText(s.options);
   bool opened = false;
-  bool fallBackToDefault = false;  // an asked-for scene that is broken opens the default, not the last
-  if (!s.options.sceneTextProblem.empty()) {
-    std::cerr << "lightlab: " << s.options.sceneTextOrigin << ": " << s.options.sceneTextProblem << "\n";
-    s.notices.error("The " + s.options.sceneTextOrigin + " holds no valid scene; the default scene is open:\n" +
-                        s.options.sceneTextProblem,
-                    t);
-    fallBackToDefault = true;
-  } else if (!s.options.sceneText.empty()) {
-    const SceneParseResult parsed = parseScene(s.options.sceneText, s.options.sceneTextOrigin);
-    if (parsed.ok()) {
-      std::error_code cwd;
-      s.setScene(*parsed.scene, fs::current_path(cwd), s.options.sceneTextOrigin);
-      opened = true;
-    } else {
-      for (const SceneError& e : parsed.errors) {
-        std::cerr << "lightlab: " << e.describe() << "\n";
-      }
-      s.notices.error("The " + s.options.sceneTextOrigin + " holds no valid scene; the default scene is open:\n" +
-                          parsed.describe(),
-                      t);
-      fallBackToDefault = true;
-    }
+  if (text.problem) {
+    s.notices.error(*text.problem, t);
+  } else if (text.scene) {
+    s.setScene(text.scene->scene, text.scene->base, text.scene->name);
+    opened = true;
   } else if (!s.options.sceneFile.empty()) {
     opened = s.openScene(s.options.sceneFile);
   }
-  if (!opened && !fallBackToDefault) {
-    std::vector<std::string> sceneNotices;
-    if (auto last = s.config.loadLastScene(&sceneNotices)) {
-      s.setScene(*last, s.settings.sceneFolder.empty() ? fs::current_path(ec) : fs::path(s.settings.sceneFolder),
-                 s.settings.sceneName.empty() ? "last session" : s.settings.sceneName);
+  if (!opened && !text.problem) {
+    std::vector<std::string> problems;
+    if (auto last = lastSessionScene(s.config, s.settings, &problems)) {
+      s.setScene(last->scene, last->base, last->name);
       opened = true;
     }
-    for (const std::string& n : sceneNotices) {
-      s.notices.error(n, t);
+    for (const std::string& p : problems) {
+      s.notices.error(p, t);
     }
   }
   if (!opened) {
-    s.setScene(defaultScene(), fs::current_path(ec), std::string(builtinScenes().front().title));
+    const SceneDocument::Opened fallback = defaultStartScene();
+    s.setScene(fallback.scene, fallback.base, fallback.name);
   }
   s.doc.kept();
 
@@ -769,16 +618,12 @@ bool ViewerApp::update() {
   if (!s.drops.empty()) {
     std::vector<std::string> drops;
     drops.swap(s.drops);
-    // A .gltf dropped with its buffers and images: open the model, not a .bin.
-    const auto main = std::find_if(drops.begin(), drops.end(), [](const std::string& d) {
-      const std::string ext = fs::path(d).extension().string();
-      return ext == ".gltf" || ext == ".glb" || ext == ".json" || ext == ".png";
-    });
-    s.openScene(main != drops.end() ? *main : drops.front());
+    const std::string& chosen = fileToOpenOfDropped(drops);
+    s.openScene(chosen);
     if (drops.size() > 1) {
-      s.notices.info("Dropped " + std::to_string(drops.size()) + " files; opened " +
-                         fs::path(main != drops.end() ? *main : drops.front()).filename().string(),
-                     s.now());
+      s.notices.info(
+          "Dropped " + std::to_string(drops.size()) + " files; opened " + fs::path(chosen).filename().string(),
+          s.now());
     }
   }
   s.collectWrites();
@@ -827,8 +672,9 @@ void ViewerApp::saveState() {
   if (auto problem = s.config.saveSettings(s.settings)) {
     std::cerr << "lightlab: " << *problem << "\n";
   }
-  if (ImGui::GetCurrentContext() && ImGui::GetIO().IniFilename) {
-    ImGui::SaveIniSettingsToDisk(ImGui::GetIO().IniFilename);
+  std::string error;
+  if (s.imgui.saveLayout(true, &error) && !error.empty()) {
+    std::cerr << "lightlab: " << error << "\n";
   }
   s.platform.settings->written();
 }
@@ -844,7 +690,7 @@ void ViewerApp::shutdown() {
   if (s.windowToWake) {
     s.windowToWake->store(nullptr);
   }
-  s.viewTarget = gl::Framebuffer();
+  s.sceneView.releaseGl();
   s.teach.releaseGl();
   s.renderer.reset();
   s.imgui.shutdown();

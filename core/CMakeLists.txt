@@ -3,9 +3,11 @@
 # tests/core/CMakeLists.txt) enforces that in CI.
 add_library(lightlab_core STATIC
   src/animation.cpp
+  src/builtin_lessons.cpp
   src/builtin_scenes.cpp
   src/camera.cpp
   src/exponent_match.cpp
+  src/lesson.cpp
   src/light.cpp
   src/mesh.cpp
   src/parameters.cpp

@@ -35,6 +35,7 @@ struct SceneParseResult {
 struct SceneOverride {
   std::string keyPath;  ///< e.g. objects[0].material.shininess
   std::string value;    ///< JSON text (128, [1,0,0], "blinn-phong") or a bare word
+  friend bool operator==(const SceneOverride&, const SceneOverride&) = default;
 };
 
 /// Parses and validates scene JSON as the contract says. `source` names the

@@ -1,0 +1,548 @@
+#include "lightlab/lesson.hpp"
+
+#include "lightlab/builtin_scenes.hpp"
+
+#include "number_text.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <utility>
+
+namespace lightlab {
+
+namespace {
+
+using json = nlohmann::ordered_json;
+namespace fs = std::filesystem;
+
+constexpr std::string_view kBuiltin = "builtin:";
+
+template <typename E>
+struct Named {
+  const char* name;
+  E value;
+};
+constexpr Named<LessonSplit> kSplits[] = {
+    {"off", LessonSplit::Off}, {"models", LessonSplit::Models}, {"shading", LessonSplit::Shading}};
+constexpr Named<LessonNormalMatrix> kNormalMatrices[] = {{"inverse-transpose", LessonNormalMatrix::InverseTranspose},
+                                                         {"model", LessonNormalMatrix::Model},
+                                                         {"model-w1", LessonNormalMatrix::ModelW1}};
+constexpr Named<LessonTerms> kTerms[] = {{"all", LessonTerms::All},
+                                         {"ambient", LessonTerms::Ambient},
+                                         {"diffuse", LessonTerms::Diffuse},
+                                         {"specular", LessonTerms::Specular},
+                                         {"attenuation", LessonTerms::Attenuation}};
+constexpr const char* kWindows[] = {"explorer", "probe", "normals", "compare"};
+
+template <typename E, std::size_t N>
+const char* nameOf(const Named<E> (&names)[N], E value) {
+  for (const auto& n : names) {
+    if (n.value == value) {
+      return n.name;
+    }
+  }
+  return names[0].name;
+}
+
+const char* typeName(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::string: return "a string";
+    case json::value_t::array: return "an array";
+    case json::value_t::object: return "an object";
+    default: return "a number";
+  }
+}
+
+std::pair<std::size_t, std::size_t> lineAndColumn(std::string_view text, std::size_t byte) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return {line, column};
+}
+
+// Reads one lesson, collecting every error with its key path (the same
+// manner as the scene reader: nothing is silently ignored).
+class LessonReader {
+ public:
+  LessonReader(std::string source, fs::path folder) : m_source(std::move(source)), m_folder(std::move(folder)) {}
+
+  std::optional<Lesson> read(const json& root) {
+    Lesson lesson;
+    if (!expectObject(root, "", {"version", "title", "steps"})) {
+      return std::nullopt;
+    }
+    if (const json* v = find(root, "version"); v && !(v->is_number_integer() && v->get<int>() == 1)) {
+      error("version", "expected 1 (the only version of the lesson format)");
+    }
+    if (const json* v = find(root, "title")) {
+      readString(*v, "title", lesson.title);
+    }
+    const json* steps = find(root, "steps");
+    if (!steps || !steps->is_array()) {
+      error("steps", std::string("expected an array of steps, got ") + (steps ? typeName(*steps) : "nothing"));
+    } else if (steps->empty()) {
+      error("steps", "expected at least one step, got an empty array");
+    } else {
+      for (std::size_t i = 0; i < steps->size(); ++i) {
+        LessonStep step;
+        readStep((*steps)[i], "steps[" + std::to_string(i) + "]", step);
+        lesson.steps.push_back(std::move(step));
+      }
+    }
+    if (!m_errors.empty()) {
+      return std::nullopt;
+    }
+    return lesson;
+  }
+
+  std::vector<SceneError> takeErrors() { return std::move(m_errors); }
+
+ private:
+  void error(const std::string& path, std::string message) {
+    m_errors.push_back(SceneError{m_source, path, std::move(message)});
+  }
+
+  static std::string join(const std::string& path, std::string_view key) {
+    return path.empty() ? std::string(key) : path + "." + std::string(key);
+  }
+
+  static const json* find(const json& obj, const char* key) {
+    const auto it = obj.find(key);
+    return it == obj.end() ? nullptr : &*it;
+  }
+
+  bool expectObject(const json& j, const std::string& path, std::initializer_list<std::string_view> keys) {
+    if (!j.is_object()) {
+      error(path, std::string("expected an object, got ") + typeName(j));
+      return false;
+    }
+    for (const auto& [key, value] : j.items()) {
+      bool known = false;
+      std::string list;
+      for (std::string_view k : keys) {
+        known = known || key == k;
+        list += (list.empty() ? "" : ", ") + std::string(k);
+      }
+      if (!known) {
+        error(join(path, key), "unknown key (expected one of: " + list + ")");
+      }
+    }
+    return true;
+  }
+
+  void readString(const json& j, const std::string& path, std::string& out) {
+    if (!j.is_string()) {
+      error(path, std::string("expected a string, got ") + typeName(j));
+      return;
+    }
+    out = j.get<std::string>();
+  }
+
+  void readBool(const json& j, const std::string& path, bool& out) {
+    if (!j.is_boolean()) {
+      error(path, std::string("expected true or false, got ") + typeName(j));
+      return;
+    }
+    out = j.get<bool>();
+  }
+
+  void readIndex(const json& j, const std::string& path, int& out, int count, const char* what) {
+    if (!j.is_number_integer() || j.get<long long>() < 0 || j.get<long long>() >= count) {
+      error(path, "expected " + std::string(what) + " from 0 to " + std::to_string(count - 1) + ", got " + j.dump());
+      return;
+    }
+    out = j.get<int>();
+  }
+
+  template <typename E, std::size_t N>
+  void readName(const json& j, const std::string& path, const Named<E> (&names)[N], E& out) {
+    std::string list;
+    for (const auto& n : names) {
+      list += (list.empty() ? "\"" : ", \"") + std::string(n.name) + "\"";
+      if (j.is_string() && j.get<std::string>() == n.name) {
+        out = n.value;
+        return;
+      }
+    }
+    error(path,
+          "expected one of " + list + ", got " + (j.is_string() ? "\"" + j.get<std::string>() + "\"" : typeName(j)));
+  }
+
+  void readStep(const json& j, const std::string& path, LessonStep& step) {
+    if (!expectObject(j, path, {"kind", "title", "notes", "scene", "set", "tools"})) {
+      return;
+    }
+    if (const json* v = find(j, "kind")) {
+      readString(*v, join(path, "kind"), step.kind);
+      if (step.kind != "scene") {
+        error(join(path, "kind"),
+              "expected \"scene\" (the only kind of step this version knows), got \"" + step.kind + "\"");
+      }
+    }
+    if (const json* v = find(j, "title")) {
+      readString(*v, join(path, "title"), step.title);
+    }
+    if (step.title.empty()) {
+      error(join(path, "title"), "expected the step's title (a string that is not empty)");
+    }
+    if (const json* v = find(j, "notes")) {
+      readString(*v, join(path, "notes"), step.notes);
+    }
+    if (const json* v = find(j, "set")) {
+      readOverrides(*v, join(path, "set"), step.set);
+    }
+    const json* scene = find(j, "scene");
+    if (!scene) {
+      error(join(path, "scene"), R"(expected the step's scene: "builtin:ID", a scene file's path, or a scene object)");
+    } else {
+      readScene(*scene, join(path, "scene"), step);
+    }
+    if (const json* v = find(j, "tools")) {
+      readTools(*v, join(path, "tools"), step.scene, step.tools);
+    }
+  }
+
+  void readOverrides(const json& j, const std::string& path, std::vector<SceneOverride>& out) {
+    if (!j.is_array()) {
+      error(path, std::string(R"(expected an array of "key.path=value" strings, got )") + typeName(j));
+      return;
+    }
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      const std::string p = path + "[" + std::to_string(i) + "]";
+      const auto o = j[i].is_string() ? parseOverride(j[i].get<std::string>()) : std::nullopt;
+      if (!o) {
+        error(p, std::string(R"(expected "key.path=value", as for --set, got )") +
+                     (j[i].is_string() ? "\"" + j[i].get<std::string>() + "\"" : typeName(j[i])));
+        continue;
+      }
+      out.push_back(*o);
+    }
+  }
+
+  // The scene's own errors keep their key paths, under the step's:
+  // steps[2].scene.lights[0].position.
+  void takeSceneErrors(const SceneParseResult& parsed, const std::string& path) {
+    for (const SceneError& e : parsed.errors) {
+      error(e.keyPath.empty() ? path : join(path, e.keyPath), e.message);
+    }
+  }
+
+  void readScene(const json& j, const std::string& path, LessonStep& step) {
+    if (j.is_object()) {
+      const SceneParseResult parsed = parseScene(j.dump(), m_source, step.set);
+      takeSceneErrors(parsed, path);
+      if (parsed.scene) {
+        step.scene = *parsed.scene;
+      }
+      return;
+    }
+    if (!j.is_string() || j.get<std::string>().empty()) {
+      error(path, std::string(R"(expected "builtin:ID", a scene file's path, or a scene object, got )") + typeName(j));
+      return;
+    }
+    step.sceneRef = j.get<std::string>();
+    if (step.sceneRef.starts_with(kBuiltin)) {
+      const std::string id = step.sceneRef.substr(kBuiltin.size());
+      const auto builtin = findBuiltinScene(id);
+      if (!builtin) {
+        std::string ids;
+        for (const BuiltinScene& b : builtinScenes()) {
+          ids += (ids.empty() ? "" : ", ") + std::string(b.id);
+        }
+        error(path, "no built-in scene \"" + id + "\" (expected one of: " + ids + ")");
+        return;
+      }
+      const SceneParseResult parsed = parseScene(sceneToJson(*builtin), m_source, step.set);
+      takeSceneErrors(parsed, path);
+      if (parsed.scene) {
+        step.scene = *parsed.scene;
+      }
+      return;
+    }
+    const fs::path file = fs::path(step.sceneRef).is_absolute() ? fs::path(step.sceneRef) : m_folder / step.sceneRef;
+    const SceneParseResult parsed = loadSceneFile(file, step.set);
+    for (const SceneError& e : parsed.errors) {
+      // The file's own line, naming it: the lecturer fixes it there.
+      error(path, "the scene file is not valid: " + e.describe());
+    }
+    if (parsed.scene) {
+      step.scene = *parsed.scene;
+    }
+  }
+
+  void readTools(const json& j, const std::string& path, const Scene& scene, LessonTools& t) {
+    if (!expectObject(j, path,
+                      {"open", "split", "matched", "difference", "divider", "probe", "probe_light", "normal_matrix",
+                       "vertex_normals", "face_normals", "terms", "term_light"})) {
+      return;
+    }
+    const int lights = std::max<int>(1, static_cast<int>(scene.lights.size()));
+    const int objects = std::max<int>(1, static_cast<int>(scene.objects.size()));
+    if (const json* v = find(j, "open")) {
+      readWindows(*v, join(path, "open"), t);
+    }
+    if (const json* v = find(j, "split")) {
+      readName(*v, join(path, "split"), kSplits, t.split);
+    }
+    if (const json* v = find(j, "matched")) {
+      readBool(*v, join(path, "matched"), t.matched);
+    }
+    if (const json* v = find(j, "difference")) {
+      readBool(*v, join(path, "difference"), t.difference);
+      if (t.difference && t.split != LessonSplit::Off) {
+        error(join(path, "difference"), "expected false with a split (the difference view is the whole view)");
+      }
+    }
+    if (const json* v = find(j, "divider")) {
+      if (!v->is_number() || !(v->get<double>() >= 0.0 && v->get<double>() <= 1.0)) {
+        error(join(path, "divider"), "expected a number from 0 to 1 (a fraction of the view's width)");
+      } else {
+        t.divider = v->get<float>();
+      }
+    }
+    if (const json* v = find(j, "probe")) {
+      readProbe(*v, join(path, "probe"), objects, t);
+    }
+    if (const json* v = find(j, "probe_light")) {
+      readIndex(*v, join(path, "probe_light"), t.probeLight, lights, "a light index");
+    }
+    if (const json* v = find(j, "normal_matrix")) {
+      readName(*v, join(path, "normal_matrix"), kNormalMatrices, t.normalMatrix);
+    }
+    if (const json* v = find(j, "vertex_normals")) {
+      readBool(*v, join(path, "vertex_normals"), t.vertexNormals);
+    }
+    if (const json* v = find(j, "face_normals")) {
+      readBool(*v, join(path, "face_normals"), t.faceNormals);
+    }
+    if (const json* v = find(j, "terms")) {
+      readName(*v, join(path, "terms"), kTerms, t.terms);
+    }
+    if (const json* v = find(j, "term_light")) {
+      readIndex(*v, join(path, "term_light"), t.termLight, lights, "a light index");
+    }
+  }
+
+  void readWindows(const json& j, const std::string& path, LessonTools& t) {
+    if (!j.is_array()) {
+      error(path, std::string(R"(expected an array of windows ("explorer", "probe", "normals", "compare"), got )") +
+                      typeName(j));
+      return;
+    }
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      const std::string name = j[i].is_string() ? j[i].get<std::string>() : std::string();
+      bool* open = name == "explorer"  ? &t.explorer
+                   : name == "probe"   ? &t.probe
+                   : name == "normals" ? &t.normals
+                   : name == "compare" ? &t.compare
+                                       : nullptr;
+      if (!open) {
+        error(path + "[" + std::to_string(i) + "]",
+              R"(expected one of "explorer", "probe", "normals", "compare", got )" +
+                  (j[i].is_string() ? "\"" + name + "\"" : std::string(typeName(j[i]))));
+        continue;
+      }
+      *open = true;
+    }
+  }
+
+  void readProbe(const json& j, const std::string& path, int objects, LessonTools& t) {
+    if (!expectObject(j, path, {"object", "point"})) {
+      return;
+    }
+    LessonTools::ProbePoint p;
+    int object = 0;
+    if (const json* v = find(j, "object")) {
+      readIndex(*v, join(path, "object"), object, objects, "an object index");
+    }
+    p.object = static_cast<std::size_t>(object);
+    const json* point = find(j, "point");
+    bool ok = point && point->is_array() && point->size() == 3;
+    for (std::size_t i = 0; ok && i < 3; ++i) {
+      ok = (*point)[i].is_number() && std::isfinite((*point)[i].get<double>());
+      if (ok) {
+        p.point[static_cast<int>(i)] = (*point)[i].get<float>();
+      }
+    }
+    if (!ok) {
+      error(join(path, "point"), "expected 3 numbers: the point on the object, in its own (object) space");
+      return;
+    }
+    t.probePoint = p;
+  }
+
+  std::string m_source;
+  fs::path m_folder;
+  std::vector<SceneError> m_errors;
+};
+
+json toolsToJson(const LessonTools& t) {
+  const LessonTools fresh;
+  json j = json::object();
+  json open = json::array();
+  const bool windows[] = {t.explorer, t.probe, t.normals, t.compare};
+  for (std::size_t i = 0; i < std::size(kWindows); ++i) {
+    if (windows[i]) {
+      open.push_back(kWindows[i]);
+    }
+  }
+  if (!open.empty()) {
+    j["open"] = open;
+  }
+  // Only what differs from a fresh viewer: a step's file says what it sets.
+  if (t.split != fresh.split) {
+    j["split"] = nameOf(kSplits, t.split);
+  }
+  if (t.matched != fresh.matched) {
+    j["matched"] = t.matched;
+  }
+  if (t.difference != fresh.difference) {
+    j["difference"] = t.difference;
+  }
+  if (t.divider != fresh.divider) {
+    j["divider"] = number_text::shortestAsDouble(t.divider);
+  }
+  if (t.probePoint) {
+    j["probe"] = {
+        {"object", t.probePoint->object},
+        {"point",
+         {number_text::shortestAsDouble(t.probePoint->point.x), number_text::shortestAsDouble(t.probePoint->point.y),
+          number_text::shortestAsDouble(t.probePoint->point.z)}}};
+  }
+  if (t.probeLight != fresh.probeLight) {
+    j["probe_light"] = t.probeLight;
+  }
+  if (t.normalMatrix != fresh.normalMatrix) {
+    j["normal_matrix"] = nameOf(kNormalMatrices, t.normalMatrix);
+  }
+  if (t.vertexNormals != fresh.vertexNormals) {
+    j["vertex_normals"] = t.vertexNormals;
+  }
+  if (t.faceNormals != fresh.faceNormals) {
+    j["face_normals"] = t.faceNormals;
+  }
+  if (t.terms != fresh.terms) {
+    j["terms"] = nameOf(kTerms, t.terms);
+  }
+  if (t.termLight != fresh.termLight) {
+    j["term_light"] = t.termLight;
+  }
+  return j;
+}
+
+}  // namespace
+
+std::string LessonParseResult::describe() const {
+  std::string text;
+  for (const SceneError& e : errors) {
+    text += (text.empty() ? "" : "\n") + e.describe();
+  }
+  return text;
+}
+
+bool looksLikeLesson(std::string_view text) {
+  const json root = json::parse(text.begin(), text.end(), nullptr, false);
+  return root.is_object() && root.contains("steps") && root["steps"].is_array();
+}
+
+LessonParseResult parseLesson(std::string_view text, std::string_view source, const fs::path& folder) {
+  LessonParseResult result;
+  json root;
+  try {
+    root = json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    const auto [line, column] = lineAndColumn(text, e.byte > 0 ? e.byte - 1 : 0);
+    result.errors.push_back(
+        SceneError{std::string(source), "",
+                   "not valid JSON at line " + std::to_string(line) + ", column " + std::to_string(column)});
+    return result;
+  }
+  LessonReader reader{std::string(source), folder};
+  result.lesson = reader.read(root);
+  result.errors = reader.takeErrors();
+  return result;
+}
+
+LessonParseResult loadLessonFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    LessonParseResult result;
+    result.errors.push_back(SceneError{path.string(), "", "cannot read the file"});
+    return result;
+  }
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parseLesson(text, path.string(), path.parent_path());
+}
+
+std::string lessonToJson(const Lesson& lesson) {
+  json root = json::object();
+  root["version"] = 1;
+  root["title"] = lesson.title;
+  json steps = json::array();
+  for (const LessonStep& s : lesson.steps) {
+    json step = json::object();
+    step["title"] = s.title;
+    if (!s.notes.empty()) {
+      step["notes"] = s.notes;
+    }
+    // An inline scene is written with its overrides applied; they are
+    // written too (applied again they change nothing), so the step reads
+    // back as it was.
+    step["scene"] = s.sceneRef.empty() ? json::parse(sceneToJson(s.scene)) : json(s.sceneRef);
+    if (!s.set.empty()) {
+      json set = json::array();
+      for (const SceneOverride& o : s.set) {
+        set.push_back(o.keyPath + "=" + o.value);
+      }
+      step["set"] = set;
+    }
+    if (json tools = toolsToJson(s.tools); !tools.empty()) {
+      step["tools"] = tools;
+    }
+    steps.push_back(step);
+  }
+  root["steps"] = steps;
+  return root.dump(2) + "\n";
+}
+
+std::string stepSlug(std::size_t index, std::size_t count, std::string_view title) {
+  const std::size_t digits = std::max<std::size_t>(2, std::to_string(std::max<std::size_t>(count, 1)).size());
+  std::string number = std::to_string(index + 1);
+  number.insert(0, digits > number.size() ? digits - number.size() : 0, '0');
+  std::string words;
+  bool gap = false;
+  for (const char c : title) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x80 && std::isalnum(u)) {
+      if (gap && !words.empty()) {
+        words += '-';
+      }
+      words += static_cast<char>(std::tolower(u));
+      gap = false;
+    } else {
+      gap = true;  // spaces, punctuation and non-ASCII letters (α) part words
+    }
+  }
+  if (words.size() > 60) {
+    words.resize(60);
+    while (!words.empty() && words.back() == '-') {
+      words.pop_back();
+    }
+  }
+  return number + "-" + (words.empty() ? "step" : words);
+}
+
+}  // namespace lightlab

@@ -55,6 +55,7 @@ set(LIGHTLAB_UI_SOURCES
   ui/chrome.cpp
   ui/commands.cpp
   ui/imgui_layer.cpp
+  ui/lesson_panel.cpp
   ui/lighting_model.cpp
   ui/material_presets.cpp
   ui/model_file_panel.cpp
@@ -69,6 +70,8 @@ set(LIGHTLAB_UI_SOURCES
 set(LIGHTLAB_VIEWER_SOURCES
   viewer/camera_control.cpp
   viewer/frame_log.cpp
+  viewer/lesson_player.cpp
+  viewer/lesson_tools.cpp
   viewer/light_picking.cpp
   viewer/model_open.cpp
   viewer/scene_document.cpp

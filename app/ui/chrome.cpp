@@ -7,6 +7,7 @@
 #include "ui/ui_ranges.hpp"
 #include "ui/widgets.hpp"
 
+#include "lightlab/builtin_lessons.hpp"
 #include "lightlab/builtin_scenes.hpp"
 
 #include <imgui.h>
@@ -56,6 +57,9 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
   if (ImGui::BeginMenu("File")) {
     commandItem(actions, Command::OpenScene);
     commandItem(actions, Command::SaveScene, false, true, ui.platform.browser ? "Save scene (download)" : nullptr);
+    if (ui.lesson.open) {
+      commandItem(actions, Command::SaveLesson, false, true, ui.platform.browser ? "Save lesson (download)" : nullptr);
+    }
     if (ui.platform.sceneLinks) {
       commandItem(actions, Command::CopyLink);
       widgets::tooltip(commandInfo(Command::CopyLink).help);
@@ -91,6 +95,17 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
       if (variant) {
         ImGui::Unindent();
       }
+    }
+    ImGui::Separator();
+    ImGui::TextDisabled("Lessons");
+    for (const BuiltinLesson& b : builtinLessons()) {
+      const std::string title(b.title);
+      if (ImGui::MenuItem(title.c_str())) {
+        actions.builtinScene = std::string(b.id);
+      }
+      widgets::tooltip(
+          "Step through it with Page Down / Page Up (a presenter clicker), \u2192 / \u2190 or Space / "
+          "Backspace");
     }
     ImGui::EndMenu();
   }
@@ -261,7 +276,7 @@ void helpWindow(UiState& ui) {
       for (const CommandInfo& c : commandTable()) {
         const std::string keys = shortcutText(c);
         if (!keys.empty() && !(ui.platform.browser && c.desktopOnly)) {
-          row(keys.c_str(), c.help);
+          row(keys.c_str(), c.lessonOnly ? (std::string(c.help) + " (in a lesson)").c_str() : c.help);
         }
       }
       for (const PointerHelp& p : kPointerHelp) {

@@ -12,37 +12,58 @@ constexpr CommandKey kNone{};
 // clang-format off
 constexpr CommandInfo kCommands[] = {
     {Command::TogglePanels, "Panels", "Hide / show the panels (for the projector)",
-     {{Key::Tab}, kNone}, false, false, false},
+     {{Key::Tab}, kNone}, false, false, false, false},
     {Command::FullScreen, "Full screen", "Full screen on / off",
-     {{Key::F11}, kNone}, true, false, false},
+     {{Key::F11}, kNone}, true, false, false, false},
     {Command::Escape, "Close", "Close Help, or leave full screen",
-     {{Key::Escape}, kNone}, true, true, false},
+     {{Key::Escape}, kNone}, true, true, false, false},
     {Command::Screenshot, "Screenshot", "Screenshot (settings in the Screenshot panel)",
-     {{Key::F12}, {Key::S, true}}, true, false, false},
+     {{Key::F12}, {Key::S, true}}, true, false, false, false},
     {Command::OpenScene, "Open scene or model...",
      "Open a scene (.json, or a PNG that LightLab saved) or a glTF model (.gltf, .glb)",
-     {{Key::O, true}, {Key::O, true, true}}, true, true, false},
+     {{Key::O, true}, {Key::O, true, true}}, true, true, false, false},
     {Command::SaveScene, "Save scene as...", "Save the scene as JSON",
-     {{Key::S, true, true}, kNone}, true, true, false},
+     {{Key::S, true, true}, kNone}, true, true, false, false},
     {Command::CopyLink, "Copy link to this scene",
      "A web address that opens exactly this scene: for a course page, a mail or a chat",
-     {kNone, kNone}, true, true, false},
+     {kNone, kNone}, true, true, false, false},
     {Command::Undo, "Undo", "Undo the last change made with the panels (a whole slider drag is one step)",
-     {{Key::Z, true}, kNone}, false, true, false},
+     {{Key::Z, true}, kNone}, false, true, false, false},
     {Command::Redo, "Redo", "Redo",
-     {{Key::Y, true}, {Key::Z, true, true}}, false, true, false},
+     {{Key::Y, true}, {Key::Z, true, true}}, false, true, false, false},
     {Command::Presentation, "Presentation mode", "Presentation mode: larger UI (View menu: ×1.5 / ×2, high contrast)",
-     {{Key::F9}, kNone}, true, false, false},
+     {{Key::F9}, kNone}, true, false, false, false},
     {Command::FrameCamera, "Frame object", "Frame the object",
-     {{Key::F}, kNone}, false, true, false},
+     {{Key::F}, kNone}, false, true, false, false},
     {Command::ResetCamera, "Reset camera", "Reset the camera to the scene's",
-     {{Key::R}, {Key::Home}}, false, true, false},
+     {{Key::R}, {Key::Home}}, false, true, false, false},
     {Command::ReloadShaders, "Reload shaders", "Reload shaders (errors are shown; the last good ones stay)",
-     {{Key::F5}, kNone}, true, true, true},
+     {{Key::F5}, kNone}, true, true, true, false},
     {Command::Help, "Shortcuts", "This help",
-     {{Key::F1}, kNone}, true, true, false},
+     {{Key::F1}, kNone}, true, true, false, false},
     {Command::Quit, "Quit", "Quit (the scene and layout are kept for next time)",
-     {{Key::Q, true}, kNone}, true, true, true},
+     {{Key::Q, true}, kNone}, true, true, true, false},
+    {Command::NextStep, "Next step", "Next step of the lesson",
+     {{Key::PageDown}, {Key::Right}, {Key::Space}}, false, true, false, true},
+    {Command::PreviousStep, "Previous step", "Previous step (returns to it as written)",
+     {{Key::PageUp}, {Key::Left}, {Key::Backspace}}, false, true, false, true},
+    {Command::FirstStep, "First step", "First step of the lesson",
+     {{Key::Home}, kNone}, false, false, false, true},
+    {Command::LastStep, "Last step", "Last step of the lesson",
+     {{Key::End}, kNone}, false, false, false, true},
+    {Command::ToggleNotes, "Lecturer's notes", "Show / hide the lecturer's notes",
+     {{Key::N}, kNone}, false, false, false, true},
+    {Command::AddStep, "Add the current state as a step", "",
+     {kNone, kNone}, true, false, false, true},
+    {Command::UpdateStep, "Update this step to the current state", "",
+     {kNone, kNone}, true, false, false, true},
+    {Command::MoveStepUp, "Move step up", "", {kNone, kNone}, true, false, false, true},
+    {Command::MoveStepDown, "Move step down", "", {kNone, kNone}, true, false, false, true},
+    {Command::DeleteStep, "Delete step", "", {kNone, kNone}, true, false, false, true},
+    {Command::SaveLesson, "Save lesson as...", "Save the lesson as JSON",
+     {kNone, kNone}, true, false, false, true},
+    {Command::CloseLesson, "Close lesson", "Close the lesson (the scene on screen stays)",
+     {kNone, kNone}, true, false, false, true},
 };
 // clang-format on
 
@@ -78,16 +99,25 @@ std::string shortcutText(const CommandInfo& info) {
   return text;
 }
 
-std::optional<Command> commandForKey(const KeyEvent& event, bool typing) {
-  for (const CommandInfo& c : kCommands) {
-    for (const CommandKey& k : c.keys) {
-      if (k.key == Key::Unknown || k.key != event.key || k.ctrl != event.mods.ctrl || k.shift != event.mods.shift) {
+std::optional<Command> commandForKey(const KeyEvent& event, bool typing, bool inLesson) {
+  // A lesson's keys first while one is open; never when none is.
+  for (const bool lessonPass : {true, false}) {
+    if (lessonPass && !inLesson) {
+      continue;
+    }
+    for (const CommandInfo& c : kCommands) {
+      if (c.lessonOnly != lessonPass) {
         continue;
       }
-      if ((typing && !c.whileTyping) || (event.repeat && !c.repeats)) {
-        return std::nullopt;
+      for (const CommandKey& k : c.keys) {
+        if (k.key == Key::Unknown || k.key != event.key || k.ctrl != event.mods.ctrl || k.shift != event.mods.shift) {
+          continue;
+        }
+        if ((typing && !c.whileTyping) || (event.repeat && !c.repeats)) {
+          return std::nullopt;
+        }
+        return c.id;
       }
-      return c.id;
     }
   }
   return std::nullopt;

@@ -29,6 +29,20 @@ enum class Command {
   FrameCamera,
   ResetCamera,
   Help,
+  // A lesson's (ui/lesson_panel.hpp): their keys act only while one is open,
+  // and then before the others (Home is Reset camera otherwise).
+  NextStep,
+  PreviousStep,
+  FirstStep,
+  LastStep,
+  ToggleNotes,
+  AddStep,
+  UpdateStep,
+  MoveStepUp,
+  MoveStepDown,
+  DeleteStep,
+  SaveLesson,
+  CloseLesson,
 };
 
 /// A key with exactly these modifiers (Ctrl+S is not Ctrl+Shift+S).
@@ -42,10 +56,11 @@ struct CommandInfo {
   Command id;
   const char* menuLabel;  ///< the menu item's text
   const char* help;       ///< Help ▸ Shortcuts' "Does" column
-  CommandKey keys[2];     ///< Key::Unknown: unused
+  CommandKey keys[3];     ///< Key::Unknown: unused
   bool whileTyping;       ///< also while a text field has the keyboard
   bool repeats;           ///< a held key repeats it
   bool desktopOnly;       ///< no sense in a web page (Quit, shader files)
+  bool lessonOnly;        ///< only while a lesson is open
 };
 
 std::span<const CommandInfo> commandTable();
@@ -55,7 +70,9 @@ const CommandInfo& commandInfo(Command command);
 std::string shortcutText(const CommandInfo& info);
 
 /// The command a key press asks for, if any. `typing`: a text field has
-/// the keyboard, so plain letters and Tab belong to it.
-std::optional<Command> commandForKey(const KeyEvent& event, bool typing);
+/// the keyboard, so plain letters and Tab belong to it. `inLesson`: a
+/// lesson is open, so its keys step through it (a presenter clicker sends
+/// Page Down / Page Up, some → / ←; a keyboard also Space / Backspace).
+std::optional<Command> commandForKey(const KeyEvent& event, bool typing, bool inLesson = false);
 
 }  // namespace lightlab

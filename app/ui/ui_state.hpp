@@ -1,6 +1,7 @@
 #pragma once
 
 #include "ui/commands.hpp"
+#include "ui/lesson_ui.hpp"
 #include "ui/presentation.hpp"
 
 #include "ui/teach_state.hpp"
@@ -59,6 +60,7 @@ struct UiState {
   /// Set while a point of the 3D view is dragging a light, for the panel to highlight it.
   std::optional<int> activeLight;
   TeachState teach;  ///< the Teach menu's windows and switches
+  LessonUi lesson;   ///< the open lesson's bar and notes
   PresentationSettings presentation;
   ModelFileUi model;
   bool canUndo = false;  ///< for the Edit menu
@@ -77,6 +79,8 @@ struct UiActions {
   bool presentationChanged = false;         ///< UiState::presentation was edited
   bool modelNormalsChanged = false;         ///< UiState::model's normal choice was edited (applied on release)
   std::optional<std::string> builtinScene;  ///< id to load
+  std::optional<std::size_t> goToStep;      ///< a step chosen in the lesson's list
+  bool lessonTextEdited = false;            ///< LessonUi's step title or notes were typed in
 
   void ask(Command c) { commands.push_back(c); }
 };

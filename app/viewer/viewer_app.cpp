@@ -13,10 +13,13 @@
 #include "render/scene_renderer.hpp"
 #include "scene_input.hpp"
 #include "ui/imgui_layer.hpp"
+#include "ui/lesson_panel.hpp"
 #include "ui/notices.hpp"
 #include "ui/panels.hpp"
 #include "ui/ui_state.hpp"
 #include "viewer/frame_log.hpp"
+#include "viewer/lesson_player.hpp"
+#include "viewer/lesson_tools.hpp"
 #include "viewer/model_open.hpp"
 #include "viewer/scene_document.hpp"
 #include "viewer/scene_view.hpp"
@@ -30,6 +33,7 @@
 #include "viewer/viewer_settings.hpp"
 #include "window/window.hpp"
 
+#include "lightlab/builtin_lessons.hpp"
 #include "lightlab/scene_json.hpp"
 #include "lightlab/scene_link.hpp"
 
@@ -69,6 +73,8 @@ struct ViewerApp::State {
   Notices notices;
   bool showLightMarkers = true;
   TeachTools teach;  // the Teach menu's tools (probe, comparisons, lessons)
+  LessonPlayer lesson;
+  bool savingLesson = false;  // the Save dialog open is the lesson's, not the scene's
 
   std::vector<KeyEvent> keys;
   std::vector<std::string> drops;
@@ -94,7 +100,12 @@ struct ViewerApp::State {
 
   // --- scenes -----------------------------------------------------------
 
-  void setScene(const Scene& s, const fs::path& base, std::string name) {
+  // A scene opened (not a lesson's step) ends the lesson, unless it is a
+  // model put into the step's scene.
+  void setScene(const Scene& s, const fs::path& base, std::string name, bool keepLesson = false) {
+    if (!keepLesson) {
+      lesson.close();
+    }
     doc.replace(s, base, now());
     resetSceneUiState(ui);
     ui.sceneName = std::move(name);
@@ -107,6 +118,9 @@ struct ViewerApp::State {
   bool openScene(const std::string& input) {
     if (isModelFile(input)) {
       return openModel(input);
+    }
+    if (auto read = LessonPlayer::read(input)) {
+      return openLesson(input, std::move(*read));
     }
     std::string error;
     const auto opened = SceneDocument::read(input, &error);
@@ -135,7 +149,7 @@ struct ViewerApp::State {
       notices.error("Could not open " + input + "; the scene stays as it was:\n" + r.error + said, now());
       return false;
     }
-    setScene(*r.scene, doc.base(), fs::path(input).filename().string());
+    setScene(*r.scene, doc.base(), fs::path(input).filename().string(), true);
     std::error_code ec;
     settings.lastFile = fs::absolute(fs::path(input), ec).string();
     notices.info("Opened the model " + input + said, now());
@@ -143,6 +157,10 @@ struct ViewerApp::State {
   }
 
   void openBuiltin(const std::string& id) {
+    if (findBuiltinLesson(id)) {
+      openScene("builtin:" + id);
+      return;
+    }
     if (auto b = SceneDocument::builtin(id)) {
       setScene(b->scene, b->base, b->name);
     }
@@ -160,13 +178,138 @@ struct ViewerApp::State {
     notices.info("Scene saved: " + platform.exports->deliver(path), now());
   }
 
+  // --- lessons ----------------------------------------------------------
+
+  bool openLesson(const std::string& input, LessonParseResult read) {
+    if (!read.ok()) {
+      notices.error("Could not open the lesson " + input + ":\n" + read.describe(), now());
+      return false;
+    }
+    const bool builtin = input.starts_with("builtin:");
+    lesson.open(std::move(*read.lesson), builtin ? fs::path() : fs::path(input));
+    if (!builtin) {
+      std::error_code ec;
+      settings.lastFile = fs::absolute(fs::path(input), ec).string();
+    }
+    ui.lesson.showNotes = !ui.presentation.on;
+    ui.lesson.editing = false;
+    showStep(0);
+    notices.info("Opened the lesson " + input + ": " + std::to_string(lesson.lesson().steps.size()) +
+                     " steps (Page Down, → or Space: next; Page Up, ← or Backspace: back)",
+                 now());
+    return true;
+  }
+
+  // The step as the lesson has it: its scene and its Teach tools. What the
+  // lecturer changed during the previous visit is gone.
+  void showStep(std::size_t index) {
+    lesson.setCurrent(index);
+    const LessonStep& step = lesson.step();
+    doc.replace(step.scene, lesson.folder(), now());
+    resetSceneUiState(ui);
+    applyLessonTools(step.tools, ui.teach);
+    showLessonName();
+    framesToDraw = std::max(framesToDraw, kFramesAfterInput);
+  }
+
+  void showLessonName() {
+    const std::string title = lesson.lesson().title.empty() ? "Lesson" : lesson.lesson().title;
+    ui.sceneName =
+        title + " (" + std::to_string(lesson.current() + 1) + "/" + std::to_string(lesson.lesson().steps.size()) + ")";
+    window->setTitle("LightLab - " + ui.sceneName);
+  }
+
+  // What is on screen now, as a step (inline: it may come from anywhere).
+  LessonStep currentAsStep() const {
+    LessonStep s;
+    s.title = "New step";
+    s.scene = doc.scene;
+    s.tools = lessonToolsOf(ui.teach);
+    return s;
+  }
+
+  void runLessonCommand(Command c) {
+    if (!lesson.active()) {
+      return;
+    }
+    if (auto to = lesson.stepFor(c)) {
+      showStep(*to);
+      return;
+    }
+    switch (c) {
+      case Command::ToggleNotes: ui.lesson.showNotes = !ui.lesson.showNotes; break;
+      case Command::AddStep:
+        lesson.insertAfterCurrent(currentAsStep());
+        ui.lesson.editing = true;  // a new step wants its title
+        ui.lesson.showNotes = true;
+        showLessonName();
+        break;
+      case Command::UpdateStep: lesson.updateCurrent(currentAsStep()); break;
+      case Command::MoveStepUp:
+        lesson.moveCurrent(-1);
+        showLessonName();
+        break;
+      case Command::MoveStepDown:
+        lesson.moveCurrent(+1);
+        showLessonName();
+        break;
+      case Command::DeleteStep:
+        lesson.deleteCurrent();
+        showStep(lesson.current());
+        break;
+      case Command::SaveLesson: {
+        savingLesson = true;
+        fs::path start = lesson.file().empty() ? fs::path("lesson.json") : lesson.file();
+        platform.files->beginSave(start, {".json"});
+        break;
+      }
+      case Command::CloseLesson:
+        lesson.close();
+        ui.sceneName = "scene";
+        window->setTitle("LightLab - " + ui.sceneName);
+        break;
+      default: break;
+    }
+  }
+
+  void saveLesson(const fs::path& path) {
+    if (auto problem = lesson.saveAs(path)) {
+      notices.error("Lesson not saved: " + *problem, now());
+      return;
+    }
+    std::error_code ec;
+    settings.lastFile = fs::absolute(path, ec).string();
+    notices.info("Lesson saved: " + platform.exports->deliver(path), now());
+  }
+
+  // What the lesson's bar and notes show this frame.
+  void fillLessonUi() {
+    LessonUi& l = ui.lesson;
+    l.open = lesson.active();
+    if (!l.open) {
+      l.editing = false;
+      return;
+    }
+    const Lesson& les = lesson.lesson();
+    l.title = les.title;
+    l.stepTitles.clear();
+    for (const LessonStep& s : les.steps) {
+      l.stepTitles.push_back(s.title);
+    }
+    l.current = lesson.current();
+    l.stepTitle = lesson.step().title;
+    l.notes = lesson.step().notes;
+    l.edited = lesson.edited();
+    l.stepChanged = doc.scene != lesson.step().scene || lessonToolsOf(ui.teach) != lesson.step().tools;
+  }
+
   // --- input ------------------------------------------------------------
 
   void onKey(const KeyEvent& e) {
     if (platform.files->choosing()) {
       return;  // the dialog has the keyboard
     }
-    if (auto c = commandForKey(e, imgui.wantsTextInput())) {
+    if (auto c = commandForKey(e, imgui.wantsTextInput(), lesson.active())) {
       run(*c);
     }
   }
@@ -202,15 +345,18 @@ struct ViewerApp::State {
         break;
       case Command::Presentation:
         ui.presentation.on = !ui.presentation.on;
+        ui.lesson.showNotes = !ui.presentation.on;  // the room shows the view; N shows the notes again
         applyPresentation();
         break;
       case Command::FrameCamera: frameCamera(); break;
       case Command::ResetCamera: resetCamera(); break;
       case Command::Help: ui.helpOpen = !ui.helpOpen; break;
+      default: runLessonCommand(c); break;
     }
   }
 
   void openDialog(FileChooser::Purpose purpose) {
+    savingLesson = false;
     fs::path start = settings.lastFile.empty() ? fs::path() : fs::path(settings.lastFile);
     if (purpose == FileChooser::Purpose::Open) {
       // .bin and images: a .gltf's buffers, chosen together with it in a browser.
@@ -422,6 +568,7 @@ struct ViewerApp::State {
     const EditSnapshot editBefore = snapshot();
     const int generation = doc.generation();
     showSelectedModel(doc.scene, doc.base(), ui.selectedObject, meshes, ui.model);
+    fillLessonUi();
     ui.canUndo = doc.history().canUndo();
     ui.canRedo = doc.history().canRedo();
     UiActions actions;
@@ -437,12 +584,20 @@ struct ViewerApp::State {
     if (auto chosen = platform.files->poll()) {
       if (chosen->purpose == FileChooser::Purpose::Open) {
         openScene(chosen->path.string());
+      } else if (savingLesson) {
+        saveLesson(chosen->path);
       } else {
         saveScene(chosen->path);
       }
     }
-    view = ViewRect{left, top, std::max(1.0f, static_cast<float>(windowSize.width) - left),
-                    std::max(1.0f, static_cast<float>(windowSize.height) - top)};
+    const float width = std::max(1.0f, static_cast<float>(windowSize.width) - left);
+    float bottom = 0.0f;
+    if (ui.lesson.open && !options.embed) {
+      // The lesson's bar and notes take their room from the view.
+      top += lessonBar(ui, actions, ViewRect{left, top, width, static_cast<float>(windowSize.height) - top});
+      bottom = lessonNotes(ui, actions, ViewRect{left, top, width, static_cast<float>(windowSize.height) - top});
+    }
+    view = ViewRect{left, top, width, std::max(1.0f, static_cast<float>(windowSize.height) - top - bottom)};
     const Camera cameraAfterPanels = doc.scene.camera;
     changed |= navigation.handleMouse(doc.scene, ui, view, showLightMarkers, imgui.wantsMouse(),
                                       [this] { return drawnCamera(); });
@@ -451,6 +606,12 @@ struct ViewerApp::State {
 
     if (actions.builtinScene) {
       openBuiltin(*actions.builtinScene);
+    }
+    if (actions.lessonTextEdited) {
+      lesson.setCurrentText(ui.lesson.stepTitle, ui.lesson.notes);
+    }
+    if (actions.goToStep && lesson.active()) {
+      showStep(*actions.goToStep);
     }
     // Undo and redo come after this frame's edits are recorded.
     const auto isUndo = [](Command c) { return c == Command::Undo || c == Command::Redo; };

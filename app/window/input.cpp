@@ -9,21 +9,18 @@ namespace lightlab {
 
 namespace {
 
-constexpr std::array<std::pair<Key, const char*>, 15> kKeyNames{{
-    {Key::Tab, "Tab"},
-    {Key::Escape, "Esc"},
-    {Key::Home, "Home"},
-    {Key::F1, "F1"},
-    {Key::F5, "F5"},
-    {Key::F9, "F9"},
-    {Key::F11, "F11"},
-    {Key::F12, "F12"},
-    {Key::F, "F"},
-    {Key::O, "O"},
-    {Key::Q, "Q"},
-    {Key::R, "R"},
-    {Key::S, "S"},
-    {Key::Y, "Y"},
+constexpr std::array<std::pair<Key, const char*>, 23> kKeyNames{{
+    {Key::Tab, "Tab"},       {Key::Escape, "Esc"},
+    {Key::Home, "Home"},     {Key::End, "End"},
+    {Key::PageUp, "PageUp"}, {Key::PageDown, "PageDown"},
+    {Key::Left, "Left"},     {Key::Right, "Right"},
+    {Key::Space, "Space"},   {Key::Backspace, "Backspace"},
+    {Key::F1, "F1"},         {Key::F5, "F5"},
+    {Key::F9, "F9"},         {Key::F11, "F11"},
+    {Key::F12, "F12"},       {Key::F, "F"},
+    {Key::N, "N"},           {Key::O, "O"},
+    {Key::Q, "Q"},           {Key::R, "R"},
+    {Key::S, "S"},           {Key::Y, "Y"},
     {Key::Z, "Z"},
 }};
 

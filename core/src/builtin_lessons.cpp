@@ -36,13 +36,13 @@ constexpr std::string_view kLightingLesson = R"json({
     {
       "title": "A point light: l changes across the surface",
       "scene": "builtin:slides-point-lighted-cube",
-      "tools": {"open": ["probe"], "probe": {"object": 0, "point": [0.5, 1, 0.5]}},
+      "tools": {"open": ["probe"], "probe": {"object": 0, "point": [-1, 0.3, 0.3]}},
       "notes": "For a point light, l = normalize(light position − surface point): a different direction at every point.\nClick elsewhere on the cube to move the probe and watch l turn."
     },
     {
       "title": "A directional light: one l for every point",
       "scene": "builtin:slides-translated-rotated-cube",
-      "tools": {"open": ["probe"], "probe": {"object": 0, "point": [0.5, 1, 0.5]}},
+      "tools": {"open": ["probe"], "probe": {"object": 0, "point": [0.3, 0.3, 1]}},
       "notes": "A directional light (towards (0, 3, 4)) has the same l everywhere: a flat face is lit evenly."
     },
     {
@@ -67,7 +67,7 @@ constexpr std::string_view kLightingLesson = R"json({
         "lights[0].attenuation=[1,0.35,0.44]",
         "camera.eye=[0,6,8]"
       ],
-      "notes": "A point light 1 above a plane with a = 1, b = 0.35, c = 0.44: the light falls off with the distance d.\nTry a = 1, b = c = 0 (no attenuation) in the Lights panel, then Teach ▸ Comparisons ▸ Attenuation to see the factor alone."
+      "notes": "A point light 1 above a plane with a = 1, b = 0.35, c = 0.44: the light falls off with the distance d.\nTry a = 1, b = c = 0 (no attenuation) in the Lights panel, then Teach > Comparisons > Attenuation to see the factor alone."
     },
     {
       "title": "The halfway vector h = (l + v)/|l + v|",
@@ -86,7 +86,7 @@ constexpr std::string_view kLightingLesson = R"json({
       "title": "The matched exponent e'(α)",
       "scene": "builtin:default",
       "tools": {"split": "models", "matched": true},
-      "notes": "Blinn-Phong with the exponent that matches Phong's highlight size: e' ≈ 4α (128.7 for α = 32).\nThe difference view (Teach ▸ Comparisons) shows where the two still differ."
+      "notes": "Blinn-Phong with the exponent that matches Phong's highlight size: e' ≈ 4α (128.7 for α = 32).\nThe difference view (Teach > Comparisons) shows where the two still differ."
     }
   ]
 })json";

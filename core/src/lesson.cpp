@@ -29,9 +29,9 @@ struct Named {
 };
 constexpr Named<LessonSplit> kSplits[] = {
     {"off", LessonSplit::Off}, {"models", LessonSplit::Models}, {"shading", LessonSplit::Shading}};
-constexpr Named<LessonNormalMatrix> kNormalMatrices[] = {{"inverse-transpose", LessonNormalMatrix::InverseTranspose},
-                                                         {"model", LessonNormalMatrix::Model},
-                                                         {"model-w1", LessonNormalMatrix::ModelW1}};
+constexpr Named<NormalTransformMode> kNormalMatrices[] = {{"inverse-transpose", NormalTransformMode::InverseTranspose},
+                                                          {"model", NormalTransformMode::ModelMatrix},
+                                                          {"model-w1", NormalTransformMode::ModelMatrixW1}};
 constexpr Named<LessonTerms> kTerms[] = {{"all", LessonTerms::All},
                                          {"ambient", LessonTerms::Ambient},
                                          {"diffuse", LessonTerms::Diffuse},

@@ -121,7 +121,7 @@ TEST(Lesson, ToolsReadAsWritten) {
   EXPECT_FLOAT_EQ(t.divider, 0.3f);
   ASSERT_TRUE(t.probePoint);
   EXPECT_EQ(t.probePoint->point, glm::vec3(0.1f, 0.2f, 0.9f));
-  EXPECT_EQ(t.normalMatrix, LessonNormalMatrix::Model);
+  EXPECT_EQ(t.normalMatrix, NormalTransformMode::ModelMatrix);
   EXPECT_TRUE(t.vertexNormals && t.faceNormals);
   EXPECT_EQ(t.terms, LessonTerms::Attenuation);
 }
@@ -167,8 +167,8 @@ TEST(BuiltinLesson, FollowsTheLectureWithItsNumbers) {
   EXPECT_EQ(steps[0].scene, findBuiltinScene("slides-point-lighted-cube").value());
   // The normal matrix: M against (M⁻¹)ᵀ on the same non-uniformly scaled cube.
   EXPECT_EQ(steps[1].scene, steps[2].scene);
-  EXPECT_EQ(steps[1].tools.normalMatrix, LessonNormalMatrix::Model);
-  EXPECT_EQ(steps[2].tools.normalMatrix, LessonNormalMatrix::InverseTranspose);
+  EXPECT_EQ(steps[1].tools.normalMatrix, NormalTransformMode::ModelMatrix);
+  EXPECT_EQ(steps[2].tools.normalMatrix, NormalTransformMode::InverseTranspose);
   EXPECT_EQ(steps[1].scene.objects[0].transforms.size(), 3u);
   // Point against directional light.
   EXPECT_EQ(steps[3].scene.lights[0].type, LightType::Point);

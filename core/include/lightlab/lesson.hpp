@@ -8,6 +8,7 @@
 
 #include "lightlab/scene.hpp"
 #include "lightlab/scene_json.hpp"
+#include "lightlab/transform.hpp"
 
 #include <glm/vec3.hpp>
 
@@ -22,8 +23,6 @@ namespace lightlab {
 
 /// The comparisons a step shows (the viewer's Teach ▸ Comparisons).
 enum class LessonSplit { Off, Models, Shading };
-/// Which matrix transforms the normals (the normal-matrix lesson).
-enum class LessonNormalMatrix { InverseTranspose, Model, ModelW1 };
 /// Which part of the equation the image shows (term isolation).
 enum class LessonTerms { All, Ambient, Diffuse, Specular, Attenuation };
 
@@ -52,7 +51,7 @@ struct LessonTools {
   std::optional<ProbePoint> probePoint;
   int probeLight = 0;  ///< whose l, r and h the probe draws
 
-  LessonNormalMatrix normalMatrix = LessonNormalMatrix::InverseTranspose;
+  NormalTransformMode normalMatrix = NormalTransformMode::InverseTranspose;
   bool vertexNormals = false;
   bool faceNormals = false;
 

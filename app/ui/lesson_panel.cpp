@@ -1,0 +1,163 @@
+#include "ui/lesson_panel.hpp"
+
+#include "ui/commands.hpp"
+#include "ui/widgets.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <string>
+
+namespace lightlab {
+
+namespace {
+
+constexpr ImGuiWindowFlags kFixedStrip = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize |
+                                         ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
+                                         ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollbar;
+
+std::string stepsMenuLabel(const LessonUi& lesson) {
+  return std::to_string(lesson.current + 1) + " / " + std::to_string(lesson.stepTitles.size());
+}
+
+// A menu item for a lesson command, its keys from the command table.
+void commandItem(UiActions& actions, Command c, bool enabled = true) {
+  const CommandInfo& info = commandInfo(c);
+  const std::string keys = shortcutText(info);
+  if (ImGui::MenuItem(info.menuLabel, keys.empty() ? nullptr : keys.c_str(), false, enabled)) {
+    actions.ask(c);
+  }
+}
+
+void stepsPopup(UiState& ui, UiActions& actions) {
+  LessonUi& lesson = ui.lesson;
+  if (!ImGui::BeginPopup("lesson-steps")) {
+    return;
+  }
+  ImGui::TextDisabled("%s", lesson.title.empty() ? "Lesson" : lesson.title.c_str());
+  for (std::size_t i = 0; i < lesson.stepTitles.size(); ++i) {
+    const std::string label = std::to_string(i + 1) + "  " + lesson.stepTitles[i] + "##step" + std::to_string(i);
+    if (ImGui::Selectable(label.c_str(), i == lesson.current)) {
+      actions.goToStep = i;
+    }
+  }
+  ImGui::Separator();
+  commandItem(actions, Command::AddStep);
+  widgets::tooltip("A new step after this one: the scene and the Teach tools as they are now");
+  commandItem(actions, Command::UpdateStep, lesson.stepChanged);
+  widgets::tooltip("This step becomes what is on screen now (its title and notes stay)");
+  commandItem(actions, Command::MoveStepUp, lesson.current > 0);
+  commandItem(actions, Command::MoveStepDown, lesson.current + 1 < lesson.stepTitles.size());
+  commandItem(actions, Command::DeleteStep, lesson.stepTitles.size() > 1);
+  if (ImGui::MenuItem("Edit title and notes", nullptr, lesson.editing)) {
+    lesson.editing = !lesson.editing;
+    lesson.showNotes = lesson.showNotes || lesson.editing;
+  }
+  ImGui::Separator();
+  commandItem(actions, Command::SaveLesson);
+  commandItem(actions, Command::CloseLesson);
+  ImGui::EndPopup();
+}
+
+}  // namespace
+
+float lessonBar(UiState& ui, UiActions& actions, const ViewRect& area) {
+  LessonUi& lesson = ui.lesson;
+  if (!lesson.open) {
+    return 0.0f;
+  }
+  ImGui::SetNextWindowPos(ImVec2(area.x, area.y));
+  ImGui::SetNextWindowSize(ImVec2(area.width, 0.0f));  // 0: fit the height to the content
+  float height = 0.0f;
+  if (ImGui::Begin("##lesson-bar", nullptr, kFixedStrip | ImGuiWindowFlags_NoFocusOnAppearing)) {
+    if (ImGui::ArrowButton("##previous", ImGuiDir_Left)) {
+      actions.ask(Command::PreviousStep);
+    }
+    widgets::tooltip("Previous step (Page Up, ←, Backspace)");
+    ImGui::SameLine();
+    const std::string number = stepsMenuLabel(lesson);
+    if (ImGui::Button((number + "##steps").c_str())) {
+      ImGui::OpenPopup("lesson-steps");
+    }
+    widgets::tooltip("The steps: jump to one, add, update, move, delete; save the lesson");
+    stepsPopup(ui, actions);
+    ImGui::SameLine();
+    if (ImGui::ArrowButton("##next", ImGuiDir_Right)) {
+      actions.ask(Command::NextStep);
+    }
+    widgets::tooltip("Next step (Page Down, →, Space)");
+    ImGui::SameLine();
+
+    // The right end: the Notes switch, and a way back when the step was changed.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const char* notesLabel = lesson.showNotes ? "Hide notes" : "Notes";
+    const char* revertLabel = "As written";
+    float rightWidth = ImGui::CalcTextSize(notesLabel).x + 2.0f * style.FramePadding.x;
+    if (lesson.stepChanged) {
+      rightWidth += ImGui::CalcTextSize(revertLabel).x + 2.0f * style.FramePadding.x + style.ItemSpacing.x;
+    }
+    const float titleEnd = ImGui::GetWindowContentRegionMax().x - rightWidth - style.ItemSpacing.x;
+
+    // The title, as large as the strip allows: this is the slide's heading.
+    ImGui::AlignTextToFramePadding();
+    const float titleStart = ImGui::GetCursorPosX();
+    ImGui::PushClipRect(ImGui::GetCursorScreenPos(),
+                        ImVec2(ImGui::GetWindowPos().x + std::max(titleStart, titleEnd),
+                               ImGui::GetCursorScreenPos().y + ImGui::GetFrameHeight()),
+                        true);
+    ImGui::TextUnformatted(lesson.stepTitle.c_str());
+    ImGui::PopClipRect();
+    if (ImGui::IsItemHovered() && ImGui::CalcTextSize(lesson.stepTitle.c_str()).x > titleEnd - titleStart) {
+      ImGui::SetTooltip("%s", lesson.stepTitle.c_str());
+    }
+    ImGui::SameLine(std::max(titleStart, titleEnd + style.ItemSpacing.x));
+    if (lesson.stepChanged) {
+      if (ImGui::Button(revertLabel)) {
+        actions.goToStep = lesson.current;
+      }
+      widgets::tooltip("Back to this step as the lesson has it (what you changed is undone)");
+      ImGui::SameLine();
+    }
+    if (ImGui::Button(notesLabel)) {
+      actions.ask(Command::ToggleNotes);
+    }
+    widgets::tooltip("The lecturer's notes for this step (N)");
+    height = ImGui::GetWindowSize().y;
+  }
+  ImGui::End();
+  return height;
+}
+
+float lessonNotes(UiState& ui, UiActions& actions, const ViewRect& area) {
+  LessonUi& lesson = ui.lesson;
+  if (!lesson.open || !lesson.showNotes || (lesson.notes.empty() && !lesson.editing)) {
+    return 0.0f;
+  }
+  const float maxHeight = std::max(ImGui::GetFrameHeightWithSpacing() * 2.0f, area.height / 3.0f);
+  ImGui::SetNextWindowPos(ImVec2(area.x, area.y + area.height), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(area.width, 0.0f), ImVec2(area.width, maxHeight));
+  float height = 0.0f;
+  const ImGuiWindowFlags flags = (kFixedStrip & ~ImGuiWindowFlags_NoScrollbar) | ImGuiWindowFlags_AlwaysAutoResize |
+                                 ImGuiWindowFlags_NoFocusOnAppearing;
+  if (ImGui::Begin("##lesson-notes", nullptr, flags)) {
+    if (lesson.editing) {
+      ImGui::SetNextItemWidth(-1.0f);
+      actions.lessonTextEdited |= ImGui::InputTextWithHint("##step-title", "Step title", &lesson.stepTitle);
+      actions.lessonTextEdited |=
+          ImGui::InputTextMultiline("##step-notes", &lesson.notes, ImVec2(-1.0f, ImGui::GetTextLineHeight() * 5.0f));
+      if (ImGui::Button("Done")) {
+        lesson.editing = false;
+      }
+    } else {
+      ImGui::PushTextWrapPos(0.0f);
+      ImGui::TextUnformatted(lesson.notes.c_str());
+      ImGui::PopTextWrapPos();
+    }
+    height = ImGui::GetWindowSize().y;
+  }
+  ImGui::End();
+  return height;
+}
+
+}  // namespace lightlab

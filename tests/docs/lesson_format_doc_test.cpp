@@ -1,0 +1,90 @@
+// docs/lesson-format.md against the code: its example is a valid lesson,
+// and its table of tools lists exactly the keys the reader takes, each
+// with the default it really has.
+
+#include "lightlab/builtin_lessons.hpp"
+#include "lightlab/lesson.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+namespace lightlab {
+namespace {
+
+std::string readDoc(const char* name) {
+  std::ifstream in(std::string(LIGHTLAB_DOCS_DIR) + "/" + name, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string firstJsonBlock(const std::string& doc) {
+  const std::size_t open = doc.find("```json\n");
+  if (open == std::string::npos) {
+    return {};
+  }
+  const std::size_t start = open + 8;
+  const std::size_t close = doc.find("\n```", start);
+  return close == std::string::npos ? std::string() : doc.substr(start, close - start + 1);
+}
+
+TEST(LessonFormatDoc, ExampleIsAValidLesson) {
+  const std::string doc = readDoc("lesson-format.md");
+  ASSERT_FALSE(doc.empty()) << "cannot read docs/lesson-format.md";
+  const std::string example = firstJsonBlock(doc);
+  ASSERT_TRUE(looksLikeLesson(example));
+  // The scene file the example names, beside it.
+  const auto folder = std::filesystem::temp_directory_path() / "lightlab-lesson-doc";
+  std::filesystem::create_directories(folder);
+  std::ofstream(folder / "my-scene.json") << R"({"objects": [{"mesh": "sphere"}]})";
+  const LessonParseResult r = parseLesson(example, "docs/lesson-format.md", folder);
+  std::filesystem::remove_all(folder);
+  ASSERT_TRUE(r.ok()) << r.describe();
+  EXPECT_EQ(r.lesson->steps.size(), 4u);
+}
+
+// Rows of the "## Tools" table: | `key` | values | default | notes |
+TEST(LessonFormatDoc, ToolsTableIsTheReadersKeysAndDefaults) {
+  const std::string doc = readDoc("lesson-format.md");
+  const std::size_t from = doc.find("## Tools");
+  const std::size_t to = doc.find("\n## ", from + 1);
+  ASSERT_NE(from, std::string::npos);
+  std::istringstream table(doc.substr(from, to - from));
+  const std::regex row(R"(^\| `([a-z_]+)`(?:, `([a-z_]+)`)? \| [^|]*\| ([^|]+) \|)");
+  int keys = 0;
+  for (std::string line; std::getline(table, line);) {
+    std::smatch m;
+    if (!std::regex_search(line, m, row)) {
+      continue;
+    }
+    keys += m[2].matched ? 2 : 1;
+    std::string value = m[3].str();
+    value = value.substr(0, value.find_last_not_of(' ') + 1);
+    if (value == "none") {
+      continue;  // an optional value: absent by default
+    }
+    if (value.front() == '`') {
+      value = value.substr(1, value.size() - 2);
+    }
+    for (int key : {1, 2}) {
+      if (!m[key].matched) {
+        continue;
+      }
+      const std::string lesson = R"({"steps": [{"title": "t", "scene": "builtin:default", "tools": {")" +
+                                 m[key].str() + "\": " + value + "}}]}";
+      const LessonParseResult r = parseLesson(lesson, "table", {});
+      ASSERT_TRUE(r.ok()) << line << "\n" << r.describe();
+      EXPECT_EQ(r.lesson->steps[0].tools, LessonTools{}) << "the documented default is not the default: " << line;
+    }
+  }
+  // Every key the reader takes is in the table (its list in core/src/lesson.cpp: 12).
+  EXPECT_EQ(keys, 12);
+}
+
+}  // namespace
+}  // namespace lightlab

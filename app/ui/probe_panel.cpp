@@ -3,6 +3,8 @@
 #include "ui/teach_panels.hpp"
 #include "ui/widgets.hpp"
 
+#include "labels/number_text.hpp"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -13,8 +15,7 @@ namespace lightlab {
 namespace {
 
 void vec3Text(const char* label, const glm::vec3& v) {
-  ImGui::Text("%s = (%.3f, %.3f, %.3f)", label, static_cast<double>(v.x), static_cast<double>(v.y),
-              static_cast<double>(v.z));
+  ImGui::Text("%s = (%.3f, %.3f, %.3f)", label, displayed(v.x, 3), displayed(v.y, 3), displayed(v.z, 3));
 }
 
 ImVec4 colourOf(unsigned int rgba) {
@@ -44,8 +45,8 @@ void legend() {
 // The whole read-out; `compact` leaves out the vectors (for the tooltip).
 void readout(const Scene& scene, const ProbeReading& r, bool compact) {
   const bool phong = r.model == LightingModel::Phong;
-  ImGui::Text("Object %zu, world point (%.3f, %.3f, %.3f)", r.anchor.object + 1, static_cast<double>(r.position.x),
-              static_cast<double>(r.position.y), static_cast<double>(r.position.z));
+  ImGui::Text("Object %zu, world point (%.3f, %.3f, %.3f)", r.anchor.object + 1, displayed(r.position.x, 3),
+              displayed(r.position.y, 3), displayed(r.position.z, 3));
   if (!compact) {
     vec3Text("n", r.shading.n);
     vec3Text("v", r.shading.v);
@@ -68,16 +69,16 @@ void readout(const Scene& scene, const ProbeReading& r, bool compact) {
       vec3Text("l", c.l);
       vec3Text(phong ? "r" : "h", phong ? c.r : c.h);
     }
-    ImGui::Text("n·l = %.4f (θ = %.1f°)   r·v = %.4f (φ = %.1f°)   n·h = %.4f (ψ = %.1f°)",
-                static_cast<double>(c.nDotL), static_cast<double>(c.angleNLDeg()), static_cast<double>(c.rDotV),
-                static_cast<double>(c.angleRVDeg()), static_cast<double>(c.nDotH), static_cast<double>(c.angleNHDeg()));
+    ImGui::Text("n·l = %.4f (θ = %.1f°)   r·v = %.4f (φ = %.1f°)   n·h = %.4f (ψ = %.1f°)", displayed(c.nDotL, 4),
+                displayed(c.angleNLDeg(), 1), displayed(c.rDotV, 4), displayed(c.angleRVDeg(), 1),
+                displayed(c.nDotH, 4), displayed(c.angleNHDeg(), 1));
     vec3Text("ka·La", t.kaLa);
     vec3Text("kd·Ld·max(n·l,0)", t.kdLdDiffuse);
     char spec[128];
     if (c.nDotL > 0.0f) {
       std::snprintf(spec, sizeof spec, "ks·Ls·max(%s,0)^%s  [%.4f^%.4g = %.4f%s]", phong ? "r·v" : "n·h",
-                    phong ? "α" : "e", static_cast<double>(c.specularBase), static_cast<double>(r.shininess),
-                    static_cast<double>(c.specularPower), r.specularScale != 1.0f ? ", × energy factor" : "");
+                    phong ? "α" : "e", displayed(c.specularBase, 4), static_cast<double>(r.shininess),
+                    displayed(c.specularPower, 4), r.specularScale != 1.0f ? ", × energy factor" : "");
     } else {
       std::snprintf(spec, sizeof spec, "ks·Ls·spec  [n·l ≤ 0: no highlight]");
     }
@@ -93,16 +94,16 @@ void readout(const Scene& scene, const ProbeReading& r, bool compact) {
   if (r.perVertex) {
     ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1.0f), "Per-vertex shading: the pixel is not Σ at this point but");
     ImGui::Text("b0·c0 + b1·c1 + b2·c2, b = (%.3f, %.3f, %.3f), the equation at the triangle's corners:",
-                static_cast<double>(r.anchor.barycentric.x), static_cast<double>(r.anchor.barycentric.y),
-                static_cast<double>(r.anchor.barycentric.z));
+                displayed(r.anchor.barycentric.x, 3), displayed(r.anchor.barycentric.y, 3),
+                displayed(r.anchor.barycentric.z, 3));
     for (std::size_t k = 0; k < 3; ++k) {
       char label[8];
       std::snprintf(label, sizeof label, "c%zu", k);
       vec3Text(label, r.vertexColours[k]);
     }
   }
-  ImGui::Text("clamp → (%.4f, %.4f, %.4f)", static_cast<double>(r.pixelColour.x), static_cast<double>(r.pixelColour.y),
-              static_cast<double>(r.pixelColour.z));
+  ImGui::Text("clamp → (%.4f, %.4f, %.4f)", displayed(r.pixelColour.x, 4), displayed(r.pixelColour.y, 4),
+              displayed(r.pixelColour.z, 4));
   const ImVec4 swatch(r.pixelColour.x, r.pixelColour.y, r.pixelColour.z, 1.0f);
   ImGui::ColorButton("##pixel", swatch, ImGuiColorEditFlags_NoTooltip);
   ImGui::SameLine();

@@ -3,6 +3,7 @@
 #include "ui/ui_ranges.hpp"
 #include "ui/widgets.hpp"
 
+#include "labels/number_text.hpp"
 #include "lightlab/builtin_scenes.hpp"
 #include "lightlab/exponent_match.hpp"
 #include "lightlab/parameters.hpp"
@@ -50,15 +51,15 @@ void objectChooser(const Scene& scene, UiState& ui) {
 std::string describeOp(const TransformOp& op) {
   char text[96];
   if (const auto* t = std::get_if<Translate>(&op)) {
-    std::snprintf(text, sizeof text, "T(%.2g, %.2g, %.2g)", static_cast<double>(t->offset.x),
-                  static_cast<double>(t->offset.y), static_cast<double>(t->offset.z));
+    std::snprintf(text, sizeof text, "T(%.2g, %.2g, %.2g)", displayedG(t->offset.x), displayedG(t->offset.y),
+                  displayedG(t->offset.z));
   } else if (const auto* r = std::get_if<Rotate>(&op)) {
-    std::snprintf(text, sizeof text, "R(%.3g°, [%.2g %.2g %.2g])", static_cast<double>(r->angleDeg),
-                  static_cast<double>(r->axis.x), static_cast<double>(r->axis.y), static_cast<double>(r->axis.z));
+    std::snprintf(text, sizeof text, "R(%.3g°, [%.2g %.2g %.2g])", displayedG(r->angleDeg), displayedG(r->axis.x),
+                  displayedG(r->axis.y), displayedG(r->axis.z));
   } else {
     const auto& s = std::get<Scale>(op);
-    std::snprintf(text, sizeof text, "S(%.2g, %.2g, %.2g)", static_cast<double>(s.factors.x),
-                  static_cast<double>(s.factors.y), static_cast<double>(s.factors.z));
+    std::snprintf(text, sizeof text, "S(%.2g, %.2g, %.2g)", displayedG(s.factors.x), displayedG(s.factors.y),
+                  displayedG(s.factors.z));
   }
   return text;
 }

@@ -6,6 +6,7 @@
 #include "ui/ui_ranges.hpp"
 #include "ui/widgets.hpp"
 
+#include "labels/number_text.hpp"
 #include "lightlab/exponent_match.hpp"
 #include "lightlab/parameters.hpp"
 
@@ -228,10 +229,10 @@ void polarPlot(const ProbeReading& reading, std::size_t lightIndex, float expone
   if (glm::length(inPlane) > 1e-4f) {
     arrow(glm::normalize(inPlane), IM_COL32(60, 210, 255, 255), "v");
   }
-  ImGui::Text("θ(n,l) = %.1f°   φ(r,v) = %.1f°   ψ(n,h) = %.1f°", static_cast<double>(c.angleNLDeg()),
-              static_cast<double>(c.angleRVDeg()), static_cast<double>(c.angleNHDeg()));
-  ImGui::Text("spec at v = %.4f   (v is %.1f° out of the plane of n and l)", static_cast<double>(c.specularPower),
-              static_cast<double>(outOfPlane));
+  ImGui::Text("θ(n,l) = %.1f°   φ(r,v) = %.1f°   ψ(n,h) = %.1f°", displayed(c.angleNLDeg(), 1),
+              displayed(c.angleRVDeg(), 1), displayed(c.angleNHDeg(), 1));
+  ImGui::Text("spec at v = %.4f   (v is %.1f° out of the plane of n and l)", displayed(c.specularPower, 4),
+              displayed(outOfPlane, 1));
 }
 
 }  // namespace

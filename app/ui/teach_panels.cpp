@@ -4,6 +4,7 @@
 #include "ui/panels.hpp"
 #include "ui/widgets.hpp"
 
+#include "labels/number_text.hpp"
 #include "labels/view_labels.hpp"
 #include "lightlab/exponent_match.hpp"
 
@@ -41,9 +42,9 @@ void matrixTable(const char* id, const glm::mat<C, R, float>& m, int highlightCo
       const float v = m[col][row];
       const bool mark = col == highlightColumn && v != 0.0f;
       if (mark) {
-        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.35f, 1.0f), "%8.3f", static_cast<double>(v));
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.35f, 1.0f), "%8.3f", displayed(v, 3));
       } else {
-        ImGui::Text("%8.3f", static_cast<double>(v));
+        ImGui::Text("%8.3f", displayed(v, 3));
       }
     }
   }
@@ -111,7 +112,7 @@ bool normalMatrixWindow(Scene& scene, UiState& ui, TeachState& teach) {
       }
       widgets::tooltip(mode.tip);
     }
-    ImGui::Text("M of object %zu (det of 3×3 = %.4g):", index + 1, static_cast<double>(glm::determinant(glm::mat3(m))));
+    ImGui::Text("M of object %zu (det of 3×3 = %.4g):", index + 1, displayedG(glm::determinant(glm::mat3(m))));
     matrixTable("M", m, teach.normalMode == NormalTransformMode::ModelMatrixW1 ? 3 : -1);
     const auto normal = normalMatrixOf(m);
     if (!normal) {

@@ -1,5 +1,7 @@
 #include "ui/widgets.hpp"
 
+#include "labels/number_text.hpp"
+
 #include <imgui.h>
 
 #include <glm/common.hpp>
@@ -7,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 
 namespace lightlab::widgets {
 
@@ -24,6 +28,22 @@ float sliderX(const ImVec2& min, const ImVec2& max, float u) {
   const float grab = ImGui::GetStyle().GrabMinSize;
   const float usable = (max.x - min.x) - 2.0f * padding - grab;
   return min.x + padding + grab * 0.5f + u * usable;
+}
+
+// The digits after the point a printf format such as "%.2f" or "%.1f°"
+// shows (ImGui's default of 3 when it names none).
+int decimalsOf(const char* format) {
+  const char* dot = format ? std::strstr(format, "%.") : nullptr;
+  if (!dot) {
+    return 3;
+  }
+  return std::max(0, std::atoi(dot + 2));
+}
+
+// The value as the slider shows it: a value that rounds to zero is shown
+// as 0.00, not -0.00 (the scene keeps it until the slider moves).
+float shownValue(float value, const char* format) {
+  return static_cast<float>(displayed(value, decimalsOf(format)));
 }
 
 }  // namespace
@@ -132,10 +152,11 @@ bool slider(const char* label, float* value, const ParameterRange& range, const 
     ImGui::SliderFloat(label, value, range.min, range.max, format);  // drawn, not hovered
     return changed;
   }
-  const bool changed = ImGui::SliderFloat(label, value, range.min, range.max, format,
+  float shown = shownValue(*value, format);
+  const bool changed = ImGui::SliderFloat(label, &shown, range.min, range.max, format,
                                           range.logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
   if (changed) {
-    *value = keepInFileLimits(*value, range);
+    *value = keepInFileLimits(shown, range);
   }
   return changed;
 }
@@ -149,10 +170,14 @@ bool slider3(const char* label, glm::vec3* value, const ParameterRange& range, c
     ImGui::SliderFloat3(label, &value->x, range.min, range.max, format);
     return changed;
   }
-  const bool changed = ImGui::SliderFloat3(label, &value->x, range.min, range.max, format);
+  glm::vec3 shown(shownValue(value->x, format), shownValue(value->y, format), shownValue(value->z, format));
+  const bool changed = ImGui::SliderFloat3(label, &shown.x, range.min, range.max, format);
   if (changed) {
+    // Only the components the slider moved: the others keep their exact value.
     for (int c = 0; c < 3; ++c) {
-      (*value)[c] = keepInFileLimits((*value)[c], range);
+      if (shown[c] != shownValue((*value)[c], format)) {
+        (*value)[c] = keepInFileLimits(shown[c], range);
+      }
     }
   }
   return changed;

@@ -6,6 +6,7 @@
 #include "row_major_index.hpp"
 
 #include "labels/label_painter.hpp"
+#include "labels/number_text.hpp"
 #include "labels/view_labels.hpp"
 #include "render/offscreen_render.hpp"
 
@@ -15,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -206,6 +208,30 @@ TEST(ViewLabels, PaintedSweepKeepsTheSpheresAndAddsTheLabelsBelow) {
                                std::min(viewport.height, static_cast<int>(labels[i].at.y) + 30));
     EXPECT_FALSE(box.empty()) << "no label under sphere " << i;
   }
+}
+
+// ---- Numbers: never "-0.000" ----------------------------------------------
+
+std::string printed(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+TEST(NumberText, ValuesThatRoundToZeroPrintWithoutASign) {
+  EXPECT_EQ(printed("%.3f", displayed(-0.0, 3)), "0.000");
+  EXPECT_EQ(printed("%.3f", displayed(-0.0004, 3)), "0.000");
+  EXPECT_EQ(printed("%.3f", displayed(-0.0004f, 3)), "0.000");
+  EXPECT_EQ(printed("%8.3f", displayed(-0.0f, 3)), "   0.000");
+  EXPECT_EQ(printed("%.1f", displayed(-0.04, 1)), "0.0");
+  EXPECT_EQ(printed("%.4g", displayedG(-0.0)), "0");
+  // What is not zero at that precision keeps its sign and value.
+  EXPECT_EQ(printed("%.3f", displayed(-0.0006, 3)), "-0.001");
+  EXPECT_EQ(printed("%.3f", displayed(-2.5, 3)), "-2.500");
+  EXPECT_EQ(printed("%.3f", displayed(0.0004, 3)), "0.000");
+  EXPECT_EQ(printed("%.4g", displayedG(-1e-9)), "-1e-09");
+  // printf alone does print the sign: the helper is what makes the difference.
+  EXPECT_EQ(printed("%.3f", -0.0004), "-0.000");
 }
 
 }  // namespace

@@ -829,6 +829,11 @@ void ViewerApp::saveState() {
   }
   s.settings.maximised = s.window->maximised();
   uiToSettings(s.ui, s.settings);
+  if (s.lesson.active()) {
+    // The next start opens this step's scene, without its lesson.
+    s.settings.sceneName =
+        s.lesson.step().title + " (" + (s.lesson.lesson().title.empty() ? "lesson" : s.lesson.lesson().title) + ")";
+  }
   s.settings.sceneFolder = s.doc.base().string();
   if (auto problem = s.config.saveSettings(s.settings)) {
     std::cerr << "lightlab: " << *problem << "\n";

@@ -65,6 +65,26 @@ bool isUniform(const glm::mat3& m) {
   return true;
 }
 
+// What the two colours of the normal lines mean (the lines come from
+// viewer/teach_tools.cpp's drawNormals).
+void normalLegend(NormalTransformMode mode) {
+  const float line = ImGui::GetTextLineHeight();
+  const auto swatch = [line](unsigned int colour) {
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(p.x, p.y + line * 0.4f),
+                                              ImVec2(p.x + line * 1.5f, p.y + line * 0.6f), colour);
+    ImGui::Dummy(ImVec2(line * 1.5f, line));
+    ImGui::SameLine();
+  };
+  swatch(kCorrectNormalColour);
+  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kCorrectNormalColour), "n' = (M^-1)^T n: correct, perpendicular");
+  swatch(kWrongNormalColour);
+  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kWrongNormalColour), "%s",
+                     mode == NormalTransformMode::ModelMatrixW1 ? "n' = M·(n, 1): wrong, bent and shifted"
+                                                                : "n' = M n: wrong under non-uniform scale");
+  ImGui::TextDisabled("Under a uniform scale the two coincide (green drawn on top).");
+}
+
 }  // namespace
 
 void teachMenu(TeachState& teach) {
@@ -148,8 +168,11 @@ bool normalMatrixWindow(Scene& scene, UiState& ui, TeachState& teach) {
     ImGui::SameLine();
     ImGui::Checkbox("Face normals", &teach.faceNormals);
     widgets::tooltip(
-        "Short lines from each vertex (face centre) along the normal as the chosen matrix carries it; "
-        "grey: the correct direction, when the choice differs");
+        "Short lines along the normal at an even sample of the vertices (face centres), a few hundred at most, "
+        "on the side facing the camera");
+    if (teach.vertexNormals || teach.faceNormals) {
+      normalLegend(teach.normalMode);
+    }
   }
   ImGui::End();
   return changed;

@@ -14,6 +14,13 @@
 
 namespace lightlab {
 
+/// The normal-matrix lesson's lines (0xAABBGGRR, ImGui's IM_COL32): green
+/// for the correct n' = (M^-1)^T n, orange for what the model matrix makes
+/// of n (M n, or M·(n, 1) when that is the choice). The window's legend and
+/// the lines in the view use these.
+inline constexpr unsigned int kCorrectNormalColour = 0xFF5AE65Au;
+inline constexpr unsigned int kWrongNormalColour = 0xFF3C8CFFu;
+
 /// The "Teach" menu of the main menu bar.
 void teachMenu(TeachState& teach);
 

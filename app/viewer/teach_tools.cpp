@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 namespace lightlab {
@@ -37,6 +38,11 @@ Scene withModel(const Scene& scene, const UiState& ui, LightingModel model, bool
         model == LightingModel::BlinnPhong && matched ? static_cast<float>(matchedBlinnPhongExponent(alpha)) : alpha;
   }
   return s;
+}
+
+glm::vec4 colourOf(unsigned int rgba) {
+  const ImVec4 c = ImGui::ColorConvertU32ToFloat4(rgba);
+  return glm::vec4(c.x, c.y, c.z, c.w);
 }
 
 Scene withShading(const Scene& scene, ShadingMode mode) {
@@ -103,10 +109,51 @@ struct TeachTools::Impl {
     return true;
   }
 
-  void drawNormals(const Scene& scene, const UiState& ui, const glm::mat4& viewProjection, MeshLibrary& meshes,
-                   const fs::path& base) {
+  // The sampled normals of each mesh part, kept while the part's mesh is
+  // the same: sampling a large model costs more than a frame.
+  struct SampleKey {
+    const TriangleMesh* mesh;
+    std::size_t positions;
+    std::size_t indices;
+    std::size_t budget;
+    bool faces;
+    auto operator<=>(const SampleKey&) const = default;
+  };
+  std::map<SampleKey, std::vector<NormalSample>> normalSamples;
+
+  const std::vector<NormalSample>& samplesOf(const TriangleMesh& mesh, std::size_t budget, bool faces) {
+    const SampleKey key{&mesh, mesh.positions.size(), mesh.indices.size(), budget, faces};
+    auto it = normalSamples.find(key);
+    if (it == normalSamples.end()) {
+      if (normalSamples.size() > 64) {
+        normalSamples.clear();
+      }
+      it = normalSamples.emplace(key, sampleNormals(mesh, budget, faces)).first;
+    }
+    return it->second;
+  }
+
+  // An even sample of the normals (sampleNormals), at most kMaxNormalLines
+  // in the whole scene: the correct direction (M^-1)^T n in one colour and
+  // the model matrix's (the choice when it is M or M·(n,1), else M) in
+  // another, where a lecturer can point at the difference. Normals on the
+  // far side of the surface are left out and the rest are depth-tested, so
+  // no line shows through the object.
+  void drawNormals(const Scene& scene, const UiState& ui, const Camera& camera, const glm::mat4& viewProjection,
+                   MeshLibrary& meshes, const fs::path& base) {
     const TeachState& t = ui.teach;
-    std::vector<glm::vec3> chosen, correct;
+    const NormalTransformMode wrongMode =
+        t.normalMode == NormalTransformMode::InverseTranspose ? NormalTransformMode::ModelMatrix : t.normalMode;
+    std::size_t parts = 0;
+    for (const SceneObject& object : scene.objects) {
+      parts += meshes.resolve(object.mesh, base).parts.size();
+    }
+    const int kinds = (t.vertexNormals ? 1 : 0) + (t.faceNormals ? 1 : 0);
+    if (parts == 0 || kinds == 0) {
+      return;
+    }
+    const std::size_t budget = std::max<std::size_t>(8, kMaxNormalLines / (parts * static_cast<std::size_t>(kinds)));
+    std::vector<glm::vec3> wrong, correct;
     for (const SceneObject& object : scene.objects) {
       const ResolvedMesh& mesh = meshes.resolve(object.mesh, base);
       const glm::mat4 objectMatrix = object.modelMatrix();
@@ -114,38 +161,31 @@ struct TeachTools::Impl {
       const float length = world.empty() ? 0.1f : 0.08f * glm::length(world.extent());
       for (const MeshPart& part : mesh.parts) {
         const glm::mat4 model = objectMatrix * part.local;
-        const auto n = normalTransformFor(t.normalMode, model);
+        const auto m = normalTransformFor(wrongMode, model);
         const auto right = normalTransformFor(NormalTransformMode::InverseTranspose, model);
-        if (!n || !right) {
+        if (!m || !right) {
           continue;
         }
-        const TriangleMesh& m = *part.mesh;
-        const auto add = [&](const glm::vec3& p, const glm::vec3& objectNormal) {
-          const glm::vec3 at = glm::vec3(model * glm::vec4(p, 1.0f));
-          chosen.push_back(at);
-          chosen.push_back(at + length * safeNormalize(n->linear * objectNormal + n->offset));
-          if (t.normalMode != NormalTransformMode::InverseTranspose) {
+        for (const bool faces : {false, true}) {
+          if (!(faces ? t.faceNormals : t.vertexNormals)) {
+            continue;
+          }
+          for (const NormalSample& sample : samplesOf(*part.mesh, budget, faces)) {
+            const glm::vec3 at = glm::vec3(model * glm::vec4(sample.position, 1.0f));
+            const glm::vec3 n = safeNormalize(right->linear * sample.normal);
+            if (glm::dot(n, camera.eye - at) <= 0.0f) {
+              continue;  // on the far side: it would stick out past the silhouette
+            }
             correct.push_back(at);
-            correct.push_back(at + length * safeNormalize(right->linear * objectNormal));
-          }
-        };
-        if (t.vertexNormals) {
-          for (std::size_t i = 0; i < m.positions.size(); ++i) {
-            add(m.positions[i], m.normals[i]);
-          }
-        }
-        if (t.faceNormals) {
-          for (std::size_t tri = 0; tri < m.triangleCount(); ++tri) {
-            const glm::vec3& a = m.positions[m.indices[3 * tri]];
-            const glm::vec3& b = m.positions[m.indices[3 * tri + 1]];
-            const glm::vec3& c = m.positions[m.indices[3 * tri + 2]];
-            add((a + b + c) / 3.0f, safeNormalize(glm::cross(b - a, c - a)));
+            correct.push_back(at + length * n);
+            wrong.push_back(at);
+            wrong.push_back(at + length * safeNormalize(m->linear * sample.normal + m->offset));
           }
         }
       }
     }
-    overlay->drawLines(viewProjection, correct, glm::vec4(0.7f, 0.7f, 0.7f, 1.0f), true);
-    overlay->drawLines(viewProjection, chosen, glm::vec4(1.0f, 0.85f, 0.2f, 1.0f), true);
+    overlay->drawLines(viewProjection, wrong, colourOf(kWrongNormalColour), true);
+    overlay->drawLines(viewProjection, correct, colourOf(kCorrectNormalColour), true);
   }
 };
 
@@ -279,7 +319,7 @@ RenderReport TeachTools::draw(SceneRenderer& renderer, const Scene& scene, UiSta
   }
   const glm::mat4 viewProjection = projectionMatrix(camera, viewport.aspect()) * viewMatrix(camera);
   if (t.normalsOpen && (t.vertexNormals || t.faceNormals)) {
-    d.drawNormals(scene, ui, viewProjection, meshes, baseFolder);
+    d.drawNormals(scene, ui, camera, viewProjection, meshes, baseFolder);
   }
   if (t.probeOpen && t.probe) {
     if (const auto r = readProbe(scene, meshes, baseFolder, camera, *t.probe, options)) {

@@ -11,12 +11,15 @@
 #include "gl/framebuffer.hpp"
 #include "render/comparison_renderer.hpp"
 #include "render/offscreen_render.hpp"
+#include "render/overlay_renderer.hpp"
 #include "render/surface_probe.hpp"
 
 #include "lightlab/builtin_scenes.hpp"
 #include "lightlab/exponent_match.hpp"
 
 #include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -459,6 +462,69 @@ TEST(ComparisonViews, DifferenceViewMeasuresTheLargestDifference) {
   difference->draw(*sharedRenderer(), phong, phong, phong.camera, meshes, ".", {kWidth, kHeight}, {}, 1.0f);
   EXPECT_EQ(difference->measureLast().maxDifference, 0);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+// ---- The normal-matrix lesson draws an even, bounded sample ----------------
+
+// However fine the mesh, the lesson draws a few hundred normals: the
+// default 64×32 sphere, the finest sphere the Comparisons slider makes
+// (128×64), a 256×128 one and a sphere of a million vertices.
+TEST(NormalSample, StaysWithinTheBoundWhateverTheTessellation) {
+  for (const Tessellation tess :
+       {Tessellation{64, 32}, Tessellation{128, 64}, Tessellation{256, 128}, Tessellation{1000, 999}}) {
+    const TriangleMesh sphere = makeSphere(tess);
+    for (const bool faces : {false, true}) {
+      const auto sample = sampleNormals(sphere, kMaxNormalLines, faces);
+      EXPECT_LE(sample.size(), kMaxNormalLines) << tess.segments << "×" << tess.rings << (faces ? " faces" : "");
+      EXPECT_GE(sample.size(), kMaxNormalLines / 3)
+          << tess.segments << "×" << tess.rings << (faces ? " faces" : "") << ": too few to show the field";
+    }
+  }
+  EXPECT_GE(makeSphere(Tessellation{1000, 999}).positions.size(), 1000000u);
+  // A mesh with fewer normals than the bound shows them all: the cube's 24.
+  EXPECT_EQ(sampleNormals(makeCube(), kMaxNormalLines, false).size(), 24u);
+  EXPECT_EQ(sampleNormals(makeCube(), kMaxNormalLines, true).size(), 12u);
+}
+
+// The sample is spread over the whole sphere (every one of 8 octants holds
+// its share, as by area), is the same on every call (the lines hold still),
+// and each point carries the mesh's own unit normal there.
+TEST(NormalSample, IsEvenOverTheSurfaceStableAndCarriesTheMeshNormals) {
+  const TriangleMesh sphere = makeSphere(Tessellation{256, 128});
+  const auto sample = sampleNormals(sphere, kMaxNormalLines, false);
+  ASSERT_FALSE(sample.empty());
+  int octants[8] = {};
+  for (const NormalSample& s : sample) {
+    ++octants[(s.position.x > 0 ? 1 : 0) + (s.position.y > 0 ? 2 : 0) + (s.position.z > 0 ? 4 : 0)];
+    EXPECT_NEAR(glm::length(s.normal), 1.0f, 1e-4f);
+    EXPECT_NEAR(glm::dot(s.normal, glm::normalize(s.position)), 1.0f, 1e-3f) << "not the sphere's normal there";
+  }
+  const float share = static_cast<float>(sample.size()) / 8.0f;
+  for (int o = 0; o < 8; ++o) {
+    EXPECT_GT(static_cast<float>(octants[o]), 0.6f * share) << "octant " << o;
+    EXPECT_LT(static_cast<float>(octants[o]), 1.4f * share) << "octant " << o;
+  }
+  // No clumps and no holes: every point's nearest neighbour is about as far
+  // as every other's.
+  std::vector<float> nearest;
+  for (const NormalSample& a : sample) {
+    float best = 1e9f;
+    for (const NormalSample& b : sample) {
+      if (&a != &b) {
+        best = std::min(best, glm::length(a.position - b.position));
+      }
+    }
+    nearest.push_back(best);
+  }
+  std::sort(nearest.begin(), nearest.end());
+  const float median = nearest[nearest.size() / 2];
+  EXPECT_GT(nearest.front(), 0.25f * median) << "two lines almost on top of each other";
+  EXPECT_LT(nearest.back(), 2.5f * median) << "a hole in the sample";
+  const auto again = sampleNormals(sphere, kMaxNormalLines, false);
+  ASSERT_EQ(again.size(), sample.size());
+  for (std::size_t i = 0; i < sample.size(); ++i) {
+    EXPECT_EQ(again[i].position, sample[i].position);
+  }
 }
 
 }  // namespace

@@ -46,8 +46,19 @@ set(LIGHTLAB_RENDER_SOURCES
 )
 set(LIGHTLAB_LABELS_SOURCES labels/label_painter.cpp labels/view_labels.cpp)
 set(LIGHTLAB_INPUT_SOURCES scene_input.cpp)
+# Animated exports (MP4, WebM, GIF, PNG frames) through FFmpeg's libraries
+# (desktop only: the browser build has no FFmpeg and does not compile these).
+set(LIGHTLAB_VIDEO_SOURCES
+  video/animation_format.cpp
+  video/animation_writer.cpp
+  video/av_support.cpp
+  video/gif_writer.cpp
+  video/png_frames_writer.cpp
+  video/video_writer.cpp
+)
 # `lightlab render`: the EGL surfaceless context (desktop only).
-set(LIGHTLAB_HEADLESS_SOURCES headless/egl_context.cpp headless/render_command.cpp)
+set(LIGHTLAB_HEADLESS_SOURCES headless/animation_command.cpp headless/egl_context.cpp headless/render_command.cpp
+  headless/still_renderer.cpp)
 # window/: the GLFW half both windows share (the desktop's and the
 # browser's own sides are in the platform lists below).
 set(LIGHTLAB_WINDOW_SOURCES window/input.cpp window/window.cpp)
@@ -115,8 +126,9 @@ if(LIGHTLAB_SHADERS_FROM_SOURCE)
 endif()
 lightlab_layer(labels SOURCES ${LIGHTLAB_LABELS_SOURCES} PUBLIC lightlab_render lightlab_image PRIVATE PkgConfig::STB)
 lightlab_layer(input SOURCES ${LIGHTLAB_INPUT_SOURCES} PUBLIC lightlab_image)
+lightlab_layer(video SOURCES ${LIGHTLAB_VIDEO_SOURCES} PUBLIC lightlab_image lightlab_io PRIVATE PkgConfig::LIBAV)
 lightlab_layer(headless SOURCES ${LIGHTLAB_HEADLESS_SOURCES}
-  PUBLIC lightlab_render lightlab_labels lightlab_input PRIVATE PkgConfig::EGL)
+  PUBLIC lightlab_render lightlab_labels lightlab_input lightlab_video PRIVATE PkgConfig::EGL)
 # window/ is the one place that includes GLFW.
 lightlab_layer(window SOURCES ${LIGHTLAB_WINDOW_SOURCES} ${LIGHTLAB_DESKTOP_WINDOW_SOURCES}
   PUBLIC LightLab::ImGui glfw)
@@ -129,7 +141,8 @@ lightlab_layer(viewer SOURCES ${LIGHTLAB_VIEWER_SOURCES} ${LIGHTLAB_DESKTOP_VIEW
 
 # What the tests and tools link: everything below the viewer, and the viewer.
 add_library(lightlab_app_lib INTERFACE)
-target_link_libraries(lightlab_app_lib INTERFACE lightlab_headless lightlab_labels lightlab_render lightlab_input)
+target_link_libraries(lightlab_app_lib INTERFACE lightlab_headless lightlab_labels lightlab_render lightlab_input
+  lightlab_video)
 add_library(lightlab_viewer_lib INTERFACE)
 target_link_libraries(lightlab_viewer_lib INTERFACE lightlab_viewer lightlab_app_lib)
 

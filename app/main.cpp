@@ -38,7 +38,10 @@ int main(int argc, char** argv) {
   CLI::App* renderApp =
       app.add_subcommand("render", "Render scenes to PNG with no window and no display (EGL surfaceless)");
   renderApp->add_option("scenes", render.inputs, "Scene files (.json) or LightLab PNGs")->required();
-  renderApp->add_option("-o,--output", render.output, "Output .png file, or a folder for several images")->required();
+  renderApp
+      ->add_option("-o,--output", render.output,
+                   "Output .png file, or a folder for several images (an animation: .mp4, .webm, .gif or a folder)")
+      ->required();
   renderApp->add_option("--width", render.width, "Image width in pixels")->capture_default_str();
   renderApp->add_option("--height", render.height, "Image height in pixels")->capture_default_str();
   renderApp->add_option("--set", render.sets, "Override a scene value, e.g. objects[0].material.shininess=128")
@@ -49,6 +52,16 @@ int main(int argc, char** argv) {
   renderApp->add_flag("--labels", render.labels,
                       "Write each object's exponent under it (α for Phong, e for Blinn-Phong), as the viewer "
                       "labels the shininess sweep: for handouts");
+  renderApp->add_option("--animate", render.animate,
+                        "An animation instead of a still: KEY=FROM..TO[:log] steps a --set key path from FROM to "
+                        "TO over the frames (:log in equal ratios, for α), e.g. "
+                        "'objects[0].material.shininess=1..1000:log'; several run together. -o names a .mp4 "
+                        "(H.264), .webm (VP9), .gif or a folder (numbered PNGs)");
+  renderApp->add_option("--orbit", render.orbit,
+                        "Animate light:K once around the objects' centre at its height and distance, or the camera "
+                        "once around its target");
+  renderApp->add_option("--frames", render.frames, "Frames in an animation (default 60)");
+  renderApp->add_option("--fps", render.fps, "Frames per second of an animation (default 30)");
   renderApp->add_flag("-v,--verbose", render.verbose, "Print the GL renderer in use");
 
   try {

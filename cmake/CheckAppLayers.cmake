@@ -16,20 +16,23 @@ set(layers
   "render:gl,image,assets,io"
   "labels:render,image"
   "input:image"
-  "headless:render,labels,image,gl,io,input"
+  "video:image,io"
+  "headless:render,labels,image,gl,io,input,video"
   "window:"
   "ui:window,labels,render,io"
   "platform:ui"
-  "viewer:gl,image,io,labels,render,assets,ui,window,platform,input"
+  "viewer:gl,image,io,labels,render,assets,ui,window,platform,input,video"
   "web:viewer,window,platform"
   "main:headless,viewer")
 # Header families only one part of app/ may include: the GL loader only
 # gl/ (the one place GL calls start from), GLFW only window/, EGL only
-# headless/, Emscripten only the browser's sides of the seams.
+# headless/, Emscripten only the browser's sides of the seams, FFmpeg's
+# libav*/libsw* only video/ (the browser build has no FFmpeg).
 set(families
   "epoxy/|GLES3/:gl"
   "GLFW/:window"
   "EGL/:headless"
+  "libav|libsw:video"
   "emscripten:web,window,platform"
   "imgui|backends/:ui,window,viewer,platform")
 

@@ -1,11 +1,8 @@
 #include "headless/render_command.hpp"
 
-#include "headless/egl_context.hpp"
+#include "headless/animation_command.hpp"
+#include "headless/still_renderer.hpp"
 #include "image/png_file.hpp"
-#include "labels/label_painter.hpp"
-#include "labels/view_labels.hpp"
-#include "render/offscreen_render.hpp"
-#include "render/scene_renderer.hpp"
 #include "scene_input.hpp"
 
 #include "lightlab/scene_json.hpp"
@@ -80,6 +77,9 @@ int runRenderCommand(const RenderCommand& cmd) {
     std::cerr << "lightlab render: --width and --height must be 1 to " << kMaxRenderSize << "\n";
     return 2;
   }
+  if (!cmd.animate.empty() || !cmd.orbit.empty() || cmd.frames || cmd.fps) {
+    return runAnimationCommand(cmd);
+  }
   std::vector<SceneOverride> overrides;
   for (const std::string& s : cmd.sets) {
     auto o = parseOverride(s);
@@ -140,31 +140,11 @@ int runRenderCommand(const RenderCommand& cmd) {
   }
 
   std::string error;
-  auto context = HeadlessContext::create(&error);
-  if (!context) {
+  auto renderer = StillRenderer::create({cmd.labels, cmd.lightMarkers, cmd.verbose}, &error);
+  if (!renderer) {
     std::cerr << "lightlab render: " << error << "\n";
     return 1;
   }
-  if (cmd.verbose) {
-    std::cerr << "lightlab render: " << context->description() << "\n";
-  }
-  auto renderer = SceneRenderer::create(ShaderFileSource::fromEnvironment(), &error);
-  if (!renderer) {
-    std::cerr << "lightlab render: shaders failed to build:\n" << error << "\n";
-    return 1;
-  }
-
-  std::optional<LabelPainter> painter;
-  if (cmd.labels) {
-    painter = LabelPainter::load(labelFontPath(), &error);
-    if (!painter) {
-      std::cerr << "lightlab render: --labels: " << error << "\n";
-      return 1;
-    }
-  }
-  MeshLibrary meshes;
-  RenderOptions options;
-  options.drawLightMarkers = cmd.lightMarkers;
   int failures = 0;
   for (const Job& job : jobs) {
     const SceneParseResult parsed = loadSceneInput(job.input, job.overrides);
@@ -174,25 +154,11 @@ int runRenderCommand(const RenderCommand& cmd) {
       continue;
     }
     const Scene& scene = *parsed.scene;
-    RenderReport report;
-    auto image = renderOffscreen(*renderer, scene, meshes, job.input.parent_path(), cmd.width, cmd.height, options,
-                                 &report, &error);
+    auto image = renderer->render(scene, job.input.parent_path(), cmd.width, cmd.height, job.input.string(), &error);
     if (!image) {
-      std::cerr << job.input.string() << ": " << error << "\n";
+      std::cerr << error << "\n";
       ++failures;
       continue;
-    }
-    if (!report.problems.empty()) {
-      for (const std::string& p : report.problems) {
-        std::cerr << job.input.string() << ": " << p << "\n";
-      }
-      ++failures;
-      continue;
-    }
-    if (painter) {
-      const Viewport viewport{cmd.width, cmd.height};
-      const Camera camera = effectiveCamera(scene, meshes, job.input.parent_path(), viewport.aspect());
-      painter->paint(*image, exponentLabels(scene, camera, viewport), defaultLabelHeight(cmd.height));
     }
     if (auto problem = writePngAtomically(job.output, *image, sceneToJson(scene))) {
       std::cerr << *problem << "\n";

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,11 +17,25 @@ struct RenderCommand {
   bool lightMarkers = false;
   bool labels = false;  ///< each object's exponent under it, as the viewer's sweep labels
   bool verbose = false;
+
+  /// Animation (issue 12): any of these makes OUT an animation, its
+  /// extension choosing the format (.mp4, .webm, .gif, or a folder of PNGs).
+  std::vector<std::string> animate;  ///< "key.path=FROM..TO[:log]", run together
+  std::vector<std::string> orbit;    ///< "light:K" or "camera"
+  std::optional<int> frames;         ///< default kDefaultAnimationFrames
+  std::optional<int> fps;            ///< default kDefaultAnimationFps
 };
+
+inline constexpr int kDefaultAnimationFrames = 60;
+inline constexpr int kDefaultAnimationFps = 30;
+inline constexpr int kMaxAnimationFrames = 10000;
 
 inline constexpr int kMaxRenderSize = 16384;
 
-/// Renders every input (and every sweep value) through one EGL context.
+/// Renders every input (and every sweep value) through one EGL context; with
+/// --animate or --orbit, the frames of one animation (exit 1 and nothing
+/// written when any frame's scene is invalid, the output cannot be written,
+/// or the encoder fails).
 /// Prints one line per written file on stdout and one clear message per
 /// failure on stderr. Returns 0 when everything was written, 1 otherwise.
 int runRenderCommand(const RenderCommand& command);

@@ -54,7 +54,7 @@ std::variant<AnimatedParameter, AnimateSpecError> parseAnimateSpec(std::string_v
   p.from = *from;
   p.to = *to;
   if (p.steps == AnimationSteps::Logarithmic && (p.from <= 0.0 || p.to <= 0.0)) {
-    return AnimateSpecError{p.keyPath, ":log needs FROM and TO greater than 0 (got " + std::string(range) + ")"};
+    return AnimateSpecError{p.keyPath, ":log needs FROM and TO greater than 0 (got " + std::string(range) + ")", true};
   }
   return p;
 }

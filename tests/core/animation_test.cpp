@@ -44,6 +44,8 @@ TEST(AnimateSpec, LogStepsNeedPositiveEnds) {
   const AnimateSpecError e = refused("objects[0].material.shininess=0..1000:log");
   EXPECT_EQ(e.keyPath, "objects[0].material.shininess");
   EXPECT_NE(e.message.find("greater than 0"), std::string::npos) << e.message;
+  EXPECT_TRUE(e.badValue);
+  EXPECT_FALSE(refused("a.b=x..2").badValue);
   refused("objects[0].material.shininess=-1..10:log");
   refused("objects[0].material.shininess=10..0:log");
 }

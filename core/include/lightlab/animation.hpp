@@ -31,6 +31,9 @@ struct AnimatedParameter {
 struct AnimateSpecError {
   std::string keyPath;
   std::string message;
+  /// True when the text is well formed but its values cannot be (":log"
+  /// with FROM or TO ≤ 0): a bad value, where false is bad usage.
+  bool badValue = false;
 };
 
 /// Parses "objects[0].material.shininess=1..1000:log". FROM and TO are

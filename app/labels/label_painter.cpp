@@ -133,17 +133,21 @@ float LabelPainter::width(std::string_view text, float height) const {
   return layOut(info, codePoints(text), stbtt_ScaleForPixelHeight(&info, height), [](int, float) {});
 }
 
-void LabelPainter::paint(RgbaImage& image, std::span<const ViewLabel> labels, float height) const {
+void LabelPainter::paint(RgbaImage& image, std::span<const ViewLabel> labels, float labelHeight) const {
   const stbtt_fontinfo& info = m_font->info;
-  const float scale = stbtt_ScaleForPixelHeight(&info, height);
   int ascent = 0, descent = 0, gap = 0;
   stbtt_GetFontVMetrics(&info, &ascent, &descent, &gap);
   const glm::vec2 size(static_cast<float>(image.width), static_cast<float>(image.height));
   std::vector<unsigned char> glyph;
   for (const ViewLabel& label : labels) {
     const std::vector<char32_t> cps = codePoints(label.text);
+    const float fullWidth = layOut(info, cps, stbtt_ScaleForPixelHeight(&info, labelHeight), [](int, float) {});
+    const LabelPlacement placed = placeLabel(label, fullWidth, labelHeight, size);
+    // Shrunk to its room, the label is laid out again at its own height.
+    const float height = placed.height;
+    const float scale = stbtt_ScaleForPixelHeight(&info, height);
     const float textWidth = layOut(info, cps, scale, [](int, float) {});
-    const glm::vec2 at = labelTopLeft(label, textWidth, height, size);
+    const glm::vec2 at = placed.topLeft;
 
     const float black[3] = {0.0f, 0.0f, 0.0f};
     const float bx0 = at.x - kLabelPadX, by0 = at.y - kLabelPadY;

@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace lightlab {
@@ -29,15 +30,29 @@ std::string formatted(const char* format, double a, double b = 0.0) {
 
 }  // namespace
 
-glm::vec2 labelTopLeft(const ViewLabel& label, float textWidth, float textHeight, glm::vec2 viewSize) {
+LabelPlacement placeLabel(const ViewLabel& label, float textWidth, float textHeight, glm::vec2 viewSize) {
+  float room = std::max(0.0f, viewSize.x - 2.0f * kLabelPadX);
+  if (label.maxWidth > 0.0f) {
+    room = std::min(room, label.maxWidth);
+  }
+  const float shrink = textWidth > room && textWidth > 0.0f ? room / textWidth : 1.0f;
+  LabelPlacement placed;
+  placed.width = textWidth * shrink;
+  placed.height = textHeight * shrink;
   float x = label.at.x;
   if (label.align == LabelAlign::Centre) {
-    x -= textWidth * 0.5f;
+    x -= placed.width * 0.5f;
   } else if (label.align == LabelAlign::Right) {
-    x -= textWidth;
+    x -= placed.width;
   }
-  return {std::clamp(x, kLabelPadX, std::max(kLabelPadX, viewSize.x - textWidth - kLabelPadX)),
-          std::clamp(label.at.y, kLabelPadY, std::max(kLabelPadY, viewSize.y - textHeight - kLabelPadY))};
+  placed.topLeft = {std::clamp(x, kLabelPadX, std::max(kLabelPadX, viewSize.x - placed.width - kLabelPadX)),
+                    std::clamp(label.at.y, kLabelPadY, std::max(kLabelPadY, viewSize.y - placed.height - kLabelPadY))};
+  return placed;
+}
+
+LabelBox labelBox(const LabelPlacement& placed) {
+  return {placed.topLeft - glm::vec2(kLabelPadX, kLabelPadY),
+          placed.topLeft + glm::vec2(placed.width + kLabelPadX, placed.height + kLabelPadY)};
 }
 
 float defaultLabelHeight(int height) {
@@ -67,6 +82,19 @@ std::vector<ViewLabel> exponentLabels(const Scene& scene, const Camera& camera, 
     }
     labels.push_back({at, std::move(text), kWhite, LabelAlign::Centre});
   }
+  // Centred labels on one row (a sweep's spheres side by side) each get the
+  // room to their nearest neighbour, so a narrow view shrinks them instead
+  // of running them together.
+  const float row = 0.05f * static_cast<float>(viewport.height);
+  const float gap = 2.0f * kLabelPadX + 4.0f;
+  for (ViewLabel& a : labels) {
+    for (const ViewLabel& b : labels) {
+      if (&a != &b && std::abs(a.at.y - b.at.y) < row) {
+        const float room = std::max(1.0f, std::abs(a.at.x - b.at.x) - gap);
+        a.maxWidth = a.maxWidth > 0.0f ? std::min(a.maxWidth, room) : room;
+      }
+    }
+  }
   return labels;
 }
 
@@ -88,17 +116,31 @@ std::vector<ViewLabel> probeLabels(const ProbeReading& reading, std::size_t ligh
                   static_cast<double>(c.angleNHDeg()));
     // In the view's bottom-left corner, clear of the arrows.
     labels.push_back({glm::vec2(textHeight * 0.5f, static_cast<float>(viewport.height) - textHeight * 1.6f), angles,
-                      kWhite, LabelAlign::Left});
+                      kWhite, LabelAlign::Left,
+                      std::max(1.0f, static_cast<float>(viewport.width) - textHeight * 0.5f - 2.0f * kLabelPadX)});
   }
   return labels;
 }
 
 std::vector<ViewLabel> splitCaptions(const std::string& left, const std::string& right, float divider,
                                      Viewport viewport, float textHeight) {
-  const float x = divider * static_cast<float>(viewport.width);
+  const float width = static_cast<float>(viewport.width);
+  const float x = std::clamp(divider, 0.0f, 1.0f) * width;
   const float y = textHeight * (0.6f / 1.4f);
-  return {{glm::vec2(x - 12.0f, y), left, kWhite, LabelAlign::Right},
-          {glm::vec2(x + 12.0f, y), right, kWhite, LabelAlign::Left}};
+  // The captions' text ends kGap from the divider, their boxes kLabelPadX
+  // further out; on the outer side their boxes stay kLabelPadX inside the
+  // view (the view's edge is where placeLabel's clamp would put them).
+  constexpr float kGap = 12.0f;
+  const float leftRoom = x - kGap - 2.0f * kLabelPadX;
+  const float rightRoom = width - x - kGap - 2.0f * kLabelPadX;
+  std::vector<ViewLabel> captions;
+  if (leftRoom >= 2.0f * textHeight) {
+    captions.push_back({glm::vec2(x - kGap, y), left, kWhite, LabelAlign::Right, leftRoom});
+  }
+  if (rightRoom >= 2.0f * textHeight) {
+    captions.push_back({glm::vec2(x + kGap, y), right, kWhite, LabelAlign::Left, rightRoom});
+  }
+  return captions;
 }
 
 }  // namespace lightlab

@@ -26,6 +26,10 @@ struct ViewLabel {
   std::string text;                   ///< UTF-8
   unsigned int colour = 0xFFFFFFFFu;  ///< RGBA as 0xAABBGGRR (ImGui's IM_COL32)
   LabelAlign align = LabelAlign::Left;
+  /// The widest the text may be, box padding not included; 0: no limit but
+  /// the view's. Wider text is drawn smaller (placeLabel), so labels laid
+  /// out side by side never run into each other.
+  float maxWidth = 0.0f;
 };
 
 /// The dark box behind each label's text: this much larger than the text on
@@ -35,10 +39,25 @@ inline constexpr float kLabelPadY = 1.0f;
 inline constexpr float kLabelRounding = 3.0f;
 inline constexpr unsigned int kLabelBoxAlpha = 150;  ///< of 255
 
-/// Where a label's text goes (top-left corner) once it is `textWidth` wide
-/// and `textHeight` high: aligned as it asks, then moved inside the view
-/// with its box. The viewer and the painter both place labels by this.
-glm::vec2 labelTopLeft(const ViewLabel& label, float textWidth, float textHeight, glm::vec2 viewSize);
+/// Where a label's text goes and how large, box padding not included.
+struct LabelPlacement {
+  glm::vec2 topLeft{0.0f};
+  float width = 0.0f;   ///< of the text as drawn
+  float height = 0.0f;  ///< the text height to draw it at (≤ the one asked for)
+};
+
+/// A label whose text is `textWidth` wide at `textHeight`: drawn smaller when
+/// that is wider than its maxWidth or than the view (less its box), aligned
+/// as it asks, then moved inside the view with its box. The viewer and the
+/// painter both place labels by this.
+LabelPlacement placeLabel(const ViewLabel& label, float textWidth, float textHeight, glm::vec2 viewSize);
+
+/// The placed label's box (text and padding) as min and max corners.
+struct LabelBox {
+  glm::vec2 min{0.0f};
+  glm::vec2 max{0.0f};
+};
+LabelBox labelBox(const LabelPlacement& placed);
 
 /// The label height for an image of `height` pixels when nothing else says:
 /// the viewer's at a 720-pixel-high view, in proportion elsewhere.
@@ -58,7 +77,10 @@ std::vector<ViewLabel> probeLabels(const ProbeReading& reading, std::size_t ligh
                                    const Camera& camera, Viewport viewport, float textHeight);
 
 /// The split view's two captions either side of the divider at `divider`
-/// (0…1 of the width), near the top.
+/// (0…1 of the width), near the top. Each is kept to its own half (its
+/// maxWidth is the room between the divider and the view's edge), so at any
+/// view width and text height they shrink before they touch; a half too
+/// narrow to read anything in (under two text heights) gets no caption.
 std::vector<ViewLabel> splitCaptions(const std::string& left, const std::string& right, float divider,
                                      Viewport viewport, float textHeight);
 

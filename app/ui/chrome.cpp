@@ -210,14 +210,24 @@ float sidebar(Scene& scene, UiState& ui, UiActions& actions, float top, int view
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
   const float height = viewport->Size.y - top;
   const float font = ImGui::GetFontSize();
+  // Presentation mode is for the room: what the back row must see is the
+  // object, and the lecturer reaches for a slider now and then. So there the
+  // sidebar takes at most 30 % of the window, however large the UI scale
+  // makes the font (it scrolls, and Tab still hides it), where the scaled
+  // width alone would take 47 % of a 1280×720 window at ×1.5 and leave the
+  // object and the Teach windows no room. Outside it, up to 60 % if the user
+  // drags it that wide.
+  const float widest = ui.presentation.on ? std::max(font * 12.0f, viewport->Size.x * 0.3f)
+                                          : std::max(font * 18.0f, viewport->Size.x * 0.6f);
+  const float narrowest = std::min(font * 18.0f, widest);
   ImGui::SetNextWindowPos(ImVec2(viewport->Pos.x, viewport->Pos.y + top), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(font * 25.0f, height), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(std::min(font * 25.0f, widest), height), ImGuiCond_FirstUseEver);
   if (ui.sidebarFontSize > 0.0f && ui.sidebarFontSize != font) {
-    ImGui::SetNextWindowSize(ImVec2(std::max(ui.sidebarWidth * font / ui.sidebarFontSize, font * 22.0f), height),
-                             ImGuiCond_Always);
+    ImGui::SetNextWindowSize(
+        ImVec2(std::min(widest, std::max(ui.sidebarWidth * font / ui.sidebarFontSize, font * 22.0f)), height),
+        ImGuiCond_Always);
   }
-  ImGui::SetNextWindowSizeConstraints(ImVec2(font * 18.0f, height),
-                                      ImVec2(std::max(font * 18.0f, viewport->Size.x * 0.6f), height));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(narrowest, height), ImVec2(widest, height));
   float width = 0.0f;
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
                                  ImGuiWindowFlags_NoBringToFrontOnFocus;

@@ -312,15 +312,16 @@ void viewLabels(const Scene& scene, const UiState& ui, TeachState& teach, const 
                           std::max(1, static_cast<int>(view.rect.height))};
   draw->PushClipRect(ImVec2(view.rect.x, view.rect.y),
                      ImVec2(view.rect.x + view.rect.width, view.rect.y + view.rect.height), true);
-  // Placed as image/label_painter.cpp places them in screenshots (labelTopLeft).
+  // Placed as labels/label_painter.cpp places them in screenshots (placeLabel).
   for (const ViewLabel& label : viewLabelsFor(scene, ui, teach, view.camera, viewport, size)) {
-    const ImVec2 extent = font->CalcTextSizeA(size, 1e30f, 0.0f, label.text.c_str());
-    const glm::vec2 topLeft = labelTopLeft(label, extent.x, size, glm::vec2(view.rect.width, view.rect.height));
-    const ImVec2 at(view.rect.x + topLeft.x, view.rect.y + topLeft.y);
+    const float width = font->CalcTextSizeA(size, 1e30f, 0.0f, label.text.c_str()).x;
+    const LabelPlacement placed = placeLabel(label, width, size, glm::vec2(view.rect.width, view.rect.height));
+    const ImVec2 at(view.rect.x + placed.topLeft.x, view.rect.y + placed.topLeft.y);
+    const ImVec2 extent = font->CalcTextSizeA(placed.height, 1e30f, 0.0f, label.text.c_str());
     draw->AddRectFilled(ImVec2(at.x - kLabelPadX, at.y - kLabelPadY),
                         ImVec2(at.x + extent.x + kLabelPadX, at.y + extent.y + kLabelPadY),
                         IM_COL32(0, 0, 0, kLabelBoxAlpha), kLabelRounding);
-    draw->AddText(font, size, at, label.colour, label.text.c_str());
+    draw->AddText(font, placed.height, at, label.colour, label.text.c_str());
   }
   draw->PopClipRect();
 

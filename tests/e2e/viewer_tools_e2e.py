@@ -10,7 +10,7 @@ under Xvfb, with the real `lightlab` binary:
     next: the loader's error is reported and the image stays the model's;
  3. undo / redo of a real slider (xdotool clicks on the α slider, found by
     its orange "metals" band), Ctrl+click resetting it to its default;
- 4. presentation mode (F9) changes the layout and survives a restart
+ 4. presentation mode (F9) changes the layout, leaves the view its width, and survives a restart
     (viewer.json);
  5. shader hot reload with LIGHTLAB_SHADER_DIR on a copy of shaders/:
     an edit changes the image; a syntax error is reported with file and
@@ -254,9 +254,14 @@ def main():
         v = run(["--script", script], "present1")
         normal, presenting = read_rgb(v.next_shot()), read_rgb(v.next_shot())
         v.finish("the presentation run")
-        check(presenting[1] < normal[1] - 5 and presenting[0] < normal[0],
-              f"presentation mode's larger panels leave a smaller view ({normal[0]}x{normal[1]} -> "
+        check(presenting[1] < normal[1] - 5,
+              f"presentation mode's larger menu bar leaves a lower view ({normal[0]}x{normal[1]} -> "
               f"{presenting[0]}x{presenting[1]})")
+        # The larger font must not take the view's width: the sidebar is held
+        # to 30 % of the window in presentation mode (it took 47 % of a
+        # 1280-pixel window at x1.5 before).
+        check(presenting[0] >= 0.95 * normal[0],
+              f"presentation mode leaves the view its width ({normal[0]} -> {presenting[0]} pixels)")
         settings = json.load(open(os.path.join(config, "lightlab", "viewer.json")))
         check(settings.get("presentation") is True, "viewer.json remembers presentation mode")
         script = write_script(tmp, "present2.txt", ["frames 5", "key F12", "quit"])

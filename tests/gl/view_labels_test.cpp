@@ -210,6 +210,125 @@ TEST(ViewLabels, PaintedSweepKeepsTheSpheresAndAddsTheLabelsBelow) {
   }
 }
 
+// ---- Layout: labels side by side never touch, none leaves the view --------
+
+bool intersects(const LabelBox& a, const LabelBox& b) {
+  return a.min.x < b.max.x && b.min.x < a.max.x && a.min.y < b.max.y && b.min.y < a.max.y;
+}
+
+std::vector<LabelBox> placedBoxes(const std::vector<ViewLabel>& labels, float height, glm::vec2 view) {
+  std::vector<LabelBox> boxes;
+  for (const ViewLabel& label : labels) {
+    boxes.push_back(labelBox(placeLabel(label, painter().width(label.text, height), height, view)));
+  }
+  return boxes;
+}
+
+// The split view's captions as the viewer writes them (ui/teach_panels.cpp),
+// the longest first: at every view width from a phone to 4K, at the viewer's
+// label heights for UI scales 1, 1.5 and 2 (and 2 on a 2× monitor), and for
+// dividers from edge to edge, each caption stays in its own half and inside
+// the view. (Before the captions had a width limit, presentation mode at
+// 1280×720 drew "Phong  α = 32" under "Blinn-Phong  e = 128.7 (matched)".)
+TEST(ViewLabels, SplitCaptionsStayInTheirHalfAtAnyViewSizeAndUiScale) {
+  const std::pair<const char*, const char*> captions[] = {
+      {"Phong  α = 32", "Blinn-Phong  e = 128.7 (matched)"},
+      {"Per vertex (Gouraud)", "Per fragment (Phong shading)"},
+  };
+  int checked = 0;
+  for (const float viewWidth : {200.0f, 320.0f, 480.0f, 640.0f, 738.0f, 880.0f, 1000.0f, 1520.0f, 1920.0f, 3840.0f}) {
+    for (const float uiScale : {1.0f, 1.5f, 2.0f, 4.0f}) {
+      const float height = 16.0f * 1.4f * uiScale;  // viewLabelHeight() at that scale
+      const glm::vec2 view(viewWidth, viewWidth * 9.0f / 16.0f);
+      const Viewport viewport{static_cast<int>(view.x), static_cast<int>(view.y)};
+      for (const float divider : {0.0f, 0.03f, 0.1f, 0.25f, 0.4f, 0.5f, 0.6f, 0.75f, 0.9f, 0.97f, 1.0f}) {
+        for (const auto& [left, right] : captions) {
+          const auto labels = splitCaptions(left, right, divider, viewport, height);
+          const auto boxes = placedBoxes(labels, height, view);
+          const float x = divider * view.x;
+          const std::string where = std::to_string(static_cast<int>(view.x)) + " wide, scale " +
+                                    std::to_string(uiScale) + ", divider " + std::to_string(divider);
+          for (std::size_t i = 0; i < boxes.size(); ++i) {
+            EXPECT_GE(boxes[i].min.x, 0.0f) << labels[i].text << ", " << where;
+            EXPECT_LE(boxes[i].max.x, view.x) << labels[i].text << ", " << where;
+            EXPECT_GE(boxes[i].min.y, 0.0f) << labels[i].text << ", " << where;
+            EXPECT_LE(boxes[i].max.y, view.y) << labels[i].text << ", " << where;
+            if (labels[i].align == LabelAlign::Right) {
+              EXPECT_LE(boxes[i].max.x, x) << labels[i].text << " crosses the divider, " << where;
+            } else {
+              EXPECT_GE(boxes[i].min.x, x) << labels[i].text << " crosses the divider, " << where;
+            }
+            for (std::size_t j = i + 1; j < boxes.size(); ++j) {
+              EXPECT_FALSE(intersects(boxes[i], boxes[j]))
+                  << labels[i].text << " / " << labels[j].text << ", " << where;
+            }
+          }
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(checked, 10 * 4 * 11 * 2);
+}
+
+// Shrinking is for when there is no room, not a habit: a caption that fits
+// its half keeps the full height, and in presentation mode at 1280×720 (a
+// view about 900 pixels wide at UI scale 1.5) both captions are still at
+// least 60 % of it.
+TEST(ViewLabels, SplitCaptionsKeepTheirSizeWhenTheyFitAndStayReadableInPresentationMode) {
+  const float normal = 16.0f * 1.4f;
+  const glm::vec2 wide(1500.0f, 800.0f);
+  for (const ViewLabel& label :
+       splitCaptions("Phong  α = 32", "Blinn-Phong  e = 128.7 (matched)", 0.5f, Viewport{1500, 800}, normal)) {
+    EXPECT_FLOAT_EQ(placeLabel(label, painter().width(label.text, normal), normal, wide).height, normal) << label.text;
+  }
+  const float presentation = normal * 1.5f;
+  const glm::vec2 view(900.0f, 690.0f);
+  const auto labels =
+      splitCaptions("Phong  α = 32", "Blinn-Phong  e = 128.7 (matched)", 0.5f, Viewport{900, 690}, presentation);
+  ASSERT_EQ(labels.size(), 2u);
+  for (const ViewLabel& label : labels) {
+    EXPECT_GE(placeLabel(label, painter().width(label.text, presentation), presentation, view).height,
+              0.6f * presentation)
+        << label.text;
+  }
+  // A sliver of a half gets no caption rather than an unreadable one.
+  EXPECT_EQ(splitCaptions("Phong  α = 32", "Blinn-Phong", 0.01f, Viewport{900, 690}, presentation).size(), 1u);
+}
+
+// The painter draws a label at the size placeLabel gives it: a caption too
+// long for its room is painted inside that room.
+TEST(LabelPainter, PaintsALabelTooWideForItsRoomSmallerInsideIt) {
+  const RgbaImage before = grey(400, 60, 0);
+  RgbaImage image = before;
+  const ViewLabel label{{10.0f, 10.0f}, "Blinn-Phong  e = 128.7 (matched)", 0xFFFFFFFFu, LabelAlign::Left, 150.0f};
+  ASSERT_GT(painter().width(label.text, 30.0f), 300.0f);
+  painter().paint(image, std::vector<ViewLabel>{label}, 30.0f);
+  const Box box = changedBox(before, image);
+  ASSERT_FALSE(box.empty());
+  EXPECT_GE(box.x0, 6);
+  EXPECT_LE(box.x1, 10 + 150 + 4);
+}
+
+// A sweep in a narrow view: the labels under neighbouring spheres shrink
+// rather than run into each other.
+TEST(ViewLabels, SweepLabelsNeverOverlapInANarrowView) {
+  const Scene sweep = *findBuiltinScene("shininess-sweep");
+  MeshLibrary meshes;
+  for (const int width : {300, 420, 640, 1000}) {
+    const Viewport viewport{width, width * 2 / 5};
+    const Camera camera = effectiveCamera(sweep, meshes, ".", viewport.aspect());
+    const float height = 16.0f * 1.4f * 1.5f;
+    const auto labels = exponentLabels(sweep, camera, viewport);
+    const auto boxes = placedBoxes(labels, height, glm::vec2(viewport.width, viewport.height));
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      for (std::size_t j = i + 1; j < boxes.size(); ++j) {
+        EXPECT_FALSE(intersects(boxes[i], boxes[j])) << labels[i].text << " / " << labels[j].text << ", " << width;
+      }
+    }
+  }
+}
+
 // ---- Numbers: never "-0.000" ----------------------------------------------
 
 std::string printed(const char* format, double value) {

@@ -14,8 +14,25 @@ namespace lightlab {
 
 namespace {
 
+// The read-out's lines wrap at this many font heights, narrow enough for
+// the window to open beside the object.
+constexpr float kWrapFonts = 24.0f;
+
 void vec3Text(const char* label, const glm::vec3& v) {
-  ImGui::Text("%s = (%.3f, %.3f, %.3f)", label, displayed(v.x, 3), displayed(v.y, 3), displayed(v.z, 3));
+  char value[96];
+  std::snprintf(value, sizeof value, "(%.3f, %.3f, %.3f)", displayed(v.x, 3), displayed(v.y, 3), displayed(v.z, 3));
+  // A line too long for the window's wrap width breaks before the vector,
+  // never inside it (ImGui would break at the decimal point).
+  const float wrapAt = ImGui::GetWindowPos().x + ImGui::GetCursorStartPos().x + kWrapFonts * ImGui::GetFontSize();
+  const float width = ImGui::CalcTextSize(label).x + ImGui::CalcTextSize(" = ").x + ImGui::CalcTextSize(value).x;
+  if (ImGui::GetCursorScreenPos().x + width <= wrapAt) {
+    ImGui::Text("%s = %s", label, value);
+    return;
+  }
+  ImGui::Text("%s =", label);
+  ImGui::Indent();
+  ImGui::TextUnformatted(value);
+  ImGui::Unindent();
 }
 
 ImVec4 colourOf(unsigned int rgba) {
@@ -35,10 +52,12 @@ void legend() {
                            {'r', IM_COL32(240, 90, 230, 255), "mirror of l"},
                            {'h', IM_COL32(110, 255, 120, 255), "halfway"}};
   for (const Entry& e : entries) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%c %s", e.name, e.what);
     if (&e != entries) {
-      ImGui::SameLine();
+      widgets::sameLineIfFits(text, ImGui::GetFontSize() * kWrapFonts);
     }
-    ImGui::TextColored(colourOf(e.colour), "%c %s", e.name, e.what);
+    ImGui::TextColored(colourOf(e.colour), "%s", text);
   }
 }
 
@@ -112,16 +131,17 @@ void readout(const Scene& scene, const ProbeReading& r, bool compact) {
 
 }  // namespace
 
-void probeWindow(const Scene& scene, TeachState& teach) {
+void probeWindow(const Scene& scene, TeachState& teach, const ToolWindowArea& area) {
   if (!teach.probeOpen) {
     return;
   }
   const float font = ImGui::GetFontSize();
-  const ImGuiViewport* viewport = ImGui::GetMainViewport();
-  ImGui::SetNextWindowSize(ImVec2(font * 27.0f, font * 30.0f), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowPos(ImVec2(viewport->Pos.x + viewport->Size.x - font * 28.0f, viewport->Pos.y + font * 2.5f),
-                          ImGuiCond_FirstUseEver);
-  if (ImGui::Begin("Vector probe", &teach.probeOpen)) {
+  const int flags = placeToolWindow("Vector probe", area, font * 30.0f, font * (teach.probeReading ? 30.0f : 8.0f));
+  if (ImGui::Begin("Vector probe", &teach.probeOpen, flags)) {
+    // Every line wraps at a width of its own (a window sized to its content
+    // has no width to wrap at until the text gives it one), narrow enough
+    // for the window to open beside the object.
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + font * kWrapFonts);
     ImGui::TextWrapped(
         "Click a point on an object: its vectors are drawn there and the equation is written out "
         "with the current numbers. It follows the surface point as the object moves.");
@@ -148,6 +168,7 @@ void probeWindow(const Scene& scene, TeachState& teach) {
     } else {
       ImGui::TextDisabled("No point probed yet.");
     }
+    ImGui::PopTextWrapPos();
   }
   ImGui::End();
 }

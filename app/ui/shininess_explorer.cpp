@@ -237,15 +237,18 @@ void polarPlot(const ProbeReading& reading, std::size_t lightIndex, float expone
 
 }  // namespace
 
-bool shininessExplorerWindow(Scene& scene, UiState& ui, TeachState& teach) {
+bool shininessExplorerWindow(Scene& scene, UiState& ui, TeachState& teach, const ToolWindowArea& area) {
   if (!teach.explorerOpen) {
     return false;
   }
   bool changed = false;
   const float font = ImGui::GetFontSize();
-  ImGui::SetNextWindowSize(ImVec2(font * 30.0f, font * 46.0f), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_FirstUseEver, ImVec2(0.0f, 0.5f));
-  if (ImGui::Begin("Shininess explorer", &teach.explorerOpen)) {
+  const int flags = placeToolWindow("Shininess explorer", area, font * 27.0f, font * 46.0f);
+  // The plots take the width they are given, so the width is fixed (its
+  // legend fits in it) and only the height follows the content.
+  ImGui::SetNextWindowContentSize(ImVec2(font * 25.0f, 0.0f));
+  if (ImGui::Begin("Shininess explorer", &teach.explorerOpen, flags)) {
+    ImGui::PushTextWrapPos(0.0f);  // at the fixed content width: long captions wrap, never cut
     const std::size_t index =
         static_cast<std::size_t>(std::clamp(ui.selectedObject, 0, static_cast<int>(scene.objects.size()) - 1));
     const widgets::SliderBand bands[] = {
@@ -274,6 +277,7 @@ bool shininessExplorerWindow(Scene& scene, UiState& ui, TeachState& teach) {
     } else {
       ImGui::TextDisabled("(the selected object is not in view)");
     }
+    ImGui::PopTextWrapPos();
   }
   ImGui::End();
   return changed;

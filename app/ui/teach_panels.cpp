@@ -6,9 +6,11 @@
 
 #include "labels/number_text.hpp"
 #include "labels/view_labels.hpp"
+#include "labels/window_placement.hpp"
 #include "lightlab/exponent_match.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // ImGui::FindWindowByName: where the other Teach windows are
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -85,7 +87,73 @@ void normalLegend(NormalTransformMode mode) {
   ImGui::TextDisabled("Under a uniform scale the two coincide (green drawn on top).");
 }
 
+constexpr const char* kToolWindows[] = {"Shininess explorer", "Vector probe", "Normal matrix", "Comparisons"};
+
+ScreenRect screenRect(const ViewRect& r) {
+  return {r.x, r.y, r.x + r.width, r.y + r.height};
+}
+
 }  // namespace
+
+int placeToolWindow(const char* name, const ToolWindowArea& area, float estimateWidth, float estimateHeight) {
+  const ImGuiViewport* viewport = ImGui::GetMainViewport();
+  const float margin = ImGui::GetStyle().ItemSpacing.x;
+  // At most the view's height (and the whole window's width); the content
+  // scrolls beyond.
+  const float maxHeight = std::max(ImGui::GetFontSize() * 6.0f, area.view.height - area.reservedTop - 2.0f * margin);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(0.0f, 0.0f), ImVec2(viewport->Size.x - 2.0f * margin, maxHeight));
+  const int flags = ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings;
+
+  // Placed when it appears, with the size it had when last open or the
+  // estimate; placed again once ImGui has measured it (the frame after it
+  // first appears, or when its content grew or shrank before the user
+  // moved it), so it never overlaps the objects by the estimate's error.
+  ImGuiWindow* self = ImGui::FindWindowByName(name);
+  const bool appearing = !self || !self->WasActive;
+  const ImGuiID keyX = ImHashStr("lightlab.placedX"), keyY = ImHashStr("lightlab.placedY");
+  const ImGuiID keyW = ImHashStr("lightlab.placedW"), keyH = ImHashStr("lightlab.placedH");
+  float width = estimateWidth, height = estimateHeight;
+  bool place = appearing;
+  if (self && self->SizeFull.x > 0.0f) {
+    width = self->SizeFull.x;
+    height = self->SizeFull.y;
+    const ImGuiStorage& st = self->StateStorage;
+    const bool untouched = std::abs(self->Pos.x - st.GetFloat(keyX, -1.0f)) < 1.0f &&
+                           std::abs(self->Pos.y - st.GetFloat(keyY, -1.0f)) < 1.0f;
+    const bool resized = std::abs(width - st.GetFloat(keyW, 0.0f)) > 2.0f ||
+                         std::abs(std::min(height, maxHeight) - st.GetFloat(keyH, 0.0f)) > 2.0f;
+    // Never placed with a measured size (it opened for the first time on the
+    // frame before, when ImGui keeps a new window hidden to measure it).
+    const bool estimated = st.GetFloat(keyW, 0.0f) == 0.0f;
+    place = place || estimated || (untouched && resized);
+  }
+  if (!place) {
+    return flags;
+  }
+  height = std::min(height, maxHeight);
+  WindowPlacementInput in;
+  in.screen = ScreenRect{viewport->Pos.x, viewport->Pos.y, viewport->Pos.x + viewport->Size.x,
+                         viewport->Pos.y + viewport->Size.y};
+  in.view = screenRect(area.view);
+  in.objects = area.objects.width > 0.0f ? screenRect(area.objects) : ScreenRect{};
+  in.reservedTop = area.reservedTop;
+  in.margin = margin;
+  for (const char* other : kToolWindows) {
+    const ImGuiWindow* w = ImGui::FindWindowByName(other);
+    if (std::string_view(other) != name && w && (w->Active || w->WasActive)) {
+      in.others.push_back({w->Pos.x, w->Pos.y, w->Pos.x + w->Size.x, w->Pos.y + w->Size.y});
+    }
+  }
+  const ScreenRect r = placeWindow(in, width, height);
+  ImGui::SetNextWindowPos(ImVec2(r.x0, r.y0), ImGuiCond_Always);
+  if (self) {
+    self->StateStorage.SetFloat(keyX, r.x0);
+    self->StateStorage.SetFloat(keyY, r.y0);
+    self->StateStorage.SetFloat(keyW, self->SizeFull.x > 0.0f ? width : 0.0f);
+    self->StateStorage.SetFloat(keyH, self->SizeFull.x > 0.0f ? height : 0.0f);
+  }
+  return flags;
+}
 
 void teachMenu(TeachState& teach) {
   if (!ImGui::BeginMenu("Teach")) {
@@ -101,14 +169,16 @@ void teachMenu(TeachState& teach) {
   ImGui::EndMenu();
 }
 
-bool normalMatrixWindow(Scene& scene, UiState& ui, TeachState& teach) {
+bool normalMatrixWindow(Scene& scene, UiState& ui, TeachState& teach, const ToolWindowArea& area) {
   if (!teach.normalsOpen) {
     return false;
   }
   bool changed = false;
   const float font = ImGui::GetFontSize();
-  ImGui::SetNextWindowSize(ImVec2(font * 26.0f, 0.0f), ImGuiCond_FirstUseEver);
-  if (ImGui::Begin("Normal matrix", &teach.normalsOpen)) {
+  const int flags = placeToolWindow("Normal matrix", area, font * 27.0f, font * 24.0f);
+  if (ImGui::Begin("Normal matrix", &teach.normalsOpen, flags)) {
+    // Long lines wrap rather than widen the window past the object's side.
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + font * 22.0f);
     const std::size_t index = selected(scene, ui);
     SceneObject& object = scene.objects[index];
     const glm::mat4 m = object.modelMatrix();
@@ -173,29 +243,33 @@ bool normalMatrixWindow(Scene& scene, UiState& ui, TeachState& teach) {
     if (teach.vertexNormals || teach.faceNormals) {
       normalLegend(teach.normalMode);
     }
+    ImGui::PopTextWrapPos();
   }
   ImGui::End();
   return changed;
 }
 
-bool comparisonWindow(Scene& scene, UiState& ui, TeachState& teach) {
+bool comparisonWindow(Scene& scene, UiState& ui, TeachState& teach, const ToolWindowArea& area) {
   if (!teach.compareOpen) {
     return false;
   }
   const float font = ImGui::GetFontSize();
-  ImGui::SetNextWindowSize(ImVec2(font * 24.0f, 0.0f), ImGuiCond_FirstUseEver);
-  if (ImGui::Begin("Comparisons", &teach.compareOpen)) {
+  const int flags = placeToolWindow("Comparisons", area, font * 22.0f, font * 20.0f);
+  if (ImGui::Begin("Comparisons", &teach.compareOpen, flags)) {
+    // Rows of choices wrap at this width, so the window stays narrow enough
+    // to open beside the object.
+    const float row = font * 20.0f;
     ImGui::TextUnformatted("Split view");
     if (ImGui::RadioButton("Off", teach.split == SplitMode::Off && !teach.difference)) {
       teach.split = SplitMode::Off;
       teach.difference = false;
     }
-    ImGui::SameLine();
+    widgets::sameLineIfFits("Phong | Blinn-Phong", row);
     if (ImGui::RadioButton("Phong | Blinn-Phong", teach.split == SplitMode::Models)) {
       teach.split = SplitMode::Models;
       teach.difference = false;
     }
-    ImGui::SameLine();
+    widgets::sameLineIfFits("Vertex | Fragment", row);
     if (ImGui::RadioButton("Vertex | Fragment", teach.split == SplitMode::Shading)) {
       teach.split = SplitMode::Shading;
       teach.difference = false;
@@ -208,8 +282,9 @@ bool comparisonWindow(Scene& scene, UiState& ui, TeachState& teach) {
     ImGui::Checkbox("Blinn-Phong with the matched e'", &teach.splitMatched);
     const std::size_t index = selected(scene, ui);
     const float alpha = phongShininess(scene, ui, index);
-    ImGui::SameLine();
-    ImGui::TextDisabled("(α = %.4g → e' = %.4g)", static_cast<double>(alpha), matchedBlinnPhongExponent(alpha));
+    ImGui::Indent();
+    ImGui::TextDisabled("α = %.4g → e' = %.4g", static_cast<double>(alpha), matchedBlinnPhongExponent(alpha));
+    ImGui::Unindent();
     if (teach.split != SplitMode::Off) {
       ImGui::SliderFloat("Divider", &teach.divider, 0.0f, 1.0f, "%.2f");
       widgets::tooltip("Or drag the line in the view");
@@ -247,7 +322,7 @@ bool comparisonWindow(Scene& scene, UiState& ui, TeachState& teach) {
                  {TermView::Attenuation, "Attenuation"}};
     for (const auto& t : terms) {
       if (&t != terms) {
-        ImGui::SameLine();
+        widgets::sameLineIfFits(t.label, row);
       }
       if (ImGui::RadioButton(t.label, teach.terms == t.view)) {
         teach.terms = t.view;

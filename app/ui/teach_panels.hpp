@@ -24,17 +24,38 @@ inline constexpr unsigned int kWrongNormalColour = 0xFF3C8CFFu;
 /// The "Teach" menu of the main menu bar.
 void teachMenu(TeachState& teach);
 
+/// Where the Teach windows may open, in window coordinates (y down).
+struct ToolWindowArea {
+  ViewRect view;          ///< the 3D view
+  ViewRect objects;       ///< the box the objects cover on screen; width 0: none in view
+  float reservedTop = 0;  ///< kept clear at the view's top (the split view's captions)
+};
+
+/// Each Teach window opens sized to its content (at most the view's height,
+/// scrolling beyond) and, when it appears, is placed where it covers no
+/// object and no other Teach window: against the view's right edge if there
+/// is room beside the objects, else in the view's left strip, else beside
+/// the objects over the sidebar; only when none of these is free does it
+/// take the place that covers the least of the objects. Moved by hand, it
+/// stays where it is put until it is closed.
+///
 /// Plots of (r·v)^α and (n·h)^e against angle and the lobe in polar form.
 /// Returns true when the scene changed (its α slider).
-bool shininessExplorerWindow(Scene& scene, UiState& ui, TeachState& teach);
+bool shininessExplorerWindow(Scene& scene, UiState& ui, TeachState& teach, const ToolWindowArea& area);
 
 /// The probe's read-out: the equation with the numbers at the point.
-void probeWindow(const Scene& scene, TeachState& teach);
+void probeWindow(const Scene& scene, TeachState& teach, const ToolWindowArea& area);
 /// The same read-out as a tooltip at the mouse, for the point under it.
 void hoverTooltip(const Scene& scene, const TeachState& teach);
 
-bool normalMatrixWindow(Scene& scene, UiState& ui, TeachState& teach);
-bool comparisonWindow(Scene& scene, UiState& ui, TeachState& teach);
+bool normalMatrixWindow(Scene& scene, UiState& ui, TeachState& teach, const ToolWindowArea& area);
+bool comparisonWindow(Scene& scene, UiState& ui, TeachState& teach, const ToolWindowArea& area);
+
+/// Before ImGui::Begin of the Teach window `name`: on the frame it appears,
+/// its place as ToolWindowArea says (`estimate`: its size in pixels the
+/// first time it opens, before ImGui has measured it); every frame, its
+/// size limits. Returns the flags to open it with (sized to its content).
+int placeToolWindow(const char* name, const ToolWindowArea& area, float estimateWidth, float estimateHeight);
 
 /// Where the 3D view is and how it is drawn, for text over it.
 struct ViewOverlay {

@@ -199,6 +199,16 @@ bool intensity3(const char* label, glm::vec3* value, const ParameterRange& range
   return changed;
 }
 
+void sameLineIfFits(const char* nextLabel, float rowWidth) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float next =
+      ImGui::GetFrameHeight() + style.ItemInnerSpacing.x + ImGui::CalcTextSize(nextLabel, nullptr, true).x;
+  const float end = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x + style.ItemSpacing.x + next;
+  if (end <= ImGui::GetCursorStartPos().x + rowWidth) {
+    ImGui::SameLine();
+  }
+}
+
 void helpMarker(const char* text) {
   ImGui::SameLine();
   ImGui::TextDisabled("(?)");

@@ -45,6 +45,12 @@ bool colour3(const char* label, glm::vec3* value, const ParameterRange& range);
 /// An RGB intensity ≥ 0 (L_a, L_d, L_s), beyond 1 allowed up to range.max.
 bool intensity3(const char* label, glm::vec3* value, const ParameterRange& range);
 
+/// Before a radio button labelled `nextLabel`: SameLine() when it still
+/// ends within `rowWidth` of the window's left content edge, else nothing
+/// (it starts the next row). For rows of choices in windows sized to their
+/// content, which would otherwise grow as wide as the whole row.
+void sameLineIfFits(const char* nextLabel, float rowWidth);
+
 /// A "(?)" after the previous item with `text` as its tooltip.
 void helpMarker(const char* text);
 

@@ -109,6 +109,50 @@ struct TeachTools::Impl {
     return true;
   }
 
+  // The box the objects cover in the view, in window coordinates: where the
+  // Teach windows should not open. Empty when none is in front of the camera.
+  ViewRect objectsOnScreen(const Scene& scene, MeshLibrary& meshes, const fs::path& base, const Camera& camera,
+                           const ViewRect& view) const {
+    const Viewport vp{std::max(1, static_cast<int>(view.width)), std::max(1, static_cast<int>(view.height))};
+    glm::vec2 lo(1e30f), hi(-1e30f);
+    const auto include = [&](const glm::vec3& world) {
+      const glm::vec3 at = project(camera, vp, world);
+      if (at.z >= 0.0f && at.z <= 1.0f) {
+        lo = glm::min(lo, glm::vec2(at));
+        hi = glm::max(hi, glm::vec2(at));
+      }
+    };
+    for (const SceneObject& object : scene.objects) {
+      const ResolvedMesh& mesh = meshes.resolve(object.mesh, base);
+      const glm::mat4 objectMatrix = object.modelMatrix();
+      std::size_t vertices = 0;
+      for (const MeshPart& part : mesh.parts) {
+        vertices += part.mesh->positions.size();
+      }
+      if (vertices <= 20000) {
+        // The silhouette itself (a sphere's box projects a fifth wider).
+        for (const MeshPart& part : mesh.parts) {
+          const glm::mat4 model = objectMatrix * part.local;
+          for (const glm::vec3& p : part.mesh->positions) {
+            include(glm::vec3(model * glm::vec4(p, 1.0f)));
+          }
+        }
+        continue;
+      }
+      const Aabb box = mesh.bounds.transformed(objectMatrix);
+      for (int corner = 0; corner < 8 && !box.empty(); ++corner) {
+        include(glm::vec3((corner & 1) ? box.max.x : box.min.x, (corner & 2) ? box.max.y : box.min.y,
+                          (corner & 4) ? box.max.z : box.min.z));
+      }
+    }
+    lo = glm::max(lo, glm::vec2(0.0f));
+    hi = glm::min(hi, glm::vec2(view.width, view.height));
+    if (hi.x <= lo.x || hi.y <= lo.y) {
+      return ViewRect{};
+    }
+    return ViewRect{view.x + lo.x, view.y + lo.y, hi.x - lo.x, hi.y - lo.y};
+  }
+
   // The sampled normals of each mesh part, kept while the part's mesh is
   // the same: sampling a large model costs more than a frame.
   struct SampleKey {
@@ -265,10 +309,17 @@ bool TeachTools::frame(Scene& scene, UiState& ui, MeshLibrary& meshes, const fs:
   }
 
   bool changed = false;
-  changed |= shininessExplorerWindow(scene, ui, t);
-  probeWindow(scene, t);
-  changed |= normalMatrixWindow(scene, ui, t);
-  changed |= comparisonWindow(scene, ui, t);
+  ToolWindowArea area{view, {}, 0.0f};
+  if (t.explorerOpen || t.probeOpen || t.normalsOpen || t.compareOpen) {
+    area.objects = d.objectsOnScreen(scene, meshes, baseFolder, camera, view);
+  }
+  if (t.split != SplitMode::Off) {
+    area.reservedTop = viewLabelHeight() * 1.6f;  // the captions' row
+  }
+  changed |= shininessExplorerWindow(scene, ui, t, area);
+  probeWindow(scene, t, area);
+  changed |= normalMatrixWindow(scene, ui, t, area);
+  changed |= comparisonWindow(scene, ui, t, area);
   viewLabels(scene, ui, t, ViewOverlay{view, camera});
   if (!io.WantCaptureMouse) {
     hoverTooltip(scene, t);

@@ -8,6 +8,7 @@
 #include "labels/label_painter.hpp"
 #include "labels/number_text.hpp"
 #include "labels/view_labels.hpp"
+#include "labels/window_placement.hpp"
 #include "render/offscreen_render.hpp"
 
 #include "lightlab/builtin_scenes.hpp"
@@ -327,6 +328,61 @@ TEST(ViewLabels, SweepLabelsNeverOverlapInANarrowView) {
       }
     }
   }
+}
+
+// ---- Teach windows open beside the objects ---------------------------------
+
+// The default sphere's layouts, measured in the viewer: at 1920×1080 there is
+// room right of the sphere, so windows go against the view's right edge,
+// one under the other; at 1280×720 there is none in the view, so a window
+// goes left of the sphere (over the sidebar) rather than over it.
+TEST(WindowPlacement, BesideTheObjectsAgainstTheRightEdgeAndStacked) {
+  WindowPlacementInput in;
+  in.screen = {0, 0, 1920, 1080};
+  in.view = {400, 24, 1920, 1080};
+  in.objects = {760, 150, 1560, 950};
+  in.margin = 8;
+  const ScreenRect first = placeWindow(in, 340, 400);
+  EXPECT_EQ(overlapArea(first, in.objects), 0.0f);
+  EXPECT_FLOAT_EQ(first.x1, 1920 - 8);
+  EXPECT_FLOAT_EQ(first.y0, 24 + 8);
+  in.others.push_back(first);
+  const ScreenRect second = placeWindow(in, 340, 300);
+  EXPECT_EQ(overlapArea(second, in.objects), 0.0f);
+  EXPECT_EQ(overlapArea(second, first), 0.0f);
+  EXPECT_FLOAT_EQ(second.x1, 1920 - 8) << "stacked in the same column";
+  EXPECT_GE(second.y0, first.y1 + 8);
+  // Split captions keep the top row.
+  in.others.clear();
+  in.reservedTop = 40;
+  EXPECT_GE(placeWindow(in, 340, 300).y0, 24 + 40);
+}
+
+TEST(WindowPlacement, NeverOverTheObjectsWhileAnyPlaceAvoidsThem) {
+  WindowPlacementInput in;
+  in.screen = {0, 0, 1280, 720};
+  in.view = {400, 24, 1280, 720};
+  in.objects = {628, 160, 1052, 585};
+  in.margin = 8;
+  for (const float width : {200.0f, 432.0f, 560.0f}) {
+    const ScreenRect r = placeWindow(in, width, 420);
+    EXPECT_EQ(overlapArea(r, in.objects), 0.0f) << width;
+    EXPECT_GE(r.x0, 0.0f);
+    EXPECT_LE(r.x1, 1280.0f);
+    EXPECT_LE(r.y1, 720.0f);
+  }
+  // Above or below the object counts as beside it: a low wide window fits
+  // under the sphere inside the view.
+  const ScreenRect low = placeWindow(in, 700, 100);
+  EXPECT_EQ(overlapArea(low, in.objects), 0.0f);
+  EXPECT_GE(low.x0, 400.0f) << "in the view, not over the sidebar";
+  // When every place covers the objects, the least covered one, on screen.
+  in.objects = {0, 0, 1280, 700};
+  const ScreenRect forced = placeWindow(in, 400, 300);
+  EXPECT_GE(forced.x0, 0.0f);
+  EXPECT_LE(forced.x1, 1280.0f);
+  EXPECT_LE(forced.y1, 720.0f);
+  EXPECT_LT(overlapArea(forced, in.objects), 400.0f * 300.0f);
 }
 
 // ---- Numbers: never "-0.000" ----------------------------------------------

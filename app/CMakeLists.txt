@@ -57,7 +57,7 @@ set(LIGHTLAB_VIDEO_SOURCES
   video/video_writer.cpp
 )
 # `lightlab render`: the EGL surfaceless context (desktop only).
-set(LIGHTLAB_HEADLESS_SOURCES headless/animation_command.cpp headless/egl_context.cpp headless/render_command.cpp
+set(LIGHTLAB_HEADLESS_SOURCES headless/animation_command.cpp headless/egl_context.cpp headless/handout.cpp headless/render_command.cpp
   headless/still_renderer.cpp)
 # window/: the GLFW half both windows share (the desktop's and the
 # browser's own sides are in the platform lists below).

@@ -2,7 +2,11 @@
 
 #include "image/png_file.hpp"
 
+#include "lightlab/builtin_lessons.hpp"
 #include "lightlab/builtin_scenes.hpp"
+
+#include <fstream>
+#include <iterator>
 
 namespace lightlab {
 
@@ -37,6 +41,31 @@ SceneParseResult loadSceneInput(const std::filesystem::path& path, const std::ve
                         "'); only images that LightLab saved can be opened as scenes"}}};
   }
   return parseScene(*png.sceneJson, name + " (" + kPngSceneKeyword + ")", overrides);
+}
+
+std::optional<LessonParseResult> loadLessonInput(const std::filesystem::path& path) {
+  const std::string text = path.string();
+  if (text.starts_with(kBuiltinPrefix)) {
+    auto lesson = findBuiltinLesson(std::string_view(text).substr(kBuiltinPrefix.size()));
+    if (!lesson) {
+      return std::nullopt;  // a built-in scene, or an unknown id loadSceneInput explains
+    }
+    LessonParseResult r;
+    r.lesson = std::move(lesson);
+    return r;
+  }
+  if (path.extension() != ".json") {
+    return std::nullopt;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    return std::nullopt;
+  }
+  const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!looksLikeLesson(json)) {
+    return std::nullopt;
+  }
+  return parseLesson(json, text, path.parent_path());
 }
 
 }  // namespace lightlab

@@ -1,6 +1,7 @@
 #include "headless/render_command.hpp"
 
 #include "headless/animation_command.hpp"
+#include "headless/handout.hpp"
 #include "headless/still_renderer.hpp"
 #include "image/png_file.hpp"
 #include "scene_input.hpp"
@@ -70,12 +71,48 @@ struct Job {
   fs::path output;
 };
 
+// A lesson renders as a handout (headless/handout.hpp), alone and into a folder.
+int renderLesson(const RenderCommand& cmd, const std::string& input, LessonParseResult lesson) {
+  if (cmd.inputs.size() > 1 || !cmd.sets.empty() || !cmd.sweep.empty() || !cmd.animate.empty() || !cmd.orbit.empty()) {
+    std::cerr << "lightlab render: " << input
+              << " is a lesson: it renders alone, as a handout (-o FOLDER/), without --set, --sweep, --animate "
+                 "or --orbit\n";
+    return 2;
+  }
+  if (!lesson.ok()) {
+    std::cerr << lesson.describe() << "\n";
+    return 1;
+  }
+  const fs::path out(cmd.output);
+  std::error_code ec;
+  if (out.extension() == ".png" && !fs::is_directory(out, ec)) {
+    std::cerr << "lightlab render: -o " << cmd.output << ": a lesson's handout is a folder (-o "
+              << out.parent_path().append(out.stem().string()).string() << "/)\n";
+    return 2;
+  }
+  HandoutRequest request;
+  request.lesson = std::move(*lesson.lesson);
+  request.source = input;
+  request.sceneFolder = input.starts_with(kBuiltinPrefix) ? fs::current_path(ec) : fs::path(input).parent_path();
+  request.output = out;
+  request.width = cmd.width;
+  request.height = cmd.height;
+  request.lightMarkers = cmd.lightMarkers;
+  request.verbose = cmd.verbose;
+  return writeHandout(request);
+}
+
 }  // namespace
 
 int runRenderCommand(const RenderCommand& cmd) {
   if (cmd.width < 1 || cmd.height < 1 || cmd.width > kMaxRenderSize || cmd.height > kMaxRenderSize) {
     std::cerr << "lightlab render: --width and --height must be 1 to " << kMaxRenderSize << "\n";
     return 2;
+  }
+  for (const std::string& input : cmd.inputs) {
+    if (auto lesson = loadLessonInput(input)) {
+      return renderLesson(cmd, input, std::move(*lesson));
+    }
   }
   if (!cmd.animate.empty() || !cmd.orbit.empty() || cmd.frames || cmd.fps) {
     return runAnimationCommand(cmd);

@@ -1,12 +1,9 @@
 #include "viewer/lesson_player.hpp"
 
 #include "io/atomic_file.hpp"
-
-#include "lightlab/builtin_lessons.hpp"
+#include "scene_input.hpp"
 
 #include <algorithm>
-#include <fstream>
-#include <iterator>
 
 namespace lightlab {
 
@@ -19,27 +16,7 @@ constexpr std::string_view kBuiltin = "builtin:";
 }  // namespace
 
 std::optional<LessonParseResult> LessonPlayer::read(const std::string& input) {
-  if (input.starts_with(kBuiltin)) {
-    auto lesson = findBuiltinLesson(std::string_view(input).substr(kBuiltin.size()));
-    if (!lesson) {
-      return std::nullopt;  // a built-in scene, or an unknown id the scene reader explains
-    }
-    LessonParseResult r;
-    r.lesson = std::move(lesson);
-    return r;
-  }
-  if (fs::path(input).extension() != ".json") {
-    return std::nullopt;
-  }
-  std::ifstream in(input, std::ios::binary);
-  if (!in) {
-    return std::nullopt;  // the scene reader says why
-  }
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (!looksLikeLesson(text)) {
-    return std::nullopt;
-  }
-  return parseLesson(text, input, fs::path(input).parent_path());
+  return loadLessonInput(input);
 }
 
 void LessonPlayer::open(Lesson lesson, fs::path file) {

@@ -22,16 +22,16 @@ constexpr std::string_view kLightingLesson = R"json({
     {
       "title": "Normals transformed with M",
       "scene": "builtin:slides-translated-rotated-cube",
-      "set": ["objects[0].transforms=[{\"translate\":[0,1,0]},{\"rotate\":{\"angle_deg\":90,\"axis\":[0,0,1]}},{\"scale\":[2,0.5,1]}]"],
+      "set": ["objects[0].transforms=[{\"scale\":[2,0.5,1]},{\"rotate\":{\"angle_deg\":45,\"axis\":[0,0,1]}}]"],
       "tools": {"open": ["normals"], "normal_matrix": "model", "vertex_normals": true},
-      "notes": "The cube translated, rotated 90° about z and scaled (2, 0.5, 1) along its own axes.\nTransforming the normals with the model matrix M tilts them off the faces: the shading is wrong."
+      "notes": "The slides' cube rotated 45° about z, then scaled (2, 0.5, 1): M = S·R, a scale after a rotation.\nTransforming the normals with the model matrix M tilts them off the faces: the shading is wrong."
     },
     {
-      "title": "Normals transformed with (M⁻¹)ᵀ",
+      "title": "Normals with the normal matrix (M⁻¹)ᵀ",
       "scene": "builtin:slides-translated-rotated-cube",
-      "set": ["objects[0].transforms=[{\"translate\":[0,1,0]},{\"rotate\":{\"angle_deg\":90,\"axis\":[0,0,1]}},{\"scale\":[2,0.5,1]}]"],
+      "set": ["objects[0].transforms=[{\"scale\":[2,0.5,1]},{\"rotate\":{\"angle_deg\":45,\"axis\":[0,0,1]}}]"],
       "tools": {"open": ["normals"], "normal_matrix": "inverse-transpose", "vertex_normals": true},
-      "notes": "The same cube with the normal matrix, the inverse transpose of M: the normals stay perpendicular to the faces.\nWith rotations and translations only, (M⁻¹)ᵀ = M's rotation: the difference appears with a non-uniform scale."
+      "notes": "The same cube with the normal matrix, the inverse transpose of M: the normals stay perpendicular to the faces.\nWith rotations, translations and uniform scales only, (M⁻¹)ᵀ has M's directions: the difference needs a non-uniform scale after a rotation."
     },
     {
       "title": "A point light: l changes across the surface",
@@ -79,12 +79,14 @@ constexpr std::string_view kLightingLesson = R"json({
     {
       "title": "The same exponent: Blinn-Phong's highlight is larger",
       "scene": "builtin:default",
+      "set": ["lights[0].position=[0,4,5]"],
       "tools": {"split": "models", "matched": false},
-      "notes": "Left Phong with α = 32, right Blinn-Phong with e = 32: the angle between n and h is about half the angle between r and v, so the same exponent gives a larger highlight."
+      "notes": "The light above the eye puts the highlight on the divider. Left Phong with α = 32, right Blinn-Phong with e = 32: the angle between n and h is about half the angle between r and v, so the same exponent gives a larger highlight."
     },
     {
       "title": "The matched exponent e'(α)",
       "scene": "builtin:default",
+      "set": ["lights[0].position=[0,4,5]"],
       "tools": {"split": "models", "matched": true},
       "notes": "Blinn-Phong with the exponent that matches Phong's highlight size: e' ≈ 4α (128.7 for α = 32).\nThe difference view (Teach > Comparisons) shows where the two still differ."
     }

@@ -2,6 +2,7 @@
 #include "lightlab/builtin_lessons.hpp"
 #include "lightlab/builtin_scenes.hpp"
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -169,7 +170,17 @@ TEST(BuiltinLesson, FollowsTheLectureWithItsNumbers) {
   EXPECT_EQ(steps[1].scene, steps[2].scene);
   EXPECT_EQ(steps[1].tools.normalMatrix, NormalTransformMode::ModelMatrix);
   EXPECT_EQ(steps[2].tools.normalMatrix, NormalTransformMode::InverseTranspose);
-  EXPECT_EQ(steps[1].scene.objects[0].transforms.size(), 3u);
+  EXPECT_EQ(steps[1].scene.objects[0].transforms.size(), 2u);
+  {
+    // A scale after a rotation: M really bends a face normal off (M⁻¹)ᵀ's.
+    const glm::mat4 m = steps[1].scene.objects[0].modelMatrix();
+    const auto wrong = normalTransformFor(NormalTransformMode::ModelMatrix, m);
+    const auto right = normalTransformFor(NormalTransformMode::InverseTranspose, m);
+    ASSERT_TRUE(wrong && right);
+    const glm::vec3 face(1.0f, 0.0f, 0.0f);
+    const float cosine = glm::dot(glm::normalize(wrong->linear * face), glm::normalize(right->linear * face));
+    EXPECT_LT(cosine, 0.95f) << "the normal-matrix steps would look the same";
+  }
   // Point against directional light.
   EXPECT_EQ(steps[3].scene.lights[0].type, LightType::Point);
   EXPECT_EQ(steps[4].scene.lights[0].type, LightType::Directional);

@@ -32,10 +32,13 @@ struct WindowPlacementInput {
   float reservedTop = 0.0f;        ///< kept free at the view's top (captions)
   float margin = 8.0f;             ///< between the window and the edges, objects and other windows
   std::vector<ScreenRect> others;  ///< windows already open
+  /// The text over the view (view_labels' boxes): covered no more than the
+  /// objects are.
+  std::vector<ScreenRect> labels;
 };
 
 /// The place for a `width` × `height` window: it never covers an object
-/// when some place avoids them, then covers no other window, then stays
+/// or a label when some place avoids them, then covers no other window, then stays
 /// inside the view (rather than over the sidebar), then is as far right
 /// and as high as it can be: so beside the objects against the view's
 /// right edge when there is room, stacked under the windows already there,
@@ -59,6 +62,10 @@ inline ScreenRect placeWindow(const WindowPlacementInput& in, float width, float
     xs.push_back(o.x1 + m);
     ys.push_back(o.y1 + m);
   }
+  for (const ScreenRect& l : in.labels) {
+    ys.push_back(l.y1 + m);
+    ys.push_back(l.y0 - m - height);
+  }
   using Cost = std::tuple<float, float, float, float, float>;
   bool found = false;
   Cost best{};
@@ -75,8 +82,11 @@ inline ScreenRect placeWindow(const WindowPlacementInput& in, float width, float
         others += overlapArea(grown, o);
       }
       const ScreenRect sidebar{in.screen.x0, in.view.y0, in.view.x0, in.screen.y1};
-      const Cost cost{in.objects.empty() ? 0.0f : overlapArea(grown, in.objects), others, overlapArea(r, sidebar), -x,
-                      y};
+      float hidden = in.objects.empty() ? 0.0f : overlapArea(grown, in.objects);
+      for (const ScreenRect& l : in.labels) {
+        hidden += overlapArea(grown, l);
+      }
+      const Cost cost{hidden, others, overlapArea(r, sidebar), -x, y};
       if (!found || cost < best) {
         found = true;
         best = cost;

@@ -138,6 +138,9 @@ int placeToolWindow(const char* name, const ToolWindowArea& area, float estimate
   in.objects = area.objects.width > 0.0f ? screenRect(area.objects) : ScreenRect{};
   in.reservedTop = area.reservedTop;
   in.margin = margin;
+  for (const ViewRect& l : area.labels) {
+    in.labels.push_back(screenRect(l));
+  }
   for (const char* other : kToolWindows) {
     const ImGuiWindow* w = ImGui::FindWindowByName(other);
     if (std::string_view(other) != name && w && (w->Active || w->WasActive)) {
@@ -377,6 +380,22 @@ std::vector<ViewLabel> viewLabelsFor(const Scene& scene, const UiState& ui, cons
 
 float viewLabelHeight() {
   return ImGui::GetFontSize() * 1.4f;
+}
+
+std::vector<ViewRect> viewLabelBoxes(const Scene& scene, const UiState& ui, const TeachState& teach,
+                                     const ViewOverlay& view) {
+  ImFont* font = ImGui::GetFont();
+  const float size = viewLabelHeight();
+  const Viewport viewport{std::max(1, static_cast<int>(view.rect.width)),
+                          std::max(1, static_cast<int>(view.rect.height))};
+  std::vector<ViewRect> boxes;
+  for (const ViewLabel& label : viewLabelsFor(scene, ui, teach, view.camera, viewport, size)) {
+    const float width = font->CalcTextSizeA(size, 1e30f, 0.0f, label.text.c_str()).x;
+    const LabelBox box = labelBox(placeLabel(label, width, size, glm::vec2(view.rect.width, view.rect.height)));
+    boxes.push_back(
+        ViewRect{view.rect.x + box.min.x, view.rect.y + box.min.y, box.max.x - box.min.x, box.max.y - box.min.y});
+  }
+  return boxes;
 }
 
 void viewLabels(const Scene& scene, const UiState& ui, TeachState& teach, const ViewOverlay& view) {

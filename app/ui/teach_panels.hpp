@@ -26,9 +26,10 @@ void teachMenu(TeachState& teach);
 
 /// Where the Teach windows may open, in window coordinates (y down).
 struct ToolWindowArea {
-  ViewRect view;          ///< the 3D view
-  ViewRect objects;       ///< the box the objects cover on screen; width 0: none in view
-  float reservedTop = 0;  ///< kept clear at the view's top (the split view's captions)
+  ViewRect view;                 ///< the 3D view
+  ViewRect objects;              ///< the box the objects cover on screen; width 0: none in view
+  float reservedTop = 0;         ///< kept clear at the view's top (the split view's captions)
+  std::vector<ViewRect> labels;  ///< the labels' boxes (viewLabelBoxes), not to be covered either
 };
 
 /// Each Teach window opens sized to its content (at most the view's height,
@@ -71,6 +72,10 @@ std::vector<ViewLabel> viewLabelsFor(const Scene& scene, const UiState& ui, cons
 /// The labels' text height on screen (1.4× the UI font, so it scales with
 /// presentation mode).
 float viewLabelHeight();
+
+/// The boxes of the labels viewLabels draws, in window coordinates.
+std::vector<ViewRect> viewLabelBoxes(const Scene& scene, const UiState& ui, const TeachState& teach,
+                                     const ViewOverlay& view);
 
 /// Labels over the view (viewLabelsFor), and the split view's draggable
 /// divider.

@@ -309,9 +309,11 @@ bool TeachTools::frame(Scene& scene, UiState& ui, MeshLibrary& meshes, const fs:
   }
 
   bool changed = false;
-  ToolWindowArea area{view, {}, 0.0f};
+  ToolWindowArea area;
+  area.view = view;
   if (t.explorerOpen || t.probeOpen || t.normalsOpen || t.compareOpen) {
     area.objects = d.objectsOnScreen(scene, meshes, baseFolder, camera, view);
+    area.labels = viewLabelBoxes(scene, ui, t, ViewOverlay{view, camera});
   }
   if (t.split != SplitMode::Off) {
     area.reservedTop = viewLabelHeight() * 1.6f;  // the captions' row

@@ -358,6 +358,24 @@ TEST(WindowPlacement, BesideTheObjectsAgainstTheRightEdgeAndStacked) {
   EXPECT_GE(placeWindow(in, 340, 300).y0, 24 + 40);
 }
 
+// The labels over the view count as the objects do: a window keeps off the
+// probe's angle line at the view's bottom and a split caption at its top.
+TEST(WindowPlacement, KeepsOffTheLabels) {
+  WindowPlacementInput in;
+  in.screen = {0, 0, 1920, 1080};
+  in.view = {400, 24, 1920, 1080};
+  in.objects = {760, 150, 1560, 950};
+  in.margin = 8;
+  in.labels = {{1580, 30, 1900, 60}, {410, 1030, 900, 1070}};
+  for (const float height : {300.0f, 900.0f}) {
+    const ScreenRect r = placeWindow(in, 340, height);
+    for (const ScreenRect& l : in.labels) {
+      EXPECT_EQ(overlapArea(r, l), 0.0f) << height;
+    }
+    EXPECT_EQ(overlapArea(r, in.objects), 0.0f) << height;
+  }
+}
+
 TEST(WindowPlacement, NeverOverTheObjectsWhileAnyPlaceAvoidsThem) {
   WindowPlacementInput in;
   in.screen = {0, 0, 1280, 720};

@@ -5,10 +5,8 @@
 #include "video/animation_writer.hpp"
 
 #include "lightlab/animation.hpp"
-#include "lightlab/orbit.hpp"
 #include "lightlab/scene_json.hpp"
 
-#include <charconv>
 #include <csignal>
 #include <iostream>
 #include <variant>
@@ -25,44 +23,6 @@ namespace {
 volatile std::sig_atomic_t g_interrupted = 0;
 extern "C" void onInterrupt(int) {
   g_interrupted = 1;
-}
-
-// The shortest text that reads back as the same value: the frame's scene
-// then holds the number the still of `--set KEY=that text` holds.
-std::string numberText(double v) {
-  char buffer[64];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return ec == std::errc() ? std::string(buffer, end) : std::to_string(v);
-}
-std::string vectorText(const glm::vec3& v) {
-  std::string out = "[";
-  for (int i = 0; i < 3; ++i) {
-    char buffer[32];
-    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v[i]);
-    out += (i ? "," : "") + std::string(buffer, ec == std::errc() ? end : buffer);
-  }
-  return out + "]";
-}
-
-struct Orbit {
-  bool camera = false;
-  int light = 0;
-};
-
-std::optional<Orbit> parseOrbit(const std::string& text) {
-  if (text == "camera") {
-    return Orbit{true, 0};
-  }
-  if (text.starts_with("light:")) {
-    int k = -1;
-    const char* first = text.data() + 6;
-    const char* last = text.data() + text.size();
-    const auto [ptr, ec] = std::from_chars(first, last, k);
-    if (ec == std::errc() && ptr == last && first != last && k >= 0) {
-      return Orbit{false, k};
-    }
-  }
-  return std::nullopt;
 }
 
 }  // namespace
@@ -90,7 +50,7 @@ int runAnimationCommand(const RenderCommand& cmd) {
     }
     sets.push_back(*o);
   }
-  std::vector<AnimatedParameter> animated;
+  AnimationPlan plan;
   int badValues = 0;
   for (const std::string& a : cmd.animate) {
     auto parsed = parseAnimateSpec(a);
@@ -103,20 +63,20 @@ int runAnimationCommand(const RenderCommand& cmd) {
       ++badValues;
       continue;
     }
-    animated.push_back(std::get<AnimatedParameter>(parsed));
+    plan.parameters.push_back(std::get<AnimatedParameter>(parsed));
   }
-  std::vector<Orbit> orbits;
   for (const std::string& o : cmd.orbit) {
-    auto parsed = parseOrbit(o);
+    auto parsed = parseOrbitSpec(o);
     if (!parsed) {
       std::cerr << "lightlab render: --orbit '" << o << "': expected light:K (K = 0, 1, ...) or camera\n";
       return 2;
     }
-    orbits.push_back(*parsed);
+    plan.orbits.push_back(*parsed);
   }
 
   // ---- values (exit 1, nothing written) -----------------------------------
   const int frames = cmd.frames.value_or(kDefaultAnimationFrames);
+  plan.frames = frames;
   const int fps = cmd.fps.value_or(kDefaultAnimationFps);
   if (frames < 1 || frames > kMaxAnimationFrames) {
     std::cerr << "lightlab render: --frames " << frames << ": must be 1 to " << kMaxAnimationFrames << "\n";
@@ -155,37 +115,15 @@ int runAnimationCommand(const RenderCommand& cmd) {
   const Scene& scene = *base.scene;
   MeshLibrary bounds;
   const glm::vec3 centre = bounds.sceneBounds(scene, input.parent_path()).centre();
-  for (const Orbit& o : orbits) {
-    if (!o.camera && o.light >= static_cast<int>(scene.lights.size())) {
-      std::cerr << input.string() << ": lights[" << o.light << "]: --orbit light:" << o.light
-                << ": no such light (the scene has " << scene.lights.size() << ")\n";
-      return 1;
-    }
+  if (const std::optional<int> k = orbitLightMissing(plan, scene)) {
+    std::cerr << input.string() << ": lights[" << *k << "]: --orbit light:" << *k << ": no such light (the scene has "
+              << scene.lights.size() << ")\n";
+    return 1;
   }
   std::vector<std::vector<SceneOverride>> frameOverrides(frames, sets);
   for (int i = 0; i < frames; ++i) {
-    for (const AnimatedParameter& p : animated) {
-      frameOverrides[i].push_back({p.keyPath, numberText(animatedValue(p, i, frames))});
-    }
-    const float angle = orbitAngle(i, frames);
-    for (const Orbit& o : orbits) {
-      if (o.camera) {
-        // The eye once around the target, about the camera's up.
-        const glm::vec3 eye = orbitAbout(scene.camera.eye, scene.camera.target, scene.camera.up, angle);
-        frameOverrides[i].push_back({"camera.eye", vectorText(eye)});
-      } else {
-        // Once around the objects' centre about the vertical: a point light
-        // keeps its height and distance, a directional one its elevation.
-        const Light& light = scene.lights[o.light];
-        const std::string key = "lights[" + std::to_string(o.light) + "].";
-        if (light.type == LightType::Point) {
-          frameOverrides[i].push_back(
-              {key + "position", vectorText(orbitAbout(light.position, centre, glm::vec3(0, 1, 0), angle))});
-        } else {
-          frameOverrides[i].push_back(
-              {key + "direction", vectorText(orbitAbout(light.direction, glm::vec3(0.0f), glm::vec3(0, 1, 0), angle))});
-        }
-      }
+    for (SceneOverride& o : animationFrameOverrides(plan, scene, centre, i)) {
+      frameOverrides[i].push_back(std::move(o));
     }
   }
   std::vector<Scene> frameScenes;

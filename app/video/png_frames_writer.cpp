@@ -2,10 +2,9 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>  // mkdtemp (POSIX)
 #include <cstring>
 #include <vector>
-
-#include <stdlib.h>
 
 namespace lightlab {
 

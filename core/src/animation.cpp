@@ -1,6 +1,10 @@
 #include "lightlab/animation.hpp"
 
+#include "lightlab/orbit.hpp"
+#include "number_text.hpp"
+
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -71,6 +75,71 @@ double animatedValue(const AnimatedParameter& p, int frame, int frameCount) {
     return p.from * std::pow(p.to / p.from, t);
   }
   return p.from + (p.to - p.from) * t;
+}
+
+std::optional<OrbitSpec> parseOrbitSpec(std::string_view text) {
+  if (text == "camera") {
+    return OrbitSpec{true, 0};
+  }
+  if (text.starts_with("light:")) {
+    const char* first = text.data() + 6;
+    const char* last = text.data() + text.size();
+    int k = -1;
+    const auto [ptr, ec] = std::from_chars(first, last, k);
+    if (ec == std::errc() && ptr == last && first != last && k >= 0) {
+      return OrbitSpec{false, k};
+    }
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+std::string vectorText(const glm::vec3& v) {
+  std::string out = "[";
+  for (int i = 0; i < 3; ++i) {
+    out += (i ? "," : "") + number_text::shortest(number_text::shortestAsDouble(v[i]));
+  }
+  return out + "]";
+}
+
+}  // namespace
+
+std::vector<SceneOverride> animationFrameOverrides(const AnimationPlan& plan, const Scene& scene,
+                                                   const glm::vec3& centre, int frame) {
+  std::vector<SceneOverride> out;
+  for (const AnimatedParameter& p : plan.parameters) {
+    out.push_back({p.keyPath, number_text::shortest(animatedValue(p, frame, plan.frames))});
+  }
+  const float angle = orbitAngle(frame, plan.frames);
+  const glm::vec3 vertical{0.0f, 1.0f, 0.0f};
+  for (const OrbitSpec& o : plan.orbits) {
+    if (o.camera) {
+      out.push_back(
+          {"camera.eye", vectorText(orbitAbout(scene.camera.eye, scene.camera.target, scene.camera.up, angle))});
+      continue;
+    }
+    if (o.light < 0 || o.light >= static_cast<int>(scene.lights.size())) {
+      continue;
+    }
+    const Light& light = scene.lights[static_cast<std::size_t>(o.light)];
+    const std::string key = "lights[" + std::to_string(o.light) + "].";
+    if (light.type == LightType::Point) {
+      out.push_back({key + "position", vectorText(orbitAbout(light.position, centre, vertical, angle))});
+    } else {
+      out.push_back({key + "direction", vectorText(orbitAbout(light.direction, glm::vec3(0.0f), vertical, angle))});
+    }
+  }
+  return out;
+}
+
+std::optional<int> orbitLightMissing(const AnimationPlan& plan, const Scene& scene) {
+  for (const OrbitSpec& o : plan.orbits) {
+    if (!o.camera && (o.light < 0 || o.light >= static_cast<int>(scene.lights.size()))) {
+      return o.light;
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace lightlab

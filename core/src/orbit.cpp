@@ -19,14 +19,16 @@ glm::vec3 orbitAbout(const glm::vec3& point, const glm::vec3& centre, const glm:
   if (!(len > 0.0f)) {
     return point;
   }
-  // Rodrigues' rotation of the offset from the centre: the part along the
-  // axis (the height) stays, the part across it turns in its plane.
+  // The offset from the centre split into its part along the axis (the
+  // height, kept as it is, so it comes back exactly) and the part across
+  // it, which turns in its plane (Rodrigues' rotation).
   const glm::vec3 k = axis / len;
   const glm::vec3 v = point - centre;
+  const glm::vec3 along = k * glm::dot(k, v);
+  const glm::vec3 across = v - along;
   const float c = std::cos(angle);
   const float s = std::sin(angle);
-  const glm::vec3 turned = v * c + glm::cross(k, v) * s + k * glm::dot(k, v) * (1.0f - c);
-  return centre + turned;
+  return centre + along + across * c + glm::cross(k, across) * s;
 }
 
 }  // namespace lightlab

@@ -2,6 +2,9 @@
 
 #include "lightlab/animation.hpp"
 
+#include "lightlab/orbit.hpp"
+#include "lightlab/scene_json.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -79,6 +82,69 @@ TEST(AnimatedValue, LogStepsAreEqualRatiosWithTheGeometricMeanInTheMiddle) {
   }
   const AnimatedParameter q{"k", 2.0, 800.0, AnimationSteps::Logarithmic};
   EXPECT_NEAR(animatedValue(q, 3, 7), std::sqrt(2.0 * 800.0), 1e-9);
+}
+
+TEST(OrbitSpec, ReadsLightKOrCamera) {
+  EXPECT_EQ(parseOrbitSpec("camera"), (OrbitSpec{true, 0}));
+  EXPECT_EQ(parseOrbitSpec("light:0"), (OrbitSpec{false, 0}));
+  EXPECT_EQ(parseOrbitSpec("light:7"), (OrbitSpec{false, 7}));
+  for (const char* bad : {"", "light", "light:", "light:-1", "light:1x", "sun", "Camera"}) {
+    EXPECT_EQ(parseOrbitSpec(bad), std::nullopt) << bad;
+  }
+}
+
+TEST(AnimationFrames, OverridesReadBackAsTheFramesScene) {
+  Scene scene;
+  scene.lights[0].position = glm::vec3(0.1f, 3.0f, 4.0f);
+  AnimationPlan plan;
+  plan.parameters.push_back({"objects[0].material.shininess", 1.0, 1000.0, AnimationSteps::Logarithmic});
+  plan.orbits.push_back({false, 0});
+  plan.orbits.push_back({true, 0});
+  plan.frames = 7;
+  const std::string json = sceneToJson(scene);
+  for (int i = 0; i < plan.frames; ++i) {
+    const std::vector<SceneOverride> overrides = animationFrameOverrides(plan, scene, glm::vec3(0.0f), i);
+    ASSERT_EQ(overrides.size(), 3u);
+    EXPECT_EQ(overrides[0].keyPath, "objects[0].material.shininess");
+    EXPECT_EQ(overrides[1].keyPath, "lights[0].position");
+    EXPECT_EQ(overrides[2].keyPath, "camera.eye");
+    const SceneParseResult frame = parseScene(json, "frame", overrides);
+    ASSERT_TRUE(frame.ok()) << frame.describe();
+    EXPECT_EQ(frame.scene->objects[0].material.shininess,
+              static_cast<float>(animatedValue(plan.parameters[0], i, plan.frames)));
+    const glm::vec3 light =
+        orbitAbout(scene.lights[0].position, glm::vec3(0.0f), glm::vec3(0, 1, 0), orbitAngle(i, plan.frames));
+    EXPECT_EQ(frame.scene->lights[0].position, light) << i;  // exactly: the text reads back as the float
+    const glm::vec3 eye =
+        orbitAbout(scene.camera.eye, scene.camera.target, scene.camera.up, orbitAngle(i, plan.frames));
+    EXPECT_EQ(frame.scene->camera.eye, eye) << i;
+  }
+  // Frame 0 is the scene as written but for the parameter's FROM.
+  Scene first = scene;
+  first.objects[0].material.shininess = 1.0f;
+  EXPECT_EQ(*parseScene(json, "frame", animationFrameOverrides(plan, scene, glm::vec3(0.0f), 0)).scene, first);
+}
+
+TEST(AnimationFrames, ADirectionalLightTurnsItsDirection) {
+  Scene scene;
+  scene.lights[0].type = LightType::Directional;
+  scene.lights[0].direction = glm::vec3(0.0f, 1.0f, 1.0f);
+  AnimationPlan plan{{}, {{false, 0}}, 4};
+  const std::vector<SceneOverride> o = animationFrameOverrides(plan, scene, glm::vec3(5.0f), 1);
+  ASSERT_EQ(o.size(), 1u);
+  EXPECT_EQ(o[0].keyPath, "lights[0].direction");
+  // A quarter turn of (0,1,1) about +y: (1,1,0), its height exactly kept
+  // (cos(π/2) in float is −4.371139e-08, not 0).
+  EXPECT_EQ(o[0].value, "[1,1,-4.371139e-08]");
+}
+
+TEST(AnimationFrames, AMissingLightIsReportedNotInvented) {
+  Scene scene;  // one light
+  AnimationPlan plan{{}, {{false, 0}, {false, 2}}, 4};
+  EXPECT_EQ(orbitLightMissing(plan, scene), 2);
+  EXPECT_EQ(animationFrameOverrides(plan, scene, glm::vec3(0.0f), 1).size(), 1u);
+  plan.orbits.pop_back();
+  EXPECT_EQ(orbitLightMissing(plan, scene), std::nullopt);
 }
 
 }  // namespace

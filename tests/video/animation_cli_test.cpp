@@ -180,7 +180,7 @@ GifLayout gifLayout(const std::string& b) {
     return g;
   }
   g.globalTable = (at(10) & 0x80) != 0;
-  const std::size_t globalSize = g.globalTable ? 3u * (2u << (at(10) & 7)) : 0u;
+  const std::size_t globalSize = g.globalTable ? std::size_t{3} * (2u << (at(10) & 7)) : 0u;
   const std::string global = b.substr(13, globalSize);
   std::size_t i = 13 + globalSize;
   auto skipSubBlocks = [&]() {
@@ -203,7 +203,7 @@ GifLayout gifLayout(const std::string& b) {
       i += 10;
       if (flags & 0x80) {
         ++g.localTables;
-        const std::size_t size = 3u * (2u << (flags & 7));
+        const std::size_t size = std::size_t{3} * (2u << (flags & 7));
         if (colours(b.substr(i, size)) != colours(global)) {
           ++g.localTablesDiffering;
         }

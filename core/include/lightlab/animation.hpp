@@ -1,5 +1,10 @@
 #pragma once
 
+#include "lightlab/scene.hpp"
+#include "lightlab/scene_json.hpp"
+
+#include <glm/vec3.hpp>
+
 #include <optional>
 #include <string>
 #include <string_view>
@@ -49,5 +54,42 @@ std::variant<AnimatedParameter, AnimateSpecError> parseAnimateSpec(std::string_v
 /// exactly TO; one frame is FROM. Logarithmic steps give the geometric mean
 /// √(FROM·TO) in the middle frame of an odd count.
 double animatedValue(const AnimatedParameter& p, int frame, int frameCount);
+
+/// `--orbit light:K` (light K once around the objects' centre, about the
+/// vertical) or `--orbit camera` (the eye once about the target, about the
+/// camera's up).
+struct OrbitSpec {
+  bool camera = false;
+  int light = 0;  ///< when !camera
+  friend bool operator==(const OrbitSpec&, const OrbitSpec&) = default;
+};
+
+/// Parses "light:K" (K = 0, 1, ...) or "camera"; nullopt for anything else.
+std::optional<OrbitSpec> parseOrbitSpec(std::string_view text);
+
+/// Everything an animation changes, frame by frame: what `lightlab render
+/// --animate/--orbit` parses and what the viewer's export dialog builds.
+struct AnimationPlan {
+  std::vector<AnimatedParameter> parameters;  ///< all run together
+  std::vector<OrbitSpec> orbits;
+  int frames = 60;
+};
+
+/// The `--set` overrides that make frame `frame` of `scene` (the scene as
+/// written, with any --set applied): each parameter's value, each light
+/// orbit's position (a point light, turned about the vertical through
+/// `centre`, the objects' world centre, which the caller computes from the
+/// meshes) or direction (a directional light, turned about the vertical),
+/// and the camera orbit's eye. The values are the shortest text that reads
+/// back as the same number, so parsing the scene with these overrides gives
+/// the frame's scene, validated by the scene rules with each key path named,
+/// and a still rendered with `--set` of the same text is the same scene.
+/// An orbit of a light the scene does not have is skipped (the caller
+/// reports it: see orbitLightMissing).
+std::vector<SceneOverride> animationFrameOverrides(const AnimationPlan& plan, const Scene& scene,
+                                                   const glm::vec3& centre, int frame);
+
+/// The first light orbit of `plan` whose light `scene` lacks, if any.
+std::optional<int> orbitLightMissing(const AnimationPlan& plan, const Scene& scene);
 
 }  // namespace lightlab

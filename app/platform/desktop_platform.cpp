@@ -47,9 +47,10 @@ class DialogFileChooser final : public FileChooser {
     m_purpose = Purpose::Open;
     m_dialog.open(FileDialog::Mode::Open, start, extensions);
   }
-  void beginSave(const std::filesystem::path& suggested, const std::vector<std::string>& extensions) override {
+  void beginSave(const std::filesystem::path& suggested, const std::vector<std::string>& extensions,
+                 const std::string& heading) override {
     m_purpose = Purpose::Save;
-    m_dialog.open(FileDialog::Mode::Save, suggested, extensions);
+    m_dialog.open(FileDialog::Mode::Save, suggested, extensions, heading);
   }
   bool choosing() const override { return m_dialog.isOpen(); }
   std::optional<Choice> poll() override {

@@ -32,8 +32,10 @@ class FileChooser {
   virtual ~FileChooser() = default;
   /// Starts asking for a file to open, of one of `extensions` (".json").
   virtual void beginOpen(const std::filesystem::path& start, const std::vector<std::string>& extensions) = 0;
-  /// Starts asking where to save; `suggested` is the name to offer.
-  virtual void beginSave(const std::filesystem::path& suggested, const std::vector<std::string>& extensions) = 0;
+  /// Starts asking where to save; `suggested` is the name to offer,
+  /// `heading` says what is saved ("Save the lesson as JSON").
+  virtual void beginSave(const std::filesystem::path& suggested, const std::vector<std::string>& extensions,
+                         const std::string& heading) = 0;
   /// Whether a choice is being made (the desktop's dialog has the keyboard).
   virtual bool choosing() const = 0;
   /// Called once a frame, inside the ImGui frame: draws the desktop's dialog

@@ -79,7 +79,7 @@ class PickerFileChooser final : public FileChooser {
   void beginOpen(const std::filesystem::path&, const std::vector<std::string>& extensions) override {
     lightlab_pick_files(joinedExtensions(extensions).c_str());
   }
-  void beginSave(const std::filesystem::path& suggested, const std::vector<std::string>&) override {
+  void beginSave(const std::filesystem::path& suggested, const std::vector<std::string>&, const std::string&) override {
     // A download needs no choice of place: the browser asks, or puts it in
     // its downloads folder. The file is written here, then delivered.
     std::filesystem::path name = suggested.filename();

@@ -13,8 +13,9 @@ namespace {
 constexpr const char* kPopup = "File###lightlab-file-dialog";
 }
 
-void FileDialog::open(Mode mode, const fs::path& start, std::vector<std::string> extensions) {
+void FileDialog::open(Mode mode, const fs::path& start, std::vector<std::string> extensions, std::string heading) {
   m_mode = mode;
+  m_heading = std::move(heading);
   m_extensions = std::move(extensions);
   m_open = true;
   m_justOpened = true;
@@ -77,7 +78,10 @@ std::optional<fs::path> FileDialog::draw() {
                            ImGuiCond_Appearing);
   bool keepOpen = true;
   if (ImGui::BeginPopupModal(kPopup, &keepOpen)) {
-    ImGui::TextUnformatted(m_mode == Mode::Open ? "Open a scene (.json or a LightLab .png)" : "Save the scene as JSON");
+    ImGui::TextUnformatted(!m_heading.empty() ? m_heading.c_str()
+                           : m_mode == Mode::Open
+                               ? "Open a scene, lesson or model (.json, a LightLab .png, .gltf, .glb)"
+                               : "Save the scene as JSON");
     if (ImGui::Button("Up")) {
       enter(m_folder.parent_path());
     }

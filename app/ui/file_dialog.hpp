@@ -15,7 +15,9 @@ class FileDialog {
   enum class Mode { Open, Save };
 
   /// Opens the dialog on `start` (a file or a folder).
-  void open(Mode mode, const std::filesystem::path& start, std::vector<std::string> extensions);
+  /// `heading`: the line over the list (empty: what Open or Save of a scene says).
+  void open(Mode mode, const std::filesystem::path& start, std::vector<std::string> extensions,
+            std::string heading = {});
   bool isOpen() const { return m_open; }
 
   /// Draws it when open; returns the chosen path once, when confirmed.
@@ -26,6 +28,7 @@ class FileDialog {
   bool accepts(const std::filesystem::path& p) const;
 
   Mode m_mode = Mode::Open;
+  std::string m_heading;
   bool m_open = false;
   bool m_justOpened = false;
   bool m_confirmReplace = false;

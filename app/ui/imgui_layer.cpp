@@ -26,7 +26,9 @@ const ImWchar* glyphRanges() {
   static const ImWchar ranges[] = {
       0x0020, 0x00FF,  // Basic Latin, Latin-1 (·, ², ×)
       0x0370, 0x03FF,  // Greek (α, ψ, φ, θ, Σ)
+      0x1D40, 0x1D40,  // modifier capital T: (M⁻¹)ᵀ
       0x2010, 0x2044,  // dashes, quotes, bullet, ellipsis, prime ′
+      0x2070, 0x209F,  // superscripts and subscripts: ⁻¹, ²
       0x2190, 0x21FF,  // arrows
       0x2200, 0x22FF,  // maths operators (−, ≤, ≥, ∑)
       0,

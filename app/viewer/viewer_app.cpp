@@ -260,7 +260,7 @@ struct ViewerApp::State {
       case Command::SaveLesson: {
         savingLesson = true;
         fs::path start = lesson.file().empty() ? fs::path("lesson.json") : lesson.file();
-        platform.files->beginSave(start, {".json"});
+        platform.files->beginSave(start, {".json"}, "Save the lesson as JSON (docs/lesson-format.md)");
         break;
       }
       case Command::CloseLesson:
@@ -366,7 +366,8 @@ struct ViewerApp::State {
       if (!start.empty() && start.extension() != ".json") {
         start.replace_extension(".lightlab.json");
       }
-      platform.files->beginSave(start.empty() ? fs::path("scene.lightlab.json") : start, {".json"});
+      platform.files->beginSave(start.empty() ? fs::path("scene.lightlab.json") : start, {".json"},
+                                "Save the scene as JSON");
     }
   }
 

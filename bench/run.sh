@@ -26,6 +26,9 @@ build-bench/bench/lightlab_frame_time_bench --frames "$frames" --json "$results/
 echo
 echo "== headless render latency, 1920x1080"
 bash bench/render_latency.sh build-bench 15 "$results/render_latency.json"
+echo
+echo "== animated exports, 1920x1080: seconds per frame (MP4, GIF, PNG frames) beside one still"
+bash bench/animation_export.sh build-bench 30 "$results/animation_export.json"
 if [ -x bench/viewer_idle.sh ]; then
   echo
   echo "== viewer idle CPU"

@@ -15,6 +15,7 @@
 #include <glm/vec2.hpp>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -76,8 +77,10 @@ void expectPsnrAtLeast(const RgbaImage& frame, const RgbaImage& still, double mi
 class AnimatedExport : public ::testing::Test {
  protected:
   void SetUp() override {
-    m_dir = fs::temp_directory_path() / ("lightlab-video-" + std::to_string(::getpid()) + "-" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    // A parameterised test's name holds a '/': one folder, not two.
+    std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::replace(name.begin(), name.end(), '/', '_');
+    m_dir = fs::temp_directory_path() / ("lightlab-video-" + std::to_string(::getpid()) + "-" + name);
     fs::remove_all(m_dir);
     fs::create_directories(m_dir);
   }
@@ -330,6 +333,40 @@ TEST_F(AnimatedExport, CameraOrbitTurnsTheEyeOnceAboutTheTarget) {
     EXPECT_EQ(scene.lights, s[0].lights);  // only the eye moves
   }
   EXPECT_GT(glm::distance(s[1].camera.eye, c0.eye), 1.0f);
+}
+
+TEST_F(AnimatedExport, AnInterruptedExportLeavesNothing) {
+  // A long export, interrupted (Ctrl+C) once its temporary file exists, that
+  // is while frames are being encoded: it cancels, says so, exits 1 and
+  // removes the temporary.
+  const fs::path log = fs::temp_directory_path() / ("lightlab-video-interrupt-" + std::to_string(::getpid()) + ".log");
+  const std::string command = std::string("exec env -u DISPLAY '") + LIGHTLAB_BINARY + "' render builtin:default" +
+                              kSize + " --orbit camera --frames 5000 -o " + q(m_dir / "long.mp4") + " >" + q(log) +
+                              " 2>&1";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  bool writing = false;
+  for (int i = 0; i < 600 && !writing; ++i) {  // up to 60 s on a busy machine
+    for (const std::string& name : files())
+      writing = writing || name.starts_with(".long.mp4.");
+    if (!writing) {
+      ::usleep(100 * 1000);
+    }
+  }
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  const std::string output = slurp(log);
+  fs::remove(log);
+  EXPECT_TRUE(writing) << "the export never opened its temporary file:\n" << output;
+  ASSERT_TRUE(WIFEXITED(status)) << output;
+  EXPECT_EQ(WEXITSTATUS(status), 1) << output;
+  EXPECT_NE(output.find("interrupted; nothing written"), std::string::npos) << output;
+  EXPECT_EQ(files(), std::vector<std::string>{});
 }
 
 // ---- bad input: exit code, message, nothing left behind ----------------------

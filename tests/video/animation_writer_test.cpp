@@ -42,8 +42,10 @@ struct FormatCase {
 class AnimationWriterTest : public ::testing::TestWithParam<FormatCase> {
  protected:
   void SetUp() override {
-    m_dir = fs::temp_directory_path() / ("lightlab-writer-" + std::to_string(::getpid()) + "-" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    // A parameterised test's name holds a '/': one folder, not two.
+    std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::replace(name.begin(), name.end(), '/', '_');
+    m_dir = fs::temp_directory_path() / ("lightlab-writer-" + std::to_string(::getpid()) + "-" + name);
     fs::remove_all(m_dir);
     fs::create_directories(m_dir);
   }

@@ -109,12 +109,18 @@ int runRenderCommand(const RenderCommand& cmd) {
     std::cerr << "lightlab render: --width and --height must be 1 to " << kMaxRenderSize << "\n";
     return 2;
   }
+  const bool animation = !cmd.animate.empty() || !cmd.orbit.empty() || cmd.frames || cmd.fps;
   for (const std::string& input : cmd.inputs) {
     if (auto lesson = loadLessonInput(input)) {
+      if (animation) {
+        std::cerr << "lightlab render: " << input
+                  << " is a lesson, which renders as handouts; --animate and --orbit need a scene\n";
+        return 2;
+      }
       return renderLesson(cmd, input, std::move(*lesson));
     }
   }
-  if (!cmd.animate.empty() || !cmd.orbit.empty() || cmd.frames || cmd.fps) {
+  if (animation) {
     return runAnimationCommand(cmd);
   }
   std::vector<SceneOverride> overrides;

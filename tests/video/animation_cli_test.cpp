@@ -387,7 +387,9 @@ TEST_P(BadAnimationInput, ExitsWithItsReasonAndWritesNothing) {
     arguments.replace(at, 4, m_dir.string() + "/");
   }
   const std::string size = arguments.find("--width") == std::string::npos ? kSize : "";
-  const RunResult r = run("render builtin:default" + size + " " + arguments);
+  // A row that names its own input (builtin:...) goes first; the others animate builtin:default.
+  const std::string input = arguments.starts_with("builtin:") ? "" : "builtin:default";
+  const RunResult r = run("render " + input + size + " " + arguments);
   EXPECT_EQ(r.exitCode, row.exitCode) << r.output;
   EXPECT_NE(r.output.find(row.message), std::string::npos) << "expected '" << row.message << "' in:\n" << r.output;
   EXPECT_EQ(files(), std::vector<std::string>{}) << r.output;
@@ -426,6 +428,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadAnimation{"malformed_animate", "--animate 'objects[0].material.shininess' -o OUT/a.mp4", 2,
                      "expected KEY=FROM..TO"},
         BadAnimation{"malformed_orbit", "--orbit sun -o OUT/a.mp4", 2, "expected light:K"},
+        BadAnimation{"lesson_input", "builtin:lesson-lighting --orbit camera -o OUT/a.mp4", 2, "is a lesson"},
         BadAnimation{"frames_without_animation", "--frames 5 -o OUT/a.mp4", 2, "need --animate or --orbit"},
         BadAnimation{"sweep_and_animate",
                      "--sweep 'objects[0].material.shininess=1,2' --animate 'objects[0].material.shininess=1..2' -o "

@@ -3,6 +3,7 @@
 #include "viewer/viewer_settings.hpp"
 
 #include "lightlab/builtin_scenes.hpp"
+#include "lightlab/lesson.hpp"
 #include "lightlab/scene_json.hpp"
 
 #include <filesystem>
@@ -26,19 +27,31 @@ StartText readStartText(const ViewerOptions& options) {
   const std::string opensDefault = "The " + origin + " holds no valid scene; the default scene is open:\n";
   if (!options.sceneTextProblem.empty()) {
     std::cerr << "lightlab: " << origin << ": " << options.sceneTextProblem << "\n";
-    return StartText{std::nullopt, opensDefault + options.sceneTextProblem};
+    return StartText{std::nullopt, std::nullopt, opensDefault + options.sceneTextProblem};
   }
   if (options.sceneText.empty()) {
     return {};
+  }
+  if (looksLikeLesson(options.sceneText)) {
+    LessonParseResult lesson = parseLesson(options.sceneText, origin, currentFolder());
+    if (!lesson.ok()) {
+      for (const SceneError& e : lesson.errors) {
+        std::cerr << "lightlab: " << e.describe() << "\n";
+      }
+      const std::string why =
+          "The " + origin + " holds no valid lesson; the default scene is open:\n" + lesson.describe();
+      return StartText{std::nullopt, std::move(lesson), why};
+    }
+    return StartText{std::nullopt, std::move(lesson), std::nullopt};
   }
   const SceneParseResult parsed = parseScene(options.sceneText, origin);
   if (!parsed.ok()) {
     for (const SceneError& e : parsed.errors) {
       std::cerr << "lightlab: " << e.describe() << "\n";
     }
-    return StartText{std::nullopt, opensDefault + parsed.describe()};
+    return StartText{std::nullopt, std::nullopt, opensDefault + parsed.describe()};
   }
-  return StartText{SceneDocument::Opened{*parsed.scene, currentFolder(), origin, false}, std::nullopt};
+  return StartText{SceneDocument::Opened{*parsed.scene, currentFolder(), origin, false}, std::nullopt, std::nullopt};
 }
 
 std::optional<SceneDocument::Opened> lastSessionScene(const ConfigStore& config, const ViewerSettings& settings,

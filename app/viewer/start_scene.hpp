@@ -3,6 +3,8 @@
 #include "viewer/scene_document.hpp"
 #include "viewer/viewer_app.hpp"
 
+#include "lightlab/lesson.hpp"
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,6 +23,9 @@ struct ViewerSettings;
 /// ViewerOptions::sceneText, read.
 struct StartText {
   std::optional<SceneDocument::Opened> scene;
+  /// The text was a lesson (a lesson link): read, or its errors (then
+  /// `problem` says so too).
+  std::optional<LessonParseResult> lesson;
   /// There was text (or a link that could not be read) but no valid scene:
   /// the message for the window. Each error is also written to stderr.
   std::optional<std::string> problem;

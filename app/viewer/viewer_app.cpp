@@ -120,7 +120,7 @@ struct ViewerApp::State {
       return openModel(input);
     }
     if (auto read = LessonPlayer::read(input)) {
-      return openLesson(input, std::move(*read));
+      return openLesson(input, std::move(*read), !input.starts_with("builtin:"));
     }
     std::string error;
     const auto opened = SceneDocument::read(input, &error);
@@ -180,14 +180,15 @@ struct ViewerApp::State {
 
   // --- lessons ----------------------------------------------------------
 
-  bool openLesson(const std::string& input, LessonParseResult read) {
+  // `input` names the lesson in messages; it is its file unless it is a
+  // built-in or a link (then Save suggests lesson.json in the current folder).
+  bool openLesson(const std::string& input, LessonParseResult read, bool fromFile) {
     if (!read.ok()) {
       notices.error("Could not open the lesson " + input + ":\n" + read.describe(), now());
       return false;
     }
-    const bool builtin = input.starts_with("builtin:");
-    lesson.open(std::move(*read.lesson), builtin ? fs::path() : fs::path(input));
-    if (!builtin) {
+    lesson.open(std::move(*read.lesson), fromFile ? fs::path(input) : fs::path());
+    if (fromFile) {
       std::error_code ec;
       settings.lastFile = fs::absolute(fs::path(input), ec).string();
     }
@@ -371,14 +372,28 @@ struct ViewerApp::State {
     }
   }
 
-  // File ▸ Copy link: the page's address with the scene in its fragment.
+  // File ▸ Copy link: the page's address with the scene, or the lesson, in
+  // its fragment. A lesson's steps that name scene files carry them inline:
+  // the page that opens the link has no files.
   void copySceneLink() {
     if (platform.linkBase.empty()) {
       return;
     }
-    const std::string link = platform.linkBase + "#" + sceneLinkFragment(sceneToJson(doc.scene, JsonLayout::Compact));
+    std::string json = sceneToJson(doc.scene, JsonLayout::Compact);
+    if (lesson.active()) {
+      Lesson carried = lesson.lesson();
+      for (LessonStep& s : carried.steps) {
+        if (!s.sceneRef.empty() && !s.sceneRef.starts_with("builtin:")) {
+          s.sceneRef.clear();
+        }
+      }
+      json = lessonToJson(carried, JsonLayout::Compact);
+    }
+    const std::string link = platform.linkBase + "#" + sceneLinkFragment(json);
     platform.clipboard->copy(link);
-    notices.info("Link to this scene copied (" + std::to_string(link.size()) + " characters)", now());
+    notices.info(std::string("Link to this ") + (lesson.active() ? "lesson" : "scene") + " copied (" +
+                     std::to_string(link.size()) + " characters)",
+                 now());
   }
 
   Viewport viewViewport() const {
@@ -725,6 +740,8 @@ bool ViewerApp::init() {
   bool opened = false;
   if (text.problem) {
     s.notices.error(*text.problem, t);
+  } else if (text.lesson) {
+    opened = s.openLesson(s.options.sceneTextOrigin, std::move(*text.lesson), false);
   } else if (text.scene) {
     s.setScene(text.scene->scene, text.scene->base, text.scene->name);
     opened = true;

@@ -56,6 +56,20 @@ bool embedAsked(const std::string& search) {
   return false;
 }
 
+// #open=builtin:ID (also among other parameters): a built-in scene or
+// lesson by name, the short link a course page gives to
+// builtin:lesson-lighting. Only built-ins: the page has no other files.
+std::string builtinAsked(const std::string& fragment) {
+  const std::string key = "open=builtin:";
+  for (std::size_t at = fragment.find(key); at != std::string::npos; at = fragment.find(key, at + 1)) {
+    if (at == 0 || fragment[at - 1] == '#' || fragment[at - 1] == '&') {
+      const std::size_t start = at + std::string("open=").size();
+      return fragment.substr(start, fragment.find('&', start) - start);
+    }
+  }
+  return {};
+}
+
 std::unique_ptr<lightlab::ViewerApp>& app() {
   static std::unique_ptr<lightlab::ViewerApp> instance;
   return instance;
@@ -109,6 +123,8 @@ int main() {
     options.sceneText = std::move(*json);
   } else if (!problem.empty()) {
     options.sceneTextProblem = problem;
+  } else {
+    options.sceneFile = builtinAsked(locationPart(0));
   }
   app() = std::make_unique<lightlab::ViewerApp>(std::move(options));
   app()->setInterruptFlag(&neverInterrupted, &appWindow);

@@ -487,7 +487,7 @@ LessonParseResult loadLessonFile(const fs::path& path) {
   return parseLesson(text, path.string(), path.parent_path());
 }
 
-std::string lessonToJson(const Lesson& lesson) {
+std::string lessonToJson(const Lesson& lesson, JsonLayout layout) {
   json root = json::object();
   root["version"] = 1;
   root["title"] = lesson.title;
@@ -515,7 +515,7 @@ std::string lessonToJson(const Lesson& lesson) {
     steps.push_back(step);
   }
   root["steps"] = steps;
-  return root.dump(2) + "\n";
+  return layout == JsonLayout::Compact ? root.dump() : root.dump(2) + "\n";
 }
 
 std::string stepSlug(std::size_t index, std::size_t count, std::string_view title) {

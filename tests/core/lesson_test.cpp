@@ -143,6 +143,13 @@ TEST(Lesson, WritesAndReadsBackTheSame) {
   EXPECT_EQ(*back.lesson, lesson);
   EXPECT_NE(text.find("\"scene\": \"builtin:slides-point-lighted-cube\""), std::string::npos);
   EXPECT_NE(text.find("\"divider\": 0.2,"), std::string::npos) << text;  // not 0.20000000298023224
+  // Compact, for links: one line, the same lesson.
+  const std::string compact = lessonToJson(lesson, JsonLayout::Compact);
+  EXPECT_EQ(compact.find('\n'), std::string::npos);
+  EXPECT_LT(compact.size(), text.size() * 3 / 4);
+  const auto fromLink = parse(compact);
+  ASSERT_TRUE(fromLink.ok()) << fromLink.describe();
+  EXPECT_EQ(*fromLink.lesson, lesson);
 }
 
 TEST(Lesson, LessonsAreToldFromScenes) {

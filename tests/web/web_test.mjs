@@ -522,6 +522,52 @@ test('h. a screenshot download (Ctrl+S) is a PNG whose scene chunk renders to th
   }
 });
 
+// ---- j. lessons in the browser ----------------------------------------------
+
+test('j. #open=builtin:lesson-lighting and a lesson link open lessons; Page Down and Page Up step',
+     {timeout: 90000}, async () => {
+  const waitTitle = (page, re) =>
+    page.waitForFunction((src) => new RegExp(src).test(document.title), {polling: 200, timeout: 20000}, re.source);
+  let page = await h.openPage(browser, `${site.url}#open=builtin:lesson-lighting`, {width: 1280, height: 720});
+  try {
+    await waitTitle(page, /Lighting, step by step \(1\/11\)/);
+    await page.keyboard.press('PageDown');
+    await waitTitle(page, /\(2\/11\)/);
+    await page.keyboard.press('ArrowRight');
+    await waitTitle(page, /\(3\/11\)/);
+    await page.keyboard.press('PageUp');
+    await page.keyboard.press('PageUp');
+    await waitTitle(page, /\(1\/11\)/);
+    noErrors(page);
+  } finally {
+    await page.closeAll();
+  }
+  // A lesson carried whole in the link, one of its steps inline.
+  const lesson = JSON.stringify({title: 'Linked', steps: [
+    {title: 'Sphere', scene: 'builtin:default'},
+    {title: 'Torus', scene: JSON.parse(h.builtinSceneJson('two-lights-torus')), set: ['objects[0].material.shininess=8']},
+  ]});
+  page = await h.openPage(browser, `${site.url}#scene=${h.base64url(lesson)}`, {width: 800, height: 500});
+  try {
+    await waitTitle(page, /Linked \(1\/2\)/);
+    await page.keyboard.press('End');
+    await waitTitle(page, /Linked \(2\/2\)/);
+    noErrors(page);
+  } finally {
+    await page.closeAll();
+  }
+  // A broken step: the error names its key path, the default scene opens.
+  const broken = JSON.stringify({steps: [{title: 'A', scene: {lights: [{position: [0, 1]}]}}]});
+  page = await h.openPage(browser, `${site.url}#scene=${h.base64url(broken)}`, {width: 800, height: 500});
+  try {
+    assert.ok(page.lightlabLog.errors.some((e) => e.includes('steps[0].scene.lights[0].position')),
+              `no console error names the key path: ${JSON.stringify(page.lightlabLog.errors)}`);
+    assert.doesNotMatch(await page.title(), /\(1\/1\)/);
+  } finally {
+    await page.closeAll();
+  }
+});
+
 // ---- c. the comparison bites: a broken shader variant fails it ---------------------
 
 test('c. a site with a broken shader (Phong and Blinn-Phong swapped) fails the comparison', {timeout: 90000},

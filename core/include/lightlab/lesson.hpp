@@ -105,7 +105,7 @@ LessonParseResult loadLessonFile(const std::filesystem::path& path);
 /// The lesson as JSON: a step with a scene reference (a built-in or a file)
 /// is written as that reference and its overrides, any other inline.
 /// parseLesson(lessonToJson(l)) == l while the referenced files are unchanged.
-std::string lessonToJson(const Lesson& lesson);
+std::string lessonToJson(const Lesson& lesson, JsonLayout layout = JsonLayout::Indented);
 
 /// A file name for step `index` (0-based) of `count`: "03-the-halfway-vector",
 /// zero-padded to the digits `count` needs (at least two), the title in

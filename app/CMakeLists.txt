@@ -43,6 +43,7 @@ set(LIGHTLAB_RENDER_SOURCES
   render/shader_program.cpp
   render/shader_source.cpp
   render/surface_probe.cpp
+  render/teach_overlays.cpp
 )
 set(LIGHTLAB_LABELS_SOURCES labels/label_painter.cpp labels/view_labels.cpp)
 set(LIGHTLAB_INPUT_SOURCES scene_input.cpp)

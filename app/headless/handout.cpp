@@ -9,6 +9,8 @@
 #include "render/mesh_library.hpp"
 #include "render/offscreen_render.hpp"
 #include "render/scene_renderer.hpp"
+#include "render/surface_probe.hpp"
+#include "render/teach_overlays.hpp"
 
 #include "lightlab/exponent_match.hpp"
 #include "lightlab/scene_json.hpp"
@@ -99,11 +101,17 @@ Scene withShading(Scene scene, ShadingMode shading) {
 // What the viewer writes over the step's view (teach_panels' viewLabelsFor
 // for the state a lesson sets: exponents with several objects, the split's
 // captions).
-std::vector<ViewLabel> stepLabels(const LessonStep& step, const Camera& camera, Viewport viewport, float textHeight) {
+std::vector<ViewLabel> stepLabels(const LessonStep& step, const std::optional<ProbeReading>& probe,
+                                  const Camera& camera, Viewport viewport, float textHeight) {
   const Scene& scene = step.scene;
   std::vector<ViewLabel> labels;
   if (scene.objects.size() > 1 && step.tools.split == LessonSplit::Off && !step.tools.difference) {
     labels = exponentLabels(scene, camera, viewport);
+  }
+  if (probe) {
+    const auto more = probeLabels(*probe, static_cast<std::size_t>(step.tools.probeLight),
+                                  probeArrowLength(*probe, camera.fovyDeg), camera, viewport, textHeight);
+    labels.insert(labels.end(), more.begin(), more.end());
   }
   if (step.tools.split != LessonSplit::Off) {
     char left[64], right[64];
@@ -144,6 +152,11 @@ class StepPainter {
       return nullptr;
     }
     p->m_labels = std::make_unique<LabelPainter>(std::move(*painter));
+    p->m_overlay = OverlayRenderer::create(ShaderFileSource::fromEnvironment(), error);
+    if (!p->m_overlay) {
+      return nullptr;
+    }
+    p->m_overlays = std::make_unique<TeachOverlays>(*p->m_overlay);
     return p;
   }
 
@@ -153,6 +166,18 @@ class StepPainter {
     const RenderOptions options = optionsFor(step.tools, markers);
     RenderReport report;
     std::string problem;
+    // The probe where the step puts it: the nearest point of the object's mesh.
+    std::optional<ProbeReading> probe;
+    const Viewport full{width, height};
+    const Camera fullCamera = effectiveCamera(scene, m_meshes, base, full.aspect());
+    if (step.tools.probe && step.tools.probePoint) {
+      SurfaceAnchor wanted;
+      wanted.object = step.tools.probePoint->object;
+      wanted.partPosition = step.tools.probePoint->point;
+      if (const auto anchor = followSurface(scene, m_meshes, base, wanted)) {
+        probe = readProbe(scene, m_meshes, base, fullCamera, *anchor, options);
+      }
+    }
     const auto drawn = drawOffscreen(
         width, height,
         [&](Viewport vp) {
@@ -177,6 +202,13 @@ class StepPainter {
           } else {
             report = m_renderer->draw(scene, camera, m_meshes, base, vp, options);
           }
+          if (step.tools.normals && (step.tools.vertexNormals || step.tools.faceNormals)) {
+            m_overlays->drawNormals(scene, step.tools.normalMatrix, step.tools.vertexNormals, step.tools.faceNormals,
+                                    camera, vp, m_meshes, base);
+          }
+          if (probe) {
+            m_overlays->drawProbe(*probe, static_cast<std::size_t>(step.tools.probeLight), camera, vp);
+          }
         },
         error);
     if (!drawn || !problem.empty() || !report.problems.empty()) {
@@ -189,10 +221,8 @@ class StepPainter {
       return std::nullopt;
     }
     RgbaImage image = *drawn;
-    const Viewport viewport{width, height};
-    const Camera camera = effectiveCamera(scene, m_meshes, base, viewport.aspect());
     const float textHeight = defaultLabelHeight(height);
-    m_labels->paint(image, stepLabels(step, camera, viewport, textHeight), textHeight);
+    m_labels->paint(image, stepLabels(step, probe, fullCamera, full, textHeight), textHeight);
     if (step.tools.split != LessonSplit::Off) {
       // 2 pixels at the viewer's 720-pixel view, in proportion here.
       paintDivider(image, step.tools.divider * static_cast<float>(width), 2.0f * static_cast<float>(height) / 720.0f,
@@ -211,6 +241,8 @@ class StepPainter {
   std::unique_ptr<SceneRenderer> m_renderer;
   std::unique_ptr<DifferenceRenderer> m_difference;
   std::unique_ptr<LabelPainter> m_labels;
+  std::unique_ptr<OverlayRenderer> m_overlay;
+  std::unique_ptr<TeachOverlays> m_overlays;
   MeshLibrary m_meshes;
 };
 

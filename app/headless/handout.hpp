@@ -21,8 +21,8 @@ struct HandoutRequest {
 
 /// One PNG per step, `01-<title-slug>.png`, … (each as the viewer draws
 /// the step: its split or difference view, normal matrix and term
-/// isolation, the labels the view shows painted in, the step's scene in its
-/// lightlab:scene chunk), and `index.html` beside them: the lesson's title,
+/// isolation, the drawn normals and the probe's arrows, the labels the view
+/// shows painted in, the step's scene in its lightlab:scene chunk), and `index.html` beside them: the lesson's title,
 /// each step's number, title, image and notes, printable and needing
 /// nothing else. Every image is drawn before any file is written, and a
 /// failed write removes what this run wrote: a handout is whole or absent.

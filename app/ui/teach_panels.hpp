@@ -4,6 +4,7 @@
 // lesson, comparisons; and the labels drawn over the 3D view. Each edits a
 // plain core Scene and the TeachState; none touches GL.
 
+#include "render/teach_overlays.hpp"
 #include "ui/teach_state.hpp"
 #include "ui/ui_state.hpp"
 
@@ -14,12 +15,7 @@
 
 namespace lightlab {
 
-/// The normal-matrix lesson's lines (0xAABBGGRR, ImGui's IM_COL32): green
-/// for the correct n' = (M^-1)^T n, orange for what the model matrix makes
-/// of n (M n, or M·(n, 1) when that is the choice). The window's legend and
-/// the lines in the view use these.
-inline constexpr unsigned int kCorrectNormalColour = 0xFF5AE65Au;
-inline constexpr unsigned int kWrongNormalColour = 0xFF3C8CFFu;
+// The normal-matrix lesson's colours: kCorrectNormalColour, kWrongNormalColour (render/teach_overlays.hpp).
 
 /// The "Teach" menu of the main menu bar.
 void teachMenu(TeachState& teach);

@@ -3,6 +3,7 @@
 #include "render/comparison_renderer.hpp"
 #include "render/overlay_renderer.hpp"
 #include "render/surface_probe.hpp"
+#include "render/teach_overlays.hpp"
 #include "ui/panels.hpp"
 #include "ui/teach_panels.hpp"
 
@@ -16,7 +17,6 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
-#include <map>
 #include <sstream>
 
 namespace lightlab {
@@ -40,11 +40,6 @@ Scene withModel(const Scene& scene, const UiState& ui, LightingModel model, bool
   return s;
 }
 
-glm::vec4 colourOf(unsigned int rgba) {
-  const ImVec4 c = ImGui::ColorConvertU32ToFloat4(rgba);
-  return glm::vec4(c.x, c.y, c.z, c.w);
-}
-
 Scene withShading(const Scene& scene, ShadingMode mode) {
   Scene s = scene;
   s.lighting.shading = mode;
@@ -65,6 +60,13 @@ std::optional<bool> onOff(const std::string& word) {
 
 struct TeachTools::Impl {
   std::unique_ptr<OverlayRenderer> overlay;
+  std::optional<TeachOverlays> drawnOverlays;  // made with the overlay renderer
+  TeachOverlays& overlays() {
+    if (!drawnOverlays) {
+      drawnOverlays.emplace(*overlay);
+    }
+    return *drawnOverlays;
+  }
   std::unique_ptr<DifferenceRenderer> difference;
   bool glFailed = false;
   bool clickCandidate = false;
@@ -152,91 +154,13 @@ struct TeachTools::Impl {
     }
     return ViewRect{view.x + lo.x, view.y + lo.y, hi.x - lo.x, hi.y - lo.y};
   }
-
-  // The sampled normals of each mesh part, kept while the part's mesh is
-  // the same: sampling a large model costs more than a frame.
-  struct SampleKey {
-    const TriangleMesh* mesh;
-    std::size_t positions;
-    std::size_t indices;
-    std::size_t budget;
-    bool faces;
-    auto operator<=>(const SampleKey&) const = default;
-  };
-  std::map<SampleKey, std::vector<NormalSample>> normalSamples;
-
-  const std::vector<NormalSample>& samplesOf(const TriangleMesh& mesh, std::size_t budget, bool faces) {
-    const SampleKey key{&mesh, mesh.positions.size(), mesh.indices.size(), budget, faces};
-    auto it = normalSamples.find(key);
-    if (it == normalSamples.end()) {
-      if (normalSamples.size() > 64) {
-        normalSamples.clear();
-      }
-      it = normalSamples.emplace(key, sampleNormals(mesh, budget, faces)).first;
-    }
-    return it->second;
-  }
-
-  // An even sample of the normals (sampleNormals), at most kMaxNormalLines
-  // in the whole scene: the correct direction (M^-1)^T n in one colour and
-  // the model matrix's (the choice when it is M or M·(n,1), else M) in
-  // another, where a lecturer can point at the difference. Normals on the
-  // far side of the surface are left out and the rest are depth-tested, so
-  // no line shows through the object.
-  void drawNormals(const Scene& scene, const UiState& ui, const Camera& camera, const glm::mat4& viewProjection,
-                   MeshLibrary& meshes, const fs::path& base) {
-    const TeachState& t = ui.teach;
-    const NormalTransformMode wrongMode =
-        t.normalMode == NormalTransformMode::InverseTranspose ? NormalTransformMode::ModelMatrix : t.normalMode;
-    std::size_t parts = 0;
-    for (const SceneObject& object : scene.objects) {
-      parts += meshes.resolve(object.mesh, base).parts.size();
-    }
-    const int kinds = (t.vertexNormals ? 1 : 0) + (t.faceNormals ? 1 : 0);
-    if (parts == 0 || kinds == 0) {
-      return;
-    }
-    const std::size_t budget = std::max<std::size_t>(8, kMaxNormalLines / (parts * static_cast<std::size_t>(kinds)));
-    std::vector<glm::vec3> wrong, correct;
-    for (const SceneObject& object : scene.objects) {
-      const ResolvedMesh& mesh = meshes.resolve(object.mesh, base);
-      const glm::mat4 objectMatrix = object.modelMatrix();
-      const Aabb world = mesh.bounds.transformed(objectMatrix);
-      const float length = world.empty() ? 0.1f : 0.08f * glm::length(world.extent());
-      for (const MeshPart& part : mesh.parts) {
-        const glm::mat4 model = objectMatrix * part.local;
-        const auto m = normalTransformFor(wrongMode, model);
-        const auto right = normalTransformFor(NormalTransformMode::InverseTranspose, model);
-        if (!m || !right) {
-          continue;
-        }
-        for (const bool faces : {false, true}) {
-          if (!(faces ? t.faceNormals : t.vertexNormals)) {
-            continue;
-          }
-          for (const NormalSample& sample : samplesOf(*part.mesh, budget, faces)) {
-            const glm::vec3 at = glm::vec3(model * glm::vec4(sample.position, 1.0f));
-            const glm::vec3 n = safeNormalize(right->linear * sample.normal);
-            if (glm::dot(n, camera.eye - at) <= 0.0f) {
-              continue;  // on the far side: it would stick out past the silhouette
-            }
-            correct.push_back(at);
-            correct.push_back(at + length * n);
-            wrong.push_back(at);
-            wrong.push_back(at + length * safeNormalize(m->linear * sample.normal + m->offset));
-          }
-        }
-      }
-    }
-    overlay->drawLines(viewProjection, wrong, colourOf(kWrongNormalColour), true);
-    overlay->drawLines(viewProjection, correct, colourOf(kCorrectNormalColour), true);
-  }
 };
 
 TeachTools::TeachTools() : m_impl(std::make_unique<Impl>()) {}
 TeachTools::~TeachTools() = default;
 
 void TeachTools::releaseGl() {
+  m_impl->drawnOverlays.reset();
   m_impl->overlay.reset();
   m_impl->difference.reset();
 }
@@ -370,19 +294,12 @@ RenderReport TeachTools::draw(SceneRenderer& renderer, const Scene& scene, UiSta
   if (!haveGl) {
     return report;
   }
-  const glm::mat4 viewProjection = projectionMatrix(camera, viewport.aspect()) * viewMatrix(camera);
   if (t.normalsOpen && (t.vertexNormals || t.faceNormals)) {
-    d.drawNormals(scene, ui, camera, viewProjection, meshes, baseFolder);
+    d.overlays().drawNormals(scene, t.normalMode, t.vertexNormals, t.faceNormals, camera, viewport, meshes, baseFolder);
   }
   if (t.probeOpen && t.probe) {
     if (const auto r = readProbe(scene, meshes, baseFolder, camera, *t.probe, options)) {
-      const float length = probeArrowLength(*r, camera.fovyDeg);
-      std::vector<OverlayArrow> arrows;
-      for (const ProbeArrow& a : probeArrows(*r, static_cast<std::size_t>(t.probeLight), length)) {
-        const ImVec4 c = ImGui::ColorConvertU32ToFloat4(a.colour);
-        arrows.push_back({a.from, a.to, glm::vec4(c.x, c.y, c.z, 1.0f)});
-      }
-      d.overlay->drawArrows(camera, viewport, arrows, 4.0f);
+      d.overlays().drawProbe(*r, static_cast<std::size_t>(t.probeLight), camera, viewport);
     }
   }
   return report;

@@ -73,7 +73,7 @@ constexpr std::string_view kLightingLesson = R"json({
       "title": "The halfway vector h = (l + v)/|l + v|",
       "scene": "builtin:default",
       "set": ["lighting.model=\"blinn-phong\""],
-      "tools": {"open": ["probe"], "probe": {"object": 0, "point": [0.42, 0.56, 0.71]}},
+      "tools": {"open": ["probe"], "probe": {"object": 0, "point": [0.62, 0.35, 0.7]}},
       "notes": "Blinn-Phong replaces max(r·v, 0)^α by max(n·h, 0)^e: h is halfway between l and v.\nThe probe draws n, l, v, r and h at a point of the highlight."
     },
     {

@@ -64,6 +64,7 @@ set(LIGHTLAB_HEADLESS_SOURCES headless/animation_command.cpp headless/egl_contex
 # browser's own sides are in the platform lists below).
 set(LIGHTLAB_WINDOW_SOURCES window/input.cpp window/window.cpp)
 set(LIGHTLAB_UI_SOURCES
+  ui/animation_export_panel.cpp
   ui/chrome.cpp
   ui/commands.cpp
   ui/imgui_layer.cpp
@@ -102,7 +103,7 @@ set(LIGHTLAB_VIEWER_SOURCES
 # The desktop's side of the platform seams: its window, file dialog, loop.
 set(LIGHTLAB_DESKTOP_WINDOW_SOURCES window/desktop_window.cpp)
 set(LIGHTLAB_DESKTOP_UI_SOURCES ui/file_dialog.cpp)
-set(LIGHTLAB_DESKTOP_VIEWER_SOURCES platform/desktop_platform.cpp viewer/signal_watcher.cpp viewer/run_viewer.cpp)
+set(LIGHTLAB_DESKTOP_VIEWER_SOURCES platform/desktop_platform.cpp viewer/animation_export.cpp viewer/signal_watcher.cpp viewer/run_viewer.cpp)
 
 if(EMSCRIPTEN)
   include(web/web.cmake)
@@ -138,7 +139,7 @@ lightlab_layer(ui SOURCES ${LIGHTLAB_UI_SOURCES} ${LIGHTLAB_DESKTOP_UI_SOURCES}
 find_package(Threads REQUIRED)
 lightlab_layer(viewer SOURCES ${LIGHTLAB_VIEWER_SOURCES} ${LIGHTLAB_DESKTOP_VIEWER_SOURCES}
   PUBLIC lightlab_ui lightlab_window lightlab_input lightlab_labels lightlab_render
-  PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE nlohmann_json::nlohmann_json Threads::Threads lightlab_video)
 
 # What the tests and tools link: everything below the viewer, and the viewer.
 add_library(lightlab_app_lib INTERFACE)

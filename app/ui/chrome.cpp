@@ -66,6 +66,9 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
     }
     ImGui::Separator();
     commandItem(actions, Command::Screenshot);
+    if (ui.platform.animationExport) {
+      commandItem(actions, Command::ExportAnimation);
+    }
     if (!ui.platform.browser) {
       commandItem(actions, Command::ReloadShaders);
     }

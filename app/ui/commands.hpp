@@ -18,6 +18,7 @@ enum class Command {
   SaveScene,
   CopyLink,
   Screenshot,
+  ExportAnimation,
   ReloadShaders,
   Quit,
   Undo,

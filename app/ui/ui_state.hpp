@@ -1,5 +1,6 @@
 #pragma once
 
+#include "ui/animation_export_panel.hpp"
 #include "ui/commands.hpp"
 #include "ui/lesson_ui.hpp"
 #include "ui/presentation.hpp"
@@ -40,6 +41,8 @@ struct PlatformUi {
   bool sceneLinks = false;
   bool screenshotFolder = true;
   bool quit = true;
+  /// File ▸ Export animation… (the desktop; the browser build has no FFmpeg).
+  bool animationExport = false;
 };
 
 /// What the panels remember between frames that is not part of the scene.
@@ -63,7 +66,8 @@ struct UiState {
   LessonUi lesson;   ///< the open lesson's bar and notes
   PresentationSettings presentation;
   ModelFileUi model;
-  bool canUndo = false;  ///< for the Edit menu
+  AnimationExportUi animationExport;  ///< File ▸ Export animation…
+  bool canUndo = false;               ///< for the Edit menu
   bool canRedo = false;
   /// The sidebar's width and the font size it was drawn with, so a change of
   /// UI scale (presentation mode) scales the width too.
@@ -81,6 +85,8 @@ struct UiActions {
   std::optional<std::string> builtinScene;  ///< id to load
   std::optional<std::size_t> goToStep;      ///< a step chosen in the lesson's list
   bool lessonTextEdited = false;            ///< LessonUi's step title or notes were typed in
+  bool startAnimationExport = false;        ///< Export in the Export animation window
+  bool cancelAnimationExport = false;       ///< its Cancel
 
   void ask(Command c) { commands.push_back(c); }
 };

@@ -1,6 +1,7 @@
 // The desktop's loop around ViewerApp: Ctrl+C and kill close the window as
 // its close button does, and the loop sleeps in the window's event wait.
 #include "gl/debug_output.hpp"
+#include "viewer/animation_export.hpp"
 #include "viewer/signal_watcher.hpp"
 #include "viewer/viewer_app.hpp"
 #include "window/window.hpp"
@@ -23,6 +24,7 @@ int runViewer(const ViewerOptions& options) {
   });
   ViewerApp app(options);
   app.setInterruptFlag(&interrupted, &toWake);
+  app.setAnimationExport(makeAnimationExport());
   if (!app.init()) {
     return 1;
   }

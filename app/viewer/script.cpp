@@ -81,8 +81,17 @@ std::optional<std::vector<ScriptCommand>> loadScript(const std::filesystem::path
       }
     } else if (word == "quit") {
       c.kind = ScriptCommand::Kind::Quit;
+    } else if (word == "export-animation") {
+      c.kind = ScriptCommand::Kind::ExportAnimation;
+      if (argument.empty()) {
+        *error = where + "expected export-animation SPEC FRAMES FPS OUT [WxH]";
+        return std::nullopt;
+      }
+    } else if (word == "cancel-export") {
+      c.kind = ScriptCommand::Kind::CancelExport;
     } else {
-      *error = where + "unknown command '" + word + "' (key, set, open, drop, frames, sleep, quit)";
+      *error = where + "unknown command '" + word +
+               "' (key, set, open, drop, frames, sleep, quit, teach, export-animation, cancel-export)";
       return std::nullopt;
     }
     commands.push_back(c);
@@ -113,6 +122,8 @@ bool ScriptRunner::step(bool ready, double now, const Hands& hands, Notices& not
     case ScriptCommand::Kind::Sleep: m_sleepUntil = now + std::stod(c.argument); break;
     case ScriptCommand::Kind::Quit: hands.quit(); break;
     case ScriptCommand::Kind::Teach: problem = hands.teach(c.argument); break;
+    case ScriptCommand::Kind::ExportAnimation: problem = hands.exportAnimation(c.argument); break;
+    case ScriptCommand::Kind::CancelExport: hands.cancelExport(); break;
   }
   if (problem) {
     notices.error(where + ": " + *problem, now);

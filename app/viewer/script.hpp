@@ -27,10 +27,17 @@ namespace lightlab {
 ///   teach WHAT VALUE the Teach tools: probe on, split models, divider 0.3,
 ///                    difference on, terms specular, normal-matrix model, ...
 ///                    (TeachTools::command lists them)
+///   export-animation SPEC FRAMES FPS OUT [WxH]
+///                    start File ▸ Export animation…'s job with these choices:
+///                    SPEC is KEY=FROM..TO[:log], light:K or camera; OUT's
+///                    extension chooses the format (a folder ending in '/':
+///                    PNG frames). Later commands wait until it has ended,
+///                    except cancel-export
+///   cancel-export    the window's Cancel
 ///
 /// A command waits until screenshots still being written are on disk.
 struct ScriptCommand {
-  enum class Kind { Key, Set, Open, Drop, Frames, Sleep, Quit, Teach };
+  enum class Kind { Key, Set, Open, Drop, Frames, Sleep, Quit, Teach, ExportAnimation, CancelExport };
   Kind kind = Kind::Frames;
   std::string argument;
   int line = 0;
@@ -55,6 +62,8 @@ class ScriptRunner {
     std::function<void(const std::string& file)> drop;
     std::function<std::optional<std::string>(const std::string& what)> teach;
     std::function<void()> quit;
+    std::function<std::optional<std::string>(const std::string& argument)> exportAnimation;
+    std::function<void()> cancelExport;
   };
 
   ScriptRunner() = default;
@@ -62,6 +71,8 @@ class ScriptRunner {
       : m_commands(std::move(commands)), m_fileName(std::move(fileName)) {}
 
   bool running() const { return m_next < m_commands.size(); }
+  /// The next command is `kind` (an export in progress lets only cancel-export through).
+  bool nextIs(ScriptCommand::Kind kind) const { return running() && m_commands[m_next].kind == kind; }
   /// Runs the next command if its turn has come (`ready` false holds it:
   /// a screenshot is still being written). True when one ran. Errors are
   /// notices naming FILE:LINE.

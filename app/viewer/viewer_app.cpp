@@ -8,6 +8,7 @@
 #include "viewer/viewer_app.hpp"
 
 #include "gl/debug_output.hpp"
+#include "gl/window_framebuffer.hpp"
 #include "platform/platform.hpp"
 #include "render/mesh_library.hpp"
 #include "render/scene_renderer.hpp"
@@ -17,6 +18,7 @@
 #include "ui/notices.hpp"
 #include "ui/panels.hpp"
 #include "ui/ui_state.hpp"
+#include "viewer/animation_export.hpp"
 #include "viewer/frame_log.hpp"
 #include "viewer/lesson_player.hpp"
 #include "viewer/lesson_tools.hpp"
@@ -90,6 +92,7 @@ struct ViewerApp::State {
   std::uint64_t framesDrawn = 0;
 
   ScriptRunner script;
+  std::unique_ptr<AnimationExport> animationExport;  // the desktop's (run_viewer.cpp)
 
   const std::atomic<bool>* interrupted = nullptr;
   std::atomic<Window*>* windowToWake = nullptr;
@@ -323,6 +326,13 @@ struct ViewerApp::State {
       case Command::SaveScene: openDialog(FileChooser::Purpose::Save); break;
       case Command::CopyLink: copySceneLink(); break;
       case Command::Screenshot: screenshots.request(); break;
+      case Command::ExportAnimation:
+        if (animationExport && !animationExport->running()) {
+          ui.animationExport.open = true;
+          framesToDraw = std::max(framesToDraw, kFramesAfterInput);  // a new window appears a frame late
+          setAnimationDefaults(ui.animationExport, doc.scene, ui.selectedObject);
+        }
+        break;
       case Command::ReloadShaders: reloadShaders(); break;
       case Command::Quit:
         if (!platform.inBrowser) {
@@ -496,6 +506,48 @@ struct ViewerApp::State {
     }
   }
 
+  // --- animation export (viewer/animation_export.hpp) ---------------------
+
+  bool exporting() const { return animationExport && animationExport->running(); }
+
+  AnimationExport::Context exportContext() {
+    const Viewport v = viewViewport();
+    return {doc.scene,
+            doc.base(),
+            ui.selectedObject,
+            meshes,
+            screenshotSettingsFor(ui.screenshot, *platform.exports).folder,
+            v.width,
+            v.height};
+  }
+
+  void exportStarted(const std::optional<std::string>& problem) {
+    ui.animationExport.error = problem.value_or("");
+    ui.animationExport.running = exporting();
+    if (problem) {
+      notices.error("Animation not exported: " + *problem, now());
+    }
+  }
+
+  // A few frames per UI frame (30 ms), so the window stays responsive.
+  void exportFrames(WindowSize framebuffer) {
+    if (!exporting() || !renderer) {
+      return;
+    }
+    const auto outcome = animationExport->step(*renderer, meshes, std::chrono::milliseconds(30));
+    gl::bindWindow(framebuffer.width, framebuffer.height);
+    AnimationExportUi& e = ui.animationExport;
+    e.running = exporting();
+    e.progress = animationExport->progress();
+    e.status = animationExport->status();
+    if (outcome && outcome->path) {
+      notices.info("Animation exported: " + platform.exports->deliver(*outcome->path), now());
+    } else if (outcome) {
+      e.error = outcome->message;
+      notices.error(outcome->message, now());
+    }
+  }
+
   // --- script -----------------------------------------------------------
 
   ScriptRunner::Hands scriptHands() {
@@ -520,11 +572,24 @@ struct ViewerApp::State {
     h.drop = [this](const std::string& file) { onDrop({file}); };
     h.teach = [this](const std::string& what) { return teach.command(what, ui); };
     h.quit = [this]() { window->requestClose(); };
+    h.exportAnimation = [this](const std::string& argument) -> std::optional<std::string> {
+      if (!animationExport) {
+        return "this build has no animation export";
+      }
+      exportStarted(animationExport->startFromScript(argument, ui.animationExport, exportContext()));
+      return std::nullopt;  // reported by exportStarted
+    };
+    h.cancelExport = [this]() {
+      if (animationExport) {
+        animationExport->cancel();
+      }
+    };
     return h;
   }
 
   void runScript() {
-    if (script.step(!screenshots.busy(), now(), scriptHands(), notices)) {
+    const bool ready = !screenshots.busy() && (!exporting() || script.nextIs(ScriptCommand::Kind::CancelExport));
+    if (script.step(ready, now(), scriptHands(), notices)) {
       framesToDraw = std::max(framesToDraw, 2);
     }
   }
@@ -532,7 +597,7 @@ struct ViewerApp::State {
   // --- the loop ---------------------------------------------------------
 
   double timeout() const {
-    if (framesToDraw > 0 || navigation.dragging() || script.running() || screenshots.requested()) {
+    if (framesToDraw > 0 || navigation.dragging() || script.running() || screenshots.requested() || exporting()) {
       return 0.0;
     }
     double t = notices.secondsToNextChange(window->timeSeconds());
@@ -597,6 +662,7 @@ struct ViewerApp::State {
     }
     helpWindow(ui);
     aboutWindow(ui);
+    animationExportWindow(doc.scene, ui.selectedObject, ui.animationExport, actions);
     if (auto chosen = platform.files->poll()) {
       if (chosen->purpose == FileChooser::Purpose::Open) {
         openScene(chosen->path.string());
@@ -656,6 +722,14 @@ struct ViewerApp::State {
     if (actions.modelNormalsChanged) {
       applyModelNormals();
     }
+    if (actions.startAnimationExport && animationExport) {
+      exportStarted(renderer ? animationExport->start(ui.animationExport, exportContext())
+                             : std::optional<std::string>("the shaders did not build"));
+    }
+    if (actions.cancelAnimationExport && animationExport) {
+      animationExport->cancel();
+    }
+    exportFrames(framebuffer);
 
     sceneView.draw(shown(), view, framebuffer, windowSize, notices, now());
     captureScreenshot(false, framebuffer);
@@ -774,6 +848,11 @@ bool ViewerApp::init() {
   return true;
 }
 
+void ViewerApp::setAnimationExport(std::unique_ptr<AnimationExport> exporter) {
+  m_state->animationExport = std::move(exporter);
+  m_state->ui.platform.animationExport = m_state->animationExport != nullptr;
+}
+
 void ViewerApp::setInterruptFlag(const std::atomic<bool>* interrupted, std::atomic<Window*>* windowToWake) {
   m_state->interrupted = interrupted;
   m_state->windowToWake = windowToWake;
@@ -815,7 +894,7 @@ bool ViewerApp::update() {
   if (s.window->shouldClose()) {
     return false;
   }
-  if (s.screenshots.requested() || s.notices.secondsToNextChange(s.now()) >= 0.0) {
+  if (s.screenshots.requested() || s.exporting() || s.notices.secondsToNextChange(s.now()) >= 0.0) {
     s.framesToDraw = std::max(s.framesToDraw, 1);
   }
   if (s.window->framebufferSize().empty()) {

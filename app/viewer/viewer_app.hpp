@@ -7,6 +7,8 @@
 
 namespace lightlab {
 
+class AnimationExport;
+
 class Window;
 
 struct ViewerOptions {
@@ -52,6 +54,9 @@ class ViewerApp {
   /// While `interrupted` is set, update() returns false (after a clean
   /// close); `windowToWake` receives the window so a signal can wake the loop.
   void setInterruptFlag(const std::atomic<bool>* interrupted, std::atomic<Window*>* windowToWake);
+  /// File ▸ Export animation… (the desktop hands makeAnimationExport() in
+  /// before init(); without one the menu leaves the item out).
+  void setAnimationExport(std::unique_ptr<AnimationExport> exporter);
 
  private:
   struct State;

@@ -1,0 +1,178 @@
+#include "ui/animation_export_panel.hpp"
+
+#include "ui/ui_state.hpp"
+#include "ui/widgets.hpp"
+
+#include "lightlab/parameters.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace lightlab {
+
+namespace {
+
+using Parameter = AnimationExportUi::Parameter;
+
+constexpr const char* kParameterNames[] = {
+    "Shininess α (selected object)", "k_s (selected object)",  "Light position (orbit)",    "Camera (orbit)",
+    "Attenuation a (constant)",      "Attenuation b (linear)", "Attenuation c (quadratic)", "Key path"};
+constexpr const char* kFormatNames[] = {"MP4 (H.264)", "WebM (VP9)", "GIF", "PNG frames"};
+
+std::string number(float v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", static_cast<double>(v));
+  return text;
+}
+
+bool isOrbit(Parameter p) {
+  return p == Parameter::LightOrbit || p == Parameter::CameraOrbit;
+}
+
+int attenuationIndex(Parameter p) {
+  return p == Parameter::AttenuationA ? 0 : p == Parameter::AttenuationB ? 1 : 2;
+}
+
+bool usesLight(Parameter p) {
+  return p == Parameter::LightOrbit || p == Parameter::AttenuationA || p == Parameter::AttenuationB ||
+         p == Parameter::AttenuationC;
+}
+
+}  // namespace
+
+AnimationSpecs animationSpecsFor(const AnimationExportUi& ui, int selectedObject) {
+  AnimationSpecs specs;
+  const std::string range = number(ui.from) + ".." + number(ui.to) + (ui.logSteps ? ":log" : "");
+  const std::string object = "objects[" + std::to_string(selectedObject) + "].material.";
+  const std::string light = "lights[" + std::to_string(ui.light) + "].";
+  switch (ui.parameter) {
+    case Parameter::Shininess: specs.animate.push_back(object + "shininess=" + range); break;
+    case Parameter::Specular:
+      for (int c = 0; c < 3; ++c) {
+        specs.animate.push_back(object + "ks[" + std::to_string(c) + "]=" + range);
+      }
+      break;
+    case Parameter::LightOrbit: specs.orbit.push_back("light:" + std::to_string(ui.light)); break;
+    case Parameter::CameraOrbit: specs.orbit.push_back("camera"); break;
+    case Parameter::AttenuationA:
+    case Parameter::AttenuationB:
+    case Parameter::AttenuationC:
+      specs.animate.push_back(light + "attenuation[" + std::to_string(attenuationIndex(ui.parameter)) + "]=" + range);
+      break;
+    case Parameter::KeyPath: specs.animate.push_back(ui.keyPath + "=" + range); break;
+  }
+  return specs;
+}
+
+void setAnimationDefaults(AnimationExportUi& ui, const Scene& scene, int selectedObject) {
+  const bool haveObject = selectedObject >= 0 && static_cast<std::size_t>(selectedObject) < scene.objects.size();
+  const bool haveLight = ui.light >= 0 && static_cast<std::size_t>(ui.light) < scene.lights.size();
+  ui.logSteps = false;
+  switch (ui.parameter) {
+    case Parameter::Shininess: {
+      const float alpha = haveObject ? scene.objects[selectedObject].material.shininess : 1.0f;
+      ui.from = std::max(1.0f, alpha);
+      ui.to = ui.from < 1000.0f ? 1000.0f : 1.0f;
+      ui.logSteps = true;
+      break;
+    }
+    case Parameter::Specular: {
+      ui.from = haveObject ? scene.objects[selectedObject].material.ks.x : 1.0f;
+      ui.to = ui.from > 0.5f ? parameters::kReflectance.min : parameters::kReflectance.max;
+      break;
+    }
+    case Parameter::AttenuationA:
+    case Parameter::AttenuationB:
+    case Parameter::AttenuationC: {
+      ui.from = haveLight ? scene.lights[ui.light].attenuation[attenuationIndex(ui.parameter)] : 0.0f;
+      ui.to = ui.from < parameters::kAttenuation.max ? parameters::kAttenuation.max : parameters::kAttenuation.min;
+      break;
+    }
+    case Parameter::LightOrbit:
+    case Parameter::CameraOrbit:
+    case Parameter::KeyPath: break;
+  }
+}
+
+void animationExportWindow(const Scene& scene, int selectedObject, AnimationExportUi& ui, UiActions& actions) {
+  if (!ui.open) {
+    return;
+  }
+  const ImGuiViewport* screen = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(
+      ImVec2(screen->WorkPos.x + screen->WorkSize.x * 0.5f, screen->WorkPos.y + screen->WorkSize.y * 0.5f),
+      ImGuiCond_FirstUseEver, ImVec2(0.5f, 0.5f));
+  // Sized to its contents, so the progress bar and a message are never scrolled away.
+  if (!ImGui::Begin("Export animation", &ui.open, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::End();
+    return;
+  }
+  ImGui::PushItemWidth(ImGui::GetFontSize() * 16.0f);
+  ImGui::BeginDisabled(ui.running);
+  int parameter = static_cast<int>(ui.parameter);
+  if (ImGui::Combo("Parameter", &parameter, kParameterNames, IM_ARRAYSIZE(kParameterNames))) {
+    ui.parameter = static_cast<Parameter>(parameter);
+    setAnimationDefaults(ui, scene, selectedObject);
+  }
+  if (usesLight(ui.parameter)) {
+    const int lights = static_cast<int>(scene.lights.size());
+    if (ImGui::SliderInt("Light", &ui.light, 0, std::max(0, lights - 1))) {
+      setAnimationDefaults(ui, scene, selectedObject);
+    }
+  }
+  if (ui.parameter == Parameter::KeyPath) {
+    ImGui::InputTextWithHint("Key path", "objects[0].material.shininess", &ui.keyPath);
+  }
+  if (isOrbit(ui.parameter)) {
+    ImGui::TextDisabled("Once around, about the vertical (light) or the camera's up");
+  } else {
+    ImGui::InputFloat("From", &ui.from, 0.0f, 0.0f, "%g");
+    ImGui::InputFloat("To", &ui.to, 0.0f, 0.0f, "%g");
+    ImGui::Checkbox("Logarithmic steps (equal ratios)", &ui.logSteps);
+  }
+  ImGui::InputInt("Frames", &ui.frames);
+  ImGui::InputInt("Frames per second", &ui.fps);
+  ImGui::Checkbox("Custom size", &ui.customSize);
+  if (ui.customSize) {
+    int size[2] = {ui.width, ui.height};
+    if (ImGui::InputInt2("Width × height", size)) {
+      ui.width = std::max(1, size[0]);
+      ui.height = std::max(1, size[1]);
+    }
+  } else {
+    ImGui::TextDisabled("Size: the view's");
+  }
+  int format = static_cast<int>(ui.format);
+  if (ImGui::Combo("Format", &format, kFormatNames, IM_ARRAYSIZE(kFormatNames))) {
+    ui.format = static_cast<AnimationExportUi::Format>(format);
+  }
+  ImGui::Checkbox("Labels (α under each object)", &ui.labels);
+  ImGui::InputTextWithHint("Output", "lightlab-DATE-TIME in the screenshot folder", &ui.output);
+  widgets::tooltip(
+      "A file (.mp4, .webm, .gif) or, for PNG frames, a folder; empty: a new name that "
+      "overwrites nothing, in the screenshot folder");
+  ImGui::EndDisabled();
+
+  if (!ui.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + ImGui::GetFontSize() * 30.0f);
+    ImGui::TextUnformatted(ui.error.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::PopStyleColor();
+  }
+  if (ui.running) {
+    ImGui::ProgressBar(ui.progress, ImVec2(ImGui::GetFontSize() * 24.0f, 0.0f), ui.status.c_str());
+    if (ImGui::Button("Cancel")) {
+      actions.cancelAnimationExport = true;
+    }
+  } else if (ImGui::Button("Export")) {
+    actions.startAnimationExport = true;
+  }
+  ImGui::PopItemWidth();
+  ImGui::End();
+}
+
+}  // namespace lightlab

@@ -110,6 +110,12 @@ void animationExportWindow(const Scene& scene, int selectedObject, AnimationExpo
     ImGui::End();
     return;
   }
+  // Kept on screen as it grows (a message, presentation mode's larger font).
+  const float bottom = screen->WorkPos.y + screen->WorkSize.y;
+  if (ImGui::GetWindowPos().y + ImGui::GetWindowHeight() > bottom) {
+    ImGui::SetWindowPos(
+        ImVec2(ImGui::GetWindowPos().x, std::max(screen->WorkPos.y, bottom - ImGui::GetWindowHeight())));
+  }
   ImGui::PushItemWidth(ImGui::GetFontSize() * 16.0f);
   ImGui::BeginDisabled(ui.running);
   int parameter = static_cast<int>(ui.parameter);
@@ -129,22 +135,28 @@ void animationExportWindow(const Scene& scene, int selectedObject, AnimationExpo
   if (isOrbit(ui.parameter)) {
     ImGui::TextDisabled("Once around, about the vertical (light) or the camera's up");
   } else {
-    ImGui::InputFloat("From", &ui.from, 0.0f, 0.0f, "%g");
-    ImGui::InputFloat("To", &ui.to, 0.0f, 0.0f, "%g");
+    float range[2] = {ui.from, ui.to};
+    if (ImGui::InputFloat2("From, to", range, "%g")) {
+      ui.from = range[0];
+      ui.to = range[1];
+    }
     ImGui::Checkbox("Logarithmic steps (equal ratios)", &ui.logSteps);
   }
-  ImGui::InputInt("Frames", &ui.frames);
-  ImGui::InputInt("Frames per second", &ui.fps);
-  ImGui::Checkbox("Custom size", &ui.customSize);
-  if (ui.customSize) {
-    int size[2] = {ui.width, ui.height};
-    if (ImGui::InputInt2("Width × height", size)) {
-      ui.width = std::max(1, size[0]);
-      ui.height = std::max(1, size[1]);
-    }
-  } else {
-    ImGui::TextDisabled("Size: the view's");
+  int timing[2] = {ui.frames, ui.fps};
+  if (ImGui::InputInt2("Frames, per second", timing)) {
+    ui.frames = timing[0];
+    ui.fps = timing[1];
   }
+  int size[2] = {ui.width, ui.height};
+  ImGui::BeginDisabled(!ui.customSize);
+  if (ImGui::InputInt2("##size", size)) {
+    ui.width = std::max(1, size[0]);
+    ui.height = std::max(1, size[1]);
+  }
+  ImGui::EndDisabled();
+  ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+  ImGui::Checkbox("Width × height", &ui.customSize);
+  widgets::tooltip("Off: the view's size");
   int format = static_cast<int>(ui.format);
   if (ImGui::Combo("Format", &format, kFormatNames, IM_ARRAYSIZE(kFormatNames))) {
     ui.format = static_cast<AnimationExportUi::Format>(format);

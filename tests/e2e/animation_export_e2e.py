@@ -4,7 +4,10 @@
 Starts its own Xvfb and the real `lightlab` binary on a one-sphere scene:
 
  1. File ▸ Export animation… (clicked with xdotool) opens the window: the
-    layout ImGui keeps on close names it, and a screenshot shows it;
+    layout ImGui keeps on close names it, and a screenshot shows it; its
+    Export, with the defaults (α from the current 10 to 1000, 60 frames,
+    MP4, the view's size), writes lightlab-YYYYMMDD-HHMMSS.mp4 into the
+    screenshot folder and nothing else;
  2. a script's `export-animation` (the job the window's Export starts)
     writes a 6-frame 160×120 GIF of an α sweep: ImageMagick's `identify`
     decodes it and counts 6 frames of that size, and the viewer says where;
@@ -19,6 +22,7 @@ Needs Xvfb, xdotool and ImageMagick. Exits 77 (CTest: skipped) without them.
 import argparse
 import json
 import os
+import re
 import subprocess
 import sys
 import time
@@ -104,6 +108,14 @@ def main():
         subprocess.run(["xdotool", "mousemove", str(x0 + 700), str(y0 + 500)], env=env, check=True)
         time.sleep(0.5)
         subprocess.run(["import", "-window", "root", os.path.join(tmp, "menu.png")], env=env, check=True)
+        # The window opens centred in a fresh layout; Export is its last row.
+        bx, by = (int(v) for v in os.environ.get("LIGHTLAB_E2E_EXPORT_BUTTON", "470,500").split(","))
+        click(bx, by)
+        mp4 = wait_for(lambda: [n for n in (os.listdir(shots) if os.path.isdir(shots) else [])
+                                if re.fullmatch(r"lightlab-\d{8}-\d{6}\.mp4", n)], "the dialog's MP4", timeout=60)
+        check(os.listdir(shots) == mp4, f"the dialog's export left one file in the screenshot folder: "
+                                        f"{os.listdir(shots)}")
+        check(os.path.getsize(os.path.join(shots, mp4[0])) > 0, "the dialog's MP4 has contents")
         subprocess.run(["xdotool", "key", "--window", wid, "ctrl+q"], env=env, check=True)
         viewer.wait(timeout=TIMEOUT)
         log.close()

@@ -105,8 +105,10 @@ void animationExportWindow(const Scene& scene, int selectedObject, AnimationExpo
   ImGui::SetNextWindowPos(
       ImVec2(screen->WorkPos.x + screen->WorkSize.x * 0.5f, screen->WorkPos.y + screen->WorkSize.y * 0.5f),
       ImGuiCond_FirstUseEver, ImVec2(0.5f, 0.5f));
-  // Sized to its contents, so the progress bar and a message are never scrolled away.
-  if (!ImGui::Begin("Export animation", &ui.open, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize)) {
+  // No close button while running (Cancel is the way out). Sized to its contents, so the progress bar and a message are
+  // never scrolled away.
+  if (!ImGui::Begin("Export animation", ui.running ? nullptr : &ui.open,
+                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::End();
     return;
   }

@@ -72,6 +72,7 @@ class AnimationExportJob final : public AnimationExport {
   int m_height = 0;
   int m_next = 0;
   bool m_cancelled = false;
+  bool m_encodingShown = false;  // one UI frame has said "Encoding…" before finish() blocks
 };
 
 }  // namespace
@@ -208,6 +209,7 @@ std::optional<std::string> AnimationExportJob::start(const AnimationExportUi& ui
   m_height = settings.height;
   m_next = 0;
   m_cancelled = false;
+  m_encodingShown = false;
   return std::nullopt;
 }
 
@@ -235,6 +237,10 @@ std::optional<AnimationExport::Outcome> AnimationExportJob::step(SceneRenderer& 
   }
   const int count = static_cast<int>(m_frames.size());
   if (m_next >= count) {
+    if (!m_encodingShown) {
+      m_encodingShown = true;  // this frame is presented with "Encoding…"; the next one finishes
+      return std::nullopt;
+    }
     if (auto problem = m_writer->finish()) {
       return end(std::nullopt, "Export failed; nothing written: " + *problem);
     }

@@ -98,7 +98,10 @@ def main():
         x0, y0 = int(origin["X"]), int(origin["Y"])
 
         def click(x, y):
-            subprocess.run(["xdotool", "mousemove", str(x0 + x), str(y0 + y), "click", "1"], env=env, check=True)
+            # Press and release in separate frames: a click within one frame is lost to ImGui 1.86's polling.
+            subprocess.run(["xdotool", "mousemove", str(x0 + x), str(y0 + y), "mousedown", "1"], env=env, check=True)
+            time.sleep(0.15)
+            subprocess.run(["xdotool", "mouseup", "1"], env=env, check=True)
             time.sleep(0.5)
 
         click(18, 9)  # File

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <map>
+#include <tuple>
 #include <vector>
 
 namespace lightlab {
@@ -52,7 +53,10 @@ class TeachOverlays {
     std::size_t indices;
     std::size_t budget;
     bool faces;
-    auto operator<=>(const SampleKey&) const = default;
+    bool operator<(const SampleKey& o) const {
+      return std::tie(mesh, positions, indices, budget, faces) <
+             std::tie(o.mesh, o.positions, o.indices, o.budget, o.faces);
+    }
   };
   const std::vector<NormalSample>& samplesOf(const TriangleMesh& mesh, std::size_t budget, bool faces);
 

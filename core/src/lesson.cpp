@@ -189,7 +189,7 @@ class LessonReader {
       readString(*v, join(path, "kind"), step.kind);
       if (step.kind != "scene") {
         error(join(path, "kind"),
-              "expected \"scene\" (the only kind of step this version knows), got \"" + step.kind + "\"");
+              R"(expected "scene" (the only kind of step this version knows), got ")" + step.kind + "\"");
       }
     }
     if (const json* v = find(j, "title")) {

@@ -76,7 +76,7 @@ class Handout : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir); }
 
   fs::path lesson(const std::string& steps) {
-    const fs::path p = dir / "lesson.json";
+    fs::path p = dir / "lesson.json";
     std::ofstream(p) << R"({"title": "Highlights <&> more", "steps": [)" << steps << "]}";
     return p;
   }
@@ -91,12 +91,12 @@ const char* kThreeSteps = R"(
   {"title": "Phong | Blinn-Phong", "scene": "sphere.json", "tools": {"split": "models"}})";
 
 TEST_F(Handout, OnePngPerStepAndAPageThatListsThem) {
-  const RunResult r = run("render " + q(lesson(kThreeSteps)) + " -o " + q(dir / "handout/") +
-                          " --width 160 --height 96");
+  const RunResult r =
+      run("render " + q(lesson(kThreeSteps)) + " -o " + q(dir / "handout/") + " --width 160 --height 96");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const fs::path out = dir / "handout";
   EXPECT_EQ(names(out), (std::set<std::string>{"01-broad-highlight.png", "02-smaller-100.png",
-                                                "03-phong-blinn-phong.png", "index.html"}));
+                                               "03-phong-blinn-phong.png", "index.html"}));
   const std::string html = slurp(out / "index.html");
   EXPECT_NE(html.find("<title>Highlights &lt;&amp;&gt; more</title>"), std::string::npos) << html;
   EXPECT_NE(html.find("<h2>2. Smaller: α = 100</h2>"), std::string::npos) << html;
@@ -112,8 +112,8 @@ TEST_F(Handout, OnePngPerStepAndAPageThatListsThem) {
     ASSERT_TRUE(scene.ok()) << scene.describe();
     EXPECT_EQ(scene.scene->objects[0].material.shininess, alpha) << file;
     const fs::path still = dir / (std::string("still-") + file);
-    ASSERT_EQ(run("render " + q(dir / "sphere.json") + " --set objects[0].material.shininess=" +
-                  std::to_string(alpha) + " -o " + q(still) + " --width 160 --height 96")
+    ASSERT_EQ(run("render " + q(dir / "sphere.json") + " --set objects[0].material.shininess=" + std::to_string(alpha) +
+                  " -o " + q(still) + " --width 160 --height 96")
                   .exitCode,
               0);
     EXPECT_EQ(readPng(still).image->pixels, png.image->pixels) << file << " is not the still of its step";

@@ -154,14 +154,19 @@ int runAnimationCommand(const RenderCommand& cmd) {
   settings.fps = fps;
   settings.frameStem =
       input.string().starts_with(kBuiltinPrefix) ? input.string().substr(kBuiltinPrefix.size()) : input.stem().string();
-  std::unique_ptr<AnimationWriter> writer = openAnimationWriter(settings, &error);
-  if (!writer) {
-    std::cerr << error << "\n";
-    return 1;
-  }
+  // The handler goes in before the writer makes its temporary file: a
+  // Ctrl+C between the two would otherwise kill the process with the file
+  // on disk (seen under the sanitizers' slower start).
   g_interrupted = 0;
   auto previousInt = std::signal(SIGINT, onInterrupt);
   auto previousTerm = std::signal(SIGTERM, onInterrupt);
+  std::unique_ptr<AnimationWriter> writer = openAnimationWriter(settings, &error);
+  if (!writer) {
+    std::signal(SIGINT, previousInt);
+    std::signal(SIGTERM, previousTerm);
+    std::cerr << error << "\n";
+    return 1;
+  }
   int status = 0;
   for (int i = 0; i < frames && status == 0; ++i) {
     if (g_interrupted) {

@@ -84,6 +84,7 @@ set(LIGHTLAB_VIEWER_SOURCES
   viewer/camera_control.cpp
   viewer/frame_log.cpp
   viewer/lesson_player.cpp
+  viewer/lesson_session.cpp
   viewer/lesson_tools.cpp
   viewer/light_picking.cpp
   viewer/model_open.cpp

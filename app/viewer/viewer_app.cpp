@@ -1,9 +1,10 @@
 // The viewer's frame loop and the wiring between its parts: the scene
 // document, the start scene, view navigation, the 3D view's drawing,
-// screenshot capture, the script runner, the command table, the panels and
-// the platform seams each live in their own files; what is left here is
-// the order of a frame and who hands what to whom. About 700 lines: init()
-// wires some fifteen parts together and frame() orders them; split further,
+// screenshot capture, the lesson session, the animation export, the script
+// runner, the command table, the panels and the platform seams each live in
+// their own files; what is left here is the order of a frame and who hands
+// what to whom. About 850 lines: init() wires some twenty parts together,
+// run() carries out every command and frame() orders them; split further,
 // the order of one frame would be spread over several files.
 #include "viewer/viewer_app.hpp"
 
@@ -20,8 +21,7 @@
 #include "ui/ui_state.hpp"
 #include "viewer/animation_export.hpp"
 #include "viewer/frame_log.hpp"
-#include "viewer/lesson_player.hpp"
-#include "viewer/lesson_tools.hpp"
+#include "viewer/lesson_session.hpp"
 #include "viewer/model_open.hpp"
 #include "viewer/scene_document.hpp"
 #include "viewer/scene_view.hpp"
@@ -75,8 +75,7 @@ struct ViewerApp::State {
   Notices notices;
   bool showLightMarkers = true;
   TeachTools teach;  // the Teach menu's tools (probe, comparisons, lessons)
-  LessonPlayer lesson;
-  bool savingLesson = false;  // the Save dialog open is the lesson's, not the scene's
+  LessonSession lesson;
 
   std::vector<KeyEvent> keys;
   std::vector<std::string> drops;
@@ -181,130 +180,19 @@ struct ViewerApp::State {
     notices.info("Scene saved: " + platform.exports->deliver(path), now());
   }
 
-  // --- lessons ----------------------------------------------------------
+  // --- lessons (viewer/lesson_session.hpp) -------------------------------
 
-  // `input` names the lesson in messages; it is its file unless it is a
-  // built-in or a link (then Save suggests lesson.json in the current folder).
+  LessonSession::Viewer lessonHands() { return {doc, ui, notices, *window, platform, settings, now()}; }
+
   bool openLesson(const std::string& input, LessonParseResult read, bool fromFile) {
-    if (!read.ok()) {
-      notices.error("Could not open the lesson " + input + ":\n" + read.describe(), now());
-      return false;
-    }
-    lesson.open(std::move(*read.lesson), fromFile ? fs::path(input) : fs::path());
-    if (fromFile) {
-      std::error_code ec;
-      settings.lastFile = fs::absolute(fs::path(input), ec).string();
-    }
-    ui.lesson.showNotes = !ui.presentation.on;
-    ui.lesson.editing = false;
-    showStep(0);
-    notices.info("Opened the lesson " + input + ": " + std::to_string(lesson.lesson().steps.size()) +
-                     " steps (Page Down, → or Space: next; Page Up, ← or Backspace: back)",
-                 now());
-    return true;
-  }
-
-  // The step as the lesson has it: its scene and its Teach tools. What the
-  // lecturer changed during the previous visit is gone.
-  void showStep(std::size_t index) {
-    lesson.setCurrent(index);
-    const LessonStep& step = lesson.step();
-    doc.replace(step.scene, lesson.folder(), now());
-    resetSceneUiState(ui);
-    applyLessonTools(step.tools, ui.teach);
-    showLessonName();
+    const bool opened = lesson.open(lessonHands(), input, std::move(read), fromFile);
     framesToDraw = std::max(framesToDraw, kFramesAfterInput);
+    return opened;
   }
 
-  void showLessonName() {
-    const std::string title = lesson.lesson().title.empty() ? "Lesson" : lesson.lesson().title;
-    ui.sceneName =
-        title + " (" + std::to_string(lesson.current() + 1) + "/" + std::to_string(lesson.lesson().steps.size()) + ")";
-    window->setTitle("LightLab - " + ui.sceneName);
-  }
-
-  // What is on screen now, as a step (inline: it may come from anywhere).
-  LessonStep currentAsStep() const {
-    LessonStep s;
-    s.title = "New step";
-    s.scene = doc.scene;
-    s.tools = lessonToolsOf(ui.teach);
-    return s;
-  }
-
-  void runLessonCommand(Command c) {
-    if (!lesson.active()) {
-      return;
-    }
-    if (auto to = lesson.stepFor(c)) {
-      showStep(*to);
-      return;
-    }
-    switch (c) {
-      case Command::ToggleNotes: ui.lesson.showNotes = !ui.lesson.showNotes; break;
-      case Command::AddStep:
-        lesson.insertAfterCurrent(currentAsStep());
-        ui.lesson.editing = true;  // a new step wants its title
-        ui.lesson.showNotes = true;
-        showLessonName();
-        break;
-      case Command::UpdateStep: lesson.updateCurrent(currentAsStep()); break;
-      case Command::MoveStepUp:
-        lesson.moveCurrent(-1);
-        showLessonName();
-        break;
-      case Command::MoveStepDown:
-        lesson.moveCurrent(+1);
-        showLessonName();
-        break;
-      case Command::DeleteStep:
-        lesson.deleteCurrent();
-        showStep(lesson.current());
-        break;
-      case Command::SaveLesson: {
-        savingLesson = true;
-        fs::path start = lesson.file().empty() ? fs::path("lesson.json") : lesson.file();
-        platform.files->beginSave(start, {".json"}, "Save the lesson as JSON (docs/lesson-format.md)");
-        break;
-      }
-      case Command::CloseLesson:
-        lesson.close();
-        ui.sceneName = "scene";
-        window->setTitle("LightLab - " + ui.sceneName);
-        break;
-      default: break;
-    }
-  }
-
-  void saveLesson(const fs::path& path) {
-    if (auto problem = lesson.saveAs(path)) {
-      notices.error("Lesson not saved: " + *problem, now());
-      return;
-    }
-    std::error_code ec;
-    settings.lastFile = fs::absolute(path, ec).string();
-    notices.info("Lesson saved: " + platform.exports->deliver(path), now());
-  }
-
-  // What the lesson's bar and notes show this frame.
-  void fillLessonUi() {
-    LessonUi& l = ui.lesson;
-    l.open = lesson.active();
-    if (!l.open) {
-      l.editing = false;
-      return;
-    }
-    const Lesson& les = lesson.lesson();
-    l.title = les.title;
-    l.stepTitles.clear();
-    for (const LessonStep& s : les.steps) {
-      l.stepTitles.push_back(s.title);
-    }
-    l.current = lesson.current();
-    l.stepTitle = lesson.step().title;
-    l.notes = lesson.step().notes;
-    l.edited = lesson.edited();
-    l.stepChanged = doc.scene != lesson.step().scene || lessonToolsOf(ui.teach) != lesson.step().tools;
+  void showStep(std::size_t index) {
+    lesson.show(lessonHands(), index);
+    framesToDraw = std::max(framesToDraw, kFramesAfterInput);
   }
 
   // --- input ------------------------------------------------------------
@@ -362,12 +250,16 @@ struct ViewerApp::State {
       case Command::FrameCamera: frameCamera(); break;
       case Command::ResetCamera: resetCamera(); break;
       case Command::Help: ui.helpOpen = !ui.helpOpen; break;
-      default: runLessonCommand(c); break;
+      default:
+        if (lesson.run(lessonHands(), c)) {
+          framesToDraw = std::max(framesToDraw, kFramesAfterInput);
+        }
+        break;
     }
   }
 
   void openDialog(FileChooser::Purpose purpose) {
-    savingLesson = false;
+    lesson.forgetSave();
     fs::path start = settings.lastFile.empty() ? fs::path() : fs::path(settings.lastFile);
     if (purpose == FileChooser::Purpose::Open) {
       // .bin and images: a .gltf's buffers, chosen together with it in a browser.
@@ -391,13 +283,7 @@ struct ViewerApp::State {
     }
     std::string json = sceneToJson(doc.scene, JsonLayout::Compact);
     if (lesson.active()) {
-      Lesson carried = lesson.lesson();
-      for (LessonStep& s : carried.steps) {
-        if (!s.sceneRef.empty() && !s.sceneRef.starts_with("builtin:")) {
-          s.sceneRef.clear();
-        }
-      }
-      json = lessonToJson(carried, JsonLayout::Compact);
+      json = lesson.linkJson();
     }
     const std::string link = platform.linkBase + "#" + sceneLinkFragment(json);
     platform.clipboard->copy(link);
@@ -649,7 +535,7 @@ struct ViewerApp::State {
     const EditSnapshot editBefore = snapshot();
     const int generation = doc.generation();
     showSelectedModel(doc.scene, doc.base(), ui.selectedObject, meshes, ui.model);
-    fillLessonUi();
+    lesson.fillUi(lessonHands());
     ui.canUndo = doc.history().canUndo();
     ui.canRedo = doc.history().canRedo();
     UiActions actions;
@@ -666,8 +552,8 @@ struct ViewerApp::State {
     if (auto chosen = platform.files->poll()) {
       if (chosen->purpose == FileChooser::Purpose::Open) {
         openScene(chosen->path.string());
-      } else if (savingLesson) {
-        saveLesson(chosen->path);
+      } else if (lesson.savePending()) {
+        lesson.save(lessonHands(), chosen->path);
       } else {
         saveScene(chosen->path);
       }
@@ -690,7 +576,7 @@ struct ViewerApp::State {
       openBuiltin(*actions.builtinScene);
     }
     if (actions.lessonTextEdited) {
-      lesson.setCurrentText(ui.lesson.stepTitle, ui.lesson.notes);
+      lesson.textEdited(ui);
     }
     if (actions.goToStep && lesson.active()) {
       showStep(*actions.goToStep);
@@ -927,10 +813,9 @@ void ViewerApp::saveState() {
   s.settings.maximised = s.window->maximised();
   uiToSettings(s.ui, s.settings);
   if (s.lesson.active()) {
-    // The next start opens this step's scene, without its lesson.
-    s.settings.sceneName =
-        s.lesson.step().title + " (" + (s.lesson.lesson().title.empty() ? "lesson" : s.lesson.lesson().title) + ")";
+    s.settings.sceneName = s.lesson.nameForNextStart();  // the step's scene reopens, without its lesson
   }
+
   s.settings.sceneFolder = s.doc.base().string();
   if (auto problem = s.config.saveSettings(s.settings)) {
     std::cerr << "lightlab: " << *problem << "\n";

@@ -75,8 +75,8 @@ TEST(LessonFormatDoc, ToolsTableIsTheReadersKeysAndDefaults) {
       if (!m[key].matched) {
         continue;
       }
-      const std::string lesson = R"({"steps": [{"title": "t", "scene": "builtin:default", "tools": {")" +
-                                 m[key].str() + "\": " + value + "}}]}";
+      const std::string lesson = R"({"steps": [{"title": "t", "scene": "builtin:default", "tools": {")" + m[key].str() +
+                                 "\": " + value + "}}]}";
       const LessonParseResult r = parseLesson(lesson, "table", {});
       ASSERT_TRUE(r.ok()) << line << "\n" << r.describe();
       EXPECT_EQ(r.lesson->steps[0].tools, LessonTools{}) << "the documented default is not the default: " << line;

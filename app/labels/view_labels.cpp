@@ -124,7 +124,7 @@ std::vector<ViewLabel> probeLabels(const ProbeReading& reading, std::size_t ligh
 
 std::vector<ViewLabel> splitCaptions(const std::string& left, const std::string& right, float divider,
                                      Viewport viewport, float textHeight) {
-  const float width = static_cast<float>(viewport.width);
+  const auto width = static_cast<float>(viewport.width);
   const float x = std::clamp(divider, 0.0f, 1.0f) * width;
   const float y = textHeight * (0.6f / 1.4f);
   // The captions' text ends kGap from the divider, their boxes kLabelPadX

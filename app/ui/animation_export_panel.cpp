@@ -56,7 +56,7 @@ AnimationSpecs animationSpecsFor(const AnimationExportUi& ui, int selectedObject
       }
       break;
     case Parameter::LightOrbit: specs.orbit.push_back("light:" + std::to_string(ui.light)); break;
-    case Parameter::CameraOrbit: specs.orbit.push_back("camera"); break;
+    case Parameter::CameraOrbit: specs.orbit.emplace_back("camera"); break;
     case Parameter::AttenuationA:
     case Parameter::AttenuationB:
     case Parameter::AttenuationC:

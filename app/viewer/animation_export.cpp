@@ -102,7 +102,7 @@ fs::path newAnimationPath(const fs::path& folder, std::string_view extension,
   std::error_code ec;
   for (int n = 1;; ++n) {
     const std::string name = std::string(stamp) + (n == 1 ? "" : "-" + std::to_string(n)) + std::string(extension);
-    const fs::path candidate = folder / name;
+    fs::path candidate = folder / name;
     if (!fs::exists(candidate, ec)) {
       return candidate;
     }

@@ -696,7 +696,7 @@ bool ViewerApp::init() {
   }
 
   // The scene (viewer/start_scene.hpp says in which order).
-  const StartText text = readStartText(s.options);
+  StartText text = readStartText(s.options);
   bool opened = false;
   if (text.problem) {
     s.notices.error(*text.problem, t);

@@ -219,6 +219,7 @@ bool intersects(const LabelBox& a, const LabelBox& b) {
 
 std::vector<LabelBox> placedBoxes(const std::vector<ViewLabel>& labels, float height, glm::vec2 view) {
   std::vector<LabelBox> boxes;
+  boxes.reserve(labels.size());
   for (const ViewLabel& label : labels) {
     boxes.push_back(labelBox(placeLabel(label, painter().width(label.text, height), height, view)));
   }

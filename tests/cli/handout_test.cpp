@@ -9,6 +9,8 @@
 #include "lightlab/lesson.hpp"
 #include "lightlab/scene_json.hpp"
 
+#include "cli/run_lightlab.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -26,33 +28,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int exitCode = -1;
-  std::string output;
-};
-
-RunResult run(const std::string& arguments) {
-  const std::string command = std::string("env -u DISPLAY '") + LIGHTLAB_BINARY + "' " + arguments + " 2>&1";
-  RunResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) {
-    return result;
-  }
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) {
-    result.output.append(buffer, n);
-  }
-  const int status = pclose(pipe);
-  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using cli_test::run;
+using cli_test::RunResult;
+using cli_test::slurp;
 
 std::set<std::string> names(const fs::path& folder) {
   std::set<std::string> out;

@@ -6,6 +6,8 @@
 #include "lightlab/builtin_scenes.hpp"
 #include "lightlab/scene_json.hpp"
 
+#include "cli/run_lightlab.hpp"
+
 #include <gtest/gtest.h>
 
 #include <png.h>
@@ -28,26 +30,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int exitCode = -1;
-  std::string output;  // stdout and stderr together
-};
-
-RunResult run(const std::string& arguments) {
-  const std::string command = std::string("env -u DISPLAY '") + LIGHTLAB_BINARY + "' " + arguments + " 2>&1";
-  RunResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) {
-    return result;
-  }
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) {
-    result.output.append(buffer, n);
-  }
-  const int status = pclose(pipe);
-  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using cli_test::run;
+using cli_test::RunResult;
+using cli_test::slurp;
 
 class RenderCli : public ::testing::Test {
  protected:
@@ -74,13 +59,6 @@ class RenderCli : public ::testing::Test {
 
   fs::path m_dir;
 };
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST_F(RenderCli, HelpAndVersionFollowCli11Conventions) {
   RunResult help = run("--help");

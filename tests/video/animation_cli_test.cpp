@@ -9,6 +9,8 @@
 #include "lightlab/builtin_scenes.hpp"
 #include "lightlab/scene_json.hpp"
 
+#include "cli/run_lightlab.hpp"
+
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
@@ -39,33 +41,9 @@ using test::psnr;
 constexpr const char* kSize = " --width 160 --height 96";
 constexpr const char* kShininess = "objects[0].material.shininess";
 
-struct RunResult {
-  int exitCode = -1;
-  std::string output;  // stdout and stderr together
-};
-
-RunResult run(const std::string& arguments) {
-  const std::string command = std::string("env -u DISPLAY '") + LIGHTLAB_BINARY + "' " + arguments + " 2>&1";
-  RunResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) {
-    return result;
-  }
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) {
-    result.output.append(buffer, n);
-  }
-  const int status = pclose(pipe);
-  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using cli_test::run;
+using cli_test::RunResult;
+using cli_test::slurp;
 
 // PSNR of a decoded frame against its still, printed so CI logs show the margin.
 void expectPsnrAtLeast(const RgbaImage& frame, const RgbaImage& still, double minimum, const char* what) {

@@ -47,9 +47,31 @@ float specularPower(float s, float alpha) {
   return s > 0.0 ? pow(s, alpha) : 0.0;
 }
 
-float attenuationFactor(Light light, float d) {
-  if (light.type != LIGHTLAB_LIGHT_POINT) return 1.0;
-  float denominator = light.attenuation.x + light.attenuation.y * d + light.attenuation.z * d * d;
+// The functions below are the equation's parts under the names that the
+// shader exercises (docs/exercise-format.md) replace with a student's code:
+// keep their signatures, and keep shadePoint calling them.
+
+// Phong's specular factor max(r.v, 0)^alpha for unit n (normal), l (to the
+// light) and v (to the eye); 0 where n.l <= 0, the unlit side.
+float specularTerm(vec3 n, vec3 l, vec3 v, float alpha) {
+  float nDotL = dot(n, l);
+  if (nDotL <= 0.0) return 0.0;
+  vec3 r = 2.0 * nDotL * n - l;
+  return specularPower(max(dot(r, v), 0.0), alpha);
+}
+
+// Blinn-Phong's max(n.h, 0)^alpha with the halfway vector h = (l+v)/|l+v|;
+// 0 where n.l <= 0.
+float blinnPhongTerm(vec3 n, vec3 l, vec3 v, float alpha) {
+  if (dot(n, l) <= 0.0) return 0.0;
+  vec3 h = safeNormalize(l + v);
+  return specularPower(max(dot(n, h), 0.0), alpha);
+}
+
+// 1/(a + b d + c d^2) for coefficients abc at distance d; 0 where the
+// denominator is not positive.
+float attenuationFactor(vec3 abc, float d) {
+  float denominator = abc.x + abc.y * d + abc.z * d * d;
   return denominator > 0.0 ? 1.0 / denominator : 0.0;
 }
 
@@ -65,21 +87,14 @@ vec3 shadePoint(vec3 p, vec3 normal) {
     if (light.type == LIGHTLAB_LIGHT_POINT) {
       vec3 toLight = light.position - p;
       l = safeNormalize(toLight);
-      att = attenuationFactor(light, length(toLight));
+      att = attenuationFactor(light.attenuation, length(toLight));
     } else {
       l = safeNormalize(light.direction);
       att = 1.0;
     }
     float nDotL = dot(n, l);
-    float s;
-    if (u_LightingModel == LIGHTLAB_MODEL_PHONG) {
-      vec3 r = 2.0 * nDotL * n - l;
-      s = max(dot(r, v), 0.0);
-    } else {
-      vec3 h = safeNormalize(l + v);
-      s = max(dot(n, h), 0.0);
-    }
-    float spec = nDotL > 0.0 ? specularPower(s, u_Shininess) : 0.0;
+    float spec = u_LightingModel == LIGHTLAB_MODEL_PHONG ? specularTerm(n, l, v, u_Shininess)
+                                                         : blinnPhongTerm(n, l, v, u_Shininess);
     vec3 ambient = u_Ka * light.ambient;
     vec3 diffuse = att * (u_Kd * light.diffuse * max(nDotL, 0.0));
     vec3 specular = att * (u_Ks * light.specular * (spec * u_SpecularScale));

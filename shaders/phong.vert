@@ -21,9 +21,16 @@ out vec3 v_WorldPosition;
 out vec3 v_WorldNormal;
 #endif
 
+// The world-space normal of object-space `normal` (exercise-normal-matrix
+// replaces this function; see lighting.glsl). Here the inverse transpose
+// comes from the CPU, so modelMatrix goes unused; shadePoint normalises.
+vec3 worldNormal(mat4 modelMatrix, vec3 normal) {
+  return u_NormalMatrix * normal + u_NormalOffset;
+}
+
 void main() {
   vec4 world = u_ModelMatrix * vec4(a_Position, 1.0);
-  vec3 normal = u_NormalMatrix * a_Normal + u_NormalOffset;
+  vec3 normal = worldNormal(u_ModelMatrix, a_Normal);
   gl_Position = u_ViewProjectionMatrix * world;
 #ifdef LIGHTLAB_PER_VERTEX
   // Unclamped: interpolated, then clamped when written, as the slides do.

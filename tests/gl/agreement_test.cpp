@@ -321,19 +321,18 @@ TEST_P(BrokenShader, AgreementTestDetectsIt) {
 INSTANTIATE_TEST_SUITE_P(
     Variants, BrokenShader,
     ::testing::Values(
-        BrokenVariant{
-            "model_matrix_for_normals", "phong.vert", "u_NormalMatrix * a_Normal", "mat3(u_ModelMatrix) * a_Normal",
-            [] {
-              return base({object(BuiltinMesh::Sphere, {Rotate{40.0f, {0, 0, 1}}, Scale{{1.6f, 0.6f, 1.0f}}}, 24.0f)},
-                          {pointLight({2, 3, 4})});
-            }},
+        BrokenVariant{"model_matrix_for_normals", "phong.vert", "u_NormalMatrix * normal", "mat3(modelMatrix) * normal",
+                      [] {
+                        return base(
+                            {object(BuiltinMesh::Sphere, {Rotate{40.0f, {0, 0, 1}}, Scale{{1.6f, 0.6f, 1.0f}}}, 24.0f)},
+                            {pointLight({2, 3, 4})});
+                      }},
         BrokenVariant{"phong_blinn_swapped", "lighting.glsl", "u_LightingModel == LIGHTLAB_MODEL_PHONG",
                       "u_LightingModel != LIGHTLAB_MODEL_PHONG",
                       [] {
                         return base({object(BuiltinMesh::Sphere, {}, 32.0f)}, {pointLight({2, 3, 4})});
                       }},
-        BrokenVariant{"highlight_ignores_n_dot_l", "lighting.glsl", "nDotL > 0.0 ? specularPower(s, u_Shininess) : 0.0",
-                      "specularPower(s, u_Shininess)",
+        BrokenVariant{"highlight_ignores_n_dot_l", "lighting.glsl", "if (nDotL <= 0.0) return 0.0;", "",
                       [] {
                         // Light behind the sphere, eye near the mirror direction: only n·l ≤ 0 stops a highlight.
                         return base({object(BuiltinMesh::Sphere, {}, 2.0f)}, {pointLight({0.0f, 0.5f, -4.0f})},

@@ -7,6 +7,7 @@ add_library(lightlab_core STATIC
   src/builtin_scenes.cpp
   src/camera.cpp
   src/exponent_match.cpp
+  src/image_comparison.cpp
   src/lesson.cpp
   src/light.cpp
   src/mesh.cpp

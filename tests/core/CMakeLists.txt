@@ -2,6 +2,7 @@ add_executable(lightlab_core_tests
   animation_test.cpp
   camera_test.cpp
   exponent_match_test.cpp
+  image_comparison_test.cpp
   lesson_test.cpp
   mesh_test.cpp
   orbit_test.cpp

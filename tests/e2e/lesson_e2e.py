@@ -31,7 +31,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import viewer_e2e as e2e  # noqa: E402
-from viewer_e2e import check, read_rgb, png_scene, compare, wait_for, pngs, TIMEOUT  # noqa: E402
+from viewer_e2e import Viewer, check, read_rgb, png_scene, compare, wait_for, pngs, TIMEOUT  # noqa: E402
 
 SCENE = {
     "version": 1,
@@ -43,38 +43,6 @@ SCENE = {
                                                  "ks": [1, 1, 1], "shininess": 10}}],
 }
 ALPHAS = [10, 100, 1000]
-
-
-class Viewer:
-    def __init__(self, lightlab, args, env, log):
-        self.log = log
-        with open(log, "w") as out:
-            self.proc = subprocess.Popen([lightlab, *args], env=env, stdout=out, stderr=subprocess.STDOUT)
-        self.env = env
-        self.wid = wait_for(lambda: subprocess.run(["xdotool", "search", "--onlyvisible", "--name", "LightLab"],
-                                                   env=env, capture_output=True, text=True).stdout.split(),
-                            "the window")[0]
-
-    def key(self, name):
-        subprocess.run(["xdotool", "key", name], env=self.env, check=True)
-        time.sleep(0.4)
-
-    def title(self):
-        return subprocess.run(["xdotool", "getwindowname", self.wid], env=self.env, capture_output=True,
-                              text=True).stdout.strip()
-
-    def output(self):
-        with open(self.log) as f:
-            return f.read()
-
-    def close(self):
-        if self.proc.poll() is None:
-            self.key("ctrl+q")
-            try:
-                self.proc.wait(timeout=TIMEOUT)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.wait()
 
 
 def main():

@@ -26,7 +26,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import viewer_e2e as e2e  # noqa: E402
-from viewer_e2e import check, fail, read_rgb, wait_for, pngs, TIMEOUT  # noqa: E402
+from viewer_e2e import Viewer, check, fail, read_rgb, wait_for, pngs, TIMEOUT  # noqa: E402
 
 
 def matched_exponent(e):
@@ -52,37 +52,6 @@ def compare_columns(a, b, x0, x1, rows=None):
             worst = max(worst, d)
             count += d > 2
     return worst, count
-
-
-class Viewer:
-    def __init__(self, lightlab, args, env, log):
-        self.log = log
-        with open(log, "w") as out:
-            self.proc = subprocess.Popen([lightlab, *args], env=env, stdout=out)
-        self.env = env
-        wid = wait_for(lambda: subprocess.run(["xdotool", "search", "--onlyvisible", "--name", "LightLab"], env=env,
-                                              capture_output=True, text=True).stdout.split(), "the window")[0]
-        geometry = dict(line.split("=") for line in subprocess.run(
-            ["xdotool", "getwindowgeometry", "--shell", wid], env=env, capture_output=True, text=True,
-            check=True).stdout.split())
-        self.x, self.y, self.w, self.h = (int(geometry[k]) for k in ("X", "Y", "WIDTH", "HEIGHT"))
-
-    def xdo(self, *command):
-        subprocess.run(["xdotool", *command], env=self.env, check=True)
-        time.sleep(0.15)
-
-    def output(self):
-        with open(self.log) as f:
-            return f.read().splitlines()
-
-    def close(self):
-        if self.proc.poll() is None:
-            self.xdo("key", "ctrl+q")
-            try:
-                self.proc.wait(timeout=TIMEOUT)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.wait()
 
 
 def main():
@@ -149,7 +118,7 @@ def main():
         viewer.xdo("mousedown", "1")
         time.sleep(0.2)
         viewer.xdo("mouseup", "1")
-        line = wait_for(lambda: [l for l in viewer.output() if l.startswith("probe: ")], "the probe's read-out")[-1]
+        line = wait_for(lambda: [l for l in viewer.lines() if l.startswith("probe: ")], "the probe's read-out")[-1]
         words = line.split()
         px, py = int(words[2]), int(words[3])
         rgb = tuple(int(v) for v in words[-3:])

@@ -252,6 +252,55 @@ def wait_for(predicate, what, timeout=TIMEOUT):
     fail("timed out waiting for " + what)
 
 
+class Viewer:
+    """The real `lightlab` binary in a window of the test's X server, its
+    stdout and stderr in `log`: the window found by its title, its place on
+    the screen (x, y, w, h), keys and mouse through xdotool, and Ctrl+Q (then
+    a kill) to close it. The e2e scripts beside this one share it."""
+
+    def __init__(self, lightlab, args, env, log):
+        self.log = log
+        self.env = env
+        with open(log, "w") as out:
+            self.proc = subprocess.Popen([lightlab, *args], env=env, stdout=out, stderr=subprocess.STDOUT)
+        self.wid = wait_for(lambda: subprocess.run(["xdotool", "search", "--onlyvisible", "--name", "LightLab"],
+                                                   env=env, capture_output=True, text=True).stdout.split(),
+                            "the window")[0]
+        geometry = dict(line.split("=") for line in subprocess.run(
+            ["xdotool", "getwindowgeometry", "--shell", self.wid], env=env, capture_output=True, text=True,
+            check=True).stdout.split())
+        self.x, self.y, self.w, self.h = (int(geometry[k]) for k in ("X", "Y", "WIDTH", "HEIGHT"))
+
+    def xdo(self, *command, pause=0.15):
+        """One xdotool command, then a pause for the viewer to draw what it did."""
+        subprocess.run(["xdotool", *command], env=self.env, check=True)
+        time.sleep(pause)
+
+    def key(self, name, pause=0.4):
+        self.xdo("key", name, pause=pause)
+
+    def title(self):
+        return subprocess.run(["xdotool", "getwindowname", self.wid], env=self.env, capture_output=True,
+                              text=True).stdout.strip()
+
+    def output(self):
+        """Everything the viewer printed so far."""
+        with open(self.log) as f:
+            return f.read()
+
+    def lines(self):
+        return self.output().splitlines()
+
+    def close(self):
+        if self.proc.poll() is None:
+            self.key("ctrl+q")
+            try:
+                self.proc.wait(timeout=TIMEOUT)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait()
+
+
 def shot_order(name):
     """lightlab-YYYYMMDD-HHMMSS[-N].png in the order they were taken."""
     parts = name[:-len(".png")].split("-")

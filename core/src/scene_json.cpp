@@ -5,6 +5,7 @@
 // one file.
 #include "lightlab/scene_json.hpp"
 
+#include "json_reader.hpp"
 #include "number_text.hpp"
 
 #include "lightlab/parameters.hpp"
@@ -60,19 +61,7 @@ std::string dumpValue(const json& j) {
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
-const char* typeName(const json& j) {
-  switch (j.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::string: return "a string";
-    case json::value_t::array: return "an array";
-    case json::value_t::object: return "an object";
-    case json::value_t::number_integer:
-    case json::value_t::number_unsigned:
-    case json::value_t::number_float: return "a number";
-    default: return "an unsupported value";
-  }
-}
+using json_reader::typeName;
 
 std::string formatNumber(double v) {
   return number_text::shortest(v);
@@ -97,11 +86,9 @@ constexpr Range inFile(const ParameterRange& p) {
 // Walks one JSON document, filling a Scene and collecting every error with
 // the key path where it occurred. Each reader returns false on error so its
 // caller keeps the default and goes on: one run reports all problems.
-class SceneReader {
+class SceneReader : public json_reader::Reader<json> {
  public:
-  explicit SceneReader(std::string source) : m_source(std::move(source)) {}
-
-  std::vector<SceneError> takeErrors() { return std::move(m_errors); }
+  using Reader::Reader;
 
   void readScene(const json& root, Scene& scene) {
     if (!expectObject(root, "", {"version", "background", "camera", "lighting", "lights", "objects"})) {
@@ -130,40 +117,9 @@ class SceneReader {
   }
 
  private:
-  void error(const std::string& path, std::string message) {
-    m_errors.push_back(SceneError{m_source, path, std::move(message)});
-  }
-
-  static std::string join(const std::string& path, std::string_view key) {
-    return path.empty() ? std::string(key) : path + "." + std::string(key);
-  }
-  static std::string index(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
-
-  static const json* find(const json& obj, const char* key) {
-    const auto it = obj.find(key);
-    return it == obj.end() ? nullptr : &*it;
-  }
-
-  bool expectObject(const json& j, const std::string& path, std::initializer_list<std::string_view> keys) {
-    if (!j.is_object()) {
-      error(path, std::string("expected an object, got ") + typeName(j));
-      return false;
-    }
-    for (const auto& [key, value] : j.items()) {
-      bool known = false;
-      for (std::string_view k : keys) {
-        known = known || key == k;
-      }
-      if (!known) {
-        std::string list;
-        for (std::string_view k : keys) {
-          list += (list.empty() ? "" : ", ") + std::string(k);
-        }
-        error(join(path, key), "unknown key (expected one of: " + list + ")");
-      }
-    }
-    return true;
-  }
+  using json_reader::Reader<json>::error;
+  static std::string join(const std::string& path, std::string_view key) { return json_reader::join(path, key); }
+  static std::string index(const std::string& path, std::size_t i) { return json_reader::index(path, i); }
 
   bool readNumber(const json& j, const std::string& path, float& out, Range range) {
     if (!j.is_number()) {
@@ -233,15 +189,6 @@ class SceneReader {
       return false;
     }
     out = v;
-    return true;
-  }
-
-  bool readString(const json& j, const std::string& path, std::string& out) {
-    if (!j.is_string()) {
-      error(path, std::string("expected a string, got ") + typeName(j));
-      return false;
-    }
-    out = j.get<std::string>();
     return true;
   }
 
@@ -528,9 +475,6 @@ class SceneReader {
       readNumber(*v, join(path, "shininess"), m.shininess, inFile(parameters::kShininess));
     }
   }
-
-  std::string m_source;
-  std::vector<SceneError> m_errors;
 };
 
 // Splits "objects[0].material.shininess" into keys and indices and writes
@@ -665,18 +609,7 @@ class StopPointFinder final : public nlohmann::json_sax<json> {
   int m_id = 0;
 };
 
-std::pair<std::size_t, std::size_t> lineAndColumn(std::string_view text, std::size_t byte) {
-  std::size_t line = 1, column = 1;
-  for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {line, column};
-}
+using json_reader::lineAndColumn;
 
 // Shortest decimal that reads back as the same float: 0.2f is written "0.2",
 // not "0.20000000298023224".

@@ -25,6 +25,12 @@ void append(RenderReport& into, RenderReport from) {
 RenderReport drawSplit(SceneRenderer& renderer, const Scene& left, const Scene& right, const Camera& camera,
                        MeshLibrary& meshes, const std::filesystem::path& baseFolder, Viewport viewport,
                        const RenderOptions& options, int splitX) {
+  return drawSplit(renderer, left, renderer, right, camera, meshes, baseFolder, viewport, options, splitX);
+}
+
+RenderReport drawSplit(SceneRenderer& leftRenderer, const Scene& left, SceneRenderer& rightRenderer, const Scene& right,
+                       const Camera& camera, MeshLibrary& meshes, const std::filesystem::path& baseFolder,
+                       Viewport viewport, const RenderOptions& options, int splitX) {
   splitX = std::clamp(splitX, 0, viewport.width);
   RenderReport report;
   // draw() clears and draws the whole viewport; the scissor keeps each pass
@@ -32,11 +38,11 @@ RenderReport drawSplit(SceneRenderer& renderer, const Scene& left, const Scene& 
   glEnable(GL_SCISSOR_TEST);
   if (splitX > 0) {
     glScissor(0, 0, splitX, viewport.height);
-    report = renderer.draw(left, camera, meshes, baseFolder, viewport, options);
+    report = leftRenderer.draw(left, camera, meshes, baseFolder, viewport, options);
   }
   if (splitX < viewport.width) {
     glScissor(splitX, 0, viewport.width - splitX, viewport.height);
-    append(report, renderer.draw(right, camera, meshes, baseFolder, viewport, options));
+    append(report, rightRenderer.draw(right, camera, meshes, baseFolder, viewport, options));
   }
   glDisable(GL_SCISSOR_TEST);
   return report;
@@ -93,6 +99,13 @@ std::unique_ptr<DifferenceRenderer> DifferenceRenderer::create(const ShaderFileS
 RenderReport DifferenceRenderer::draw(SceneRenderer& renderer, const Scene& a, const Scene& b, const Camera& camera,
                                       MeshLibrary& meshes, const std::filesystem::path& baseFolder, Viewport viewport,
                                       const RenderOptions& options, float gain) {
+  return draw(renderer, a, renderer, b, camera, meshes, baseFolder, viewport, options, gain);
+}
+
+RenderReport DifferenceRenderer::draw(SceneRenderer& rendererA, const Scene& a, SceneRenderer& rendererB,
+                                      const Scene& b, const Camera& camera, MeshLibrary& meshes,
+                                      const std::filesystem::path& baseFolder, Viewport viewport,
+                                      const RenderOptions& options, float gain) {
   Impl& d = *m_impl;
   GLint target = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
@@ -106,9 +119,9 @@ RenderReport DifferenceRenderer::draw(SceneRenderer& renderer, const Scene& a, c
     return report;
   }
   d.a.bind();
-  report = renderer.draw(a, camera, meshes, baseFolder, viewport, options);
+  report = rendererA.draw(a, camera, meshes, baseFolder, viewport, options);
   d.b.bind();
-  append(report, renderer.draw(b, camera, meshes, baseFolder, viewport, options));
+  append(report, rendererB.draw(b, camera, meshes, baseFolder, viewport, options));
 
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
   glViewport(0, 0, viewport.width, viewport.height);

@@ -16,6 +16,11 @@ namespace lightlab {
 RenderReport drawSplit(SceneRenderer& renderer, const Scene& left, const Scene& right, const Camera& camera,
                        MeshLibrary& meshes, const std::filesystem::path& baseFolder, Viewport viewport,
                        const RenderOptions& options, int splitX);
+/// The same with each side drawn by its own renderer (a shader exercise:
+/// the student's program on the left, the shipped one on the right).
+RenderReport drawSplit(SceneRenderer& leftRenderer, const Scene& left, SceneRenderer& rightRenderer, const Scene& right,
+                       const Camera& camera, MeshLibrary& meshes, const std::filesystem::path& baseFolder,
+                       Viewport viewport, const RenderOptions& options, int splitX);
 
 /// The largest per-channel difference of two RGBA8 images of the same size,
 /// in 8-bit steps, where it is (top row first), and how many pixels differ.
@@ -42,6 +47,11 @@ class DifferenceRenderer {
   RenderReport draw(SceneRenderer& renderer, const Scene& a, const Scene& b, const Camera& camera, MeshLibrary& meshes,
                     const std::filesystem::path& baseFolder, Viewport viewport, const RenderOptions& options,
                     float gain);
+  /// The same with each scene drawn by its own renderer (a shader exercise:
+  /// the student's program as A, the shipped one as B).
+  RenderReport draw(SceneRenderer& rendererA, const Scene& a, SceneRenderer& rendererB, const Scene& b,
+                    const Camera& camera, MeshLibrary& meshes, const std::filesystem::path& baseFolder,
+                    Viewport viewport, const RenderOptions& options, float gain);
 
   /// Reads back the two images of the last draw and measures them. Costs
   /// two full readbacks: call on demand, not every frame.

@@ -20,7 +20,22 @@ ShaderFileSource ShaderFileSource::fromEnvironment() {
 #endif
 }
 
+ShaderFileSource ShaderFileSource::withFile(std::string name, std::string text) const {
+  ShaderFileSource copy = *this;
+  copy.m_files.insert_or_assign(std::move(name), std::move(text));
+  return copy;
+}
+
+ShaderFileSource ShaderFileSource::withDefine(std::string define) const {
+  ShaderFileSource copy = *this;
+  copy.m_defines.push_back(std::move(define));
+  return copy;
+}
+
 std::optional<std::string> ShaderFileSource::read(std::string_view name) const {
+  if (const auto it = m_files.find(name); it != m_files.end()) {
+    return it->second;
+  }
   if (m_folder) {
     std::ifstream in(*m_folder / std::string(name), std::ios::binary);
     if (in) {
@@ -104,6 +119,9 @@ std::optional<AssembledStage> assembleStage(const ShaderFileSource& source, std:
   stage.text = dialect == GlslDialect::Es300 ? "#version 300 es\nprecision highp float;\nprecision highp int;\n"
                                              : "#version 330 core\n";
   for (const std::string& d : defines) {
+    stage.text += "#define " + d + "\n";
+  }
+  for (const std::string& d : source.extraDefines()) {
     stage.text += "#define " + d + "\n";
   }
   std::string problem;

@@ -3,6 +3,7 @@
 #include "gl/shader_stage.hpp"
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -28,8 +29,19 @@ class ShaderFileSource {
   std::optional<std::string> read(std::string_view name) const;
   const std::optional<std::filesystem::path>& folder() const { return m_folder; }
 
+  /// The same source with `name` read as `text` instead (a shader exercise:
+  /// the shipped file with a student's function spliced in, and the
+  /// student's own file; render/exercise_program.hpp).
+  ShaderFileSource withFile(std::string name, std::string text) const;
+  /// The same source with `define` added to every stage assembled from it,
+  /// after the caller's own defines.
+  ShaderFileSource withDefine(std::string define) const;
+  const std::vector<std::string>& extraDefines() const { return m_defines; }
+
  private:
   std::optional<std::filesystem::path> m_folder;
+  std::map<std::string, std::string, std::less<>> m_files;
+  std::vector<std::string> m_defines;
 };
 
 /// The GLSL a stage is assembled for: desktop OpenGL 3.3 core, or OpenGL ES

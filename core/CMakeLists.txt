@@ -3,9 +3,11 @@
 # tests/core/CMakeLists.txt) enforces that in CI.
 add_library(lightlab_core STATIC
   src/animation.cpp
+  src/builtin_challenges.cpp
   src/builtin_lessons.cpp
   src/builtin_scenes.cpp
   src/camera.cpp
+  src/challenge.cpp
   src/exponent_match.cpp
   src/image_comparison.cpp
   src/lesson.cpp

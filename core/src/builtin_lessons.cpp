@@ -1,5 +1,7 @@
 #include "lightlab/builtin_lessons.hpp"
 
+#include "lightlab/builtin_challenges.hpp"
+
 #include <stdexcept>
 
 namespace lightlab {
@@ -115,7 +117,7 @@ std::optional<Lesson> findBuiltinLesson(std::string_view id) {
       return b.lesson;
     }
   }
-  return std::nullopt;
+  return findBuiltinChallenge(id);  // a challenge is a lesson of one step
 }
 
 }  // namespace lightlab

@@ -114,14 +114,13 @@ class LessonReader : public json_reader::Reader<json> {
   }
 
   void readStep(const json& j, const std::string& path, LessonStep& step) {
-    if (!expectObject(j, path, {"kind", "title", "notes", "scene", "set", "tools"})) {
+    if (!expectObject(j, path, {"kind", "title", "notes", "scene", "set", "tools", "challenge", "exercise"})) {
       return;
     }
     if (const json* v = find(j, "kind")) {
       readString(*v, join(path, "kind"), step.kind);
-      if (step.kind != "scene") {
-        error(join(path, "kind"),
-              R"(expected "scene" (the only kind of step this version knows), got ")" + step.kind + "\"");
+      if (step.kind != "scene" && step.kind != "challenge" && step.kind != "exercise") {
+        error(join(path, "kind"), R"(expected one of "scene", "challenge", "exercise", got ")" + step.kind + "\"");
       }
     }
     if (const json* v = find(j, "title")) {
@@ -137,14 +136,185 @@ class LessonReader : public json_reader::Reader<json> {
       readOverrides(*v, join(path, "set"), step.set);
     }
     const json* scene = find(j, "scene");
-    if (!scene) {
+    const std::size_t errorsBefore = errorCount();
+    if (!scene && step.kind == "exercise") {
+      // An exercise brings its own scenes; the view shows the default one.
+      readScene(json(std::string(kBuiltin) + "default"), join(path, "scene"), step);
+    } else if (!scene) {
       error(join(path, "scene"), R"(expected the step's scene: "builtin:ID", a scene file's path, or a scene object)");
     } else {
       readScene(*scene, join(path, "scene"), step);
     }
+    const bool sceneOk = errorCount() == errorsBefore;
     if (const json* v = find(j, "tools")) {
       readTools(*v, join(path, "tools"), step.scene, step.tools);
     }
+    const json* challenge = find(j, "challenge");
+    if (challenge && step.kind != "challenge") {
+      error(join(path, "challenge"), R"(only in a step of "kind": "challenge")");
+    } else if (!challenge && step.kind == "challenge") {
+      error(join(path, "challenge"), "expected the challenge: an object with the parameters the student moves");
+    } else if (challenge) {
+      step.challenge.emplace();
+      readChallenge(*challenge, join(path, "challenge"), sceneOk, step.scene, *step.challenge);
+    }
+    const json* exercise = find(j, "exercise");
+    if (exercise && step.kind != "exercise") {
+      error(join(path, "exercise"), R"(only in a step of "kind": "exercise")");
+    } else if (!exercise && step.kind == "exercise") {
+      error(join(path, "exercise"), R"(expected the exercise: "builtin:exercise-ID" or an exercise file's path)");
+    } else if (exercise) {
+      readString(*exercise, join(path, "exercise"), step.exerciseRef);
+      if (exercise->is_string() && step.exerciseRef.empty()) {
+        error(join(path, "exercise"), R"(expected "builtin:exercise-ID" or an exercise file's path, got "")");
+      }
+    }
+  }
+
+  // How many errors were found so far: where a part's own begin. (The base
+  // keeps them; taken and put back, in order.)
+  std::size_t errorCount() {
+    std::vector<SceneError> all = takeErrors();
+    const std::size_t n = all.size();
+    for (SceneError& e : all) {
+      error(e.keyPath, std::move(e.message));
+    }
+    return n;
+  }
+
+  // The parameters are checked against the step's scene (when it is valid):
+  // each key path must name a number or a vector of 3 numbers there, its
+  // hidden value must be of the same shape, in the slider's range and valid
+  // by the scene's own rules, and must differ from the scene's value.
+  void readChallenge(const json& j, const std::string& path, bool sceneOk, const Scene& scene, Challenge& c) {
+    if (!expectObject(j, path, {"parameters", "target_set"})) {
+      return;
+    }
+    const std::string listPath = join(path, "parameters");
+    const json* list = find(j, "parameters");
+    if (!list || !list->is_array() || list->empty()) {
+      error(listPath,
+            std::string("expected an array of 1 or more parameters, got ") + (!list              ? "nothing"
+                                                                              : list->is_array() ? "an empty array"
+                                                                                                 : typeName(*list)));
+    } else {
+      for (std::size_t i = 0; i < list->size(); ++i) {
+        ChallengeParameter p;
+        const std::string pp = listPath + "[" + std::to_string(i) + "]";
+        if (readParameterEntry((*list)[i], pp, sceneOk, scene, p)) {
+          for (const ChallengeParameter& other : c.parameters) {
+            if (other.keyPath == p.keyPath) {
+              error(join(pp, "path"), "\"" + p.keyPath + "\" is already a parameter of this challenge");
+            }
+          }
+          c.parameters.push_back(std::move(p));
+        }
+      }
+    }
+    if (const json* v = find(j, "target_set")) {
+      const std::size_t before = errorCount();
+      readOverrides(*v, join(path, "target_set"), c.targetSet);
+      if (sceneOk && errorCount() == before) {
+        const SceneParseResult target = challengeTarget(scene, c);
+        for (const SceneError& e : target.errors) {
+          error(join(path, "target_set"), "the target is not a valid scene: " + e.keyPath + ": " + e.message);
+        }
+      }
+    }
+  }
+
+  bool readParameterEntry(const json& j, const std::string& path, bool sceneOk, const Scene& scene,
+                          ChallengeParameter& p) {
+    if (!expectObject(j, path, {"path", "label", "hidden", "range", "log"})) {
+      return false;
+    }
+    const std::size_t before = errorCount();
+    const json* keyPath = find(j, "path");
+    if (!keyPath || !keyPath->is_string() || keyPath->get<std::string>().empty()) {
+      error(join(path, "path"), "expected the parameter's key path, as for --set (objects[0].material.shininess)");
+      return false;
+    }
+    p.keyPath = keyPath->get<std::string>();
+    p.label = p.keyPath;
+    if (const json* v = find(j, "label")) {
+      readString(*v, join(path, "label"), p.label);
+    }
+    std::optional<ParameterValue> start;
+    if (sceneOk) {
+      std::string why;
+      start = readParameter(scene, p.keyPath, &why);
+      if (!start) {
+        error(join(path, "path"), "\"" + p.keyPath + "\" " + why);
+        return false;
+      }
+      p.components = start->components;
+    }
+    const std::optional<ParameterSlider> slider = defaultSlider(p.keyPath);
+    if (slider) {
+      p.min = slider->min;
+      p.max = slider->max;
+      p.logarithmic = slider->logarithmic;
+    }
+    bool haveRange = true;
+    if (const json* v = find(j, "range")) {
+      const bool ok = v->is_array() && v->size() == 2 && (*v)[0].is_number() && (*v)[1].is_number() &&
+                      std::isfinite((*v)[0].get<double>()) && std::isfinite((*v)[1].get<double>()) &&
+                      (*v)[0].get<double>() < (*v)[1].get<double>();
+      if (!ok) {
+        error(join(path, "range"), "expected [min, max]: two numbers, min < max (the slider's range)");
+      } else {
+        p.min = (*v)[0].get<float>();
+        p.max = (*v)[1].get<float>();
+      }
+    } else if (!slider) {
+      haveRange = false;
+      error(join(path, "range"),
+            "expected the slider's range [min, max] (there is no default range for \"" + p.keyPath + "\")");
+    }
+    if (const json* v = find(j, "log")) {
+      readBool(*v, join(path, "log"), p.logarithmic);
+      if (p.logarithmic && p.min < 0.0f) {
+        error(join(path, "log"), "expected false: a logarithmic slider needs a range from 0 up");
+      }
+    }
+    const json* hidden = find(j, "hidden");
+    const std::string hp = join(path, "hidden");
+    const bool vector = hidden && hidden->is_array();
+    bool shapeOk = hidden && (hidden->is_number() || (vector && hidden->size() == 3));
+    for (std::size_t i = 0; shapeOk && vector && i < 3; ++i) {
+      shapeOk = (*hidden)[i].is_number();
+    }
+    if (!shapeOk || (start && (start->components == 3) != vector)) {
+      error(hp, std::string("expected the hidden value (the target's): ") +
+                    (start ? (start->components == 3 ? "3 numbers, as " + p.keyPath + " is a vector"
+                                                     : "a number, as " + p.keyPath + " is a number")
+                           : "a number or 3 numbers") +
+                    ", got " + (hidden ? hidden->dump() : "nothing"));
+      return false;
+    }
+    p.components = vector ? 3 : 1;
+    for (int i = 0; i < p.components; ++i) {
+      const double value = vector ? (*hidden)[static_cast<std::size_t>(i)].get<double>() : hidden->get<double>();
+      p.hidden[i] = static_cast<float>(value);
+      if (haveRange && !(value >= p.min && value <= p.max)) {
+        error(vector ? hp + "[" + std::to_string(i) + "]" : hp,
+              "expected a value in the slider's range [" + number_text::shortest(number_text::shortestAsDouble(p.min)) +
+                  ", " + number_text::shortest(number_text::shortestAsDouble(p.max)) + "], got " +
+                  (vector ? (*hidden)[static_cast<std::size_t>(i)].dump() : hidden->dump()));
+      }
+    }
+    if (start && errorCount() == before) {
+      // The scene's own rules (attenuation not all zero, α ≤ 10000...).
+      const SceneParseResult target = parseScene(sceneToJson(scene, JsonLayout::Compact), source(),
+                                                 {parameterOverride(p.keyPath, p.components, p.hidden)});
+      for (const SceneError& e : target.errors) {
+        error(hp, "not a valid value for " + p.keyPath + ": " + e.message);
+      }
+      if (target.ok() && start->value == p.hidden) {
+        error(hp, "expected a value that differs from the scene's own (the target would be matched from the start)");
+      }
+    }
+    return errorCount() == before;
   }
 
   void readOverrides(const json& j, const std::string& path, std::vector<SceneOverride>& out) {
@@ -373,6 +543,36 @@ json toolsToJson(const LessonTools& t) {
   return j;
 }
 
+json challengeToJson(const Challenge& c) {
+  json parameters = json::array();
+  for (const ChallengeParameter& p : c.parameters) {
+    json jp = json::object();
+    jp["path"] = p.keyPath;
+    if (p.label != p.keyPath) {
+      jp["label"] = p.label;
+    }
+    if (p.components == 3) {
+      jp["hidden"] = {number_text::shortestAsDouble(p.hidden.x), number_text::shortestAsDouble(p.hidden.y),
+                      number_text::shortestAsDouble(p.hidden.z)};
+    } else {
+      jp["hidden"] = number_text::shortestAsDouble(p.hidden.x);
+    }
+    // Always written: a default range read back is the same range.
+    jp["range"] = {number_text::shortestAsDouble(p.min), number_text::shortestAsDouble(p.max)};
+    jp["log"] = p.logarithmic;
+    parameters.push_back(jp);
+  }
+  json j = {{"parameters", parameters}};
+  if (!c.targetSet.empty()) {
+    json set = json::array();
+    for (const SceneOverride& o : c.targetSet) {
+      set.push_back(o.keyPath + "=" + o.value);
+    }
+    j["target_set"] = set;
+  }
+  return j;
+}
+
 }  // namespace
 
 std::string LessonParseResult::describe() const {
@@ -424,6 +624,9 @@ std::string lessonToJson(const Lesson& lesson, JsonLayout layout) {
   json steps = json::array();
   for (const LessonStep& s : lesson.steps) {
     json step = json::object();
+    if (s.kind != "scene") {
+      step["kind"] = s.kind;
+    }
     step["title"] = s.title;
     if (!s.notes.empty()) {
       step["notes"] = s.notes;
@@ -441,6 +644,12 @@ std::string lessonToJson(const Lesson& lesson, JsonLayout layout) {
     }
     if (json tools = toolsToJson(s.tools); !tools.empty()) {
       step["tools"] = tools;
+    }
+    if (s.challenge) {
+      step["challenge"] = challengeToJson(*s.challenge);
+    }
+    if (!s.exerciseRef.empty()) {
+      step["exercise"] = s.exerciseRef;
     }
     steps.push_back(step);
   }

@@ -1,6 +1,7 @@
 add_executable(lightlab_core_tests
   animation_test.cpp
   camera_test.cpp
+  challenge_test.cpp
   exponent_match_test.cpp
   image_comparison_test.cpp
   lesson_test.cpp

@@ -19,7 +19,8 @@ struct BuiltinLesson {
 /// All built-in lessons.
 const std::vector<BuiltinLesson>& builtinLessons();
 
-/// The lesson with `id`, or nullopt.
+/// The lesson with `id`, or nullopt. Built-in challenges
+/// (builtin_challenges.hpp) are found here too, as lessons of one step.
 std::optional<Lesson> findBuiltinLesson(std::string_view id);
 
 }  // namespace lightlab

@@ -6,6 +6,7 @@
 // same kind of errors as scene files (every problem, with its key path,
 // e.g. steps[2].scene.lights[0].position).
 
+#include "lightlab/challenge.hpp"
 #include "lightlab/scene.hpp"
 #include "lightlab/scene_json.hpp"
 #include "lightlab/transform.hpp"
@@ -61,8 +62,10 @@ struct LessonTools {
   friend bool operator==(const LessonTools&, const LessonTools&) = default;
 };
 
-/// One step of a lesson. Steps have a kind so that later kinds (challenges,
-/// shader exercises) can join the same list; "scene" is the only kind yet.
+/// One step of a lesson, of one of three kinds: "scene" (a scene and the
+/// Teach tools), "challenge" (a scene and the parameters the student moves
+/// to match a target rendered from their hidden values) or "exercise" (a
+/// shader exercise, named only: the exercise's file says the rest).
 struct LessonStep {
   std::string kind = "scene";
   std::string title;
@@ -75,6 +78,11 @@ struct LessonStep {
   /// The scene the step shows: the source with the overrides applied, validated.
   Scene scene;
   LessonTools tools;
+  /// Kind "challenge": the parameters, their hidden values and ranges.
+  std::optional<Challenge> challenge;
+  /// Kind "exercise": "builtin:exercise-ID" or an exercise file's path as
+  /// written (relative to the lesson's folder).
+  std::string exerciseRef;
   friend bool operator==(const LessonStep&, const LessonStep&) = default;
 };
 

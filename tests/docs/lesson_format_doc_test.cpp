@@ -2,6 +2,7 @@
 // and its table of tools lists exactly the keys the reader takes, each
 // with the default it really has.
 
+#include "lightlab/builtin_challenges.hpp"
 #include "lightlab/builtin_lessons.hpp"
 #include "lightlab/lesson.hpp"
 
@@ -12,6 +13,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace lightlab {
 namespace {
@@ -84,6 +86,43 @@ TEST(LessonFormatDoc, ToolsTableIsTheReadersKeysAndDefaults) {
   }
   // Every key the reader takes is in the table (its list in core/src/lesson.cpp: 12).
   EXPECT_EQ(keys, 12);
+}
+
+TEST(LessonFormatDoc, ChallengeExampleIsAValidLessonWithChallengeAndExerciseSteps) {
+  const std::string doc = readDoc("lesson-format.md");
+  const std::size_t from = doc.find("## Challenges");
+  ASSERT_NE(from, std::string::npos);
+  const std::string example = firstJsonBlock(doc.substr(from));
+  const LessonParseResult r = parseLesson(example, "docs/lesson-format.md", {});
+  ASSERT_TRUE(r.ok()) << r.describe();
+  ASSERT_EQ(r.lesson->steps.size(), 3u);
+  EXPECT_EQ(r.lesson->steps[0].kind, "challenge");
+  ASSERT_TRUE(r.lesson->steps[0].challenge);
+  EXPECT_EQ(r.lesson->steps[0].challenge->parameters.size(), 2u);
+  EXPECT_EQ(r.lesson->steps[1].challenge->targetSet.size(), 2u);
+  EXPECT_EQ(r.lesson->steps[2].kind, "exercise");
+  EXPECT_EQ(r.lesson->steps[2].exerciseRef, "builtin:exercise-phong-specular");
+}
+
+// The table of built-in challenges names exactly the ones there are.
+TEST(LessonFormatDoc, BuiltinChallengesTableListsEveryBuiltinChallenge) {
+  const std::string doc = readDoc("lesson-format.md");
+  const std::size_t from = doc.find("Built-in challenges");
+  ASSERT_NE(from, std::string::npos);
+  std::istringstream table(doc.substr(from, doc.find("\n## ", from) - from));
+  const std::regex row(R"(^\| `(challenge-[a-z-]+)` \|)");
+  std::vector<std::string> documented;
+  for (std::string line; std::getline(table, line);) {
+    std::smatch m;
+    if (std::regex_search(line, m, row)) {
+      documented.push_back(m[1].str());
+    }
+  }
+  std::vector<std::string> builtin;
+  for (const BuiltinChallenge& b : builtinChallenges()) {
+    builtin.emplace_back(b.id);
+  }
+  EXPECT_EQ(documented, builtin);
 }
 
 }  // namespace

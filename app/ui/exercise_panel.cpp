@@ -1,0 +1,369 @@
+#include "ui/exercise_panel.hpp"
+
+#include "ui/widgets.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <string>
+
+namespace lightlab {
+
+namespace {
+
+const ImVec4 kErrorColour(1.0f, 0.45f, 0.4f, 1.0f);
+const ImVec4 kPassColour(0.45f, 0.9f, 0.5f, 1.0f);
+const ImVec4 kBusyColour(1.0f, 0.8f, 0.35f, 1.0f);
+constexpr ImU32 kErrorLineBg = IM_COL32(230, 70, 60, 70);
+constexpr ImU32 kErrorNumber = IM_COL32(255, 120, 110, 255);
+
+// A monospaced font, when the ImGui layer loaded one (the second font in
+// the atlas); the editor works in the default font too.
+ImFont* monospaceFont() {
+  ImFontAtlas* fonts = ImGui::GetIO().Fonts;
+  return fonts->Fonts.Size > 1 ? fonts->Fonts[1] : nullptr;
+}
+
+struct CursorWatch {
+  int line = 1;  // the cursor's line while the editor is active
+};
+
+int watchCursor(ImGuiInputTextCallbackData* data) {
+  if (data->EventFlag == ImGuiInputTextFlags_CallbackAlways) {
+    auto* watch = static_cast<CursorWatch*>(data->UserData);
+    watch->line = 1 + static_cast<int>(std::count(data->Buf, data->Buf + data->CursorPos, '\n'));
+  }
+  return 0;
+}
+
+const ExerciseLineError* errorAt(const ExerciseUi& ui, int line) {
+  const auto it =
+      std::find_if(ui.errors.begin(), ui.errors.end(), [line](const ExerciseLineError& e) { return e.line == line; });
+  return it == ui.errors.end() ? nullptr : &*it;
+}
+
+bool ctrlEnterPressed() {
+  const ImGuiIO& io = ImGui::GetIO();
+  return io.KeyCtrl && (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false) ||
+                        ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_KeyPadEnter), false));
+}
+
+// The student's function: line numbers in a gutter beside the text, lines
+// with errors marked in both. The text field is as tall as its text, inside
+// a child that scrolls, so the gutter and the text scroll together; the
+// child follows the cursor.
+void editor(ExerciseUi& ui, ExerciseActions& actions, float height) {
+  ImFont* mono = monospaceFont();
+  if (mono) {
+    ImGui::PushFont(mono);
+  }
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float lineHeight = ImGui::GetTextLineHeight();
+  const int lines = exerciseLineCount(ui.text);
+  const float gutter = ImGui::CalcTextSize("000").x + style.ItemSpacing.x * 2.0f;
+
+  ImGui::PushStyleColor(ImGuiCol_ChildBg, style.Colors[ImGuiCol_FrameBg]);
+  ImGui::BeginChild("##code-scroll", ImVec2(-FLT_MIN, height), true, ImGuiWindowFlags_NoMove);
+  ImGui::PopStyleColor();
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const float textTop = origin.y + style.FramePadding.y;
+  const float fieldHeight = std::max(ImGui::GetContentRegionAvail().y,
+                                     (static_cast<float>(lines) + 1.0f) * lineHeight + 2.0f * style.FramePadding.y);
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const float right = origin.x + ImGui::GetContentRegionAvail().x;
+  const float visibleTop = ImGui::GetWindowPos().y;
+  const float visibleBottom = visibleTop + ImGui::GetWindowHeight();
+  for (int line = 1; line <= lines; ++line) {
+    const float y = textTop + static_cast<float>(line - 1) * lineHeight;
+    if (y + lineHeight < visibleTop || y > visibleBottom) {
+      continue;
+    }
+    const std::string number = std::to_string(line);
+    const float w = ImGui::CalcTextSize(number.c_str()).x;
+    const ExerciseLineError* error = errorAt(ui, line);
+    if (error) {
+      draw->AddRectFilled(ImVec2(origin.x, y), ImVec2(right, y + lineHeight), kErrorLineBg);
+    }
+    draw->AddText(ImVec2(origin.x + gutter - style.ItemSpacing.x - w, y),
+                  error ? kErrorNumber : ImGui::GetColorU32(ImGuiCol_TextDisabled), number.c_str());
+    if (error && ImGui::IsMouseHoveringRect(ImVec2(origin.x, y), ImVec2(origin.x + gutter, y + lineHeight))) {
+      ImGui::SetTooltip("%s", error->message.c_str());
+    }
+  }
+
+  ImGui::SetCursorScreenPos(ImVec2(origin.x + gutter, origin.y));
+  if (ui.focusEditor) {
+    ImGui::SetKeyboardFocusHere();
+    ui.focusEditor = false;
+  }
+  CursorWatch cursor;
+  ImGui::PushStyleColor(ImGuiCol_FrameBg, IM_COL32(0, 0, 0, 0));  // the child's background and the marks show
+  const ImGuiInputTextFlags flags = ImGuiInputTextFlags_AllowTabInput | ImGuiInputTextFlags_CallbackAlways;
+  actions.edited |=
+      ImGui::InputTextMultiline("##code", &ui.text, ImVec2(-FLT_MIN, fieldHeight), flags, watchCursor, &cursor);
+  ImGui::PopStyleColor();
+  const ImVec2 shownMin = ImGui::GetWindowPos();
+  ui.editorX = shownMin.x + ImGui::GetWindowWidth() * 0.5f;
+  ui.editorY = shownMin.y + std::min(ImGui::GetWindowHeight() * 0.5f, lineHeight * 1.5f);
+  if (ImGui::IsItemDeactivated() && ctrlEnterPressed()) {
+    // ImGui 1.86 ends the editing on Ctrl+Enter: check, and type on.
+    actions.checkNow = true;
+    ui.focusEditor = true;
+  }
+  if (ImGui::IsItemActive()) {
+    const float y = static_cast<float>(cursor.line - 1) * lineHeight + style.FramePadding.y;
+    const float shown = ImGui::GetWindowHeight() - 2.0f * style.WindowPadding.y;
+    if (y < ImGui::GetScrollY()) {
+      ImGui::SetScrollY(y);
+    } else if (y + lineHeight > ImGui::GetScrollY() + shown) {
+      ImGui::SetScrollY(y + lineHeight - shown);
+    }
+  }
+  ImGui::EndChild();
+  if (mono) {
+    ImGui::PopFont();
+  }
+}
+
+void liveStatus(const ExerciseUi& ui) {
+  ImGui::PushTextWrapPos(0.0f);
+  if (!ui.liveAvailable) {
+    ImGui::TextDisabled("This build cannot run your code safely: Grade and the live view need the desktop app.");
+    ImGui::PopTextWrapPos();
+    return;
+  }
+  const char* kept = ui.anyDrawn ? "your last good version stays on screen" : "the view shows the reference only";
+  switch (ui.live) {
+    case ExerciseLiveStatus::Waiting:
+      ImGui::TextDisabled("Edited: checked when you pause typing (Ctrl+Enter checks now)");
+      break;
+    case ExerciseLiveStatus::Checking:
+      ImGui::TextColored(kBusyColour, "Checking\u2026 (in a separate process, with a time limit)");
+      break;
+    case ExerciseLiveStatus::Drawn: ImGui::TextColored(kPassColour, "Compiles; drawn live on the left"); break;
+    case ExerciseLiveStatus::CompileError:
+      ImGui::TextColored(kErrorColour, "Does not compile (%d error%s); %s", static_cast<int>(ui.errors.size()),
+                         ui.errors.size() == 1 ? "" : "s", kept);
+      break;
+    case ExerciseLiveStatus::TimedOut: ImGui::TextColored(kErrorColour, "%s; %s", ui.liveMessage.c_str(), kept); break;
+    case ExerciseLiveStatus::Failed: ImGui::TextColored(kErrorColour, "Not checked: %s", ui.liveMessage.c_str()); break;
+  }
+  if (ui.live == ExerciseLiveStatus::CompileError) {
+    constexpr std::size_t kShown = 4;
+    for (std::size_t i = 0; i < std::min(ui.errors.size(), kShown); ++i) {
+      const ExerciseLineError& e = ui.errors[i];
+      if (e.line > 0) {
+        ImGui::TextColored(kErrorColour, "line %d: %s", e.line, e.message.c_str());
+      } else {
+        ImGui::TextColored(kErrorColour, "%s", e.message.c_str());
+      }
+    }
+    if (ui.errors.size() > kShown) {
+      ImGui::TextDisabled("and %d more", static_cast<int>(ui.errors.size() - kShown));
+    }
+  }
+  ImGui::PopTextWrapPos();
+}
+
+void resetQuestion(const ExerciseUi& ui, ExerciseActions& actions) {
+  ImGui::SetNextWindowSizeConstraints(ImVec2(ImGui::GetFontSize() * 16.0f, 0.0f),
+                                      ImVec2(ImGui::GetFontSize() * 26.0f, FLT_MAX));
+  if (!ImGui::BeginPopupModal("Reset to stub?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    return;
+  }
+  ImGui::PushTextWrapPos(ImGui::GetFontSize() * 24.0f);
+  ImGui::TextUnformatted(("Replace your function in \"" + ui.title +
+                          "\" with the exercise's stub? Your text is kept beside your work as a "
+                          ".before-reset.glsl file in the settings folder.")
+                             .c_str());
+  ImGui::PopTextWrapPos();
+  if (ImGui::Button("Reset to stub")) {
+    actions.resetToStub = true;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Keep my function") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+void viewChoice(ExerciseUi& ui) {
+  struct Choice {
+    ExerciseView view;
+    const char* label;
+    const char* help;
+  };
+  constexpr Choice kChoices[] = {
+      {ExerciseView::Split, "Side by side",
+       "Yours on the left, the reference on the right (drag the divider's place below)"},
+      {ExerciseView::Difference, "Difference",
+       "Where yours differs from the reference: black is equal, bright is far off"},
+      {ExerciseView::Yours, "Yours", "Only your function's picture"},
+      {ExerciseView::Reference, "Reference", "Only the reference's picture"},
+  };
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextUnformatted("View:");
+  const float row = ImGui::GetContentRegionAvail().x;
+  for (const Choice& c : kChoices) {
+    widgets::sameLineIfFits(c.label, row);
+    if (ImGui::RadioButton(c.label, ui.view == c.view)) {
+      ui.view = c.view;
+    }
+    widgets::tooltip(c.help);
+  }
+}
+
+// Which test case's scene the view shows.
+void caseChoice(const ExerciseUi& ui, ExerciseActions& actions) {
+  if (ui.caseNames.empty()) {
+    return;
+  }
+  const auto label = [&ui](std::size_t i) { return std::to_string(i + 1) + ". " + ui.caseNames[i]; };
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextUnformatted("Scene:");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-FLT_MIN);
+  const std::size_t shown = std::min(ui.shownCase, ui.caseNames.size() - 1);
+  if (ImGui::BeginCombo("##case", label(shown).c_str())) {
+    for (std::size_t i = 0; i < ui.caseNames.size(); ++i) {
+      if (ImGui::Selectable(label(i).c_str(), i == shown)) {
+        actions.showCase = i;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  widgets::tooltip("The test cases' scenes: try your function on each");
+}
+
+void verdict(const ExerciseUi& ui, ExerciseActions& actions) {
+  if (ui.grading) {
+    ImGui::TextColored(kBusyColour, "Grading\u2026");
+    return;
+  }
+  if (!ui.graded) {
+    ImGui::TextDisabled("Grade renders every test case with your function and compares it with the reference.");
+    return;
+  }
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::TextColored(ui.allPass ? kPassColour : kErrorColour, "%s", ui.verdict.c_str());
+  if (!ui.gradedIsCurrent) {
+    ImGui::TextDisabled("(of your function before its last edit: Grade again)");
+  }
+  for (std::size_t i = 0; i < ui.cases.size(); ++i) {
+    const ExerciseCaseLine& c = ui.cases[i];
+    ImGui::PushID(static_cast<int>(i));
+    ImGui::TextColored(c.passed ? kPassColour : kErrorColour, "%s", c.passed ? "pass" : "FAIL");
+    ImGui::SameLine();
+    if (ImGui::Selectable(c.name.c_str(), ui.shownCase == i)) {
+      actions.showCase = i;
+    }
+    if (ImGui::IsItemHovered()) {
+      ImGui::SetTooltip("%s%sClick: show this case's scene", c.detail.c_str(), c.detail.empty() ? "" : "\n");
+    }
+    ImGui::PopID();
+  }
+  ImGui::PopTextWrapPos();
+}
+
+}  // namespace
+
+int exerciseLineCount(const std::string& text) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+int exerciseLineAt(const std::string& text, int cursor) {
+  const auto end = text.begin() + std::clamp(cursor, 0, static_cast<int>(text.size()));
+  return 1 + static_cast<int>(std::count(text.begin(), end, '\n'));
+}
+
+float exercisePanel(ExerciseUi& ui, ExerciseActions& actions, float top, bool presentation) {
+  if (!ui.open) {
+    return 0.0f;
+  }
+  const ImGuiViewport* viewport = ImGui::GetMainViewport();
+  const float height = viewport->Size.y - top;
+  const float font = ImGui::GetFontSize();
+  // Wide enough for a line of GLSL, and never so wide that the object has
+  // no room: in presentation mode (a larger font) at most 45 % of the window.
+  const float widest = std::max(font * 16.0f, viewport->Size.x * (presentation ? 0.45f : 0.55f));
+  const float narrowest = std::min(font * 22.0f, widest);
+  ImGui::SetNextWindowPos(ImVec2(viewport->Pos.x, viewport->Pos.y + top), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(std::clamp(font * 30.0f, narrowest, widest), height), ImGuiCond_FirstUseEver);
+  if (ui.fontSize > 0.0f && ui.fontSize != font) {
+    ImGui::SetNextWindowSize(ImVec2(std::clamp(ui.width * font / ui.fontSize, narrowest, widest), height),
+                             ImGuiCond_Always);
+  }
+  ImGui::SetNextWindowSizeConstraints(ImVec2(narrowest, height), ImVec2(widest, height));
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
+                                 ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoScrollbar;
+  float width = 0.0f;
+  if (ImGui::Begin("Exercise", nullptr, flags)) {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    // The title, and Close at the right.
+    const char* closeLabel = "Close exercise";
+    const float closeWidth = ImGui::CalcTextSize(closeLabel).x + 2.0f * style.FramePadding.x;
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted(ui.title.c_str());
+    ImGui::SameLine(std::max(ImGui::GetCursorPosX(), ImGui::GetWindowContentRegionMax().x - closeWidth));
+    if (ImGui::Button(closeLabel)) {
+      actions.close = true;
+    }
+    widgets::tooltip("Back to the scene panels (your function is kept for next time)");
+
+    // The task in words: as tall as it is, up to a quarter of the panel.
+    const float wrap = ImGui::GetContentRegionAvail().x - style.ScrollbarSize;
+    const float taskHeight =
+        std::min(ImGui::CalcTextSize(ui.task.c_str(), nullptr, false, wrap).y + style.WindowPadding.y, height * 0.25f);
+    ImGui::BeginChild("##task", ImVec2(-FLT_MIN, taskHeight), false);
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextUnformatted(ui.task.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::EndChild();
+    ImGui::Separator();
+
+    // Below the editor: the live status, the buttons, the view, the
+    // verdict; measured as drawn last frame, so the editor gets the rest.
+    const float below = ui.belowEditor > 0.0f
+                            ? ui.belowEditor
+                            : ImGui::GetFrameHeightWithSpacing() * 5.0f + ImGui::GetTextLineHeightWithSpacing() * 3.0f;
+    editor(ui, actions, std::max(ImGui::GetFrameHeight() * 5.0f, ImGui::GetContentRegionAvail().y - below));
+    const float editorEnd = ImGui::GetCursorPosY();
+
+    liveStatus(ui);
+    ImGui::BeginDisabled(!ui.liveAvailable || ui.grading);
+    if (ImGui::Button("Grade")) {
+      actions.grade = true;
+    }
+    ui.gradeX = (ImGui::GetItemRectMin().x + ImGui::GetItemRectMax().x) * 0.5f;
+    ui.gradeY = (ImGui::GetItemRectMin().y + ImGui::GetItemRectMax().y) * 0.5f;
+    ImGui::EndDisabled();
+    widgets::tooltip("Render every hidden test case with your function and compare it with the reference");
+    ImGui::SameLine();
+    ImGui::BeginDisabled(ui.grading);
+    if (ImGui::Button("Reset to stub\u2026")) {
+      ImGui::OpenPopup("Reset to stub?");
+    }
+    ImGui::EndDisabled();
+    resetQuestion(ui, actions);
+    viewChoice(ui);
+    caseChoice(ui, actions);
+    if (ui.view == ExerciseView::Split) {
+      ImGui::SetNextItemWidth(-FLT_MIN);
+      ImGui::SliderFloat("##divider", &ui.divider, 0.05f, 0.95f, "divider %.2f");
+      widgets::tooltip("Where yours ends and the reference begins");
+    }
+    ImGui::Separator();
+    verdict(ui, actions);
+    ui.belowEditor = ImGui::GetCursorPosY() - editorEnd + style.WindowPadding.y;
+    width = ImGui::GetWindowSize().x;
+  }
+  ui.width = width;
+  ui.fontSize = font;
+  ImGui::End();
+  return width;
+}
+
+}  // namespace lightlab

@@ -1,0 +1,130 @@
+#include "viewer/exercise_work.hpp"
+
+#include "io/atomic_file.hpp"
+
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace lightlab {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool plainNameCharacter(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.';
+}
+
+// FNV-1a: the same file name on every run and every build (std::hash
+// promises neither).
+std::uint64_t fnv1a(std::string_view text) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const char c : text) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+std::optional<std::string> writeIntoFolder(const fs::path& path, std::string_view text) {
+  std::error_code ec;
+  fs::create_directories(path.parent_path(), ec);
+  if (ec) {
+    return "cannot create " + path.parent_path().string() + ": " + ec.message();
+  }
+  return writeTextAtomically(path, text);
+}
+
+}  // namespace
+
+ExerciseWork ExerciseWork::open(const fs::path& folder, const std::string& key, std::string stub,
+                                std::string* problem) {
+  ExerciseWork w;
+  w.m_file = folder / (key + ".glsl");
+  w.m_stub = std::move(stub);
+  w.m_text = w.m_stub;
+  std::error_code ec;
+  if (!fs::exists(w.m_file, ec)) {
+    if (ec && problem) {
+      *problem = "Your work in " + w.m_file.string() + " cannot be looked at (" + ec.message() +
+                 "); the stub is shown and that file is left alone";
+      w.m_readOnly = true;
+    }
+    return w;
+  }
+  std::ifstream in(w.m_file, std::ios::binary);
+  std::ostringstream text;
+  if (in) {
+    text << in.rdbuf();
+  }
+  if (!in || in.bad()) {
+    if (problem) {
+      *problem = "Your work in " + w.m_file.string() +
+                 " cannot be read; the stub is shown and that file is left alone (copy it somewhere to keep it)";
+    }
+    w.m_readOnly = true;
+    return w;
+  }
+  w.m_text = text.str();
+  return w;
+}
+
+void ExerciseWork::setText(std::string text) {
+  if (text != m_text) {
+    m_text = std::move(text);
+    m_unkept = true;
+  }
+}
+
+std::optional<std::string> ExerciseWork::resetToStub() {
+  if (isStub()) {
+    return std::nullopt;
+  }
+  if (!m_file.empty()) {
+    fs::path before = m_file;
+    before.replace_extension(".before-reset.glsl");
+    if (auto problem = writeIntoFolder(before, m_text)) {
+      return "Not reset: your text could not be kept first: " + *problem;
+    }
+  }
+  m_text = m_stub;
+  m_unkept = true;
+  return std::nullopt;
+}
+
+std::optional<std::string> ExerciseWork::keep() {
+  if (!m_unkept || m_file.empty()) {
+    return std::nullopt;
+  }
+  if (m_readOnly) {
+    return "Your work is not kept: " + m_file.string() +
+           " could not be read when the exercise opened, and is left alone";
+  }
+  if (auto problem = writeIntoFolder(m_file, m_text)) {
+    return problem;
+  }
+  m_unkept = false;
+  return std::nullopt;
+}
+
+std::string exerciseWorkKey(std::string_view id, std::string_view origin) {
+  bool plain = !id.empty() && id.front() != '.';
+  std::string safe;
+  for (const char c : id) {
+    plain = plain && plainNameCharacter(c);
+    safe += plainNameCharacter(c) ? c : '_';
+  }
+  if (plain && origin.empty()) {
+    return std::string(id);
+  }
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a(origin.empty() ? id : origin)));
+  if (safe.empty() || safe.front() == '.') {
+    safe.insert(0, "exercise");
+  }
+  return safe.substr(0, 64) + "-" + hash;
+}
+
+}  // namespace lightlab

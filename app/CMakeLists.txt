@@ -35,9 +35,11 @@ set(LIGHTLAB_GL_SOURCES
 set(LIGHTLAB_IMAGE_SOURCES image/png_file.cpp)
 set(LIGHTLAB_RENDER_SOURCES
   render/comparison_renderer.cpp
+  render/lighting_variant.cpp
   render/mesh_library.cpp
   render/offscreen_render.cpp
   render/overlay_renderer.cpp
+  render/program_cache.cpp
   render/scene_renderer.cpp
   render/shader_constants.cpp
   render/shader_program.cpp

@@ -7,7 +7,7 @@
 
 #include "gl/gl.hpp"
 #include "image/png_file.hpp"
-#include "render/shader_constants.hpp"
+#include "render/lighting_variant.hpp"
 #include "render/shader_source.hpp"
 
 #include "lightlab/builtin_scenes.hpp"
@@ -70,7 +70,9 @@ int main(int argc, char** argv) {
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
 
   const ShaderFileSource shaders;
-  const std::vector<std::string> defines = shaderConstantDefines({"LIGHTLAB_PER_VERTEX"});
+  LightingVariant variant;  // one point light, Phong, as the scene below
+  variant.shading = ShadingMode::Vertex;
+  const std::vector<std::string> defines = lightingDefines(variant);
   const GLuint program = glCreateProgram();
   glAttachShader(program, compile(GL_VERTEX_SHADER, assembleStage(shaders, "phong.vert", defines, nullptr)->text));
   glAttachShader(program, compile(GL_FRAGMENT_SHADER, assembleStage(shaders, "phong.frag", defines, nullptr)->text));
@@ -112,19 +114,15 @@ int main(int argc, char** argv) {
   glUniformMatrix3fv(loc("u_NormalMatrix"), 1, GL_FALSE, glm::value_ptr(normal));
   glUniform3f(loc("u_NormalOffset"), 0, 0, 0);
   glUniform3fv(loc("u_EyePosition"), 1, glm::value_ptr(scene.camera.eye));
-  glUniform1i(loc("u_LightingModel"), shaderValue(LightingModel::Phong));
-  glUniform1i(loc("u_LightCount"), 1);
-  glUniform1i(loc("u_Lights[0].type"), shaderValue(LightType::Point));
-  glUniform3fv(loc("u_Lights[0].position"), 1, glm::value_ptr(light.position));
-  glUniform3fv(loc("u_Lights[0].ambient"), 1, glm::value_ptr(light.ambient));
-  glUniform3fv(loc("u_Lights[0].diffuse"), 1, glm::value_ptr(light.diffuse));
-  glUniform3fv(loc("u_Lights[0].specular"), 1, glm::value_ptr(light.specular));
-  glUniform3fv(loc("u_Lights[0].attenuation"), 1, glm::value_ptr(light.attenuation));
+  glUniform3fv(loc("u_PointLights[0].position"), 1, glm::value_ptr(light.position));
+  glUniform3fv(loc("u_PointLights[0].ambient"), 1, glm::value_ptr(light.ambient));
+  glUniform3fv(loc("u_PointLights[0].diffuse"), 1, glm::value_ptr(light.diffuse));
+  glUniform3fv(loc("u_PointLights[0].specular"), 1, glm::value_ptr(light.specular));
+  glUniform3fv(loc("u_PointLights[0].attenuation"), 1, glm::value_ptr(light.attenuation));
   glUniform3fv(loc("u_Ka"), 1, glm::value_ptr(object.material.ka));
   glUniform3fv(loc("u_Kd"), 1, glm::value_ptr(object.material.kd));
   glUniform3fv(loc("u_Ks"), 1, glm::value_ptr(object.material.ks));
   glUniform1f(loc("u_Shininess"), object.material.shininess);
-  glUniform1f(loc("u_SpecularScale"), 1.0f);
 
   glViewport(0, 0, kW, kH);
   glClearColor(0, 0, 0, 1);

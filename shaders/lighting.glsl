@@ -2,36 +2,51 @@
 // equation"), the same arithmetic as core/src/shading.cpp. Included by
 // phong.vert (per-vertex shading) and phong.frag (per-fragment shading).
 //
-// LIGHTLAB_MAX_LIGHTS, LIGHTLAB_LIGHT_*, LIGHTLAB_MODEL_* and LIGHTLAB_TERM_*
-// are #defines that the C++ side makes from its enums
+// Each program is specialised (app/render/lighting_variant.hpp): what
+// changes the code path is a compile-time constant, so there is no runtime
+// branch on it and every loop has a constant bound.
+//   LIGHTLAB_POINT_LIGHTS, LIGHTLAB_DIRECTIONAL_LIGHTS   how many of each; the
+//       scene's lights arrive sorted by type (points first, then directional)
+//   LIGHTLAB_LIGHTING_MODEL   LIGHTLAB_MODEL_PHONG or LIGHTLAB_MODEL_BLINN_PHONG
+//   LIGHTLAB_TERMS            LIGHTLAB_TERM_ALL, or one term (the Teach tools)
+//   LIGHTLAB_ENERGY_NORMALISED   defined: specular × u_SpecularScale
+//   LIGHTLAB_PER_VERTEX       defined: the equation runs in phong.vert
+// LIGHTLAB_MODEL_* and LIGHTLAB_TERM_* are made from the C++ enums
 // (app/render/shader_constants.hpp); no integer of theirs is written here.
 
-struct Light {
-  int type;
-  vec3 position;     // world space, point lights
-  vec3 direction;    // towards the light, directional lights
+#if LIGHTLAB_POINT_LIGHTS > 0
+struct PointLight {
+  vec3 position;     // world space
   vec3 ambient;      // L_a
   vec3 diffuse;      // L_d
   vec3 specular;     // L_s
   vec3 attenuation;  // a, b, c of 1/(a + b d + c d^2)
 };
+uniform PointLight u_PointLights[LIGHTLAB_POINT_LIGHTS];
+#endif
 
-uniform Light u_Lights[LIGHTLAB_MAX_LIGHTS];
-uniform int u_LightCount;
+#if LIGHTLAB_DIRECTIONAL_LIGHTS > 0
+struct DirectionalLight {
+  vec3 direction;  // towards the light
+  vec3 ambient;    // L_a
+  vec3 diffuse;    // L_d
+  vec3 specular;   // L_s
+};
+uniform DirectionalLight u_DirectionalLights[LIGHTLAB_DIRECTIONAL_LIGHTS];
+#endif
+
 uniform vec3 u_Ka;
 uniform vec3 u_Kd;
 uniform vec3 u_Ks;
 uniform float u_Shininess;
-uniform float u_SpecularScale;  // 1, or the energy normalisation factor
-uniform int u_LightingModel;
+#ifdef LIGHTLAB_ENERGY_NORMALISED
+uniform float u_SpecularScale;  // the energy normalisation factor of u_Shininess
+#endif
 uniform vec3 u_EyePosition;
 
-#ifdef LIGHTLAB_TERM_MASK
-// Term isolation (the viewer's Teach tools), compiled only into the
-// programs that need it, so the default programs stay exactly as they are.
-// LIGHTLAB_TERM_ATTENUATION shows att of light u_TermLight, as a scalar in
-// every channel.
-uniform int u_TermMask;
+#if LIGHTLAB_TERMS == LIGHTLAB_TERM_ATTENUATION
+// The light whose att the view shows (as a scalar in every channel), counted
+// in the sorted order above; -1 for none.
 uniform int u_TermLight;
 #endif
 
@@ -75,44 +90,53 @@ float attenuationFactor(vec3 abc, float d) {
   return denominator > 0.0 ? 1.0 / denominator : 0.0;
 }
 
+// One light's share of the sum: unit n, l (to the light), v (to the eye),
+// its attenuation att, its colours, and its place in the sorted order.
+vec3 lightShare(vec3 n, vec3 l, vec3 v, float att, vec3 La, vec3 Ld, vec3 Ls, int index) {
+  float nDotL = dot(n, l);
+#if LIGHTLAB_LIGHTING_MODEL == LIGHTLAB_MODEL_PHONG
+  float spec = specularTerm(n, l, v, u_Shininess);
+#else
+  float spec = blinnPhongTerm(n, l, v, u_Shininess);
+#endif
+#ifdef LIGHTLAB_ENERGY_NORMALISED
+  spec *= u_SpecularScale;
+#endif
+  vec3 ambient = u_Ka * La;
+  vec3 diffuse = att * (u_Kd * Ld * max(nDotL, 0.0));
+  vec3 specular = att * (u_Ks * Ls * spec);
+#if LIGHTLAB_TERMS == LIGHTLAB_TERM_AMBIENT
+  return ambient;
+#elif LIGHTLAB_TERMS == LIGHTLAB_TERM_DIFFUSE
+  return diffuse;
+#elif LIGHTLAB_TERMS == LIGHTLAB_TERM_SPECULAR
+  return specular;
+#elif LIGHTLAB_TERMS == LIGHTLAB_TERM_ATTENUATION
+  return index == u_TermLight ? vec3(att) : vec3(0.0);
+#else
+  return ambient + diffuse + specular;
+#endif
+}
+
 // The unclamped sum over lights at world point p with (not necessarily unit) normal.
 vec3 shadePoint(vec3 p, vec3 normal) {
   vec3 n = safeNormalize(normal);
   vec3 v = safeNormalize(u_EyePosition - p);
   vec3 sum = vec3(0.0);
-  for (int i = 0; i < u_LightCount; ++i) {
-    Light light = u_Lights[i];
-    vec3 l;
-    float att;
-    if (light.type == LIGHTLAB_LIGHT_POINT) {
-      vec3 toLight = light.position - p;
-      l = safeNormalize(toLight);
-      att = attenuationFactor(light.attenuation, length(toLight));
-    } else {
-      l = safeNormalize(light.direction);
-      att = 1.0;
-    }
-    float nDotL = dot(n, l);
-    float spec = u_LightingModel == LIGHTLAB_MODEL_PHONG ? specularTerm(n, l, v, u_Shininess)
-                                                         : blinnPhongTerm(n, l, v, u_Shininess);
-    vec3 ambient = u_Ka * light.ambient;
-    vec3 diffuse = att * (u_Kd * light.diffuse * max(nDotL, 0.0));
-    vec3 specular = att * (u_Ks * light.specular * (spec * u_SpecularScale));
-#ifdef LIGHTLAB_TERM_MASK
-    if (u_TermMask == LIGHTLAB_TERM_AMBIENT) {
-      sum += ambient;
-    } else if (u_TermMask == LIGHTLAB_TERM_DIFFUSE) {
-      sum += diffuse;
-    } else if (u_TermMask == LIGHTLAB_TERM_SPECULAR) {
-      sum += specular;
-    } else if (u_TermMask == LIGHTLAB_TERM_ATTENUATION) {
-      sum += i == u_TermLight ? vec3(att) : vec3(0.0);
-    } else {
-      sum += ambient + diffuse + specular;
-    }
-#else
-    sum += ambient + diffuse + specular;
-#endif
+#if LIGHTLAB_POINT_LIGHTS > 0
+  for (int i = 0; i < LIGHTLAB_POINT_LIGHTS; ++i) {
+    vec3 toLight = u_PointLights[i].position - p;
+    vec3 l = safeNormalize(toLight);
+    float att = attenuationFactor(u_PointLights[i].attenuation, length(toLight));
+    sum += lightShare(n, l, v, att, u_PointLights[i].ambient, u_PointLights[i].diffuse, u_PointLights[i].specular, i);
   }
+#endif
+#if LIGHTLAB_DIRECTIONAL_LIGHTS > 0
+  for (int i = 0; i < LIGHTLAB_DIRECTIONAL_LIGHTS; ++i) {
+    vec3 l = safeNormalize(u_DirectionalLights[i].direction);
+    sum += lightShare(n, l, v, 1.0, u_DirectionalLights[i].ambient, u_DirectionalLights[i].diffuse,
+                      u_DirectionalLights[i].specular, LIGHTLAB_POINT_LIGHTS + i);
+  }
+#endif
   return sum;
 }

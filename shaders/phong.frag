@@ -1,6 +1,6 @@
 // Lit mesh, fragment stage.
 #include "lighting.glsl"
-#ifdef LIGHTLAB_TERM_MASK
+#if LIGHTLAB_TERMS == LIGHTLAB_TERM_ATTENUATION
 #include "heat_map.glsl"
 #endif
 
@@ -19,10 +19,8 @@ void main() {
 #else
   vec3 color = shadePoint(v_WorldPosition, v_WorldNormal);
 #endif
-#ifdef LIGHTLAB_TERM_MASK
-  if (u_TermMask == LIGHTLAB_TERM_ATTENUATION) {
-    color = heatMap(color.r);
-  }
+#if LIGHTLAB_TERMS == LIGHTLAB_TERM_ATTENUATION
+  color = heatMap(color.r);
 #endif
   // The contract clamps to [0,1] before the 8-bit write; no gamma.
   o_Color = vec4(clamp(color, 0.0, 1.0), 1.0);

@@ -4,27 +4,50 @@
 #include "gl/gl.hpp"
 #include "gl/mesh_buffer.hpp"
 #include "gl/program.hpp"
-#include "render/shader_constants.hpp"
+#include "render/lighting_variant.hpp"
+#include "render/program_cache.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace lightlab {
 
+namespace {
+
+// Uniform names of the sorted light arrays, made once instead of per draw.
+struct LightUniformNames {
+  std::string position, direction, ambient, diffuse, specular, attenuation;
+};
+std::vector<LightUniformNames> lightUniformNames(const char* array) {
+  std::vector<LightUniformNames> names;
+  for (std::size_t i = 0; i < kMaxLights; ++i) {
+    const std::string base = std::string(array) + "[" + std::to_string(i) + "].";
+    names.push_back({base + "position", base + "direction", base + "ambient", base + "diffuse", base + "specular",
+                     base + "attenuation"});
+  }
+  return names;
+}
+const LightUniformNames& pointLightNames(int i) {
+  static const std::vector<LightUniformNames> names = lightUniformNames("u_PointLights");
+  return names[static_cast<std::size_t>(i)];
+}
+const LightUniformNames& directionalLightNames(int i) {
+  static const std::vector<LightUniformNames> names = lightUniformNames("u_DirectionalLights");
+  return names[static_cast<std::size_t>(i)];
+}
+
+}  // namespace
+
 struct SceneRenderer::Impl {
-  ShaderFileSource shaders;
-  std::string vertexFile = "phong.vert";
-  std::string fragmentFile = "phong.frag";
-  gl::Program perFragment;
-  gl::Program perVertex;
+  ProgramCache programs{ShaderFileSource(), "phong.vert", "phong.frag"};
   gl::Program flat;
-  // Term isolation programs, built on first use (and again after a reload).
-  gl::Program perFragmentTerms;
-  gl::Program perVertexTerms;
-  std::string termError;  // why they failed to build (not retried until the next reload)
+  // The variant drawn last: the one a reload checks the new text with, and
+  // the one whose likely successors are built ahead of need.
+  LightingVariant lastVariant;
   // GPU copies of meshes by MeshPart::key, with the draw that last used
   // them. A copy unused for kEvictAfterDraws draws is deleted, so swapping
   // meshes, tessellations or reloaded glTF models never accumulates GPU memory.
@@ -37,46 +60,31 @@ struct SceneRenderer::Impl {
   std::uint64_t drawCount = 0;
   gl::MeshBuffer markerMesh;
   gl::MeshBuffer lineMesh;
+  std::vector<int> lightOrder;  // reused each draw
 
-  bool build(std::string* error) {
+  // Builds the last drawn variant from the new text (of `fresh`'s files, or
+  // of the current ones after an edit) and the flat program; only when both
+  // build does the renderer take them and empty its cache, so a shader that
+  // fails keeps every program it had.
+  bool rebuild(std::optional<ProgramCache> fresh, std::string* error) {
+    ProgramCache& cache = fresh ? *fresh : programs;
     std::string problem;
-    gl::Program fragment = buildProgram(shaders, {vertexFile, fragmentFile, shaderConstantDefines()}, &problem);
-    if (!fragment.valid()) {
+    gl::Program lit = cache.buildUncached(lastVariant, &problem);
+    if (!lit.valid()) {
       *error = problem;
       return false;
     }
-    gl::Program vertex =
-        buildProgram(shaders, {vertexFile, fragmentFile, shaderConstantDefines({"LIGHTLAB_PER_VERTEX"})}, &problem);
-    if (!vertex.valid()) {
-      *error = problem;
-      return false;
-    }
-    gl::Program flatProgram = buildProgram(shaders, {"flat_color.vert", "flat_color.frag", {}}, &problem);
+    gl::Program flatProgram = buildProgram(cache.shaders(), {"flat_color.vert", "flat_color.frag", {}}, &problem);
     if (!flatProgram.valid()) {
       *error = problem;
       return false;
     }
-    perFragment = std::move(fragment);
-    perVertex = std::move(vertex);
-    flat = std::move(flatProgram);
-    perFragmentTerms = gl::Program();
-    perVertexTerms = gl::Program();
-    termError.clear();
-    return true;
-  }
-
-  // The program with LIGHTLAB_TERM_MASK for `shading`, built when first asked for.
-  const gl::Program* termProgram(ShadingMode shading, std::string* error) {
-    gl::Program& p = shading == ShadingMode::Vertex ? perVertexTerms : perFragmentTerms;
-    if (!p.valid() && termError.empty()) {
-      std::vector<std::string> defines{"LIGHTLAB_TERM_MASK"};
-      if (shading == ShadingMode::Vertex) {
-        defines.emplace_back("LIGHTLAB_PER_VERTEX");
-      }
-      p = buildProgram(shaders, {vertexFile, fragmentFile, shaderConstantDefines(defines)}, &termError);
+    cache.clear(lastVariant, std::move(lit));
+    if (fresh) {
+      programs = std::move(*fresh);
     }
-    *error = termError;
-    return p.valid() ? &p : nullptr;
+    flat = std::move(flatProgram);
+    return true;
   }
 
   const gl::MeshBuffer& bufferFor(const MeshPart& part) {
@@ -92,20 +100,33 @@ struct SceneRenderer::Impl {
     std::erase_if(buffers, [this](const auto& entry) { return entry.second.lastUsed + kEvictAfterDraws < drawCount; });
   }
 
-  static void setLights(const gl::Program& p, const Scene& scene) {
-    const auto count = static_cast<int>(std::min(scene.lights.size(), kMaxLights));
-    p.set("u_LightCount", count);
-    for (int i = 0; i < count; ++i) {
-      const Light& l = scene.lights[static_cast<std::size_t>(i)];
-      const std::string base = "u_Lights[" + std::to_string(i) + "].";
-      p.set(base + "type", shaderValue(l.type));
-      p.set(base + "position", l.position);
-      p.set(base + "direction", l.direction);
-      p.set(base + "ambient", l.ambient);
-      p.set(base + "diffuse", l.diffuse);
-      p.set(base + "specular", l.specular);
-      p.set(base + "attenuation", l.attenuation);
+  // The lights in the program's order (lightUploadOrder: points, then
+  // directional); returns the place of scene light `termLight` in it, or -1.
+  int setLights(const gl::Program& p, const Scene& scene, int termLight) {
+    lightOrder = lightUploadOrder(scene.lights);
+    int points = 0, directionals = 0, termPlace = -1;
+    for (std::size_t k = 0; k < lightOrder.size(); ++k) {
+      const int index = lightOrder[k];
+      const Light& l = scene.lights[static_cast<std::size_t>(index)];
+      if (index == termLight) {
+        termPlace = static_cast<int>(k);
+      }
+      if (l.type == LightType::Point) {
+        const LightUniformNames& n = pointLightNames(points++);
+        p.set(n.position, l.position);
+        p.set(n.attenuation, l.attenuation);
+        p.set(n.ambient, l.ambient);
+        p.set(n.diffuse, l.diffuse);
+        p.set(n.specular, l.specular);
+      } else {
+        const LightUniformNames& n = directionalLightNames(directionals++);
+        p.set(n.direction, l.direction);
+        p.set(n.ambient, l.ambient);
+        p.set(n.diffuse, l.diffuse);
+        p.set(n.specular, l.specular);
+      }
     }
+    return termPlace;
   }
 };
 
@@ -128,28 +149,32 @@ SceneRenderer::~SceneRenderer() = default;
 
 std::unique_ptr<SceneRenderer> SceneRenderer::create(ShaderFileSource shaders, std::string* error) {
   std::unique_ptr<SceneRenderer> renderer(new SceneRenderer());
-  renderer->m_impl->shaders = std::move(shaders);
-  if (!renderer->m_impl->build(error)) {
+  Impl& d = *renderer->m_impl;
+  if (!d.rebuild(ProgramCache(std::move(shaders), "phong.vert", "phong.frag"), error)) {
     return nullptr;
   }
   return renderer;
 }
 
 bool SceneRenderer::reloadShaders(std::string* error) {
-  return m_impl->build(error);
+  return m_impl->rebuild(std::nullopt, error);
 }
 
 bool SceneRenderer::useProgramFiles(const std::string& vertexFile, const std::string& fragmentFile,
                                     std::string* error) {
-  const std::string oldVertex = m_impl->vertexFile, oldFragment = m_impl->fragmentFile;
-  m_impl->vertexFile = vertexFile;
-  m_impl->fragmentFile = fragmentFile;
-  if (!m_impl->build(error)) {
-    m_impl->vertexFile = oldVertex;
-    m_impl->fragmentFile = oldFragment;
-    return false;
-  }
-  return true;
+  return m_impl->rebuild(ProgramCache(m_impl->programs.shaders(), vertexFile, fragmentFile), error);
+}
+
+bool SceneRenderer::prepareProgramAhead() {
+  return m_impl->programs.buildOneAhead();
+}
+
+bool SceneRenderer::hasProgramsToPrepare() const {
+  return m_impl->programs.hasPlannedWork();
+}
+
+const ProgramCache& SceneRenderer::programs() const {
+  return m_impl->programs;
 }
 
 RenderReport SceneRenderer::draw(const Scene& scene, const Camera& camera, MeshLibrary& meshes,
@@ -167,25 +192,28 @@ RenderReport SceneRenderer::draw(const Scene& scene, const Camera& camera, MeshL
   glDisable(GL_BLEND);
 
   const glm::mat4 viewProjection = projectionMatrix(camera, viewport.aspect()) * viewMatrix(camera);
-  const gl::Program* chosen = scene.lighting.shading == ShadingMode::Vertex ? &d.perVertex : &d.perFragment;
-  if (options.terms != TermView::All) {
-    std::string error;
-    if (const gl::Program* terms = d.termProgram(scene.lighting.shading, &error)) {
-      chosen = terms;
-    } else {
-      report.problems.push_back("term isolation shaders failed to build:\n" + error);
-    }
+  const LightingVariant variant = lightingVariantFor(scene.lighting, scene.lights, options.terms);
+  std::string programError;
+  const gl::Program* chosen = d.programs.get(variant, &programError);
+  if (!programError.empty()) {
+    report.problems.push_back(programError + (chosen ? "\n(drawn with the last program that built)" : ""));
   }
+  if (!chosen) {
+    glUseProgram(0);
+    ++d.drawCount;
+    return report;
+  }
+  d.lastVariant = variant;
+  d.programs.planAhead(variant);
   const gl::Program& program = *chosen;
   program.use();
-  if (chosen != &d.perVertex && chosen != &d.perFragment) {
-    program.set("u_TermMask", shaderValue(options.terms));
-    program.set("u_TermLight", options.termLight);
-  }
   program.set("u_ViewProjectionMatrix", viewProjection);
   program.set("u_EyePosition", camera.eye);
-  program.set("u_LightingModel", shaderValue(scene.lighting.model));
-  Impl::setLights(program, scene);
+  const int termPlace = d.setLights(program, scene, options.termLight);
+  if (options.terms == TermView::Attenuation) {
+    program.set("u_TermLight", termPlace);
+  }
+  const bool energy = scene.lighting.normalisation != SpecularNormalisation::None;
 
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& object = scene.objects[i];
@@ -199,7 +227,9 @@ RenderReport SceneRenderer::draw(const Scene& scene, const Camera& camera, MeshL
     program.set("u_Kd", m.kd);
     program.set("u_Ks", m.ks);
     program.set("u_Shininess", m.shininess);
-    program.set("u_SpecularScale", specularScaleFor(scene.lighting.model, scene.lighting.normalisation, m.shininess));
+    if (energy) {
+      program.set("u_SpecularScale", specularScaleFor(scene.lighting.model, scene.lighting.normalisation, m.shininess));
+    }
     const glm::mat4 objectMatrix = object.modelMatrix();
     for (const MeshPart& part : mesh.parts) {
       const glm::mat4 model = objectMatrix * part.local;

@@ -40,21 +40,39 @@ struct RenderReport {
   std::vector<std::string> problems;  ///< objects that could not be drawn, and why
 };
 
+class ProgramCache;
+
 /// Draws a core Scene with the contract's equation through the shaders of
 /// shaders/. Needs a current GL 3.3 core context (window or EGL); the same
 /// class serves the viewer and the headless renderer, so both draw alike.
+/// Each draw uses the lighting program specialised for its scene's variant
+/// (render/lighting_variant.hpp), built on first use and cached.
 class SceneRenderer {
  public:
-  /// Compiles the programs. Returns nullptr and sets `error` (with file names
-  /// and lines) when a shader does not compile.
+  /// Compiles the default variant's program. Returns nullptr and sets
+  /// `error` (with file names and lines) when a shader does not compile.
   static std::unique_ptr<SceneRenderer> create(ShaderFileSource shaders, std::string* error);
   ~SceneRenderer();
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
-  /// Recompiles from the shader source; on failure keeps the programs it had
-  /// and returns false with the compile log in `error`.
+  /// Recompiles from the shader source: checks the new text with the variant
+  /// drawn last and, when it builds, empties the program cache (every other
+  /// variant is built again on its next use). On failure keeps the programs
+  /// it had and returns false with the compile log in `error`. A variant
+  /// that fails later with the new text draws with its last good program,
+  /// and the draw's report says why.
   bool reloadShaders(std::string* error);
+
+  /// Builds one program the last drawn scene is likely to need next (the
+  /// other lighting model, the other shading mode, a light more or fewer...)
+  /// so that switching does not stall a frame; for idle frames. False when
+  /// there was nothing left to build.
+  bool prepareProgramAhead();
+  bool hasProgramsToPrepare() const;
+
+  /// The specialised programs built so far (tests, benchmarks).
+  const ProgramCache& programs() const;
 
   /// Clears the bound framebuffer's `viewport` to the background and draws
   /// the scene with `camera` (see effectiveCamera for camera.frame).
@@ -62,7 +80,8 @@ class SceneRenderer {
                     const std::filesystem::path& baseFolder, Viewport viewport, const RenderOptions& options = {});
 
   /// Programs from other shader files, for benchmarks and tests that draw the
-  /// same geometry differently (pass-through, deliberately broken variants).
+  /// same geometry differently (pass-through, the bench's minimal shader);
+  /// they get the same variant defines. Empties the program cache.
   bool useProgramFiles(const std::string& vertexFile, const std::string& fragmentFile, std::string* error);
 
  private:

@@ -1,6 +1,5 @@
 #pragma once
 
-#include "lightlab/light.hpp"
 #include "lightlab/shading.hpp"
 #include "render/term_view.hpp"
 
@@ -11,11 +10,8 @@
 
 namespace lightlab {
 
-/// The integer a uniform carries for an enum (u_Lights[i].type,
-/// u_LightingModel, u_TermMask): the C++ enumerator's own value.
-constexpr int shaderValue(LightType t) {
-  return static_cast<int>(t);
-}
+/// The integer a shader constant carries for an enum (LIGHTLAB_LIGHTING_MODEL,
+/// LIGHTLAB_TERMS): the C++ enumerator's own value.
 constexpr int shaderValue(LightingModel m) {
   return static_cast<int>(m);
 }
@@ -33,9 +29,6 @@ struct ShaderConstant {
 /// handed to each stage as `#define NAME value` (see shaderConstantDefines),
 /// so shaders/ never writes one of these integers itself.
 inline constexpr std::array kShaderConstants{
-    ShaderConstant{"LIGHTLAB_MAX_LIGHTS", static_cast<int>(kMaxLights)},
-    ShaderConstant{"LIGHTLAB_LIGHT_POINT", shaderValue(LightType::Point)},
-    ShaderConstant{"LIGHTLAB_LIGHT_DIRECTIONAL", shaderValue(LightType::Directional)},
     ShaderConstant{"LIGHTLAB_MODEL_PHONG", shaderValue(LightingModel::Phong)},
     ShaderConstant{"LIGHTLAB_MODEL_BLINN_PHONG", shaderValue(LightingModel::BlinnPhong)},
     ShaderConstant{"LIGHTLAB_TERM_ALL", shaderValue(TermView::All)},

@@ -2,10 +2,10 @@
 
 namespace lightlab {
 
-/// Term isolation: which part of the equation the image shows. Anything but
-/// All draws with programs built with LIGHTLAB_TERM_MASK (the default ones
-/// stay exactly as they are). The values are the shader's u_TermMask, named there
-/// LIGHTLAB_TERM_* (render/shader_constants.hpp).
+/// Term isolation: which part of the equation the image shows. Each view is
+/// its own specialised program (render/lighting_variant.hpp: the shader's
+/// LIGHTLAB_TERMS), so the default programs carry no term code. The values
+/// are named in the shaders LIGHTLAB_TERM_* (render/shader_constants.hpp).
 enum class TermView {
   All = 0,          ///< the whole equation (the contract's image)
   Ambient = 1,      ///< Σ ka·La only

@@ -327,8 +327,8 @@ INSTANTIATE_TEST_SUITE_P(
                             {object(BuiltinMesh::Sphere, {Rotate{40.0f, {0, 0, 1}}, Scale{{1.6f, 0.6f, 1.0f}}}, 24.0f)},
                             {pointLight({2, 3, 4})});
                       }},
-        BrokenVariant{"phong_blinn_swapped", "lighting.glsl", "u_LightingModel == LIGHTLAB_MODEL_PHONG",
-                      "u_LightingModel != LIGHTLAB_MODEL_PHONG",
+        BrokenVariant{"phong_blinn_swapped", "lighting.glsl", "LIGHTLAB_LIGHTING_MODEL == LIGHTLAB_MODEL_PHONG",
+                      "LIGHTLAB_LIGHTING_MODEL != LIGHTLAB_MODEL_PHONG",
                       [] {
                         return base({object(BuiltinMesh::Sphere, {}, 32.0f)}, {pointLight({2, 3, 4})});
                       }},

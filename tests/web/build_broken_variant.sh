@@ -10,8 +10,8 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 root="$(pwd)"
 folder="$root/build-web/broken-shaders"
-correct='u_LightingModel == LIGHTLAB_MODEL_PHONG'
-broken='u_LightingModel != LIGHTLAB_MODEL_PHONG'
+correct='LIGHTLAB_LIGHTING_MODEL == LIGHTLAB_MODEL_PHONG'
+broken='LIGHTLAB_LIGHTING_MODEL != LIGHTLAB_MODEL_PHONG'
 if ! grep -qF "$correct" shaders/lighting.glsl; then
   echo "build_broken_variant: '$correct' is not in shaders/lighting.glsl" >&2
   exit 1

@@ -483,7 +483,8 @@ struct ViewerApp::State {
   // --- the loop ---------------------------------------------------------
 
   double timeout() const {
-    if (framesToDraw > 0 || navigation.dragging() || script.running() || screenshots.requested() || exporting()) {
+    if (framesToDraw > 0 || navigation.dragging() || script.running() || screenshots.requested() || exporting() ||
+        (renderer && renderer->hasProgramsToPrepare())) {
       return 0.0;
     }
     double t = notices.secondsToNextChange(window->timeSeconds());
@@ -791,6 +792,10 @@ bool ViewerApp::update() {
     s.frame();
     s.frameLog.frameDrawn();
     ++s.framesDrawn;
+  } else if (s.renderer) {
+    // An idle frame: one lighting program the scene may need next (the other
+    // model or shading, a light more...), compiled before a switch needs it.
+    s.renderer->prepareProgramAhead();
   }
   return true;
 }

@@ -8,6 +8,7 @@ target_link_libraries(lightlab_cpu_reference PUBLIC LightLab::Core PRIVATE light
 add_executable(lightlab_gl_tests
   agreement_test.cpp
   framebuffer_test.cpp
+  specialised_program_test.cpp
   teach_tools_test.cpp
   view_labels_test.cpp
   gl_test_environment.cpp

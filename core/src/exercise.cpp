@@ -1,0 +1,323 @@
+#include "lightlab/exercise.hpp"
+
+#include "lightlab/builtin_exercises.hpp"
+#include "lightlab/builtin_scenes.hpp"
+#include "lightlab/exercise_code.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+#include <utility>
+
+namespace lightlab {
+
+namespace {
+
+using json = nlohmann::ordered_json;
+namespace fs = std::filesystem;
+
+constexpr std::string_view kBuiltin = "builtin:";
+
+const char* typeName(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::string: return "a string";
+    case json::value_t::array: return "an array";
+    case json::value_t::object: return "an object";
+    default: return "a number";
+  }
+}
+
+std::string seamNames() {
+  std::string names;
+  for (const ExerciseSeam& s : exerciseSeams()) {
+    names += (names.empty() ? "\"" : ", \"") + std::string(s.name) + "\"";
+  }
+  return names;
+}
+
+// Reads one exercise, collecting every error with its key path, as the
+// scene and lesson readers do.
+class ExerciseReader {
+ public:
+  ExerciseReader(std::string source, fs::path folder) : m_source(std::move(source)), m_folder(std::move(folder)) {}
+
+  std::optional<Exercise> read(const json& root) {
+    Exercise ex;
+    if (!expectObject(root, "", {"version", "id", "title", "task", "replaces", "stub", "cases"})) {
+      return std::nullopt;
+    }
+    if (const json* v = find(root, "version"); v && !(v->is_number_integer() && v->get<int>() == 1)) {
+      error("version", "expected 1 (the only version of the exercise format)");
+    }
+    readRequiredString(root, "id", "the exercise's id, e.g. \"exercise-phong-specular\"", ex.id);
+    readRequiredString(root, "title", "the exercise's title", ex.title);
+    readRequiredString(root, "task", "the task in words, for the student", ex.task);
+    const ExerciseSeam* seam = nullptr;
+    if (readRequiredString(root, "replaces", "the name of the shipped function the student writes", ex.replaces)) {
+      seam = findExerciseSeam(ex.replaces);
+      if (!seam) {
+        error("replaces", "\"" + ex.replaces + "\" is not a function an exercise can replace (expected one of " +
+                              seamNames() + ")");
+      }
+    }
+    if (readRequiredString(root, "stub", "the GLSL the student starts from", ex.stub) && seam) {
+      for (const StudentCodeProblem& p : checkStudentCode(ex.stub, *seam)) {
+        error("stub", (p.line > 0 ? "line " + std::to_string(p.line) + ": " : std::string()) + p.message);
+      }
+    }
+    const json* cases = find(root, "cases");
+    if (!cases || !cases->is_array()) {
+      error("cases", std::string("expected an array of test cases, got ") + (cases ? typeName(*cases) : "nothing"));
+    } else if (cases->empty()) {
+      error("cases", "expected at least one test case, got an empty array");
+    } else {
+      for (std::size_t i = 0; i < cases->size(); ++i) {
+        ExerciseCase c;
+        readCase((*cases)[i], "cases[" + std::to_string(i) + "]", c);
+        ex.cases.push_back(std::move(c));
+      }
+    }
+    if (!m_errors.empty()) {
+      return std::nullopt;
+    }
+    return ex;
+  }
+
+  std::vector<SceneError> takeErrors() { return std::move(m_errors); }
+
+ private:
+  void error(const std::string& path, std::string message) {
+    m_errors.push_back(SceneError{m_source, path, std::move(message)});
+  }
+
+  static std::string join(const std::string& path, std::string_view key) {
+    return path.empty() ? std::string(key) : path + "." + std::string(key);
+  }
+
+  static const json* find(const json& obj, const char* key) {
+    const auto it = obj.find(key);
+    return it == obj.end() ? nullptr : &*it;
+  }
+
+  bool expectObject(const json& j, const std::string& path, std::initializer_list<std::string_view> keys) {
+    if (!j.is_object()) {
+      error(path, std::string("expected an object, got ") + typeName(j));
+      return false;
+    }
+    for (const auto& [key, value] : j.items()) {
+      bool known = false;
+      std::string list;
+      for (std::string_view k : keys) {
+        known = known || key == k;
+        list += (list.empty() ? "" : ", ") + std::string(k);
+      }
+      if (!known) {
+        error(join(path, key), "unknown key (expected one of: " + list + ")");
+      }
+    }
+    return true;
+  }
+
+  // A string that must be there and not be empty.
+  bool readRequiredString(const json& obj, const char* key, const char* what, std::string& out,
+                          const std::string& path = {}) {
+    const json* v = find(obj, key);
+    if (!v || !v->is_string() || v->get<std::string>().empty()) {
+      error(join(path, key), "expected " + std::string(what) + " (a string that is not empty), got " +
+                                 (v ? (v->is_string() ? std::string("an empty string") : typeName(*v)) : "nothing"));
+      return false;
+    }
+    out = v->get<std::string>();
+    return true;
+  }
+
+  void readCase(const json& j, const std::string& path, ExerciseCase& c) {
+    if (!expectObject(j, path, {"name", "scene", "set", "shading", "hint"})) {
+      return;
+    }
+    readRequiredString(j, "name", "the case's name, e.g. \"non-uniform scale after a rotation\"", c.name, path);
+    readRequiredString(j, "hint", "what a student can act on when the case fails", c.hint, path);
+    if (const json* v = find(j, "set")) {
+      readOverrides(*v, join(path, "set"), c.set);
+    }
+    if (const json* v = find(j, "shading")) {
+      if (!v->is_string() || (v->get<std::string>() != "vertex" && v->get<std::string>() != "fragment")) {
+        error(join(path, "shading"), std::string(R"(expected "vertex" or "fragment", got )") +
+                                         (v->is_string() ? "\"" + v->get<std::string>() + "\"" : typeName(*v)));
+      } else {
+        // The same as --set lighting.shading=...: checked by the scene's rules.
+        c.set.push_back(SceneOverride{"lighting.shading", "\"" + v->get<std::string>() + "\""});
+      }
+    }
+    const json* scene = find(j, "scene");
+    if (!scene) {
+      error(join(path, "scene"), R"(expected the case's scene: "builtin:ID", a scene file's path, or a scene object)");
+    } else {
+      readScene(*scene, join(path, "scene"), c);
+    }
+  }
+
+  void readOverrides(const json& j, const std::string& path, std::vector<SceneOverride>& out) {
+    if (!j.is_array()) {
+      error(path, std::string(R"(expected an array of "key.path=value" strings, got )") + typeName(j));
+      return;
+    }
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      const auto o = j[i].is_string() ? parseOverride(j[i].get<std::string>()) : std::nullopt;
+      if (!o) {
+        error(path + "[" + std::to_string(i) + "]",
+              std::string(R"(expected "key.path=value", as for --set, got )") +
+                  (j[i].is_string() ? "\"" + j[i].get<std::string>() + "\"" : typeName(j[i])));
+        continue;
+      }
+      out.push_back(*o);
+    }
+  }
+
+  // The scene's own errors keep their key paths, under the case's:
+  // cases[2].scene.lights[0].position.
+  void takeSceneErrors(const SceneParseResult& parsed, const std::string& path) {
+    for (const SceneError& e : parsed.errors) {
+      error(e.keyPath.empty() ? path : join(path, e.keyPath), e.message);
+    }
+  }
+
+  void readScene(const json& j, const std::string& path, ExerciseCase& c) {
+    if (j.is_object()) {
+      const SceneParseResult parsed = parseScene(j.dump(), m_source, c.set);
+      takeSceneErrors(parsed, path);
+      if (parsed.scene) {
+        c.scene = *parsed.scene;
+      }
+      return;
+    }
+    if (!j.is_string() || j.get<std::string>().empty()) {
+      error(path, std::string(R"(expected "builtin:ID", a scene file's path, or a scene object, got )") + typeName(j));
+      return;
+    }
+    c.sceneRef = j.get<std::string>();
+    if (c.sceneRef.starts_with(kBuiltin)) {
+      const std::string id = c.sceneRef.substr(kBuiltin.size());
+      const auto builtin = findBuiltinScene(id);
+      if (!builtin) {
+        std::string ids;
+        for (const BuiltinScene& b : builtinScenes()) {
+          ids += (ids.empty() ? "" : ", ") + std::string(b.id);
+        }
+        error(path, "no built-in scene \"" + id + "\" (expected one of: " + ids + ")");
+        return;
+      }
+      const SceneParseResult parsed = parseScene(sceneToJson(*builtin), m_source, c.set);
+      takeSceneErrors(parsed, path);
+      if (parsed.scene) {
+        c.scene = *parsed.scene;
+      }
+      return;
+    }
+    const fs::path file = fs::path(c.sceneRef).is_absolute() ? fs::path(c.sceneRef) : m_folder / c.sceneRef;
+    const SceneParseResult parsed = loadSceneFile(file, c.set);
+    for (const SceneError& e : parsed.errors) {
+      error(path, "the scene file is not valid: " + e.describe());
+    }
+    if (parsed.scene) {
+      c.scene = *parsed.scene;
+    }
+  }
+
+  std::string m_source;
+  fs::path m_folder;
+  std::vector<SceneError> m_errors;
+};
+
+}  // namespace
+
+const std::vector<ExerciseSeam>& exerciseSeams() {
+  static const std::vector<ExerciseSeam> seams = {
+      {"pointLightColor",
+       "vec3 pointLightColor(vec3 p, vec3 n, vec3 lightPosition, vec3 lightColor, vec3 ambientLight, vec3 kd, vec3 ka)",
+       "lighting.glsl", "LIGHTLAB_EXERCISE_POINT_LIGHT",
+       "the ambient + diffuse colour a point light gives the surface point p with unit normal n: "
+       "ka * ambientLight + kd * lightColor * max(n.l, 0), l the unit vector from p to lightPosition"},
+      {"specularTerm", "float specularTerm(vec3 n, vec3 l, vec3 v, float alpha)", "lighting.glsl", "",
+       "Phong's max(r.v, 0)^alpha for unit n (normal), l (to the light) and v (to the eye), r = reflect(-l, n); "
+       "0 where n.l <= 0"},
+      {"blinnPhongTerm", "float blinnPhongTerm(vec3 n, vec3 l, vec3 v, float alpha)", "lighting.glsl", "",
+       "Blinn-Phong's max(n.h, 0)^alpha with h = normalize(l + v); 0 where n.l <= 0"},
+      {"attenuationFactor", "float attenuationFactor(vec3 abc, float d)", "lighting.glsl", "",
+       "1 / (a + b d + c d^2) for abc = (a, b, c) at distance d"},
+      {"attenuatedLight", "vec3 attenuatedLight(vec3 ambient, vec3 diffuse, vec3 specular, vec3 abc, float d)",
+       "lighting.glsl", "LIGHTLAB_EXERCISE_ATTENUATION",
+       "a point light's share at distance d from its terms as computed without attenuation, with "
+       "1 / (a + b d + c d^2) applied where the equation applies it"},
+      {"worldNormal", "vec3 worldNormal(mat4 modelMatrix, vec3 normal)", "phong.vert", "LIGHTLAB_EXERCISE_NORMAL_AS_IS",
+       "the unit world-space normal of the object-space normal `normal` of an object drawn with modelMatrix"},
+  };
+  return seams;
+}
+
+const ExerciseSeam* findExerciseSeam(std::string_view name) {
+  for (const ExerciseSeam& s : exerciseSeams()) {
+    if (s.name == name) {
+      return &s;
+    }
+  }
+  return nullptr;
+}
+
+std::string ExerciseParseResult::describe() const {
+  std::string text;
+  for (const SceneError& e : errors) {
+    text += (text.empty() ? "" : "\n") + e.describe();
+  }
+  return text;
+}
+
+ExerciseParseResult parseExercise(std::string_view text, std::string_view source, const fs::path& folder) {
+  ExerciseParseResult result;
+  json root;
+  try {
+    root = json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    result.errors.push_back(SceneError{std::string(source), "", std::string("not valid JSON: ") + e.what()});
+    return result;
+  }
+  ExerciseReader reader{std::string(source), folder};
+  result.exercise = reader.read(root);
+  result.errors = reader.takeErrors();
+  return result;
+}
+
+ExerciseParseResult loadExerciseFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    ExerciseParseResult r;
+    r.errors.push_back(SceneError{path.string(), "", "cannot read the file (missing, or not readable)"});
+    return r;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseExercise(text.str(), path.string(), path.parent_path());
+}
+
+ExerciseParseResult loadExercise(std::string_view input) {
+  if (input.starts_with(kBuiltin)) {
+    const std::string_view id = input.substr(kBuiltin.size());
+    ExerciseParseResult r;
+    r.exercise = findBuiltinExercise(id);
+    if (!r.exercise) {
+      std::string ids;
+      for (const BuiltinExercise& b : builtinExercises()) {
+        ids += (ids.empty() ? "" : ", ") + std::string(b.id);
+      }
+      r.errors.push_back(SceneError{std::string(input), "",
+                                    "no built-in exercise \"" + std::string(id) + "\" (expected one of: " + ids + ")"});
+    }
+    return r;
+  }
+  return loadExerciseFile(fs::path(input));
+}
+
+}  // namespace lightlab

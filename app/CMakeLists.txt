@@ -35,6 +35,7 @@ set(LIGHTLAB_GL_SOURCES
 set(LIGHTLAB_IMAGE_SOURCES image/png_file.cpp)
 set(LIGHTLAB_RENDER_SOURCES
   render/comparison_renderer.cpp
+  render/exercise_program.cpp
   render/lighting_variant.cpp
   render/mesh_library.cpp
   render/offscreen_render.cpp
@@ -60,8 +61,8 @@ set(LIGHTLAB_VIDEO_SOURCES
   video/video_writer.cpp
 )
 # `lightlab render`: the EGL surfaceless context (desktop only).
-set(LIGHTLAB_HEADLESS_SOURCES headless/animation_command.cpp headless/egl_context.cpp headless/handout.cpp headless/render_command.cpp
-  headless/still_renderer.cpp)
+set(LIGHTLAB_HEADLESS_SOURCES headless/animation_command.cpp headless/egl_context.cpp headless/exercise_grader.cpp
+  headless/grade_command.cpp headless/handout.cpp headless/render_command.cpp headless/still_renderer.cpp)
 # window/: the GLFW half both windows share (the desktop's and the
 # browser's own sides are in the platform lists below).
 set(LIGHTLAB_WINDOW_SOURCES window/input.cpp window/window.cpp)
@@ -133,7 +134,7 @@ lightlab_layer(labels SOURCES ${LIGHTLAB_LABELS_SOURCES} PUBLIC lightlab_render 
 lightlab_layer(input SOURCES ${LIGHTLAB_INPUT_SOURCES} PUBLIC lightlab_image)
 lightlab_layer(video SOURCES ${LIGHTLAB_VIDEO_SOURCES} PUBLIC lightlab_image lightlab_io PRIVATE PkgConfig::LIBAV)
 lightlab_layer(headless SOURCES ${LIGHTLAB_HEADLESS_SOURCES}
-  PUBLIC lightlab_render lightlab_labels lightlab_input lightlab_video PRIVATE PkgConfig::EGL)
+  PUBLIC lightlab_render lightlab_labels lightlab_input lightlab_video PRIVATE PkgConfig::EGL nlohmann_json::nlohmann_json)
 # window/ is the one place that includes GLFW.
 lightlab_layer(window SOURCES ${LIGHTLAB_WINDOW_SOURCES} ${LIGHTLAB_DESKTOP_WINDOW_SOURCES}
   PUBLIC LightLab::ImGui glfw)

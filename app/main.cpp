@@ -1,5 +1,6 @@
 // lightlab: the interactive lighting explorer, and `lightlab render` for
 // images without a window. This file only parses the command line.
+#include "headless/grade_command.hpp"
 #include "headless/render_command.hpp"
 #include "viewer/viewer_app.hpp"
 
@@ -64,6 +65,15 @@ int main(int argc, char** argv) {
   renderApp->add_option("--fps", render.fps, "Frames per second of an animation (default 30)");
   renderApp->add_flag("-v,--verbose", render.verbose, "Print the GL renderer in use");
 
+  lightlab::GradeCommand grade;
+  CLI::App* gradeApp = app.add_subcommand(
+      "grade", "Grade a student's shader function against an exercise's hidden test scenes (no display needed)");
+  gradeApp->add_option("exercise", grade.exercise, "builtin:exercise-ID or an exercise file (.json)")->required();
+  gradeApp->add_option("student", grade.student, "The student's GLSL file: the exercise's function")->required();
+  gradeApp->add_flag("--json", grade.json, "Write the report as JSON on stdout");
+  gradeApp->add_option("--time-limit", grade.timeLimit, "Seconds the grading may take before it is stopped")
+      ->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -77,6 +87,9 @@ int main(int argc, char** argv) {
     return 2;  // bad usage, as documented; CLI11's own codes are larger
   }
 
+  if (gradeApp->parsed()) {
+    return lightlab::runGradeCommand(grade);
+  }
   if (renderApp->parsed()) {
     return lightlab::runRenderCommand(render);
   }

@@ -4,10 +4,13 @@
 add_library(lightlab_core STATIC
   src/animation.cpp
   src/builtin_challenges.cpp
+  src/builtin_exercises.cpp
   src/builtin_lessons.cpp
   src/builtin_scenes.cpp
   src/camera.cpp
   src/challenge.cpp
+  src/exercise.cpp
+  src/exercise_code.cpp
   src/exponent_match.cpp
   src/image_comparison.cpp
   src/lesson.cpp

@@ -90,6 +90,26 @@ float attenuationFactor(vec3 abc, float d) {
   return denominator > 0.0 ? 1.0 / denominator : 0.0;
 }
 
+// The ambient + diffuse colour of a point light at lightPosition at surface
+// point p with unit normal n, as the slides' PointLightedCube vertex shader
+// computes it: ka * ambientLight + kd * lightColor * max(n.l, 0).
+// exercise-point-light replaces it; shadePoint calls it only in that
+// exercise's programs (LIGHTLAB_EXERCISE_POINT_LIGHT), with the attenuation
+// in lightColor, so that they draw what the shipped programs draw.
+vec3 pointLightColor(vec3 p, vec3 n, vec3 lightPosition, vec3 lightColor, vec3 ambientLight, vec3 kd, vec3 ka) {
+  vec3 l = safeNormalize(lightPosition - p);
+  return ka * ambientLight + kd * lightColor * max(dot(n, l), 0.0);
+}
+
+// A point light's share at distance d from its ambient, diffuse and
+// specular terms as computed without attenuation: the attenuation applies to
+// the diffuse and specular terms only. exercise-attenuation replaces it;
+// shadePoint calls it only in that exercise's programs
+// (LIGHTLAB_EXERCISE_ATTENUATION).
+vec3 attenuatedLight(vec3 ambient, vec3 diffuse, vec3 specular, vec3 abc, float d) {
+  return ambient + attenuationFactor(abc, d) * (diffuse + specular);
+}
+
 // One light's share of the sum: unit n, l (to the light), v (to the eye),
 // its attenuation att, its colours, and its place in the sorted order.
 vec3 lightShare(vec3 n, vec3 l, vec3 v, float att, vec3 La, vec3 Ld, vec3 Ls, int index) {
@@ -120,7 +140,13 @@ vec3 lightShare(vec3 n, vec3 l, vec3 v, float att, vec3 La, vec3 Ld, vec3 Ls, in
 
 // The unclamped sum over lights at world point p with (not necessarily unit) normal.
 vec3 shadePoint(vec3 p, vec3 normal) {
+#if defined(LIGHTLAB_EXERCISE_NORMAL_AS_IS) && defined(LIGHTLAB_PER_VERTEX)
+  // exercise-normal-matrix: the student's worldNormal must return a unit
+  // normal, so nothing here repairs one that is not.
+  vec3 n = normal;
+#else
   vec3 n = safeNormalize(normal);
+#endif
   vec3 v = safeNormalize(u_EyePosition - p);
   vec3 sum = vec3(0.0);
 #if LIGHTLAB_POINT_LIGHTS > 0
@@ -128,7 +154,22 @@ vec3 shadePoint(vec3 p, vec3 normal) {
     vec3 toLight = u_PointLights[i].position - p;
     vec3 l = safeNormalize(toLight);
     float att = attenuationFactor(u_PointLights[i].attenuation, length(toLight));
+#if defined(LIGHTLAB_EXERCISE_POINT_LIGHT)
+    // The exercise's programs: ambient + diffuse from pointLightColor, the
+    // specular term as always (lightShare of the specular colour alone).
+    sum += pointLightColor(p, n, u_PointLights[i].position, att * u_PointLights[i].diffuse, u_PointLights[i].ambient,
+                           u_Kd, u_Ka) +
+           lightShare(n, l, v, att, vec3(0.0), vec3(0.0), u_PointLights[i].specular, i);
+#elif defined(LIGHTLAB_EXERCISE_ATTENUATION)
+    // The exercise's programs: each term unattenuated (lightShare of one
+    // colour alone, att 1), attenuated by attenuatedLight.
+    sum += attenuatedLight(lightShare(n, l, v, 1.0, u_PointLights[i].ambient, vec3(0.0), vec3(0.0), i),
+                           lightShare(n, l, v, 1.0, vec3(0.0), u_PointLights[i].diffuse, vec3(0.0), i),
+                           lightShare(n, l, v, 1.0, vec3(0.0), vec3(0.0), u_PointLights[i].specular, i),
+                           u_PointLights[i].attenuation, length(toLight));
+#else
     sum += lightShare(n, l, v, att, u_PointLights[i].ambient, u_PointLights[i].diffuse, u_PointLights[i].specular, i);
+#endif
   }
 #endif
 #if LIGHTLAB_DIRECTIONAL_LIGHTS > 0

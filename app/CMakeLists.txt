@@ -34,6 +34,7 @@ set(LIGHTLAB_GL_SOURCES
 )
 set(LIGHTLAB_IMAGE_SOURCES image/png_file.cpp)
 set(LIGHTLAB_RENDER_SOURCES
+  render/challenge_images.cpp
   render/comparison_renderer.cpp
   render/exercise_program.cpp
   render/lighting_variant.cpp

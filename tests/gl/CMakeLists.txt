@@ -7,6 +7,7 @@ target_link_libraries(lightlab_cpu_reference PUBLIC LightLab::Core PRIVATE light
 # GL tier: renders headless through EGL (llvmpipe in CI) and compares with core.
 add_executable(lightlab_gl_tests
   agreement_test.cpp
+  challenge_test.cpp
   framebuffer_test.cpp
   specialised_program_test.cpp
   teach_tools_test.cpp

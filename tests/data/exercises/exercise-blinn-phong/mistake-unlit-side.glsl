@@ -1,0 +1,5 @@
+float blinnPhongTerm(vec3 n, vec3 l, vec3 v, float alpha) {
+  vec3 h = normalize(l + v);
+  float nDotH = max(dot(n, h), 0.0);
+  return nDotH > 0.0 ? pow(nDotH, alpha) : 0.0;
+}

@@ -1,0 +1,6 @@
+// The slides' PointLightedCube: l from the vertex to the light.
+vec3 pointLightColor(vec3 p, vec3 n, vec3 lightPosition, vec3 lightColor, vec3 ambientLight, vec3 kd, vec3 ka) {
+  vec3 l = normalize(lightPosition - p);
+  float nDotL = max(dot(n, l), 0.0);
+  return ka * ambientLight + kd * lightColor * nDotL;
+}

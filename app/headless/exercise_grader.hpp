@@ -70,11 +70,14 @@ struct GradeReport {
 
 /// Checks `studentCode` (checkStudentCode: refused before anything is
 /// compiled), then forks a child that creates its own EGL surfaceless
-/// context, renders every case with the student's program and the
-/// reference and sends the results back over a pipe; the child is killed
-/// when over `options.timeLimitSeconds`. Call it before any GL context of
-/// this process is current in another thread's work, as fork copies only
-/// the calling thread. Never throws; every failure is in the report.
+/// display and context, renders every case with the student's program and
+/// the reference and sends the report back over a pipe (the JSON below); the
+/// child is killed when over `options.timeLimitSeconds`, and dies with its
+/// parent. The child never touches a context of the caller's: `lightlab
+/// grade` has none when it forks, and the viewer's window keeps its own.
+/// fork copies only the calling thread, so the child does nothing but this
+/// and leaves with _exit. Blocks the caller until the report or the limit.
+/// Never throws; every failure is in the report.
 GradeReport gradeExercise(const Exercise& exercise, std::string_view studentCode, const GradeOptions& options = {});
 
 /// What the child does, in this process (no fork, no time limit): for the

@@ -1,11 +1,18 @@
-// Frame time, headless at 1280×720: the full lighting shader against a
-// pass-through shader (position only, constant colour) on the same geometry,
-// in the same run. The ratio lighting / pass-through is what our equation
-// costs over the floor that the rasteriser sets.
+// Frame time, headless at 1280×720, three programs on the same geometry in
+// the same run: LightLab's lighting program (the one the viewer and
+// `lightlab render` use, specialised for the scene), a minimal shader of the
+// same equation written for the measurement (bench/shaders/minimal.*: one
+// constant-bound loop over the lights, no term mask, no light-type or model
+// branches), and a pass-through shader (position only, constant colour).
+// lighting / minimal is what LightLab pays over the equation itself;
+// lighting / pass-through what the equation costs over the rasteriser's floor.
+// The three take turns frame by frame and each figure is the median frame,
+// so the ratios hold on a shared machine.
 //
 //   lightlab_frame_time_bench [--frames N] [--json FILE] [--only NAME]
 //
-// LIGHTLAB_SHADER_DIR=folder runs it on other shader files (experiments).
+// LIGHTLAB_SHADER_DIR=folder runs the lighting program from other shader
+// files (experiments).
 
 #include "gl/framebuffer.hpp"
 #include "gl/gl.hpp"
@@ -14,9 +21,11 @@
 
 #include "lightlab/builtin_scenes.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -37,6 +46,7 @@ struct Row {
   std::string geometry;
   int lights;
   double lightingMs;
+  double minimalMs;
   double passThroughMs;
 };
 
@@ -57,19 +67,37 @@ Scene sceneWith(BuiltinMesh mesh, int lightCount) {
   return s;
 }
 
-double msPerFrame(SceneRenderer& renderer, const Scene& scene, MeshLibrary& meshes, int frames) {
-  const Viewport viewport{1280, 720};
-  for (int i = 0; i < 5; ++i) {  // warm-up: uploads, shader variants, caches
-    renderer.draw(scene, scene.camera, meshes, ".", viewport);
-  }
-  glFinish();
-  const auto start = std::chrono::steady_clock::now();
+void drawFrames(SceneRenderer& renderer, const Scene& scene, MeshLibrary& meshes, int frames) {
   for (int i = 0; i < frames; ++i) {
-    renderer.draw(scene, scene.camera, meshes, ".", viewport);
+    renderer.draw(scene, scene.camera, meshes, ".", Viewport{1280, 720});
     glFinish();  // llvmpipe renders asynchronously; count each frame's full cost
   }
-  const auto end = std::chrono::steady_clock::now();
-  return std::chrono::duration<double, std::milli>(end - start).count() / frames;
+}
+
+// Milliseconds a frame for each of `renderers` on `scene`: the renderers
+// take turns frame by frame, and each figure is the median of its frames, so
+// that a change of load on a shared machine falls on all of them alike
+// rather than on whichever ran then.
+std::vector<double> msPerFrame(const std::vector<SceneRenderer*>& renderers, const Scene& scene, MeshLibrary& meshes,
+                               int frames) {
+  for (SceneRenderer* r : renderers) {
+    drawFrames(*r, scene, meshes, 3);  // warm-up: uploads, the variant's program, caches
+  }
+  std::vector<std::vector<double>> rounds(renderers.size());
+  for (int frame = 0; frame < std::max(2, frames); ++frame) {
+    for (std::size_t k = 0; k < renderers.size(); ++k) {
+      const auto start = std::chrono::steady_clock::now();
+      drawFrames(*renderers[k], scene, meshes, 1);
+      const auto end = std::chrono::steady_clock::now();
+      rounds[k].push_back(std::chrono::duration<double, std::milli>(end - start).count());
+    }
+  }
+  std::vector<double> medians;
+  for (std::vector<double>& r : rounds) {
+    std::sort(r.begin(), r.end());
+    medians.push_back((r[r.size() / 2 - 1] + r[r.size() / 2]) / 2.0);
+  }
+  return medians;
 }
 
 }  // namespace
@@ -92,9 +120,13 @@ int main(int argc, char** argv) {
     std::cerr << error << "\n";
     return 1;
   }
+  // The minimal shader is bench-only text beside this file, not in shaders/.
+  const std::filesystem::path benchShaders = std::filesystem::path(__FILE__).parent_path() / "shaders";
   auto lighting = SceneRenderer::create(ShaderFileSource::fromEnvironment(), &error);
+  auto minimal = SceneRenderer::create(ShaderFileSource(benchShaders), &error);
   auto passThrough = SceneRenderer::create(ShaderFileSource::fromEnvironment(), &error);
-  if (!lighting || !passThrough || !passThrough->useProgramFiles("passthrough.vert", "passthrough.frag", &error)) {
+  if (!lighting || !minimal || !passThrough || !minimal->useProgramFiles("minimal.vert", "minimal.frag", &error) ||
+      !passThrough->useProgramFiles("passthrough.vert", "passthrough.frag", &error)) {
     std::cerr << error << "\n";
     return 1;
   }
@@ -108,8 +140,8 @@ int main(int argc, char** argv) {
   };
   std::vector<Row> rows;
   std::cout << context->description() << ", " << frames << " frames at 1280x720\n\n";
-  std::printf("%-22s %10s %7s %14s %16s %8s\n", "geometry", "triangles", "lights", "lighting ms", "pass-through ms",
-              "ratio");
+  std::printf("%-22s %10s %7s %12s %11s %16s %17s %15s\n", "geometry", "triangles", "lights", "lighting ms",
+              "minimal ms", "pass-through ms", "lighting/minimal", "lighting/pass");
   for (const Geometry& g : geometries) {
     if (!only.empty() && g.name.find(only) == std::string::npos) {
       continue;
@@ -119,10 +151,12 @@ int main(int argc, char** argv) {
     const std::size_t triangles = makeBuiltinMesh(g.mesh, g.tessellation).triangleCount();
     for (int lights : {1, 8}) {
       const Scene scene = sceneWith(g.mesh, lights);
-      const double lit = msPerFrame(*lighting, scene, meshes, frames);
-      const double flat = msPerFrame(*passThrough, scene, meshes, frames);
-      rows.push_back({g.name, lights, lit, flat});
-      std::printf("%-22s %10zu %7d %14.3f %16.3f %8.2f\n", g.name.c_str(), triangles, lights, lit, flat, lit / flat);
+      const std::vector<double> ms =
+          msPerFrame({lighting.get(), minimal.get(), passThrough.get()}, scene, meshes, frames);
+      const double lit = ms[0], least = ms[1], flat = ms[2];
+      rows.push_back({g.name, lights, lit, least, flat});
+      std::printf("%-22s %10zu %7d %12.3f %11.3f %16.3f %17.2f %15.2f\n", g.name.c_str(), triangles, lights, lit, least,
+                  flat, lit / least, lit / flat);
       std::fflush(stdout);
     }
   }
@@ -132,8 +166,9 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& r = rows[i];
     json << R"(    {"geometry": ")" << r.geometry << R"(", "lights": )" << r.lights << R"(, "lighting_ms": )"
-         << r.lightingMs << R"(, "passthrough_ms": )" << r.passThroughMs << R"(, "ratio": )"
-         << r.lightingMs / r.passThroughMs << "}" << (i + 1 < rows.size() ? "," : "") << "\n";
+         << r.lightingMs << R"(, "minimal_ms": )" << r.minimalMs << R"(, "passthrough_ms": )" << r.passThroughMs
+         << R"(, "ratio": )" << r.lightingMs / r.passThroughMs << R"(, "ratio_to_minimal": )"
+         << r.lightingMs / r.minimalMs << "}" << (i + 1 < rows.size() ? "," : "") << "\n";
   }
   json << "  ]\n}\n";
   std::cout << "\nwritten " << jsonPath << "\n";

@@ -4,7 +4,7 @@
 //
 // Each program is specialised (app/render/lighting_variant.hpp): what
 // changes the code path is a compile-time constant, so there is no runtime
-// branch on it and every loop has a constant bound.
+// branch on it, and the sum over the lights has a constant length.
 //   LIGHTLAB_POINT_LIGHTS, LIGHTLAB_DIRECTIONAL_LIGHTS   how many of each; the
 //       scene's lights arrive sorted by type (points first, then directional)
 //   LIGHTLAB_LIGHTING_MODEL   LIGHTLAB_MODEL_PHONG or LIGHTLAB_MODEL_BLINN_PHONG
@@ -138,7 +138,50 @@ vec3 lightShare(vec3 n, vec3 l, vec3 v, float att, vec3 La, vec3 Ld, vec3 Ls, in
 #endif
 }
 
-// The unclamped sum over lights at world point p with (not necessarily unit) normal.
+#if LIGHTLAB_POINT_LIGHTS > 0
+// Point light i's share at world point p.
+vec3 pointLightShare(int i, vec3 p, vec3 n, vec3 v) {
+  vec3 toLight = u_PointLights[i].position - p;
+  vec3 l = safeNormalize(toLight);
+  float att = attenuationFactor(u_PointLights[i].attenuation, length(toLight));
+#if defined(LIGHTLAB_EXERCISE_POINT_LIGHT)
+  // The exercise's programs: ambient + diffuse from pointLightColor, the
+  // specular term as always (lightShare of the specular colour alone).
+  return pointLightColor(p, n, u_PointLights[i].position, att * u_PointLights[i].diffuse, u_PointLights[i].ambient,
+                         u_Kd, u_Ka) +
+         lightShare(n, l, v, att, vec3(0.0), vec3(0.0), u_PointLights[i].specular, i);
+#elif defined(LIGHTLAB_EXERCISE_ATTENUATION)
+  // The exercise's programs: each term unattenuated (lightShare of one
+  // colour alone, att 1), attenuated by attenuatedLight.
+  return attenuatedLight(lightShare(n, l, v, 1.0, u_PointLights[i].ambient, vec3(0.0), vec3(0.0), i),
+                         lightShare(n, l, v, 1.0, vec3(0.0), u_PointLights[i].diffuse, vec3(0.0), i),
+                         lightShare(n, l, v, 1.0, vec3(0.0), vec3(0.0), u_PointLights[i].specular, i),
+                         u_PointLights[i].attenuation, length(toLight));
+#else
+  return lightShare(n, l, v, att, u_PointLights[i].ambient, u_PointLights[i].diffuse, u_PointLights[i].specular, i);
+#endif
+}
+#endif
+
+#if LIGHTLAB_DIRECTIONAL_LIGHTS > 0
+// Directional light i's share (unattenuated).
+vec3 directionalLightShare(int i, vec3 n, vec3 v) {
+  vec3 l = safeNormalize(u_DirectionalLights[i].direction);
+  return lightShare(n, l, v, 1.0, u_DirectionalLights[i].ambient, u_DirectionalLights[i].diffuse,
+                    u_DirectionalLights[i].specular, LIGHTLAB_POINT_LIGHTS + i);
+}
+#endif
+
+#if LIGHTLAB_POINT_LIGHTS + LIGHTLAB_DIRECTIONAL_LIGHTS > 8
+#error "shadePoint sums at most 8 lights (kMaxLights)"
+#endif
+
+// The unclamped sum over lights at world point p with (not necessarily unit)
+// normal. The loop over the lights is written out, one call per light with a
+// constant index, each behind its count: a constant-bound loop that the
+// compiler need not decide to unroll (llvmpipe's frame time with the 8-light
+// loop as a GLSL for loop varied between 1.0 and 1.9 times the minimal
+// shader's from run to run; written out, it stays at about 1.0).
 vec3 shadePoint(vec3 p, vec3 normal) {
 #if defined(LIGHTLAB_EXERCISE_NORMAL_AS_IS) && defined(LIGHTLAB_PER_VERTEX)
   // exercise-normal-matrix: the student's worldNormal must return a unit
@@ -150,34 +193,52 @@ vec3 shadePoint(vec3 p, vec3 normal) {
   vec3 v = safeNormalize(u_EyePosition - p);
   vec3 sum = vec3(0.0);
 #if LIGHTLAB_POINT_LIGHTS > 0
-  for (int i = 0; i < LIGHTLAB_POINT_LIGHTS; ++i) {
-    vec3 toLight = u_PointLights[i].position - p;
-    vec3 l = safeNormalize(toLight);
-    float att = attenuationFactor(u_PointLights[i].attenuation, length(toLight));
-#if defined(LIGHTLAB_EXERCISE_POINT_LIGHT)
-    // The exercise's programs: ambient + diffuse from pointLightColor, the
-    // specular term as always (lightShare of the specular colour alone).
-    sum += pointLightColor(p, n, u_PointLights[i].position, att * u_PointLights[i].diffuse, u_PointLights[i].ambient,
-                           u_Kd, u_Ka) +
-           lightShare(n, l, v, att, vec3(0.0), vec3(0.0), u_PointLights[i].specular, i);
-#elif defined(LIGHTLAB_EXERCISE_ATTENUATION)
-    // The exercise's programs: each term unattenuated (lightShare of one
-    // colour alone, att 1), attenuated by attenuatedLight.
-    sum += attenuatedLight(lightShare(n, l, v, 1.0, u_PointLights[i].ambient, vec3(0.0), vec3(0.0), i),
-                           lightShare(n, l, v, 1.0, vec3(0.0), u_PointLights[i].diffuse, vec3(0.0), i),
-                           lightShare(n, l, v, 1.0, vec3(0.0), vec3(0.0), u_PointLights[i].specular, i),
-                           u_PointLights[i].attenuation, length(toLight));
-#else
-    sum += lightShare(n, l, v, att, u_PointLights[i].ambient, u_PointLights[i].diffuse, u_PointLights[i].specular, i);
+  sum += pointLightShare(0, p, n, v);
 #endif
-  }
+#if LIGHTLAB_POINT_LIGHTS > 1
+  sum += pointLightShare(1, p, n, v);
+#endif
+#if LIGHTLAB_POINT_LIGHTS > 2
+  sum += pointLightShare(2, p, n, v);
+#endif
+#if LIGHTLAB_POINT_LIGHTS > 3
+  sum += pointLightShare(3, p, n, v);
+#endif
+#if LIGHTLAB_POINT_LIGHTS > 4
+  sum += pointLightShare(4, p, n, v);
+#endif
+#if LIGHTLAB_POINT_LIGHTS > 5
+  sum += pointLightShare(5, p, n, v);
+#endif
+#if LIGHTLAB_POINT_LIGHTS > 6
+  sum += pointLightShare(6, p, n, v);
+#endif
+#if LIGHTLAB_POINT_LIGHTS > 7
+  sum += pointLightShare(7, p, n, v);
 #endif
 #if LIGHTLAB_DIRECTIONAL_LIGHTS > 0
-  for (int i = 0; i < LIGHTLAB_DIRECTIONAL_LIGHTS; ++i) {
-    vec3 l = safeNormalize(u_DirectionalLights[i].direction);
-    sum += lightShare(n, l, v, 1.0, u_DirectionalLights[i].ambient, u_DirectionalLights[i].diffuse,
-                      u_DirectionalLights[i].specular, LIGHTLAB_POINT_LIGHTS + i);
-  }
+  sum += directionalLightShare(0, n, v);
+#endif
+#if LIGHTLAB_DIRECTIONAL_LIGHTS > 1
+  sum += directionalLightShare(1, n, v);
+#endif
+#if LIGHTLAB_DIRECTIONAL_LIGHTS > 2
+  sum += directionalLightShare(2, n, v);
+#endif
+#if LIGHTLAB_DIRECTIONAL_LIGHTS > 3
+  sum += directionalLightShare(3, n, v);
+#endif
+#if LIGHTLAB_DIRECTIONAL_LIGHTS > 4
+  sum += directionalLightShare(4, n, v);
+#endif
+#if LIGHTLAB_DIRECTIONAL_LIGHTS > 5
+  sum += directionalLightShare(5, n, v);
+#endif
+#if LIGHTLAB_DIRECTIONAL_LIGHTS > 6
+  sum += directionalLightShare(6, n, v);
+#endif
+#if LIGHTLAB_DIRECTIONAL_LIGHTS > 7
+  sum += directionalLightShare(7, n, v);
 #endif
   return sum;
 }

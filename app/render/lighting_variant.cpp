@@ -6,6 +6,8 @@
 
 namespace lightlab {
 
+static_assert(kMaxLights == 8, "shaders/lighting.glsl's shadePoint is written out for 8 lights");
+
 namespace {
 
 std::size_t usedLights(std::span<const Light> lights) {

@@ -43,6 +43,10 @@ class LessonSession {
   bool active() const { return m_player.active(); }
   void close() { m_player.close(); }
   const LessonPlayer& player() const { return m_player; }
+  /// The step on screen's challenge, when it is a challenge step (else null).
+  const Challenge* challenge() const {
+    return m_player.active() && m_player.step().challenge ? &*m_player.step().challenge : nullptr;
+  }
 
   /// The step as the lesson has it: its scene and its Teach tools. What the
   /// lecturer changed during the previous visit is gone.

@@ -1,0 +1,158 @@
+#include "ui/challenge_panel.hpp"
+
+#include "lightlab/scene_json.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+namespace lightlab {
+
+namespace {
+
+const ImVec4 kMatchedGreen(0.35f, 0.9f, 0.4f, 1.0f);
+
+// Writes `value` at the parameter's key path, by the scene file's rules
+// (the slider keeps to the range, the rules keep the scene valid).
+bool setParameter(Scene& scene, const ChallengeParameter& p, glm::vec3 value) {
+  const SceneParseResult r = parseScene(sceneToJson(scene, JsonLayout::Compact), "challenge",
+                                        {parameterOverride(p.keyPath, p.components, value)});
+  if (!r.ok() || *r.scene == scene) {
+    return false;
+  }
+  scene = *r.scene;
+  return true;
+}
+
+// Wide ranges (α, e) by tenths, narrow ones (a position, a, b, c) by thousandths:
+// every hidden value a built-in has is a slider position.
+const char* formatFor(const ChallengeParameter& p) {
+  return p.max - p.min >= 100.0f ? "%.1f" : "%.3f";
+}
+
+std::string valueText(const ChallengeParameter& p, glm::vec3 v) {
+  char buffer[96];
+  const char* f = p.max - p.min >= 100.0f ? "%.1f" : "%.3g";
+  std::string text;
+  for (int i = 0; i < p.components; ++i) {
+    std::snprintf(buffer, sizeof buffer, f, static_cast<double>(v[i]));
+    text += (i ? ", " : "") + std::string(buffer);
+  }
+  return p.components == 3 ? "(" + text + ")" : text;
+}
+
+bool parameterSlider(Scene& scene, const ChallengeParameter& p) {
+  const std::optional<ParameterValue> now = readParameter(scene, p.keyPath);
+  ImGui::TextUnformatted(p.label.c_str());
+  if (!now) {
+    ImGui::TextDisabled("(not in this scene)");
+    return false;
+  }
+  glm::vec3 v = now->value;
+  const ImGuiSliderFlags flags =
+      ImGuiSliderFlags_AlwaysClamp | (p.logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
+  ImGui::SetNextItemWidth(-1.0f);
+  const bool moved = p.components == 3 ? ImGui::SliderFloat3("##value", &v.x, p.min, p.max, formatFor(p), flags)
+                                       : ImGui::SliderFloat("##value", &v.x, p.min, p.max, formatFor(p), flags);
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("%s\nCtrl+click to type a value", p.keyPath.c_str());
+  }
+  return moved && setParameter(scene, p, v);
+}
+
+}  // namespace
+
+float challengePanel(Scene& scene, const Challenge& challenge, ChallengePanelState& state, bool presentation, float top,
+                     bool* changed) {
+  const ImGuiViewport* viewport = ImGui::GetMainViewport();
+  const float font = ImGui::GetFontSize();
+  // As the sidebar: in presentation mode at most 30 % of the window.
+  const float width =
+      presentation ? std::max(font * 12.0f, viewport->Size.x * 0.3f) : std::min(font * 22.0f, viewport->Size.x * 0.45f);
+  ImGui::SetNextWindowPos(ImVec2(viewport->Pos.x, viewport->Pos.y + top), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(width, viewport->Size.y - top), ImGuiCond_Always);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
+                                 ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoBringToFrontOnFocus;
+  if (ImGui::Begin("Challenge", nullptr, flags)) {
+    ImGui::TextUnformatted("Challenge: match the target");
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextDisabled("Move these until your view (right) is the target (left). Nothing else changes the score.");
+    ImGui::PopTextWrapPos();
+    ImGui::Separator();
+    for (std::size_t i = 0; i < challenge.parameters.size(); ++i) {
+      ImGui::PushID(static_cast<int>(i));
+      *changed |= parameterSlider(scene, challenge.parameters[i]);
+      ImGui::PopID();
+    }
+    ImGui::Separator();
+    if (state.score) {
+      const ChallengeScore& s = *state.score;
+      char text[64];
+      std::snprintf(text, sizeof text, "%.1f %% within 3/255", 100.0 * s.shareWithin);
+      ImGui::TextUnformatted("Score");
+      ImGui::ProgressBar(static_cast<float>(s.shareWithin), ImVec2(-1.0f, 0.0f), text);
+      ImGui::Text("Mean difference: %.2f / 255", s.meanDifference);
+      if (s.bestShare < 1.0) {
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextDisabled(
+            "The target is drawn differently from your scene, so no setting reaches 100 %%; the answer scores "
+            "%.1f %%, and that counts as matched.",
+            100.0 * s.bestShare);
+        ImGui::PopTextWrapPos();
+      }
+      if (s.matched()) {
+        ImGui::Spacing();
+        ImGui::SetWindowFontScale(1.6f);
+        ImGui::TextColored(kMatchedGreen, "Matched!");
+        ImGui::SetWindowFontScale(1.0f);
+      }
+    } else if (!state.problem.empty()) {
+      ImGui::PushTextWrapPos(0.0f);
+      ImGui::TextUnformatted(state.problem.c_str());
+      ImGui::PopTextWrapPos();
+    } else {
+      ImGui::TextDisabled("Score: measuring...");
+    }
+    ImGui::Separator();
+    if (ImGui::Button(state.revealed ? "Hide the answer" : "Reveal")) {
+      state.revealed = !state.revealed;
+    }
+    if (state.revealed) {
+      for (const ChallengeParameter& p : challenge.parameters) {
+        ImGui::BulletText("%s = %s", p.label.c_str(), valueText(p, p.hidden).c_str());
+      }
+      if (ImGui::Button("Set these values")) {
+        for (const ChallengeParameter& p : challenge.parameters) {
+          *changed |= setParameter(scene, p, p.hidden);
+        }
+      }
+    }
+  }
+  const float used = ImGui::GetWindowWidth();
+  ImGui::End();
+  return used;
+}
+
+void challengeCaptions(const ViewRect& view, const ChallengePanelState& state) {
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const float half = view.x + view.width * 0.5f;
+  draw->AddLine(ImVec2(half, view.y), ImVec2(half, view.y + view.height), IM_COL32(200, 200, 200, 200), 2.0f);
+  const float pad = ImGui::GetFontSize() * 0.4f;
+  const bool matched = state.score && state.score->matched();
+  const auto caption = [&](float x, const char* text, ImU32 colour) {
+    const ImVec2 size = ImGui::CalcTextSize(text);
+    const ImVec2 at(x + pad, view.y + pad);
+    draw->AddRectFilled(ImVec2(at.x - pad * 0.5f, at.y - pad * 0.25f),
+                        ImVec2(at.x + size.x + pad * 0.5f, at.y + size.y + pad * 0.25f), IM_COL32(0, 0, 0, 160),
+                        pad * 0.5f);
+    draw->AddText(at, colour, text);
+  };
+  caption(view.x, "Target", IM_COL32(255, 255, 255, 255));
+  caption(half, matched ? "Yours - Matched!" : "Yours",
+          matched ? ImGui::ColorConvertFloat4ToU32(kMatchedGreen) : IM_COL32(255, 255, 255, 255));
+}
+
+}  // namespace lightlab

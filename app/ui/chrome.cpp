@@ -7,6 +7,7 @@
 #include "ui/ui_ranges.hpp"
 #include "ui/widgets.hpp"
 
+#include "lightlab/builtin_challenges.hpp"
 #include "lightlab/builtin_lessons.hpp"
 #include "lightlab/builtin_scenes.hpp"
 
@@ -109,6 +110,15 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
       widgets::tooltip(
           "Step through it with Page Down / Page Up (a presenter clicker), \u2192 / \u2190 or Space / "
           "Backspace");
+    }
+    ImGui::Separator();
+    ImGui::TextDisabled("Challenges");
+    for (const BuiltinChallenge& b : builtinChallenges()) {
+      const std::string title(b.title);
+      if (ImGui::MenuItem(title.c_str())) {
+        actions.builtinScene = std::string(b.id);
+      }
+      widgets::tooltip("Match the target: move the challenge's parameters until your view is the target");
     }
     ImGui::EndMenu();
   }

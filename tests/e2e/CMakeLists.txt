@@ -48,3 +48,11 @@ set_tests_properties(animation_export_e2e PROPERTIES
   ENVIRONMENT "LIGHTLAB_FAIL_ON_GL_ERRORS=1"
   RESOURCE_LOCK xvfb
   LABELS "e2e")
+add_test(NAME challenge_e2e
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/challenge_e2e.py --lightlab $<TARGET_FILE:lightlab>)
+set_tests_properties(challenge_e2e PROPERTIES
+  TIMEOUT 120
+  SKIP_RETURN_CODE 77
+  ENVIRONMENT "LIGHTLAB_FAIL_ON_GL_ERRORS=1"
+  RESOURCE_LOCK xvfb
+  LABELS "e2e")

@@ -46,6 +46,7 @@ set(LIGHTLAB_RENDER_SOURCES
   render/shader_constants.cpp
   render/shader_program.cpp
   render/shader_source.cpp
+  render/simplified_mesh_builder.cpp
   render/surface_probe.cpp
   render/teach_overlays.cpp
 )
@@ -72,11 +73,11 @@ set(LIGHTLAB_UI_SOURCES
   ui/chrome.cpp
   ui/commands.cpp
   ui/imgui_layer.cpp
-  ui/challenge_panel.cpp
   ui/lesson_panel.cpp
   ui/lighting_model.cpp
   ui/material_presets.cpp
   ui/model_file_panel.cpp
+  ui/detail_note.cpp
   ui/notices.cpp
   ui/probe_panel.cpp
   ui/presentation.cpp
@@ -87,9 +88,9 @@ set(LIGHTLAB_UI_SOURCES
 )
 set(LIGHTLAB_VIEWER_SOURCES
   viewer/camera_control.cpp
+  viewer/detail_choice.cpp
   viewer/frame_log.cpp
   viewer/lesson_player.cpp
-  viewer/challenge_view.cpp
   viewer/lesson_session.cpp
   viewer/lesson_tools.cpp
   viewer/light_picking.cpp
@@ -127,8 +128,9 @@ endfunction()
 lightlab_layer(io SOURCES ${LIGHTLAB_IO_SOURCES})
 lightlab_layer(gl SOURCES ${LIGHTLAB_GL_SOURCES} PUBLIC PkgConfig::EPOXY)
 lightlab_layer(image SOURCES ${LIGHTLAB_IMAGE_SOURCES} PUBLIC lightlab_io PRIVATE PNG::PNG)
+find_package(Threads REQUIRED)
 lightlab_layer(render SOURCES ${LIGHTLAB_RENDER_SOURCES} "${embedded_cpp}"
-  PUBLIC lightlab_gl lightlab_image LightLab::Assets lightlab_io)
+  PUBLIC lightlab_gl lightlab_image LightLab::Assets lightlab_io PRIVATE Threads::Threads)
 target_include_directories(lightlab_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
 if(LIGHTLAB_SHADERS_FROM_SOURCE)
   target_compile_definitions(lightlab_render PRIVATE LIGHTLAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")

@@ -11,6 +11,8 @@ packages=(
   libgl1-mesa-dri libegl-mesa0 libglx-mesa0 mesa-utils-bin
   xvfb xauth xdotool x11-utils imagemagick fonts-dejavu-core
   glslang-tools
+  # simplified copies of large meshes, drawn while the view moves (app/assets/mesh_simplification)
+  libmeshoptimizer-dev
   # animated exports (app/video/): Debian 12's FFmpeg 5.1 libraries
   libavcodec-dev libavformat-dev libavfilter-dev libswscale-dev libavutil-dev
   clang clang-tidy clang-format libclang-rt-14-dev

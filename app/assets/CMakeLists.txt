@@ -6,6 +6,7 @@ add_library(lightlab_assets STATIC
   gltf_loader.cpp
   gltf_preflight.cpp
   material_mapping.cpp
+  mesh_simplification.cpp
   normal_generation.cpp
   uri_policy.cpp
 )
@@ -13,4 +14,4 @@ add_library(LightLab::Assets ALIAS lightlab_assets)
 target_include_directories(lightlab_assets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(lightlab_assets
   PUBLIC LightLab::Core
-  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json PkgConfig::STB lightlab_warnings)
+  PRIVATE TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json PkgConfig::STB lightlab_warnings)

@@ -13,11 +13,12 @@ const ResolvedMesh& MeshLibrary::resolve(const MeshSource& source, const std::fi
     }
     auto [it, inserted] = m_entries.try_emplace(key);
     if (inserted) {
-      it->second.mesh = std::make_unique<TriangleMesh>(makeBuiltinMesh(*builtin, m_tessellation));
+      it->second.mesh = std::make_shared<const TriangleMesh>(makeBuiltinMesh(*builtin, m_tessellation));
       it->second.resolved.parts.push_back(MeshPart{key, it->second.mesh.get(), glm::mat4(1.0f)});
       it->second.resolved.bounds = it->second.mesh->bounds();
+      requestCopies(it->second);
     }
-    return it->second.resolved;
+    return atDetail(it->second);
   }
   const auto& ref = std::get<GltfMeshRef>(source);
   const std::filesystem::path path = baseFolder / ref.path;
@@ -36,7 +37,7 @@ const ResolvedMesh& MeshLibrary::resolve(const MeshSource& source, const std::fi
     }
     GltfModel& model = *loaded.model;
     for (GltfMesh& mesh : model.meshes) {
-      entry.gltfMeshes.push_back(std::make_unique<TriangleMesh>(std::move(mesh.mesh)));
+      entry.gltfMeshes.push_back(std::make_shared<const TriangleMesh>(std::move(mesh.mesh)));
     }
     for (const GltfInstance& instance : model.instances) {
       // The load number keeps GPU caches keyed by part.key from reusing a
@@ -47,8 +48,71 @@ const ResolvedMesh& MeshLibrary::resolve(const MeshSource& source, const std::fi
     }
     entry.resolved.bounds = model.bounds;
     entry.resolved.modelMaterial = model.material;
+    requestCopies(entry);
   }
-  return it->second.resolved;
+  return atDetail(it->second);
+}
+
+void MeshLibrary::requestCopies(Entry& entry) {
+  if (!m_buildCopies) {
+    return;
+  }
+  assets::SimplifyOptions options;
+  options.normals = m_gltfOptions.normals;
+  options.smoothingAngleDeg = m_gltfOptions.smoothingAngleDeg;
+  auto consider = [&](const std::shared_ptr<const TriangleMesh>& mesh) {
+    if (mesh && assets::wantsSimplifiedCopy(*mesh)) {
+      entry.copies.emplace_back(mesh.get(), m_builder.request(mesh, options));
+    }
+  };
+  consider(entry.mesh);
+  for (const auto& mesh : entry.gltfMeshes) {
+    consider(mesh);
+  }
+}
+
+const ResolvedMesh& MeshLibrary::atDetail(Entry& entry) {
+  if (m_detail == MeshDetail::Full || entry.copies.empty()) {
+    return entry.resolved;
+  }
+  if (!entry.simplified) {
+    for (const auto& [mesh, copy] : entry.copies) {
+      if (!copy->ready.load(std::memory_order_acquire)) {
+        return entry.resolved;  // not yet: the full mesh meanwhile
+      }
+    }
+    // Each part whose mesh has a copy draws the copy, under its own GPU key;
+    // the bounds stay the full mesh's (a framed camera must not move).
+    ResolvedMesh simplified = entry.resolved;
+    for (MeshPart& part : simplified.parts) {
+      for (const auto& [mesh, copy] : entry.copies) {
+        if (part.mesh == mesh && copy->mesh) {
+          part.mesh = &*copy->mesh;
+          part.key += "~simplified";
+        }
+      }
+    }
+    entry.simplified = std::move(simplified);
+  }
+  return *entry.simplified;
+}
+
+TriangleCounts MeshLibrary::triangleCounts(const Scene& scene, const std::filesystem::path& baseFolder) {
+  TriangleCounts counts;
+  const MeshDetail asked = m_detail;
+  for (const SceneObject& object : scene.objects) {
+    for (const MeshPart& part : resolve(object.mesh, baseFolder).parts) {
+      counts.drawn += part.mesh->triangleCount();
+    }
+  }
+  m_detail = MeshDetail::Full;
+  for (const SceneObject& object : scene.objects) {
+    for (const MeshPart& part : resolve(object.mesh, baseFolder).parts) {
+      counts.full += part.mesh->triangleCount();
+    }
+  }
+  m_detail = asked;
+  return counts;
 }
 
 void MeshLibrary::setTessellation(Tessellation t) {

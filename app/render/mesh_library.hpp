@@ -1,6 +1,7 @@
 #pragma once
 
 #include "assets/gltf_loader.hpp"
+#include "render/simplified_mesh_builder.hpp"
 
 #include "lightlab/camera.hpp"
 #include "lightlab/material.hpp"
@@ -15,6 +16,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace lightlab {
@@ -38,15 +40,46 @@ struct ResolvedMesh {
   std::optional<Material> modelMaterial;
 };
 
+/// Which copy of a large mesh resolve() hands out (see MeshLibrary).
+enum class MeshDetail {
+  Full,        ///< the mesh as loaded: screenshots, exports, headless renders, a view at rest
+  Simplified,  ///< the simplified copy where one is ready, else the full mesh: a view being dragged
+};
+
+/// Triangles of a scene's objects, as drawn at a detail and in full.
+struct TriangleCounts {
+  std::size_t drawn = 0;
+  std::size_t full = 0;
+  bool simplified() const { return drawn < full; }
+};
+
 /// Turns a scene object's MeshSource into triangle meshes, building each
 /// built-in once per tessellation and (with issue 5) loading glTF files once.
 /// Relative glTF paths resolve against `baseFolder` (the scene file's folder).
 /// A glTF file is loaded once per path (and per normal-generation setting);
 /// a failed load is cached too, so its error is reported once per frame
 /// without re-reading the file. forget() drops a path to load it afresh.
+///
+/// Simplified copies (issue 13): with enableSimplifiedCopies(), every mesh
+/// over assets::kSimplifyAboveTriangles gets a simplified copy, built in the
+/// background (SimplifiedMeshBuilder) as soon as the mesh is loaded. resolve()
+/// hands the copy out only while setDetail(MeshDetail::Simplified) is in force
+/// and the copy is ready; its bounds are the full mesh's, so a framed camera
+/// does not move between the two. Off by default: headless renders never
+/// build or draw one.
 class MeshLibrary {
  public:
   const ResolvedMesh& resolve(const MeshSource& source, const std::filesystem::path& baseFolder);
+
+  /// Builds simplified copies of large meshes loaded from now on.
+  void enableSimplifiedCopies() { m_buildCopies = true; }
+  /// The detail resolve() hands out from now on (Full unless told).
+  void setDetail(MeshDetail detail) { m_detail = detail; }
+  MeshDetail detail() const { return m_detail; }
+  /// The scene's triangles as resolve() would draw them now, and in full.
+  TriangleCounts triangleCounts(const Scene& scene, const std::filesystem::path& baseFolder);
+  /// The copy builder (runPending() in the browser, waitForAll() in tests).
+  SimplifiedMeshBuilder& copyBuilder() { return m_builder; }
 
   /// Options for glTF loads from now on (already loaded models stay).
   void setGltfOptions(const GltfLoadOptions& options) { m_gltfOptions = options; }
@@ -66,10 +99,20 @@ class MeshLibrary {
 
  private:
   struct Entry {
-    std::unique_ptr<TriangleMesh> mesh;
-    std::vector<std::unique_ptr<TriangleMesh>> gltfMeshes;
+    std::shared_ptr<const TriangleMesh> mesh;
+    std::vector<std::shared_ptr<const TriangleMesh>> gltfMeshes;
     ResolvedMesh resolved;
+    // Simplified copies, one per mesh that wants one (by the mesh it copies),
+    // and the ResolvedMesh drawing them, made once they are all ready.
+    std::vector<std::pair<const TriangleMesh*, std::shared_ptr<PendingCopy>>> copies;
+    std::optional<ResolvedMesh> simplified;
   };
+  void requestCopies(Entry& entry);
+  const ResolvedMesh& atDetail(Entry& entry);
+
+  SimplifiedMeshBuilder m_builder;
+  bool m_buildCopies = false;
+  MeshDetail m_detail = MeshDetail::Full;
   Tessellation m_tessellation;
   GltfLoadOptions m_gltfOptions;
   std::uint64_t m_gltfLoads = 0;

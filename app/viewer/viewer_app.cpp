@@ -14,14 +14,14 @@
 #include "render/mesh_library.hpp"
 #include "render/scene_renderer.hpp"
 #include "scene_input.hpp"
-#include "ui/challenge_panel.hpp"
+#include "ui/detail_note.hpp"
 #include "ui/imgui_layer.hpp"
 #include "ui/lesson_panel.hpp"
 #include "ui/notices.hpp"
 #include "ui/panels.hpp"
 #include "ui/ui_state.hpp"
 #include "viewer/animation_export.hpp"
-#include "viewer/challenge_view.hpp"
+#include "viewer/detail_choice.hpp"
 #include "viewer/frame_log.hpp"
 #include "viewer/lesson_session.hpp"
 #include "viewer/model_open.hpp"
@@ -71,7 +71,7 @@ struct ViewerApp::State {
   std::unique_ptr<SceneRenderer> renderer;
   MeshLibrary meshes;
   SceneView sceneView;
-  ChallengeView challengeView;  // the view and score of a challenge step
+  DetailChoice detail;  // large meshes simplified while something is dragged
 
   SceneDocument doc;
   UiState ui;
@@ -377,6 +377,28 @@ struct ViewerApp::State {
     return SceneView::Shown{doc.scene, doc.base(), ui, meshes, teach, renderer.get(), renderOptions()};
   }
 
+  // The 3D view, with large meshes at the detail viewer/detail_choice.hpp
+  // chooses: simplified while the camera, a light or a slider is dragged
+  // (or the wheel turns), full otherwise and in any frame a screenshot reads.
+  void drawView(WindowSize framebuffer, WindowSize windowSize) {
+    const bool wheel = ImGui::GetIO().MouseWheel != 0.0f && !imgui.wantsMouse();
+    const bool slider = ImGui::IsAnyItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left);
+    detail.observe(navigation.dragging() || slider || wheel, now());
+    const auto purpose = screenshots.requested() ? DetailChoice::Purpose::Screenshot : DetailChoice::Purpose::View;
+    meshes.setDetail(detail.detailFor(purpose, now()));
+    sceneView.draw(shown(), view, framebuffer, windowSize, notices, now());
+    bool simplified = false;
+    if (meshes.detail() == MeshDetail::Simplified) {
+      const TriangleCounts counts = meshes.triangleCounts(doc.scene, doc.base());
+      simplified = counts.simplified();
+      if (simplified) {
+        detailNote(view, simplifiedNoteText(counts));
+      }
+    }
+    meshes.setDetail(MeshDetail::Full);  // picking, the probe, exports and screenshots use the full meshes
+    detail.viewDrawn(simplified);
+  }
+
   // --- screenshots ------------------------------------------------------
 
   void captureScreenshot(bool afterPanels, WindowSize framebuffer) {
@@ -498,6 +520,9 @@ struct ViewerApp::State {
     if (screenshots.busy()) {
       earliest(0.25);  // the worker wakes us; this is only a safety net
     }
+    if (const double full = detail.secondsToFullDetail(now()); full >= 0.0) {
+      earliest(full);  // the full meshes again once a drag has ended
+    }
     if (const double poll = shaderWatcher.secondsToNextPoll(window->timeSeconds()); poll >= 0.0) {
       earliest(poll);  // a wake-up that draws nothing unless a shader file changed
     }
@@ -546,12 +571,9 @@ struct ViewerApp::State {
     bool changed = false;
     float top = 0.0f, left = 0.0f;
     const Viewport lastView = viewViewport();
-    const Challenge* challenge = lesson.challenge();
     if (ui.panelsVisible) {
       top = mainMenuBar(ui, actions, window->fullScreen());
-      // A challenge's own column replaces the sidebar: only its parameters move.
-      left = challenge ? challengePanel(doc.scene, *challenge, challengeView.panel(), ui.presentation.on, top, &changed)
-                       : sidebar(doc.scene, ui, actions, top, lastView.width, lastView.height, &changed);
+      left = sidebar(doc.scene, ui, actions, top, lastView.width, lastView.height, &changed);
     }
     helpWindow(ui);
     aboutWindow(ui);
@@ -574,8 +596,7 @@ struct ViewerApp::State {
     }
     view = ViewRect{left, top, width, std::max(1.0f, static_cast<float>(windowSize.height) - top - bottom)};
     const Camera cameraAfterPanels = doc.scene.camera;
-    // A challenge draws no light markers (the target's would give its light away): none to drag.
-    changed |= navigation.handleMouse(doc.scene, ui, view, showLightMarkers && !challenge, imgui.wantsMouse(),
+    changed |= navigation.handleMouse(doc.scene, ui, view, showLightMarkers, imgui.wantsMouse(),
                                       [this] { return drawnCamera(); });
     changed |= teach.frame(doc.scene, ui, meshes, doc.base(), view, navigation.orbitStartedThisFrame());
     notices.draw(view, now());
@@ -625,13 +646,7 @@ struct ViewerApp::State {
     }
     exportFrames(framebuffer);
 
-    if (const Challenge* shownChallenge = lesson.challenge()) {
-      challengeView.draw(renderer.get(), doc.scene, *shownChallenge, meshes, doc.base(), view, framebuffer, windowSize,
-                         notices, now());
-      challengeCaptions(view, challengeView.panel());
-    } else {
-      sceneView.draw(shown(), view, framebuffer, windowSize, notices, now());
-    }
+    drawView(framebuffer, windowSize);
     captureScreenshot(false, framebuffer);
     imgui.endFrame();
     captureScreenshot(true, framebuffer);
@@ -659,6 +674,7 @@ bool ViewerApp::init() {
   settingsToUi(s.settings, s.ui);
   s.ui.panelsVisible = s.ui.panelsVisible && !s.options.embed;
   s.applyModelNormals();
+  s.meshes.enableSimplifiedCopies();
   s.imgui.setAppearance(presentation::uiScale(s.ui.presentation), presentation::highContrast(s.ui.presentation));
 
   WindowSettings ws;
@@ -794,7 +810,8 @@ bool ViewerApp::update() {
   if (s.window->shouldClose()) {
     return false;
   }
-  if (s.screenshots.requested() || s.exporting() || s.notices.secondsToNextChange(s.now()) >= 0.0) {
+  if (s.screenshots.requested() || s.exporting() || s.notices.secondsToNextChange(s.now()) >= 0.0 ||
+      s.detail.fullDetailDue(s.now())) {
     s.framesToDraw = std::max(s.framesToDraw, 1);
   }
   if (s.window->framebufferSize().empty()) {
@@ -805,6 +822,9 @@ bool ViewerApp::update() {
     s.frame();
     s.frameLog.frameDrawn();
     ++s.framesDrawn;
+    // The browser has no worker thread: a large model's copy is built here,
+    // after its first full frame is on screen (a no-op on the desktop).
+    s.meshes.copyBuilder().runPending();
   } else if (s.renderer) {
     // An idle frame: one lighting program the scene may need next (the other
     // model or shading, a light more...), compiled before a switch needs it.
@@ -857,7 +877,6 @@ void ViewerApp::shutdown() {
     s.windowToWake->store(nullptr);
   }
   s.sceneView.releaseGl();
-  s.challengeView.releaseGl();
   s.teach.releaseGl();
   s.renderer.reset();
   s.imgui.shutdown();

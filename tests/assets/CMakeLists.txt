@@ -5,6 +5,7 @@ add_executable(lightlab_assets_tests
   gltf_samples_test.cpp
   gltf_units_test.cpp
   gltf_test_support.cpp
+  mesh_simplification_test.cpp
 )
 target_link_libraries(lightlab_assets_tests PRIVATE
   LightLab::Assets nlohmann_json::nlohmann_json GTest::gtest_main lightlab_warnings)

@@ -73,6 +73,7 @@ set(LIGHTLAB_UI_SOURCES
   ui/chrome.cpp
   ui/commands.cpp
   ui/imgui_layer.cpp
+  ui/challenge_panel.cpp
   ui/lesson_panel.cpp
   ui/lighting_model.cpp
   ui/material_presets.cpp
@@ -91,6 +92,7 @@ set(LIGHTLAB_VIEWER_SOURCES
   viewer/detail_choice.cpp
   viewer/frame_log.cpp
   viewer/lesson_player.cpp
+  viewer/challenge_view.cpp
   viewer/lesson_session.cpp
   viewer/lesson_tools.cpp
   viewer/light_picking.cpp

@@ -14,6 +14,7 @@
 #include "render/mesh_library.hpp"
 #include "render/scene_renderer.hpp"
 #include "scene_input.hpp"
+#include "ui/challenge_panel.hpp"
 #include "ui/detail_note.hpp"
 #include "ui/imgui_layer.hpp"
 #include "ui/lesson_panel.hpp"
@@ -21,6 +22,7 @@
 #include "ui/panels.hpp"
 #include "ui/ui_state.hpp"
 #include "viewer/animation_export.hpp"
+#include "viewer/challenge_view.hpp"
 #include "viewer/detail_choice.hpp"
 #include "viewer/frame_log.hpp"
 #include "viewer/lesson_session.hpp"
@@ -71,7 +73,8 @@ struct ViewerApp::State {
   std::unique_ptr<SceneRenderer> renderer;
   MeshLibrary meshes;
   SceneView sceneView;
-  DetailChoice detail;  // large meshes simplified while something is dragged
+  DetailChoice detail;          // large meshes simplified while something is dragged
+  ChallengeView challengeView;  // the view and score of a challenge step
 
   SceneDocument doc;
   UiState ui;
@@ -571,9 +574,12 @@ struct ViewerApp::State {
     bool changed = false;
     float top = 0.0f, left = 0.0f;
     const Viewport lastView = viewViewport();
+    const Challenge* challenge = lesson.challenge();
     if (ui.panelsVisible) {
       top = mainMenuBar(ui, actions, window->fullScreen());
-      left = sidebar(doc.scene, ui, actions, top, lastView.width, lastView.height, &changed);
+      // A challenge's own column replaces the sidebar: only its parameters move.
+      left = challenge ? challengePanel(doc.scene, *challenge, challengeView.panel(), ui.presentation.on, top, &changed)
+                       : sidebar(doc.scene, ui, actions, top, lastView.width, lastView.height, &changed);
     }
     helpWindow(ui);
     aboutWindow(ui);
@@ -596,7 +602,8 @@ struct ViewerApp::State {
     }
     view = ViewRect{left, top, width, std::max(1.0f, static_cast<float>(windowSize.height) - top - bottom)};
     const Camera cameraAfterPanels = doc.scene.camera;
-    changed |= navigation.handleMouse(doc.scene, ui, view, showLightMarkers, imgui.wantsMouse(),
+    // A challenge draws no light markers (the target's would give its light away): none to drag.
+    changed |= navigation.handleMouse(doc.scene, ui, view, showLightMarkers && !challenge, imgui.wantsMouse(),
                                       [this] { return drawnCamera(); });
     changed |= teach.frame(doc.scene, ui, meshes, doc.base(), view, navigation.orbitStartedThisFrame());
     notices.draw(view, now());
@@ -646,7 +653,13 @@ struct ViewerApp::State {
     }
     exportFrames(framebuffer);
 
-    drawView(framebuffer, windowSize);
+    if (const Challenge* shownChallenge = lesson.challenge()) {
+      challengeView.draw(renderer.get(), doc.scene, *shownChallenge, meshes, doc.base(), view, framebuffer, windowSize,
+                         notices, now());
+      challengeCaptions(view, challengeView.panel());
+    } else {
+      drawView(framebuffer, windowSize);
+    }
     captureScreenshot(false, framebuffer);
     imgui.endFrame();
     captureScreenshot(true, framebuffer);
@@ -877,6 +890,7 @@ void ViewerApp::shutdown() {
     s.windowToWake->store(nullptr);
   }
   s.sceneView.releaseGl();
+  s.challengeView.releaseGl();
   s.teach.releaseGl();
   s.renderer.reset();
   s.imgui.shutdown();

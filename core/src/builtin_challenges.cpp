@@ -4,6 +4,7 @@
 
 #include "number_text.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -59,13 +60,13 @@ constexpr std::string_view kAttenuation = R"json({
   }
 })json";
 
-// The answer is e'(α) (core/exponent_match): the Blinn-Phong exponent whose
+// The answer is e'(α) (core/exponent_match) to a tenth: the Blinn-Phong exponent whose
 // highlight has Phong's half-intensity angle. The target is Phong, so no
 // exponent matches every pixel; "Matched!" is as close as e' gets.
 std::string blinnPhongExponent() {
   const double alpha = 32.0;
-  const std::string answer =
-      number_text::shortest(number_text::shortestAsDouble(static_cast<float>(matchedBlinnPhongExponent(alpha))));
+  // To the slider's tenths (its "%.1f"), so that dragging can reach it.
+  const std::string answer = number_text::shortest(std::round(matchedBlinnPhongExponent(alpha) * 10.0) / 10.0);
   return R"json({
   "kind": "challenge",
   "title": "Match a Phong highlight with Blinn-Phong",

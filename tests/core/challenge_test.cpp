@@ -272,7 +272,9 @@ TEST(BuiltinChallenges, TheBlinnPhongExponentsAnswerIsTheMatchedExponent) {
   const LessonStep& s = lesson->steps[0];
   ASSERT_EQ(s.challenge->parameters.size(), 1u);
   EXPECT_EQ(s.scene.lighting.model, LightingModel::BlinnPhong);
-  EXPECT_FLOAT_EQ(s.challenge->parameters[0].hidden.x, static_cast<float>(matchedBlinnPhongExponent(32.0)));
+  // e'(32) = 128.697, to the slider's tenths.
+  EXPECT_NEAR(s.challenge->parameters[0].hidden.x, matchedBlinnPhongExponent(32.0), 0.05);
+  EXPECT_EQ(s.challenge->parameters[0].hidden.x, 128.7f);
   const SceneParseResult target = challengeTarget(s.scene, *s.challenge);
   ASSERT_TRUE(target.ok());
   EXPECT_EQ(target.scene->lighting.model, LightingModel::Phong);

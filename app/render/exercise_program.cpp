@@ -29,11 +29,13 @@ std::string collapsedWhitespace(std::string_view text) {
 
 // A name the assembler can include: no quote or line break, and not the name
 // of a shipped file.
-std::string includableName(const ShaderFileSource& base, std::string_view wanted) {
+std::string includableName(std::string_view wanted) {
   const bool plain = !wanted.empty() && std::none_of(wanted.begin(), wanted.end(), [](char c) {
     return c == '"' || c == '\n' || c == '\r' || std::iscntrl(static_cast<unsigned char>(c)) != 0;
   });
-  if (plain && !base.read(wanted)) {
+  // Only the shipped names are taken: the student's file is read from the
+  // override whatever is on disk under its name.
+  if (plain && !ShaderFileSource().read(wanted)) {
     return std::string(wanted);
   }
   return "student.glsl";
@@ -90,7 +92,7 @@ std::optional<ShaderFileSource> exerciseShaderSource(const ShaderFileSource& bas
              " (the function an exercise replaces: the shaders must keep its signature)";
     return std::nullopt;
   }
-  const std::string name = includableName(base, studentFileName);
+  const std::string name = includableName(studentFileName);
   // The include takes the definition's first line; blank lines keep the
   // lines after it where they were, so the shipped file's numbers hold.
   const auto lines = std::count(shipped->begin() + static_cast<std::ptrdiff_t>(def->begin),

@@ -1,5 +1,5 @@
 # Docs tier: what docs/ says is checked against the code and the shared contract.
-add_executable(lightlab_docs_tests lesson_format_doc_test.cpp scene_format_doc_test.cpp)
+add_executable(lightlab_docs_tests exercise_format_doc_test.cpp lesson_format_doc_test.cpp scene_format_doc_test.cpp)
 target_link_libraries(lightlab_docs_tests PRIVATE LightLab::Core GTest::gtest_main lightlab_warnings)
 target_compile_definitions(lightlab_docs_tests PRIVATE LIGHTLAB_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 gtest_discover_tests(lightlab_docs_tests PROPERTIES LABELS docs)

@@ -1,6 +1,6 @@
 # Shader exercises: the format and the student-code check (pure), grading
 # through gradeExercise's child process (headless GL), and `lightlab grade`.
-add_executable(lightlab_exercise_tests exercise_format_test.cpp grading_test.cpp)
+add_executable(lightlab_exercise_tests exercise_format_test.cpp exercise_program_test.cpp grading_test.cpp)
 target_link_libraries(lightlab_exercise_tests PRIVATE lightlab_app_lib GTest::gtest_main lightlab_warnings)
 target_compile_definitions(lightlab_exercise_tests PRIVATE LIGHTLAB_EXERCISE_DATA="${PROJECT_SOURCE_DIR}/tests/data/exercises")
 gtest_discover_tests(lightlab_exercise_tests PROPERTIES LABELS exercises)

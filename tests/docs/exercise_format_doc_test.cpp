@@ -1,0 +1,71 @@
+// docs/exercise-format.md against the code: its example is a valid exercise,
+// and its table of functions is exactly the seam table with its signatures.
+
+#include "lightlab/exercise.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+
+namespace lightlab {
+namespace {
+
+std::string readDoc(const char* name) {
+  std::ifstream in(std::string(LIGHTLAB_DOCS_DIR) + "/" + name, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string firstJsonBlock(const std::string& doc) {
+  const std::size_t open = doc.find("```json\n");
+  if (open == std::string::npos) {
+    return {};
+  }
+  const std::size_t start = open + 8;
+  const std::size_t close = doc.find("\n```", start);
+  return close == std::string::npos ? std::string() : doc.substr(start, close - start + 1);
+}
+
+TEST(ExerciseFormatDoc, ExampleIsAValidExercise) {
+  const std::string doc = readDoc("exercise-format.md");
+  ASSERT_FALSE(doc.empty()) << "cannot read docs/exercise-format.md";
+  const auto folder = std::filesystem::temp_directory_path() / "lightlab-exercise-doc";
+  std::filesystem::create_directories(folder);
+  std::ofstream(folder / "my-scene.json") << R"({"objects": [{"mesh": "sphere"}]})";
+  const ExerciseParseResult r = parseExercise(firstJsonBlock(doc), "docs/exercise-format.md", folder);
+  std::filesystem::remove_all(folder);
+  ASSERT_TRUE(r.ok()) << r.describe();
+  EXPECT_EQ(r.exercise->cases.size(), 3u);
+  EXPECT_EQ(r.exercise->cases[2].scene.lighting.shading, ShadingMode::Vertex);
+}
+
+// Rows of "## Functions an exercise can replace": | `name` | `signature` | ... |
+TEST(ExerciseFormatDoc, FunctionsTableIsTheSeamTable) {
+  const std::string doc = readDoc("exercise-format.md");
+  const std::size_t from = doc.find("## Functions an exercise can replace");
+  const std::size_t to = doc.find("\n## ", from + 1);
+  ASSERT_NE(from, std::string::npos);
+  std::istringstream table(doc.substr(from, to - from));
+  const std::regex row(R"(^\| `([A-Za-z]+)` \| `([^`]+)` \|)");
+  std::set<std::string> documented;
+  for (std::string line; std::getline(table, line);) {
+    std::smatch m;
+    if (!std::regex_search(line, m, row)) {
+      continue;
+    }
+    const ExerciseSeam* seam = findExerciseSeam(m[1].str());
+    ASSERT_NE(seam, nullptr) << m[1].str() << " is documented but not a seam";
+    EXPECT_EQ(m[2].str(), seam->signature);
+    documented.insert(m[1].str());
+  }
+  EXPECT_EQ(documented.size(), exerciseSeams().size()) << "every seam has its row";
+}
+
+}  // namespace
+}  // namespace lightlab

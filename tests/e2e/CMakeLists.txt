@@ -56,3 +56,13 @@ set_tests_properties(challenge_e2e PROPERTIES
   ENVIRONMENT "LIGHTLAB_FAIL_ON_GL_ERRORS=1"
   RESOURCE_LOCK xvfb
   LABELS "e2e")
+# A 240 k-triangle model: its simplified copy while the mouse is held in the
+# view, and an F12 screenshot taken meanwhile that is the full mesh (issue 13).
+add_test(NAME large_model_e2e
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/large_model_e2e.py --lightlab $<TARGET_FILE:lightlab>)
+set_tests_properties(large_model_e2e PROPERTIES
+  TIMEOUT 120
+  SKIP_RETURN_CODE 77
+  ENVIRONMENT "LIGHTLAB_FAIL_ON_GL_ERRORS=1"
+  RESOURCE_LOCK xvfb
+  LABELS "e2e")

@@ -72,6 +72,7 @@ set(LIGHTLAB_UI_SOURCES
   ui/animation_export_panel.cpp
   ui/chrome.cpp
   ui/commands.cpp
+  ui/exercise_panel.cpp
   ui/imgui_layer.cpp
   ui/challenge_panel.cpp
   ui/lesson_panel.cpp
@@ -89,6 +90,9 @@ set(LIGHTLAB_UI_SOURCES
 )
 set(LIGHTLAB_VIEWER_SOURCES
   viewer/camera_control.cpp
+  viewer/exercise_live_check.cpp
+  viewer/exercise_session.cpp
+  viewer/exercise_work.cpp
   viewer/detail_choice.cpp
   viewer/frame_log.cpp
   viewer/lesson_player.cpp
@@ -113,7 +117,8 @@ set(LIGHTLAB_VIEWER_SOURCES
 # The desktop's side of the platform seams: its window, file dialog, loop.
 set(LIGHTLAB_DESKTOP_WINDOW_SOURCES window/desktop_window.cpp)
 set(LIGHTLAB_DESKTOP_UI_SOURCES ui/file_dialog.cpp)
-set(LIGHTLAB_DESKTOP_VIEWER_SOURCES platform/desktop_platform.cpp viewer/animation_export.cpp viewer/signal_watcher.cpp viewer/run_viewer.cpp)
+set(LIGHTLAB_DESKTOP_VIEWER_SOURCES platform/desktop_platform.cpp viewer/animation_export.cpp viewer/exercise_grading.cpp
+  viewer/signal_watcher.cpp viewer/run_viewer.cpp)
 
 if(EMSCRIPTEN)
   include(web/web.cmake)
@@ -150,7 +155,7 @@ lightlab_layer(ui SOURCES ${LIGHTLAB_UI_SOURCES} ${LIGHTLAB_DESKTOP_UI_SOURCES}
 find_package(Threads REQUIRED)
 lightlab_layer(viewer SOURCES ${LIGHTLAB_VIEWER_SOURCES} ${LIGHTLAB_DESKTOP_VIEWER_SOURCES}
   PUBLIC lightlab_ui lightlab_window lightlab_input lightlab_labels lightlab_render
-  PRIVATE nlohmann_json::nlohmann_json Threads::Threads lightlab_video)
+  PRIVATE nlohmann_json::nlohmann_json Threads::Threads lightlab_video lightlab_headless)
 
 # What the tests and tools link: everything below the viewer, and the viewer.
 add_library(lightlab_app_lib INTERFACE)

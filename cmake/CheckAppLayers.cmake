@@ -21,7 +21,7 @@ set(layers
   "window:"
   "ui:window,labels,render,io"
   "platform:ui"
-  "viewer:gl,image,io,labels,render,assets,ui,window,platform,input,video"
+  "viewer:gl,image,io,labels,render,assets,ui,window,platform,input,video,headless"
   "web:viewer,window,platform"
   "main:headless,viewer")
 # Header families only one part of app/ may include: the GL loader only

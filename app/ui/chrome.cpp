@@ -8,6 +8,7 @@
 #include "ui/widgets.hpp"
 
 #include "lightlab/builtin_challenges.hpp"
+#include "lightlab/builtin_exercises.hpp"
 #include "lightlab/builtin_lessons.hpp"
 #include "lightlab/builtin_scenes.hpp"
 
@@ -119,6 +120,19 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
         actions.builtinScene = std::string(b.id);
       }
       widgets::tooltip("Match the target: move the challenge's parameters until your view is the target");
+    }
+    ImGui::Separator();
+    ImGui::TextDisabled("Exercises");
+    if (ui.platform.browser) {
+      ImGui::TextDisabled("Exercises need the desktop app for now");
+      widgets::tooltip("A web page cannot run a student's shader in a separate process with a time limit");
+    } else {
+      for (const BuiltinExercise& b : builtinExercises()) {
+        if (ImGui::MenuItem(b.exercise.title.c_str())) {
+          actions.builtinScene = std::string(b.id);
+        }
+        widgets::tooltip("Write one function of the shader yourself; Grade compares it with the reference");
+      }
     }
     ImGui::EndMenu();
   }

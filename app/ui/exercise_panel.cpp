@@ -244,7 +244,9 @@ void verdict(const ExerciseUi& ui, ExerciseActions& actions) {
     return;
   }
   if (!ui.graded) {
+    ImGui::PushTextWrapPos(0.0f);
     ImGui::TextDisabled("Grade renders every test case with your function and compares it with the reference.");
+    ImGui::PopTextWrapPos();
     return;
   }
   ImGui::PushTextWrapPos(0.0f);

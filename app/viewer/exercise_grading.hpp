@@ -2,8 +2,6 @@
 
 #include "ui/exercise_panel.hpp"
 
-#include "lightlab/exercise.hpp"
-
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -43,14 +41,21 @@ class ExerciseGrading {
  public:
   virtual ~ExerciseGrading() = default;
 
-  /// Grades `code` with the time limit `seconds`. Blocks until the child
-  /// has ended or was killed: the viewer calls it off the UI thread. Safe
-  /// to call from several threads at once.
-  virtual ExerciseGradeResult grade(const Exercise& exercise, const std::string& code, double seconds) = 0;
+  /// Grades `code` against the exercise `exerciseInput` names
+  /// (builtin:exercise-ID or an exercise file's absolute path) with the
+  /// time limit `seconds`. Blocks until the grading has ended or was
+  /// stopped: the viewer calls it off the UI thread. Safe to call from
+  /// several threads at once.
+  virtual ExerciseGradeResult grade(const std::string& exerciseInput, const std::string& code, double seconds) = 0;
 };
 
-/// The desktop's (headless/exercise_grader's gradeExercise: a forked child
-/// with its own EGL context).
+/// The desktop's: `lightlab grade EXERCISE /dev/stdin --json --time-limit S`
+/// started afresh from this binary (posix_spawn), the code written to its
+/// standard input, its JSON report read back. That is
+/// headless/exercise_grader's gradeExercise, whose forked child has its own
+/// EGL context and the time limit; run from a new process rather than
+/// forked from the viewer, whose GL driver and threads a fork would copy
+/// mid-flight (a lock held by another thread stays locked in the child).
 std::unique_ptr<ExerciseGrading> makeExerciseGrading();
 
 }  // namespace lightlab

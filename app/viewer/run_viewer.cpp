@@ -2,6 +2,7 @@
 // its close button does, and the loop sleeps in the window's event wait.
 #include "gl/debug_output.hpp"
 #include "viewer/animation_export.hpp"
+#include "viewer/exercise_grading.hpp"
 #include "viewer/signal_watcher.hpp"
 #include "viewer/viewer_app.hpp"
 #include "window/window.hpp"
@@ -25,6 +26,7 @@ int runViewer(const ViewerOptions& options) {
   ViewerApp app(options);
   app.setInterruptFlag(&interrupted, &toWake);
   app.setAnimationExport(makeAnimationExport());
+  app.setExerciseGrading(makeExerciseGrading());
   if (!app.init()) {
     return 1;
   }

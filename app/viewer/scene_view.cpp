@@ -5,6 +5,7 @@
 #include "render/surface_probe.hpp"
 #include "ui/notices.hpp"
 #include "ui/teach_panels.hpp"
+#include "viewer/exercise_session.hpp"
 #include "viewer/teach_tools.hpp"
 
 #include <algorithm>
@@ -14,6 +15,9 @@ namespace lightlab {
 
 RenderReport SceneView::drawContent(const Shown& shown, Viewport vp) {
   const Camera camera = effectiveCamera(shown.scene, shown.meshes, shown.base, vp.aspect());
+  if (shown.exercise && shown.exercise->active()) {
+    return shown.exercise->draw(*shown.renderer, shown.scene, camera, shown.meshes, shown.base, vp, shown.options);
+  }
   return shown.teach.draw(*shown.renderer, shown.scene, shown.ui, camera, shown.meshes, shown.base, vp, shown.options);
 }
 

@@ -15,6 +15,7 @@
 
 namespace lightlab {
 
+class ExerciseSession;
 class MeshLibrary;
 class Notices;
 class TeachTools;
@@ -37,6 +38,7 @@ class SceneView {
     TeachTools& teach;
     SceneRenderer* renderer;  ///< null when the shaders did not build: the view stays empty
     RenderOptions options;
+    ExerciseSession* exercise;  ///< while one is open, it draws the view (yours | reference); or null
   };
 
   /// Clears the window and draws the view into its rectangle `view`

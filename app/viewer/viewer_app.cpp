@@ -24,6 +24,7 @@
 #include "viewer/animation_export.hpp"
 #include "viewer/challenge_view.hpp"
 #include "viewer/detail_choice.hpp"
+#include "viewer/exercise_session.hpp"
 #include "viewer/frame_log.hpp"
 #include "viewer/lesson_session.hpp"
 #include "viewer/model_open.hpp"
@@ -39,6 +40,7 @@
 #include "viewer/viewer_settings.hpp"
 #include "window/window.hpp"
 
+#include "lightlab/builtin_exercises.hpp"
 #include "lightlab/builtin_lessons.hpp"
 #include "lightlab/scene_json.hpp"
 #include "lightlab/scene_link.hpp"
@@ -82,6 +84,10 @@ struct ViewerApp::State {
   bool showLightMarkers = true;
   TeachTools teach;  // the Teach menu's tools (probe, comparisons, lessons)
   LessonSession lesson;
+  ExerciseSession exercise;  // the open shader exercise (viewer/exercise_session.hpp)
+  // The lesson step whose exercise is open (or was closed by the student):
+  // a step of kind "exercise" opens its exercise once, as it is shown.
+  std::optional<std::size_t> lessonExerciseStep;
 
   std::vector<KeyEvent> keys;
   std::vector<std::string> drops;
@@ -113,6 +119,7 @@ struct ViewerApp::State {
   void setScene(const Scene& s, const fs::path& base, std::string name, bool keepLesson = false) {
     if (!keepLesson) {
       lesson.close();
+      exercise.close(exerciseHands());
     }
     doc.replace(s, base, now());
     resetSceneUiState(ui);
@@ -126,6 +133,9 @@ struct ViewerApp::State {
   bool openScene(const std::string& input) {
     if (isModelFile(input)) {
       return openModel(input);
+    }
+    if (auto read = readExerciseInput(input)) {
+      return openExercise(input, std::move(*read));
     }
     if (auto read = LessonPlayer::read(input)) {
       return openLesson(input, std::move(*read), !input.starts_with("builtin:"));
@@ -165,6 +175,10 @@ struct ViewerApp::State {
   }
 
   void openBuiltin(const std::string& id) {
+    if (findBuiltinExercise(id)) {
+      openScene("builtin:" + id);
+      return;
+    }
     if (findBuiltinLesson(id)) {
       openScene("builtin:" + id);
       return;
@@ -199,6 +213,92 @@ struct ViewerApp::State {
   void showStep(std::size_t index) {
     lesson.show(lessonHands(), index);
     framesToDraw = std::max(framesToDraw, kFramesAfterInput);
+  }
+
+  // --- shader exercises (viewer/exercise_session.hpp) --------------------
+
+  ExerciseSession::Viewer exerciseHands() { return {notices, now()}; }
+
+  // An exercise from a file, builtin:exercise-ID or a lesson's step (which
+  // keeps the lesson, its bar and its name in the title).
+  bool openExercise(const std::string& input, ExerciseParseResult read, bool inLesson = false) {
+    if (!read.ok()) {
+      notices.error("Could not open the exercise " + input + ":\n" + read.describe(), now());
+      return false;
+    }
+    if (!exercise.available()) {
+      notices.error(
+          "Exercises need the desktop app for now: a web page cannot run a student's shader in a "
+          "separate process with a time limit",
+          now());
+      return false;
+    }
+    if (!inLesson) {
+      lesson.close();
+    }
+    exercise.open(exerciseHands(), input, std::move(*read.exercise));
+    showExerciseCase(0, !inLesson);
+    if (!inLesson && !input.starts_with(kBuiltinPrefix)) {
+      std::error_code ec;
+      settings.lastFile = fs::absolute(fs::path(input), ec).string();
+    }
+    notices.info("Opened the exercise " + input +
+                     ": write the function in the editor; Grade compares it with the "
+                     "reference on every test case",
+                 now());
+    return true;
+  }
+
+  void showExerciseCase(std::size_t index, bool rename) {
+    doc.replace(exercise.scene(index), exercise.folder(), now());
+    resetSceneUiState(ui);
+    if (rename) {
+      ui.sceneName = exercise.exercise()->title;
+      window->setTitle("LightLab - " + ui.sceneName);
+    }
+    framesToDraw = std::max(framesToDraw, kFramesAfterInput);
+  }
+
+  // A lesson step of kind "exercise" opens its exercise; leaving it closes it.
+  void syncLessonExercise() {
+    std::optional<std::size_t> step;
+    if (lesson.active() && lesson.player().step().kind == "exercise") {
+      step = lesson.player().current();
+    }
+    if (step == lessonExerciseStep) {
+      return;
+    }
+    if (lessonExerciseStep) {
+      exercise.close(exerciseHands());
+    }
+    lessonExerciseStep = step;
+    if (!step) {
+      return;
+    }
+    const std::string& ref = lesson.player().step().exerciseRef;
+    std::string input = ref;
+    if (!ref.starts_with(kBuiltinPrefix) && fs::path(ref).is_relative()) {
+      input = (lesson.player().folder() / ref).string();
+    }
+    if (auto read = readExerciseInput(input)) {
+      openExercise(input, std::move(*read), true);
+    } else {
+      notices.error("This step's exercise " + ref + " is not there, or is not an exercise file", now());
+    }
+  }
+
+  float drawExercisePanel(float top) {
+    std::optional<std::size_t> showCase;
+    bool close = false;
+    const float width = exercise.panel(exerciseHands(), top, ui.presentation.on, &showCase, &close);
+    if (showCase) {
+      showExerciseCase(*showCase, false);
+    }
+    if (close) {
+      exercise.close(exerciseHands());
+      notices.info("Exercise closed; your function is kept for the next time you open it", now());
+    }
+    return width;
   }
 
   // --- input ------------------------------------------------------------
@@ -377,7 +477,7 @@ struct ViewerApp::State {
 
   // What the 3D view shows this frame (SceneView draws it).
   SceneView::Shown shown() {
-    return SceneView::Shown{doc.scene, doc.base(), ui, meshes, teach, renderer.get(), renderOptions()};
+    return SceneView::Shown{doc.scene, doc.base(), ui, meshes, teach, renderer.get(), renderOptions(), &exercise};
   }
 
   // The 3D view, with large meshes at the detail viewer/detail_choice.hpp
@@ -529,6 +629,9 @@ struct ViewerApp::State {
     if (const double poll = shaderWatcher.secondsToNextPoll(window->timeSeconds()); poll >= 0.0) {
       earliest(poll);  // a wake-up that draws nothing unless a shader file changed
     }
+    if (const double check = exercise.secondsToNextUpdate(now()); check >= 0.0) {
+      earliest(check);  // a pause in typing ends, or a check's result is to be collected
+    }
     return t;
   }
 
@@ -563,6 +666,7 @@ struct ViewerApp::State {
     const WindowSize framebuffer = window->framebufferSize();
     const WindowSize windowSize = window->windowSize();
     imgui.beginFrame();
+    syncLessonExercise();
     const Scene before = doc.scene;
     const EditSnapshot editBefore = snapshot();
     const int generation = doc.generation();
@@ -578,8 +682,10 @@ struct ViewerApp::State {
     if (ui.panelsVisible) {
       top = mainMenuBar(ui, actions, window->fullScreen());
       // A challenge's own column replaces the sidebar: only its parameters move.
-      left = challenge ? challengePanel(doc.scene, *challenge, challengeView.panel(), ui.presentation.on, top, &changed)
-                       : sidebar(doc.scene, ui, actions, top, lastView.width, lastView.height, &changed);
+      left = exercise.active() ? drawExercisePanel(top)
+             : challenge
+                 ? challengePanel(doc.scene, *challenge, challengeView.panel(), ui.presentation.on, top, &changed)
+                 : sidebar(doc.scene, ui, actions, top, lastView.width, lastView.height, &changed);
     }
     helpWindow(ui);
     aboutWindow(ui);
@@ -607,6 +713,7 @@ struct ViewerApp::State {
                                       [this] { return drawnCamera(); });
     changed |= teach.frame(doc.scene, ui, meshes, doc.base(), view, navigation.orbitStartedThisFrame());
     notices.draw(view, now());
+    exercise.viewCaptions(view);
 
     if (actions.builtinScene) {
       openBuiltin(*actions.builtinScene);
@@ -684,6 +791,7 @@ bool ViewerApp::init() {
   s.ui.platform.quit = !s.platform.inBrowser;
   s.ui.platform.sceneLinks = !s.platform.linkBase.empty();
   s.ui.platform.screenshotFolder = s.platform.exports->folderChoosable();
+  s.exercise.setWorkFolder(s.config.folder() / "exercises");
   settingsToUi(s.settings, s.ui);
   s.ui.panelsVisible = s.ui.panelsVisible && !s.options.embed;
   s.applyModelNormals();
@@ -782,6 +890,10 @@ void ViewerApp::setAnimationExport(std::unique_ptr<AnimationExport> exporter) {
   m_state->ui.platform.animationExport = m_state->animationExport != nullptr;
 }
 
+void ViewerApp::setExerciseGrading(std::unique_ptr<ExerciseGrading> grading) {
+  m_state->exercise.setGrading(std::move(grading));
+}
+
 void ViewerApp::setInterruptFlag(const std::atomic<bool>* interrupted, std::atomic<Window*>* windowToWake) {
   m_state->interrupted = interrupted;
   m_state->windowToWake = windowToWake;
@@ -819,6 +931,9 @@ bool ViewerApp::update() {
     s.framesToDraw = std::max(s.framesToDraw, 1);
   }
   s.runScript();
+  if (s.exercise.update(s.exerciseHands())) {
+    s.framesToDraw = std::max(s.framesToDraw, 1);
+  }
   s.autosave(false);
   if (s.window->shouldClose()) {
     return false;
@@ -856,6 +971,9 @@ void ViewerApp::saveState() {
     return;  // an embedded view must not change what the full page opens with
   }
   s.autosave(true);  // always keep the scene
+  if (auto problem = s.exercise.keep()) {
+    std::cerr << "lightlab: " << *problem << "\n";
+  }
   const WindowSize size = s.window->restorableSize();
   if (!size.empty() && !s.window->maximised()) {
     s.settings.windowWidth = size.width;
@@ -890,6 +1008,7 @@ void ViewerApp::shutdown() {
     s.windowToWake->store(nullptr);
   }
   s.sceneView.releaseGl();
+  s.exercise.releaseGl();
   s.challengeView.releaseGl();
   s.teach.releaseGl();
   s.renderer.reset();

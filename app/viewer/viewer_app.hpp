@@ -8,6 +8,7 @@
 namespace lightlab {
 
 class AnimationExport;
+class ExerciseGrading;
 
 class Window;
 
@@ -57,6 +58,10 @@ class ViewerApp {
   /// File ▸ Export animation… (the desktop hands makeAnimationExport() in
   /// before init(); without one the menu leaves the item out).
   void setAnimationExport(std::unique_ptr<AnimationExport> exporter);
+  /// Shader exercises' grading (the desktop hands makeExerciseGrading() in
+  /// before init(); without one an exercise does not open, and the
+  /// Exercises menu says they need the desktop app).
+  void setExerciseGrading(std::unique_ptr<ExerciseGrading> grading);
 
  private:
   struct State;

@@ -66,3 +66,11 @@ set_tests_properties(large_model_e2e PROPERTIES
   ENVIRONMENT "LIGHTLAB_FAIL_ON_GL_ERRORS=1"
   RESOURCE_LOCK xvfb
   LABELS "e2e")
+add_test(NAME exercise_e2e
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/exercise_e2e.py --lightlab $<TARGET_FILE:lightlab>)
+set_tests_properties(exercise_e2e PROPERTIES
+  TIMEOUT 300
+  SKIP_RETURN_CODE 77
+  ENVIRONMENT "LIGHTLAB_FAIL_ON_GL_ERRORS=1"
+  RESOURCE_LOCK xvfb
+  LABELS "e2e")

@@ -1,0 +1,458 @@
+#include "viewer/exercise_session.hpp"
+
+#include "render/comparison_renderer.hpp"
+#include "render/exercise_program.hpp"
+#include "scene_input.hpp"
+#include "ui/notices.hpp"
+
+#include "lightlab/builtin_exercises.hpp"
+
+#include <imgui.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <thread>
+
+namespace lightlab {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The grader's default time limit (headless/exercise_grader.hpp), for the
+// live check as for Grade: its process starts, makes an EGL context and
+// compiles before it renders, which takes seconds on a loaded machine, and a
+// tighter limit would call sound code an endless loop.
+constexpr double kLiveCheckSeconds = 10.0;
+constexpr double kGradeSeconds = 10.0;
+// The work is written at most this often while the student types (and
+// always when a check starts, on close and at exit).
+constexpr double kKeepEverySeconds = 2.0;
+// The difference view's gain: the grader's tolerance is 3/255, which the
+// heat map at gain 1 would not show.
+constexpr float kDifferenceGain = 8.0f;
+
+// While a check or a grade runs, the loop looks for its result this often
+// (the worker does not wake the window: it could outlive it by a moment).
+constexpr double kPollSeconds = 0.05;
+
+// A check or a grade on its own thread. The thread touches nothing of the
+// session's once the result is in, and the session waits for every result
+// before it goes, so `grading` outlives each use.
+std::future<ExerciseGradeResult> launch(ExerciseGrading& grading, std::string input, std::string code, double seconds) {
+  std::promise<ExerciseGradeResult> promise;
+  std::future<ExerciseGradeResult> future = promise.get_future();
+  std::thread([&grading, input = std::move(input), code = std::move(code), seconds,
+               promise = std::move(promise)]() mutable {
+    ExerciseGradeResult r;
+    try {
+      r = grading.grade(input, code, seconds);
+    } catch (const std::exception& e) {
+      r.kind = ExerciseGradeResult::Kind::Error;
+      r.message = std::string("grading failed: ") + e.what();
+    }
+    promise.set_value(std::move(r));
+  }).detach();
+  return future;
+}
+
+bool ready(const std::future<ExerciseGradeResult>& f) {
+  return f.valid() && f.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+}
+
+std::string capitalised(std::string text) {
+  if (!text.empty() && text[0] >= 'a' && text[0] <= 'z') {
+    text[0] = static_cast<char>(text[0] - 'a' + 'A');
+  }
+  return text;
+}
+
+std::string verdictOf(const ExerciseGradeResult& r) {
+  switch (r.kind) {
+    case ExerciseGradeResult::Kind::Passed:
+      return "All " + std::to_string(r.cases.size()) + " case" + (r.cases.size() == 1 ? "" : "s") + " pass";
+    case ExerciseGradeResult::Kind::Failed:
+      if (r.message.empty() && r.firstFailing < r.cases.size()) {
+        const ExerciseCaseLine& c = r.cases[r.firstFailing];
+        return "Case " + std::to_string(r.firstFailing + 1) + " (" + c.name + ") fails: " + c.detail;
+      }
+      return capitalised(r.message);  // the grader's: it names the case and gives its hint
+    case ExerciseGradeResult::Kind::CompileError: {
+      std::string text = "Does not compile";
+      if (!r.errors.empty()) {
+        const ExerciseLineError& e = r.errors.front();
+        text += e.line > 0 ? ": line " + std::to_string(e.line) + ": " + e.message : ": " + e.message;
+      }
+      return text;
+    }
+    case ExerciseGradeResult::Kind::TimedOut:
+    case ExerciseGradeResult::Kind::Error: break;
+  }
+  return r.message.empty() ? std::string("Grading failed") : r.message;
+}
+
+void caption(ImDrawList* draw, ImVec2 at, const char* text) {
+  draw->AddText(ImVec2(at.x + 1.0f, at.y + 1.0f), IM_COL32(0, 0, 0, 200), text);
+  draw->AddText(at, IM_COL32(255, 255, 255, 235), text);
+}
+
+}  // namespace
+
+std::optional<ExerciseParseResult> readExerciseInput(const std::string& input) {
+  if (input.starts_with(kBuiltinPrefix)) {
+    if (!findBuiltinExercise(std::string_view(input).substr(kBuiltinPrefix.size()))) {
+      return std::nullopt;  // a built-in scene or lesson, or an unknown id the scene reader explains
+    }
+    return loadExercise(input);
+  }
+  const fs::path path(input);
+  if (path.extension() != ".json") {
+    return std::nullopt;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    return std::nullopt;
+  }
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("replaces") || !j.contains("cases")) {
+    return std::nullopt;  // a scene or a lesson (or broken JSON, which the scene reader explains)
+  }
+  return loadExerciseFile(path);
+}
+
+ExerciseSession::ExerciseSession() = default;
+
+ExerciseSession::~ExerciseSession() {
+  // The workers end within their time limit; their results are not wanted.
+  for (auto& f : m_abandoned) {
+    f.wait();
+  }
+  if (m_checkJob.valid()) {
+    m_checkJob.wait();
+  }
+  if (m_gradeJob.valid()) {
+    m_gradeJob.wait();
+  }
+}
+
+void ExerciseSession::setGrading(std::unique_ptr<ExerciseGrading> grading) {
+  m_grading = std::move(grading);
+}
+
+void ExerciseSession::open(const Viewer& v, const std::string& input, Exercise exercise) {
+  if (active()) {
+    close(v);
+  }
+  std::string origin;
+  if (!input.starts_with(kBuiltinPrefix)) {
+    std::error_code ec;
+    origin = fs::absolute(fs::path(input), ec).lexically_normal().string();
+  }
+  std::string problem;
+  m_work = ExerciseWork::open(m_workFolder, exerciseWorkKey(exercise.id, origin), exercise.stub, &problem);
+  if (!problem.empty()) {
+    v.notices.error(problem, v.now);
+  }
+  m_input = origin.empty() ? input : origin;  // the grading process may start in another folder
+  m_live.reset(v.now);
+  m_ui = ExerciseUi();
+  m_ui.open = true;
+  m_ui.title = exercise.title;
+  m_ui.task = exercise.task;
+  m_ui.text = m_work.text();
+  for (const ExerciseCase& c : exercise.cases) {
+    m_ui.caseNames.push_back(c.name);
+  }
+  m_gradedText.clear();
+  m_student.reset();
+  m_studentBuildError.clear();
+  m_exercise = std::move(exercise);
+  m_lastKept = v.now;
+  std::cout << "exercise: opened " << m_exercise->id << " (" << m_exercise->cases.size() << " cases); work in "
+            << m_work.file().string() << std::endl;
+}
+
+void ExerciseSession::close(const Viewer& v) {
+  if (!active()) {
+    return;
+  }
+  keepWork(v);
+  for (auto* job : {&m_checkJob, &m_gradeJob}) {
+    if (job->valid()) {
+      m_abandoned.push_back(std::move(*job));
+    }
+  }
+  m_exercise.reset();
+  m_ui = ExerciseUi();
+  m_live = ExerciseLiveCheck();
+  m_student.reset();
+}
+
+const Scene& ExerciseSession::scene(std::size_t index) const {
+  return m_exercise->cases[std::min(index, m_exercise->cases.size() - 1)].scene;
+}
+
+fs::path ExerciseSession::folder() const {
+  std::error_code ec;
+  if (m_input.starts_with(kBuiltinPrefix)) {
+    return fs::current_path(ec);
+  }
+  return fs::absolute(fs::path(m_input), ec).parent_path();
+}
+
+void ExerciseSession::keepWork(const Viewer& v) {
+  if (auto problem = m_work.keep()) {
+    v.notices.error(*problem, v.now);
+  }
+  m_lastKept = v.now;
+}
+
+std::optional<std::string> ExerciseSession::keep() {
+  return m_work.keep();
+}
+
+void ExerciseSession::startCheck(const Viewer& v) {
+  keepWork(v);
+  m_live.start(m_work.text());
+  m_checkJob = launch(*m_grading, m_input, m_work.text(), kLiveCheckSeconds);
+}
+
+void ExerciseSession::collect(const Viewer& v) {
+  if (ready(m_checkJob)) {
+    const ExerciseGradeResult r = m_checkJob.get();
+    m_live.finish(r);
+    std::cout << "exercise: checked in " << std::lround(r.seconds * 1000.0)
+              << " ms: " << (r.ran() ? "runs, drawn" : verdictOf(r)) << std::endl;
+  }
+  if (ready(m_gradeJob)) {
+    const ExerciseGradeResult r = m_gradeJob.get();
+    m_ui.grading = false;
+    m_ui.graded = true;
+    m_ui.allPass = r.kind == ExerciseGradeResult::Kind::Passed;
+    m_ui.verdict = verdictOf(r);
+    m_ui.cases = r.cases;
+    m_gradedText = m_gradingText;
+    if (r.kind == ExerciseGradeResult::Kind::Failed && r.firstFailing < r.cases.size()) {
+      m_caseToShow = r.firstFailing;  // the failing case's scene, to look at
+    }
+    std::cout << "exercise: graded: " << m_ui.verdict << std::endl;
+    v.notices.info("Graded: " + m_ui.verdict, v.now);
+  }
+  std::erase_if(m_abandoned, [](const std::future<ExerciseGradeResult>& f) { return ready(f); });
+}
+
+bool ExerciseSession::update(const Viewer& v) {
+  if (!active()) {
+    std::erase_if(m_abandoned, [](const std::future<ExerciseGradeResult>& f) { return ready(f); });
+    return false;
+  }
+  const ExerciseLiveCheck::Phase before = m_live.phase();
+  const bool wasGrading = m_ui.grading;
+  collect(v);
+  if (available() && m_live.due(v.now)) {
+    startCheck(v);
+  } else if (m_work.unkept() && v.now - m_lastKept >= kKeepEverySeconds) {
+    keepWork(v);
+  }
+  return m_live.phase() != before || wasGrading != m_ui.grading;
+}
+
+double ExerciseSession::secondsToNextUpdate(double now) const {
+  if (!m_abandoned.empty() || m_checkJob.valid() || m_gradeJob.valid()) {
+    return kPollSeconds;
+  }
+  if (!active()) {
+    return -1.0;
+  }
+  double t = available() ? m_live.secondsToDue(now) : -1.0;
+  if (m_work.unkept()) {
+    const double keep = std::max(0.0, m_lastKept + kKeepEverySeconds - now);
+    t = t < 0.0 ? keep : std::min(t, keep);
+  }
+  return t;
+}
+
+void ExerciseSession::fillUi() {
+  m_ui.liveAvailable = available();
+  m_ui.anyDrawn = m_student != nullptr;
+  m_ui.gradedIsCurrent = m_gradedText == m_ui.text;
+  m_ui.errors.clear();
+  m_ui.liveMessage.clear();
+  const auto& problem = m_live.problem();
+  if (problem && problem->kind == ExerciseGradeResult::Kind::CompileError) {
+    m_ui.errors = problem->errors;
+  }
+  switch (m_live.phase()) {
+    case ExerciseLiveCheck::Phase::Waiting: m_ui.live = ExerciseLiveStatus::Waiting; return;
+    case ExerciseLiveCheck::Phase::Checking: m_ui.live = ExerciseLiveStatus::Checking; return;
+    case ExerciseLiveCheck::Phase::Idle: break;
+  }
+  if (problem) {
+    switch (problem->kind) {
+      case ExerciseGradeResult::Kind::CompileError: m_ui.live = ExerciseLiveStatus::CompileError; break;
+      case ExerciseGradeResult::Kind::TimedOut:
+        m_ui.live = ExerciseLiveStatus::TimedOut;
+        m_ui.liveMessage = problem->message;
+        break;
+      default:
+        m_ui.live = ExerciseLiveStatus::Failed;
+        m_ui.liveMessage = problem->message;
+        break;
+    }
+    return;
+  }
+  if (!m_studentBuildError.empty()) {
+    m_ui.live = ExerciseLiveStatus::Failed;
+    m_ui.liveMessage = "it ran in the check but does not build in this window: " + m_studentBuildError;
+    return;
+  }
+  m_ui.live = m_live.drawn() == m_ui.text ? ExerciseLiveStatus::Drawn : ExerciseLiveStatus::Waiting;
+}
+
+float ExerciseSession::panel(const Viewer& v, float top, bool presentation, std::optional<std::size_t>* showCase,
+                             bool* closeAsked) {
+  if (!active()) {
+    return 0.0f;
+  }
+  fillUi();
+  ExerciseActions actions;
+  const float width = exercisePanel(m_ui, actions, top, presentation);
+  static const bool logLayout = std::getenv("LIGHTLAB_E2E_LOG") != nullptr;
+  if (logLayout) {
+    static std::string logged;
+    const std::string line = "exercise: layout editor " + std::to_string(std::lround(m_ui.editorX)) + " " +
+                             std::to_string(std::lround(m_ui.editorY)) + " grade " +
+                             std::to_string(std::lround(m_ui.gradeX)) + " " + std::to_string(std::lround(m_ui.gradeY));
+    if (line != logged) {
+      std::cout << line << std::endl;
+      logged = line;
+    }
+  }
+  if (actions.edited) {
+    m_work.setText(m_ui.text);
+    m_live.edited(v.now);
+  }
+  if (actions.checkNow) {
+    m_live.checkNow(v.now);
+  }
+  if (actions.resetToStub) {
+    if (auto problem = m_work.resetToStub()) {
+      v.notices.error(*problem, v.now);
+    } else {
+      m_ui.text = m_work.text();
+      m_live.checkNow(v.now);
+      keepWork(v);
+      v.notices.info("Reset to the stub; your previous text is in " +
+                         fs::path(m_work.file()).replace_extension(".before-reset.glsl").string(),
+                     v.now);
+    }
+  }
+  if (actions.grade && available() && !m_ui.grading) {
+    keepWork(v);
+    m_ui.grading = true;
+    m_gradingText = m_ui.text;
+    m_gradeJob = launch(*m_grading, m_input, m_gradingText, kGradeSeconds);
+  }
+  if (actions.showCase) {
+    m_caseToShow = actions.showCase;
+  }
+  if (m_caseToShow) {
+    m_ui.shownCase = std::min(*m_caseToShow, m_exercise->cases.size() - 1);
+    *showCase = m_ui.shownCase;
+    m_caseToShow.reset();
+  }
+  *closeAsked = actions.close;
+  return width;
+}
+
+void ExerciseSession::viewCaptions(const ViewRect& view) const {
+  if (!active()) {
+    return;
+  }
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const float pad = ImGui::GetFontSize() * 0.5f;
+  const ImVec2 at(view.x + pad, view.y + pad);
+  if (!m_student) {
+    caption(draw, at, "Reference (yours is drawn once it compiles and runs in time)");
+    return;
+  }
+  switch (m_ui.view) {
+    case ExerciseView::Split: {
+      const float x = view.x + std::round(m_ui.divider * view.width);
+      draw->AddLine(ImVec2(x, view.y), ImVec2(x, view.y + view.height), IM_COL32(255, 255, 255, 200), 2.0f);
+      caption(draw, at, "Yours");
+      const char* reference = "Reference";
+      caption(draw, ImVec2(std::max(x + pad, view.x + view.width - pad - ImGui::CalcTextSize(reference).x), at.y),
+              reference);
+      break;
+    }
+    case ExerciseView::Difference:
+      caption(draw, at, "|yours \u2212 reference| \u00d7 8: black where they agree");
+      break;
+    case ExerciseView::Yours: caption(draw, at, "Yours"); break;
+    case ExerciseView::Reference: caption(draw, at, "Reference"); break;
+  }
+}
+
+void ExerciseSession::buildStudentProgram() {
+  if (!m_live.takeDrawnChanged() || !m_live.drawn() || !m_exercise) {
+    return;
+  }
+  std::string error;
+  const auto source = exerciseShaderSource(ShaderFileSource::fromEnvironment(), m_exercise->seam(), *m_live.drawn(),
+                                           "student.glsl", &error);
+  std::unique_ptr<SceneRenderer> renderer = source ? SceneRenderer::create(*source, &error) : nullptr;
+  if (!renderer) {
+    m_studentBuildError = error;
+    std::cerr << "lightlab: exercise: your function ran in the check but does not build in the window:\n"
+              << error << "\n";
+    return;
+  }
+  m_studentBuildError.clear();
+  m_student = std::move(renderer);
+}
+
+RenderReport ExerciseSession::draw(SceneRenderer& reference, const Scene& scene, const Camera& camera,
+                                   MeshLibrary& meshes, const fs::path& baseFolder, Viewport viewport,
+                                   const RenderOptions& options) {
+  buildStudentProgram();
+  if (!m_student) {
+    return reference.draw(scene, camera, meshes, baseFolder, viewport, options);
+  }
+  SceneRenderer& yours = *m_student;
+  switch (m_ui.view) {
+    case ExerciseView::Split:
+      return drawSplit(yours, scene, reference, scene, camera, meshes, baseFolder, viewport, options,
+                       static_cast<int>(std::lround(m_ui.divider * static_cast<float>(viewport.width))));
+    case ExerciseView::Difference:
+      if (!m_difference && !m_differenceFailed) {
+        std::string error;
+        m_difference = DifferenceRenderer::create(ShaderFileSource::fromEnvironment(), &error);
+        if (!m_difference) {
+          std::cerr << "lightlab: exercise: the difference view: " << error << "\n";
+          m_differenceFailed = true;
+        }
+      }
+      if (m_difference) {
+        return m_difference->draw(yours, scene, reference, scene, camera, meshes, baseFolder, viewport, options,
+                                  kDifferenceGain);
+      }
+      return yours.draw(scene, camera, meshes, baseFolder, viewport, options);
+    case ExerciseView::Yours: return yours.draw(scene, camera, meshes, baseFolder, viewport, options);
+    case ExerciseView::Reference: break;
+  }
+  return reference.draw(scene, camera, meshes, baseFolder, viewport, options);
+}
+
+void ExerciseSession::releaseGl() {
+  m_student.reset();
+  m_difference.reset();
+}
+
+}  // namespace lightlab

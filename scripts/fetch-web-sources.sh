@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Fetches the third-party C/C++ sources the browser build compiles with emcc
-# (Dear ImGui, zlib, libpng) from Debian's archive, pinned by sha256, and
+# (Dear ImGui, zlib, libpng, meshoptimizer) from Debian's archive, pinned by sha256, and
 # unpacks them into DEST:
 #
 #   DEST/imgui/    imgui 1.86+ds      (Debian source package imgui 1.86+ds-1)
 #   DEST/zlib/     zlib 1.2.13.dfsg   (Debian source package zlib 1:1.2.13.dfsg-1)
 #   DEST/libpng/   libpng 1.6.39 with Debian's patches from 1.6.39-2+deb12u1
+#   DEST/meshoptimizer/  meshoptimizer 0.18 with Debian's patches from 0.18+dfsg-2
 #   DEST/downloads/  the verified tarballs, kept so a rerun downloads nothing
 #
 # Usage: scripts/fetch-web-sources.sh DEST
@@ -45,6 +46,12 @@ LIBPNG_ORIG="pool/main/libp/libpng1.6/libpng1.6_1.6.39.orig.tar.gz"
 LIBPNG_ORIG_SHA256="a00e9d2f2f664186e4202db9299397f851aea71b36a35e74910b8820e380d441"
 LIBPNG_DEBIAN="pool/main/libp/libpng1.6/libpng1.6_1.6.39-2+deb12u1.debian.tar.xz"
 LIBPNG_DEBIAN_SHA256="a73d8896e915e623873902ec2f1f51d0aa4c93d8f51c11f56a627cd79336c9ba"
+#   meshoptimizer_0.18+dfsg-2.dsc: the library desktop builds link as Debian's
+#   libmeshoptimizer2d (simplified copies of large meshes, app/assets).
+MESHOPT_ORIG="pool/main/m/meshoptimizer/meshoptimizer_0.18+dfsg.orig.tar.xz"
+MESHOPT_ORIG_SHA256="881ea2cc687f1fef5ce70484e0ca6504e13856dd856677749f3763bc685956d3"
+MESHOPT_DEBIAN="pool/main/m/meshoptimizer/meshoptimizer_0.18+dfsg-2.debian.tar.xz"
+MESHOPT_DEBIAN_SHA256="86df88697bd52d2aa980d0aa7c0c0d38af0dc4e150c6dca06ddc4a290d9bc29d"
 
 die() {
   echo "fetch-web-sources: $*" >&2
@@ -67,7 +74,7 @@ exec 9>"$DEST/.fetch.lock"
 flock 9
 # Leftovers of a run that was killed outright (no EXIT trap ran): partial
 # downloads and half-unpacked folders, all named with a leading dot.
-rm -rf "$DOWNLOADS"/.*.part.* "$DEST"/.imgui.* "$DEST"/.zlib.* "$DEST"/.libpng.*
+rm -rf "$DOWNLOADS"/.*.part.* "$DEST"/.imgui.* "$DEST"/.zlib.* "$DEST"/.libpng.* "$DEST"/.meshoptimizer.*
 
 # Temporary files and folders of this run, removed however it ends.
 cleanup_paths=()
@@ -162,26 +169,41 @@ unpack_zlib() {
   unpack_single "$FETCHED" zlib-1.2.13.dfsg "$1"
 }
 
-unpack_libpng() {
-  local orig debian series patch_name
-  fetch "$LIBPNG_ORIG" "$LIBPNG_ORIG_SHA256"
-  orig="$FETCHED"
-  fetch "$LIBPNG_DEBIAN" "$LIBPNG_DEBIAN_SHA256"
-  debian="$FETCHED"
-  unpack_single "$orig" libpng-1.6.39 "$1"
-  tar --no-same-owner -xf "$debian" -C "$1/src"
-  # Debian's series, in order, as dpkg-source would apply it (quilt, -p1);
-  # lines starting with # are patches Debian itself leaves out (APNG).
-  series="$1/src/debian/patches/series"
+# apply_debian_series SRC DEBIAN_TARBALL WHAT: unpacks Debian's packaging into
+# SRC and applies its debian/patches/series, in order, as dpkg-source would
+# (quilt, -p1); lines starting with # are patches Debian itself leaves out.
+apply_debian_series() {
+  local src="$1" debian="$2" what="$3" series patch_name
+  tar --no-same-owner -xf "$debian" -C "$src"
+  series="$src/debian/patches/series"
   [ -f "$series" ] || die "$(basename "$debian") has no debian/patches/series"
   while read -r patch_name _; do
     case "$patch_name" in '' | '#'*) continue ;; esac
-    patch --batch --forward --silent -p1 -d "$1/src" <"$1/src/debian/patches/$patch_name" ||
-      die "Debian's patch $patch_name does not apply to libpng 1.6.39"
+    patch --batch --forward --silent -p1 -d "$src" <"$src/debian/patches/$patch_name" ||
+      die "Debian's patch $patch_name does not apply to $what"
   done <"$series"
+}
+
+unpack_libpng() {
+  local orig
+  fetch "$LIBPNG_ORIG" "$LIBPNG_ORIG_SHA256"
+  orig="$FETCHED"
+  fetch "$LIBPNG_DEBIAN" "$LIBPNG_DEBIAN_SHA256"
+  unpack_single "$orig" libpng-1.6.39 "$1"
+  apply_debian_series "$1/src" "$FETCHED" "libpng 1.6.39"
+}
+
+unpack_meshoptimizer() {
+  local orig
+  fetch "$MESHOPT_ORIG" "$MESHOPT_ORIG_SHA256"
+  orig="$FETCHED"
+  fetch "$MESHOPT_DEBIAN" "$MESHOPT_DEBIAN_SHA256"
+  unpack_single "$orig" meshoptimizer-0.18 "$1"
+  apply_debian_series "$1/src" "$FETCHED" "meshoptimizer 0.18"
 }
 
 install_package imgui "imgui $IMGUI_ORIG_SHA256" unpack_imgui
 install_package zlib "zlib $ZLIB_ORIG_SHA256" unpack_zlib
 install_package libpng "libpng $LIBPNG_ORIG_SHA256 $LIBPNG_DEBIAN_SHA256" unpack_libpng
+install_package meshoptimizer "meshoptimizer $MESHOPT_ORIG_SHA256 $MESHOPT_DEBIAN_SHA256" unpack_meshoptimizer
 echo "fetch-web-sources: sources ready in $DEST" >&2

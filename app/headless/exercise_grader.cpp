@@ -181,7 +181,7 @@ GradeReport gradeWithContext(const Exercise& exercise, std::string_view code, co
     report.message = "passed all " + std::to_string(report.cases.size()) + " cases";
   } else {
     report.outcome = GradeOutcome::Failed;
-    report.message = caseLabel(failing, report.cases[failing].name) + " fails: " + report.cases[failing].hint;
+    report.message = report.cases[failing].hint + " (" + caseLabel(failing, report.cases[failing].name) + ")";
   }
   return report;
 }

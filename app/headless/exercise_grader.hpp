@@ -58,9 +58,11 @@ struct GradeReport {
   std::vector<StudentCodeProblem> problems;  ///< Refused and CompileError: at the student's lines
   std::string compileLog;  ///< CompileError: the whole mapped log (errors outside the student's file too)
   bool timedOut = false;
-  /// The verdict in words, one line: "passed all 4 cases", "fails when the
-  /// object is scaled non-uniformly (case 3): the normal needs ...", "did
-  /// not finish within 10 s: is there a loop that never ends?".
+  /// The verdict in words, one line: "passed all 4 cases", the first
+  /// failing case's hint and the case ("fails when the object is scaled
+  /// non-uniformly after a rotation: the normal needs ... (case 3, \"a
+  /// non-uniform scale after a rotation\")"), "did not finish within 10 s:
+  /// is there a loop that never ends?".
   std::string message;
 
   bool passed() const { return outcome == GradeOutcome::Passed; }

@@ -31,7 +31,12 @@ void printReport(const GradeReport& report, const Exercise& exercise, const std:
       std::cout << "  hint: " << c.hint << "\n";
     }
   }
-  std::cout << outcomeName(report.outcome) << ": " << report.message << "\n";
+  // Refused and compile errors were listed above, each at its line.
+  const std::string summary = report.outcome == GradeOutcome::Refused ? "nothing was compiled (see above)"
+                              : report.outcome == GradeOutcome::CompileError && !report.problems.empty()
+                                  ? "does not compile (see above)"
+                                  : report.message;
+  std::cout << outcomeName(report.outcome) << ": " << summary << "\n";
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include "lightlab/builtin_scenes.hpp"
 #include "lightlab/exercise_code.hpp"
 
+#include "json_reader.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <fstream>
@@ -19,16 +21,8 @@ namespace fs = std::filesystem;
 
 constexpr std::string_view kBuiltin = "builtin:";
 
-const char* typeName(const json& j) {
-  switch (j.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::string: return "a string";
-    case json::value_t::array: return "an array";
-    case json::value_t::object: return "an object";
-    default: return "a number";
-  }
-}
+using json_reader::join;
+using json_reader::typeName;
 
 std::string seamNames() {
   std::string names;
@@ -40,9 +34,9 @@ std::string seamNames() {
 
 // Reads one exercise, collecting every error with its key path, as the
 // scene and lesson readers do.
-class ExerciseReader {
+class ExerciseReader : public json_reader::Reader<json> {
  public:
-  ExerciseReader(std::string source, fs::path folder) : m_source(std::move(source)), m_folder(std::move(folder)) {}
+  ExerciseReader(std::string source, fs::path folder) : Reader(std::move(source)), m_folder(std::move(folder)) {}
 
   std::optional<Exercise> read(const json& root) {
     Exercise ex;
@@ -80,47 +74,13 @@ class ExerciseReader {
         ex.cases.push_back(std::move(c));
       }
     }
-    if (!m_errors.empty()) {
+    if (hasErrors()) {
       return std::nullopt;
     }
     return ex;
   }
 
-  std::vector<SceneError> takeErrors() { return std::move(m_errors); }
-
  private:
-  void error(const std::string& path, std::string message) {
-    m_errors.push_back(SceneError{m_source, path, std::move(message)});
-  }
-
-  static std::string join(const std::string& path, std::string_view key) {
-    return path.empty() ? std::string(key) : path + "." + std::string(key);
-  }
-
-  static const json* find(const json& obj, const char* key) {
-    const auto it = obj.find(key);
-    return it == obj.end() ? nullptr : &*it;
-  }
-
-  bool expectObject(const json& j, const std::string& path, std::initializer_list<std::string_view> keys) {
-    if (!j.is_object()) {
-      error(path, std::string("expected an object, got ") + typeName(j));
-      return false;
-    }
-    for (const auto& [key, value] : j.items()) {
-      bool known = false;
-      std::string list;
-      for (std::string_view k : keys) {
-        known = known || key == k;
-        list += (list.empty() ? "" : ", ") + std::string(k);
-      }
-      if (!known) {
-        error(join(path, key), "unknown key (expected one of: " + list + ")");
-      }
-    }
-    return true;
-  }
-
   // A string that must be there and not be empty.
   bool readRequiredString(const json& obj, const char* key, const char* what, std::string& out,
                           const std::string& path = {}) {
@@ -187,7 +147,7 @@ class ExerciseReader {
 
   void readScene(const json& j, const std::string& path, ExerciseCase& c) {
     if (j.is_object()) {
-      const SceneParseResult parsed = parseScene(j.dump(), m_source, c.set);
+      const SceneParseResult parsed = parseScene(j.dump(), source(), c.set);
       takeSceneErrors(parsed, path);
       if (parsed.scene) {
         c.scene = *parsed.scene;
@@ -210,7 +170,7 @@ class ExerciseReader {
         error(path, "no built-in scene \"" + id + "\" (expected one of: " + ids + ")");
         return;
       }
-      const SceneParseResult parsed = parseScene(sceneToJson(*builtin), m_source, c.set);
+      const SceneParseResult parsed = parseScene(sceneToJson(*builtin), source(), c.set);
       takeSceneErrors(parsed, path);
       if (parsed.scene) {
         c.scene = *parsed.scene;
@@ -227,9 +187,7 @@ class ExerciseReader {
     }
   }
 
-  std::string m_source;
   fs::path m_folder;
-  std::vector<SceneError> m_errors;
 };
 
 }  // namespace
@@ -281,7 +239,10 @@ ExerciseParseResult parseExercise(std::string_view text, std::string_view source
   try {
     root = json::parse(text.begin(), text.end());
   } catch (const json::parse_error& e) {
-    result.errors.push_back(SceneError{std::string(source), "", std::string("not valid JSON: ") + e.what()});
+    const auto [line, column] = json_reader::lineAndColumn(text, e.byte > 0 ? e.byte - 1 : 0);
+    result.errors.push_back(
+        SceneError{std::string(source), "",
+                   "not valid JSON at line " + std::to_string(line) + ", column " + std::to_string(column)});
     return result;
   }
   ExerciseReader reader{std::string(source), folder};

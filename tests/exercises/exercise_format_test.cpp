@@ -120,6 +120,12 @@ TEST(ExerciseFormat, ASceneFileIsReadFromTheExercisesFolder) {
   EXPECT_NE(r.describe().find("objects[0].mesh"), std::string::npos) << r.describe();
 }
 
+TEST(ExerciseFormat, BrokenJsonIsReportedAtItsLine) {
+  const ExerciseParseResult r = parseExercise("{\n  \"id\": \"x\",\n  oops\n}", "my.json", {});
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_EQ(r.errors[0].describe(), "my.json: not valid JSON at line 3, column 3");
+}
+
 TEST(ExerciseFormat, LoadExerciseNamesBuiltinsAndRefusesUnknownOnes) {
   EXPECT_TRUE(loadExercise("builtin:exercise-blinn-phong").ok());
   const ExerciseParseResult r = loadExercise("builtin:exercise-teapot");

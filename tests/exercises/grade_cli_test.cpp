@@ -58,7 +58,7 @@ TEST(GradeCommand, ASyntaxErrorExitsOneWithTheStudentFilesLine) {
   const bool atLine =
       r.output.find(file + ":4:") != std::string::npos || r.output.find(file + ":5:") != std::string::npos;
   EXPECT_TRUE(atLine) << r.output;
-  EXPECT_NE(r.output.find("compile-error: does not compile"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("compile-error: does not compile (see above)"), std::string::npos) << r.output;
 }
 
 TEST(GradeCommand, AnEndlessLoopEndsAtTheTimeLimit) {
@@ -72,6 +72,7 @@ TEST(GradeCommand, AnIncludeIsRefused) {
   const auto r = run("grade builtin:exercise-phong-specular " + data("include-passwd.glsl"));
   EXPECT_EQ(r.exitCode, 1) << r.output;
   EXPECT_NE(r.output.find("include-passwd.glsl:1: `#include` is not allowed"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("refused: nothing was compiled"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("root:"), std::string::npos) << r.output;
 }
 

@@ -72,7 +72,7 @@ TEST_P(ClassicMistake, FailsFirstOnTheCaseWhoseHintNamesIt) {
   EXPECT_FALSE(r.cases[m.failingCase].passed);
   EXPECT_EQ(r.firstFailing(), m.failingCase) << r.message;
   EXPECT_NE(r.cases[m.failingCase].hint.find(m.hintWords), std::string::npos) << r.cases[m.failingCase].hint;
-  EXPECT_NE(r.message.find("case " + std::to_string(m.failingCase + 1) + ", "), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("(case " + std::to_string(m.failingCase + 1) + ", "), std::string::npos) << r.message;
   EXPECT_NE(r.message.find(m.hintWords), std::string::npos) << r.message;
 }
 

@@ -6,8 +6,8 @@
 // branches), and a pass-through shader (position only, constant colour).
 // lighting / minimal is what LightLab pays over the equation itself;
 // lighting / pass-through what the equation costs over the rasteriser's floor.
-// The three take turns frame by frame and each figure is the median frame,
-// so the ratios hold on a shared machine.
+// The three take turns in rounds and each figure is the median frame, so the
+// ratios hold on a shared machine.
 //
 //   lightlab_frame_time_bench [--frames N] [--json FILE] [--only NAME]
 //
@@ -75,21 +75,28 @@ void drawFrames(SceneRenderer& renderer, const Scene& scene, MeshLibrary& meshes
 }
 
 // Milliseconds a frame for each of `renderers` on `scene`: the renderers
-// take turns frame by frame, and each figure is the median of its frames, so
-// that a change of load on a shared machine falls on all of them alike
-// rather than on whichever ran then.
+// take turns in kRounds rounds, each drawing one untimed frame (its own
+// buffers and program back in the caches) and then its share of `frames`
+// timed one by one; each figure is the median of its timed frames, so that a
+// change of load on a shared machine falls on all of them alike rather than
+// on whichever ran then.
+constexpr int kRounds = 6;
 std::vector<double> msPerFrame(const std::vector<SceneRenderer*>& renderers, const Scene& scene, MeshLibrary& meshes,
                                int frames) {
   for (SceneRenderer* r : renderers) {
     drawFrames(*r, scene, meshes, 3);  // warm-up: uploads, the variant's program, caches
   }
+  const int perRound = std::max(1, frames / kRounds);
   std::vector<std::vector<double>> rounds(renderers.size());
-  for (int frame = 0; frame < std::max(2, frames); ++frame) {
+  for (int round = 0; round < kRounds; ++round) {
     for (std::size_t k = 0; k < renderers.size(); ++k) {
-      const auto start = std::chrono::steady_clock::now();
       drawFrames(*renderers[k], scene, meshes, 1);
-      const auto end = std::chrono::steady_clock::now();
-      rounds[k].push_back(std::chrono::duration<double, std::milli>(end - start).count());
+      for (int frame = 0; frame < perRound; ++frame) {
+        const auto start = std::chrono::steady_clock::now();
+        drawFrames(*renderers[k], scene, meshes, 1);
+        const auto end = std::chrono::steady_clock::now();
+        rounds[k].push_back(std::chrono::duration<double, std::milli>(end - start).count());
+      }
     }
   }
   std::vector<double> medians;

@@ -3,6 +3,8 @@
 // validation + upload + one 1280×720 frame), best of several runs.
 //
 //   lightlab_load_time_bench [--samples DIR] [--runs N] [--json FILE]
+//   lightlab_load_time_bench --write-glb FILE   (only writes the 1M-triangle
+//     .glb, for bench/viewer_frames.py's orbit rows; needs no GL)
 
 #include "assets/gltf_loader.hpp"
 #include "gl/framebuffer.hpp"
@@ -97,6 +99,7 @@ int main(int argc, char** argv) {
   fs::path samples = fs::path(LIGHTLAB_SOURCE_DIR) / "tests/data/gltf-samples";
   int runs = 5;
   std::string jsonPath = "load_time.json";
+  std::string writeOnly;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--samples") == 0 && i + 1 < argc)
       samples = argv[++i];
@@ -104,6 +107,12 @@ int main(int argc, char** argv) {
       runs = std::atoi(argv[++i]);
     else if (std::strcmp(argv[i], "--json") == 0 && i + 1 < argc)
       jsonPath = argv[++i];
+    else if (std::strcmp(argv[i], "--write-glb") == 0 && i + 1 < argc)
+      writeOnly = argv[++i];
+  }
+  if (!writeOnly.empty()) {
+    writeGlb(writeOnly, makeSphere({1000, 500}));
+    return 0;
   }
   std::string error;
   auto context = HeadlessContext::create(&error);

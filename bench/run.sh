@@ -2,7 +2,7 @@
 # Runs every benchmark and prints one table per benchmark; JSON results go to
 # bench-results/ (or $1). Builds a Release tree in build-bench/ first, and the
 # web build (build-web/, scripts/build-web.sh) when it is missing.
-#   bash bench/run.sh [RESULTS_DIR] [FRAMES]
+#   [LIGHTLAB_BENCH_BEFORE=OLD/lightlab] bash bench/run.sh [RESULTS_DIR] [FRAMES]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 results="$(realpath -m "${1:-$root/bench-results}")"
@@ -35,8 +35,13 @@ if [ -x bench/viewer_idle.sh ]; then
   bash bench/viewer_idle.sh build-bench/app/lightlab 10 | tee "$results/viewer_idle.txt"
 fi
 echo
-echo "== viewer frames per second while the α slider is dragged (Xvfb, 1280x720 window)"
-python3 bench/viewer_frames.py --lightlab build-bench/app/lightlab --json "$results/viewer_frames.json"
+echo "== viewer frames per second while dragging (Xvfb): the α slider in the 1280x720 window and at 1920x1080"
+echo "   full screen, a 1M-triangle glTF orbited in the 1280x720 window; process start to first frame"
+# LIGHTLAB_BENCH_BEFORE names another lightlab binary (built at an older
+# commit) to run in turn with this one: before/after figures of one run.
+python3 bench/viewer_frames.py --lightlab build-bench/app/lightlab --fullscreen \
+  --glb-writer build-bench/bench/lightlab_load_time_bench ${LIGHTLAB_BENCH_BEFORE:+--before "$LIGHTLAB_BENCH_BEFORE"} \
+  --json "$results/viewer_frames.json"
 echo
 echo "== web page: size, navigation to first frame, fps dragging α (headless Chromium, SwiftShader WebGL2, 1280x720), beside the desktop"
 # The web build is used as it is when it is there (scripts/build-web.sh makes it).

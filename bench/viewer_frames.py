@@ -1,20 +1,31 @@
 #!/usr/bin/env python3
-"""Frames per second of the viewer while a slider is dragged.
+"""Frames per second of the viewer while a slider or the camera is dragged.
 
-Starts `lightlab` under its own Xvfb with a throwaway HOME (the default
-window and panel layout), presses the mouse on the Material panel's α
-slider and drags it back and forth with xdotool for a few seconds, faster
-than frames can be drawn, so every frame has a new α to show. The viewer
-logs each frame it finishes (LIGHTLAB_FRAME_LOG); this reports frames per
-second and the frame-time median and 95th percentile over the drag, for
-each scene given. A measurement, not a test: it prints figures.
+Starts `lightlab` under its own Xvfb (1920×1080) with a throwaway HOME (the
+default 1280×720 window and panel layout) and drags with xdotool, faster
+than frames can be drawn, so every frame has something new to show. The
+viewer logs each frame it finishes (LIGHTLAB_FRAME_LOG); this reports frames
+per second and the frame-time median and 95th percentile over the drag, and
+the process start to the first frame, for each row:
 
-    bench/viewer_frames.py [--lightlab build/app/lightlab] [--seconds 8]
+  α        the Material panel's α slider pressed and dragged back and forth,
+           in the 1280×720 window (each SCENE given), and with --fullscreen
+           at 1920×1080 full screen (F11: the projector)
+  orbit    a 1M-triangle glTF (written at run time by --glb-writer, i.e.
+           lightlab_load_time_bench --write-glb, the load-time benchmark's
+           own model) orbited with the left button in the 1280×720 window
+           with the panels hidden (Tab), so the view is the whole window
+
+With --before BINARY every row runs with that binary too, in the same run,
+one after the other: the before/after figures of one machine.
+
+    bench/viewer_frames.py [--lightlab build/app/lightlab] [--before OLD]
+                           [--seconds 8] [--fullscreen] [--glb-writer BENCH]
                            [--json OUT] [SCENE ...]   (default: builtin:default
                                                        builtin:shininess-sweep)
 
-The drag must reach the slider: the α of the scene the viewer keeps on exit
-must have changed, or the run is reported as failed.
+The drag must reach its target: the α (or the camera) of the scene the
+viewer keeps on exit must have changed, or the row is reported as failed.
 """
 
 import argparse
@@ -46,7 +57,7 @@ def find_alpha_slider(wid, env, tmp):
 
 def start_xvfb(tmp):
     read_fd, write_fd = os.pipe()
-    xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(write_fd), "-screen", "0", "1600x1000x24", "-nolisten",
+    xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(write_fd), "-screen", "0", "1920x1080x24", "-nolisten",
                              "tcp", "-noreset"], pass_fds=(write_fd,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     os.close(write_fd)
     with os.fdopen(read_fd) as f:
@@ -64,34 +75,55 @@ def wait_for(predicate, what, timeout=20.0):
     raise RuntimeError(f"timed out waiting for {what}")
 
 
-def measure(lightlab, scene, seconds, display, tmp):
+def scene_kept(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def watched(kept, action):
+    """What the drag must change: α of the first object, or the camera."""
+    return kept["objects"][0]["material"]["shininess"] if action == "alpha" else kept["camera"]
+
+
+def measure(lightlab, scene, action, fullscreen, seconds, display, tmp):
     home = tempfile.mkdtemp(dir=tmp)
     config = os.path.join(home, "config")
     log = os.path.join(home, "frames.log")
     env = dict(os.environ, HOME=home, XDG_CONFIG_HOME=config, DISPLAY=display, LIGHTLAB_FRAME_LOG=log)
     last_scene = os.path.join(config, "lightlab", "last-scene.json")
-    # α before the drag: the scene the viewer keeps when it quits at once.
+    # What the drag changes, before it: the scene the viewer keeps when it quits at once.
     quit_script = os.path.join(home, "quit.txt")
     with open(quit_script, "w") as f:
         f.write("frames 2\nquit\n")
     subprocess.run([lightlab, scene, "--script", quit_script], env=dict(env, LIGHTLAB_FRAME_LOG=""), check=True,
-                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=30)
-    with open(last_scene) as f:
-        alpha_before = json.load(f)["objects"][0]["material"]["shininess"]
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=60)
+    before = watched(scene_kept(last_scene), action)
+    started = time.monotonic()
     viewer = subprocess.Popen([lightlab, scene], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
         wid = wait_for(lambda: subprocess.run(["xdotool", "search", "--onlyvisible", "--name", "LightLab"], env=env,
                                               capture_output=True, text=True).stdout.split(), "the window")[0]
+        first_frame = wait_for(lambda: os.path.exists(log) and open(log).readline().strip(), "the first frame")
+        if fullscreen:
+            subprocess.run(["xdotool", "key", "--window", wid, "F11"], env=env, check=True)
+        if action == "orbit":
+            subprocess.run(["xdotool", "key", "--window", wid, "Tab"], env=env, check=True)  # panels off
+        time.sleep(5.0 if action == "orbit" else 1.0)  # first frames, shaders; the model's simplified copy
         geometry = dict(line.split("=") for line in subprocess.run(
             ["xdotool", "getwindowgeometry", "--shell", wid], env=env, capture_output=True, text=True,
             check=True).stdout.split())
-        time.sleep(1.0)  # first frames, shader compilation
-        sx, sy = find_alpha_slider(wid, env, home)
+        size = (int(geometry["WIDTH"]), int(geometry["HEIGHT"]))
+        if action == "alpha":
+            sx, sy = find_alpha_slider(wid, env, home)
+            span, step = 30, 2  # 60 px one way, then back: α 100 … 1000
+        else:
+            sx, sy = size[0] // 2, size[1] // 2
+            span, step = 60, 3  # a quarter turn one way, then back
         x, y = int(geometry["X"]) + sx, int(geometry["Y"]) + sy
         steps = []
         moves = int(seconds / 0.004)
         for i in range(moves):
-            dx = 2 if (i // 30) % 2 == 0 else -2  # 60 px one way, then back: α 100 … 1000
+            dx = step if (i // span) % 2 == 0 else -step
             steps += ["mousemove_relative", "--", str(dx), "0", "sleep", "0.004"]
         subprocess.run(["xdotool", "mousemove", str(x), str(y), "mousedown", "1"], env=env, check=True)
         start = time.monotonic()
@@ -101,7 +133,7 @@ def measure(lightlab, scene, seconds, display, tmp):
         subprocess.run(["xdotool", "mouseup", "1"], env=env, check=True)
         time.sleep(0.3)
         subprocess.run(["xdotool", "key", "ctrl+q"], env=env, check=True)
-        viewer.wait(timeout=20)
+        viewer.wait(timeout=30)
     finally:
         if viewer.poll() is None:
             viewer.kill()
@@ -109,25 +141,30 @@ def measure(lightlab, scene, seconds, display, tmp):
     with open(log) as f:
         stamps = [float(line) for line in f if line.strip()]
     during = [t for t in stamps if start <= t <= end]
-    with open(last_scene) as f:
-        alpha = json.load(f)["objects"][0]["material"]["shininess"]
+    after = watched(scene_kept(last_scene), action)
     intervals = [b - a for a, b in zip(during, during[1:])]
     return {
         "scene": scene,
+        "action": action,
+        "fullscreen": fullscreen,
+        "window": f"{size[0]}x{size[1]}",
+        "start_to_first_frame_ms": 1000 * (float(first_frame) - started),
         "drag_seconds": end - start,
         "frames": len(during),
         "fps": len(during) / (end - start),
         "frame_ms_median": 1000 * statistics.median(intervals) if intervals else None,
         "frame_ms_p95": 1000 * sorted(intervals)[int(0.95 * (len(intervals) - 1))] if intervals else None,
-        "alpha_before": alpha_before,
-        "alpha_after": alpha,
+        "reached": after != before and len(during) > 0,
     }
 
 
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--lightlab", default="build/app/lightlab")
+    parser.add_argument("--before", help="another lightlab binary (e.g. built at an older commit), run in turn")
     parser.add_argument("--seconds", type=float, default=8.0)
+    parser.add_argument("--fullscreen", action="store_true", help="also the α rows at 1920x1080 full screen")
+    parser.add_argument("--glb-writer", help="lightlab_load_time_bench: writes the 1M-triangle .glb to orbit")
     parser.add_argument("--json")
     parser.add_argument("scenes", nargs="*", default=["builtin:default", "builtin:shininess-sweep"])
     args = parser.parse_args()
@@ -136,26 +173,39 @@ def main():
             print(f"viewer_frames: {tool} is not installed (scripts/install-deps.sh)", file=sys.stderr)
             return 1
     tmp = tempfile.mkdtemp(prefix="lightlab-frames-")
+    rows = [(scene, "alpha", False) for scene in args.scenes]
+    if args.fullscreen:
+        rows += [(scene, "alpha", True) for scene in args.scenes]
+    if args.glb_writer:
+        model = os.path.join(tmp, "sphere-1M.glb")
+        subprocess.run([args.glb_writer, "--write-glb", model], check=True)
+        rows.append((model, "orbit", False))
+    binaries = [("now", args.lightlab)] + ([("before", args.before)] if args.before else [])
     xvfb, display = start_xvfb(tmp)
     results, failed = [], False
     try:
-        for scene in args.scenes:
-            r = measure(args.lightlab, scene, args.seconds, display, tmp)
-            results.append(r)
+        for scene, action, fullscreen in rows:
+            for name, binary in binaries:
+                r = measure(binary, scene, action, fullscreen, args.seconds, display, tmp)
+                r["binary"] = name
+                r["path"] = binary
+                results.append(r)
     finally:
         xvfb.terminate()
         xvfb.wait()
         shutil.rmtree(tmp, ignore_errors=True)
-    print(f"{'scene':32} {'fps':>7} {'median ms':>10} {'p95 ms':>8} {'frames':>7}  α before → after")
+    print(f"{'row':44} {'binary':7} {'fps':>6} {'median ms':>10} {'p95 ms':>8} {'frames':>7} {'start→1st ms':>13}")
     for r in results:
-        ok = r["alpha_after"] != r["alpha_before"] and r["frames"] > 0
-        failed |= not ok
-        note = "" if ok else "  (the drag missed the α slider)"
-        print(f"{r['scene']:32} {r['fps']:7.1f} {r['frame_ms_median'] or 0:10.1f} {r['frame_ms_p95'] or 0:8.1f} "
-              f"{r['frames']:7d}  {r['alpha_before']:.4g} → {r['alpha_after']:.4g}{note}")
+        failed |= not r["reached"]
+        what = ("α " if r["action"] == "alpha" else "orbit ") + os.path.basename(r["scene"]) + " " + r["window"]
+        what += " full screen" if r["fullscreen"] else ""
+        note = "" if r["reached"] else "  (the drag missed its target)"
+        print(f"{what:44} {r['binary']:7} {r['fps']:6.1f} {r['frame_ms_median'] or 0:10.1f} "
+              f"{r['frame_ms_p95'] or 0:8.1f} {r['frames']:7d} {r['start_to_first_frame_ms']:13.0f}{note}")
     if args.json:
+        window_alpha = [r for r in results if r["binary"] == "now" and r["action"] == "alpha" and not r["fullscreen"]]
         with open(args.json, "w") as f:
-            json.dump({"viewer_frames_while_dragging": results}, f, indent=2)
+            json.dump({"viewer_frames_while_dragging": window_alpha, "rows": results}, f, indent=2)
     return 1 if failed else 0
 
 

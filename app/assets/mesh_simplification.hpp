@@ -12,9 +12,12 @@ namespace lightlab::assets {
 /// Meshes with more triangles than this get a simplified copy, drawn while
 /// the view is being dragged (issue 13): below it llvmpipe keeps up anyway.
 inline constexpr std::size_t kSimplifyAboveTriangles = 200'000;
-/// The simplified copy's triangle budget: 1280×720 orbiting at 20 frames per
-/// second or more on llvmpipe with two cores (bench/viewer_frames.py).
-inline constexpr std::size_t kSimplifiedTriangles = 80'000;
+/// The simplified copy's triangle budget, for orbiting at 1280×720 on
+/// llvmpipe with two cores (bench/viewer_frames.py: on the loaded development
+/// machine, load 8-16, a 1M-triangle model orbited at 14.5 frames per second
+/// with 80 k, 17.3 with 40 k), keeping the silhouette of a million-triangle
+/// model within a pixel or two at that size.
+inline constexpr std::size_t kSimplifiedTriangles = 50'000;
 
 struct SimplifyOptions {
   std::size_t targetTriangles = kSimplifiedTriangles;

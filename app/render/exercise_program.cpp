@@ -27,6 +27,13 @@ std::string collapsedWhitespace(std::string_view text) {
   return out;
 }
 
+// pow(|x|, y) for each of pow's types, on one line (see exerciseShaderSource).
+constexpr std::string_view kDefinedPow =
+    "float lightlabDefinedPow(float x, float y) { return pow(abs(x), y); } "
+    "vec2 lightlabDefinedPow(vec2 x, vec2 y) { return pow(abs(x), y); } "
+    "vec3 lightlabDefinedPow(vec3 x, vec3 y) { return pow(abs(x), y); } "
+    "vec4 lightlabDefinedPow(vec4 x, vec4 y) { return pow(abs(x), y); }";
+
 // A name the assembler can include: no quote or line break, and not the name
 // of a shipped file.
 std::string includableName(std::string_view wanted) {
@@ -93,13 +100,20 @@ std::optional<ShaderFileSource> exerciseShaderSource(const ShaderFileSource& bas
     return std::nullopt;
   }
   const std::string name = includableName(studentFileName);
-  // The include takes the definition's first line; blank lines keep the
-  // lines after it where they were, so the shipped file's numbers hold.
+  // The student's code sees pow() as pow(|x|, y). GLSL leaves pow of a
+  // negative x undefined and llvmpipe's max(NaN, 0) is 0, so the classic
+  // "max(pow(r.v, alpha), 0)" would match the reference here and fail on
+  // another GPU; with |x| it shows as a second highlight and fails here too.
+  // A correct solution never hands pow a negative x, so it cannot tell.
+  // These lines, the include and the #undef take the definition's first
+  // lines; blank lines keep the lines after it where they were, so the
+  // shipped file's numbers hold.
   const auto lines = std::count(shipped->begin() + static_cast<std::ptrdiff_t>(def->begin),
                                 shipped->begin() + static_cast<std::ptrdiff_t>(def->end), '\n');
   std::string spliced = shipped->substr(0, def->begin);
-  spliced += "#include \"" + name + "\"";
-  spliced.append(static_cast<std::size_t>(lines), '\n');
+  spliced += std::string(kDefinedPow) + "\n#define pow(x, y) lightlabDefinedPow(x, y)\n";
+  spliced += "#include \"" + name + "\"\n#undef pow";
+  spliced.append(static_cast<std::size_t>(std::max<std::ptrdiff_t>(lines - 3, 0)), '\n');
   spliced += shipped->substr(def->end);
   ShaderFileSource source = base.withFile(file, std::move(spliced)).withFile(name, std::string(studentCode));
   if (!seam.define.empty()) {

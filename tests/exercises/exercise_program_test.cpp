@@ -35,7 +35,8 @@ TEST(ExerciseProgram, TheStudentsFunctionReplacesTheShippedOneAndLinesStay) {
   const std::string before = *shipped.read("lighting.glsl");
   const std::string after = *source->read("lighting.glsl");
   EXPECT_EQ(std::count(before.begin(), before.end(), '\n'), std::count(after.begin(), after.end(), '\n'));
-  EXPECT_NE(after.find("#include \"mine.glsl\"\n"), std::string::npos);
+  EXPECT_NE(after.find("#define pow(x, y) lightlabDefinedPow(x, y)\n#include \"mine.glsl\"\n#undef pow\n"),
+            std::string::npos);
   EXPECT_EQ(after.find("specularPower(max(dot(r, v), 0.0), alpha)"), std::string::npos) << "the shipped body is gone";
   EXPECT_EQ(source->read("mine.glsl"), code);
 
@@ -49,7 +50,8 @@ TEST(ExerciseProgram, TheStudentsFunctionReplacesTheShippedOneAndLinesStay) {
   const auto lighting = std::to_string(std::find(stage->fileNames.begin(), stage->fileNames.end(), "lighting.glsl") -
                                        stage->fileNames.begin());
   const auto def = findSeamDefinition(before, seam);
-  const auto lineAfter = std::count(before.begin(), before.begin() + static_cast<std::ptrdiff_t>(def->begin), '\n') + 2;
+  // The definition's first line L holds pow's guard, L+1 its #define, L+2 the include: the text goes on at L+3.
+  const auto lineAfter = std::count(before.begin(), before.begin() + static_cast<std::ptrdiff_t>(def->begin), '\n') + 4;
   EXPECT_NE(stage->text.find("#line " + std::to_string(lineAfter) + " " + lighting + "\n"), std::string::npos)
       << stage->text;
 }

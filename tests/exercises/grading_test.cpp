@@ -85,6 +85,7 @@ INSTANTIATE_TEST_SUITE_P(
         Mistake{"exercise-normal-matrix", "mistake-model-matrix.glsl", 2, "inverse transpose"},
         Mistake{"exercise-phong-specular", "mistake-blinn-phong.glsl", 0, "r.v"},
         Mistake{"exercise-phong-specular", "mistake-unlit-side.glsl", 1, "0 on the unlit side"},
+        Mistake{"exercise-phong-specular", "mistake-exponent-before-max.glsl", 2, "clamp before the exponent"},
         Mistake{"exercise-attenuation", "mistake-linear-only.glsl", 0, "1 / (a + b d + c d^2)"},
         Mistake{"exercise-attenuation", "mistake-ambient-attenuated.glsl", 1, "ambient term is attenuated"},
         Mistake{"exercise-attenuation", "mistake-specular-not-attenuated.glsl", 2, "specular term is attenuated"},

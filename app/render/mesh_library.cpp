@@ -1,15 +1,34 @@
 #include "render/mesh_library.hpp"
 
 #include <algorithm>
+#include <charconv>
 
 namespace lightlab {
 
+namespace {
+
+void appendNumber(std::string& out, int n) {
+  char digits[16];
+  const auto end = std::to_chars(digits, digits + sizeof digits, n).ptr;
+  out.append(digits, end);
+}
+
+}  // namespace
+
+// resolve() runs several times per object and frame (the draw, the framed
+// camera's bounds, picking): its key is built into a reused string, and a
+// glTF path's normalised key is remembered, so a frame allocates nothing here.
 const ResolvedMesh& MeshLibrary::resolve(const MeshSource& source, const std::filesystem::path& baseFolder) {
-  std::string key;
+  std::string& key = m_keyBuffer;
+  key.clear();
   if (const auto* builtin = std::get_if<BuiltinMesh>(&source)) {
-    key = std::string("builtin:") + builtinMeshName(*builtin);
+    key += "builtin:";
+    key += builtinMeshName(*builtin);
     if (*builtin == BuiltinMesh::Sphere || *builtin == BuiltinMesh::Torus) {
-      key += ":" + std::to_string(m_tessellation.segments) + "x" + std::to_string(m_tessellation.rings);
+      key += ':';
+      appendNumber(key, m_tessellation.segments);
+      key += 'x';
+      appendNumber(key, m_tessellation.rings);
     }
     auto [it, inserted] = m_entries.try_emplace(key);
     if (inserted) {
@@ -21,10 +40,30 @@ const ResolvedMesh& MeshLibrary::resolve(const MeshSource& source, const std::fi
     return atDetail(it->second);
   }
   const auto& ref = std::get<GltfMeshRef>(source);
-  const std::filesystem::path path = baseFolder / ref.path;
-  key = "gltf:" + path.lexically_normal().string();
-  key += m_gltfOptions.normals == NormalGeneration::Flat ? std::string(":flat")
-                                                         : ":smooth" + std::to_string(m_gltfOptions.smoothingAngleDeg);
+  const std::filesystem::path* pathPtr = nullptr;
+  for (const GltfKey& known : m_gltfKeys) {
+    if (known.ref == ref.path && known.base == baseFolder && known.normals == m_gltfOptions.normals &&
+        known.smoothingAngleDeg == m_gltfOptions.smoothingAngleDeg) {
+      key = known.key;
+      pathPtr = &known.path;
+      break;
+    }
+  }
+  if (!pathPtr) {
+    GltfKey known{ref.path, baseFolder, baseFolder / ref.path, m_gltfOptions.normals, m_gltfOptions.smoothingAngleDeg,
+                  {}};
+    known.key = "gltf:" + known.path.lexically_normal().string();
+    known.key += m_gltfOptions.normals == NormalGeneration::Flat
+                     ? std::string(":flat")
+                     : ":smooth" + std::to_string(m_gltfOptions.smoothingAngleDeg);
+    key = known.key;
+    if (m_gltfKeys.size() >= 64) {
+      m_gltfKeys.clear();  // a crease-angle slider makes one per step: keep only the recent ones
+    }
+    m_gltfKeys.push_back(std::move(known));
+    pathPtr = &m_gltfKeys.back().path;
+  }
+  const std::filesystem::path& path = *pathPtr;
   auto [it, inserted] = m_entries.try_emplace(key);
   if (inserted) {
     Entry& entry = it->second;

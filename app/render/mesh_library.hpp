@@ -117,6 +117,17 @@ class MeshLibrary {
   GltfLoadOptions m_gltfOptions;
   std::uint64_t m_gltfLoads = 0;
   std::map<std::string, Entry> m_entries;
+  // resolve()'s key, built in place; a glTF reference's key by what it is made of.
+  std::string m_keyBuffer;
+  struct GltfKey {
+    std::string ref;
+    std::filesystem::path base;
+    std::filesystem::path path;  // base / ref
+    NormalGeneration normals;
+    float smoothingAngleDeg;
+    std::string key;
+  };
+  std::vector<GltfKey> m_gltfKeys;
 };
 
 /// The camera the scene is drawn with at `aspect`: the scene's own, or framed

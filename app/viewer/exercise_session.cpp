@@ -227,8 +227,8 @@ void ExerciseSession::collect(const Viewer& v) {
   if (ready(m_checkJob)) {
     const ExerciseGradeResult r = m_checkJob.get();
     m_live.finish(r);
-    std::cout << "exercise: checked in " << std::lround(r.seconds * 1000.0)
-              << " ms: " << (r.ran() ? "runs, drawn" : verdictOf(r)) << std::endl;
+    std::cout << "exercise: checked " << m_live.checkedSource().size() << " bytes in "
+              << std::lround(r.seconds * 1000.0) << " ms: " << (r.ran() ? "runs, drawn" : verdictOf(r)) << std::endl;
   }
   if (ready(m_gradeJob)) {
     const ExerciseGradeResult r = m_gradeJob.get();

@@ -143,9 +143,13 @@ def main():
             viewer.xdo("type", "--delay", "15", line, pause=0.05)
             press(viewer, "Return")
         viewer.xdo("mousemove", str(viewer.x + viewer.w - 20), str(viewer.y + viewer.h - 20))
-        wait_for(lambda: count(viewer, "exercise: checked") > checks, "the live check of the typed code",
-                 CHECK_TIMEOUT)
-        last = [line for line in viewer.lines() if line.startswith("exercise: checked")][-1]
+        # A pause while typing checks what was typed so far: wait for the check of the whole text.
+        whole = f"exercise: checked {len(code.encode())} bytes"
+
+        def checked():
+            done = [line for line in viewer.lines() if line.startswith("exercise: checked")][checks:]
+            return [line for line in done if line.startswith(whole)]
+        last = wait_for(checked, "the live check of the typed code", CHECK_TIMEOUT)[-1]
         check(open(work_file).read() == code, "what was typed is in the editor and kept in " + work_file)
         return last
 

@@ -5,6 +5,8 @@
 
 #include "lightlab/challenge.hpp"
 
+#include <array>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -20,6 +22,9 @@ struct ChallengeImages {
   /// The share of pixels the hidden values reach (ChallengeScore::bestShare):
   /// 1 without a targetSet, else the answer's scene rendered and compared.
   double bestShare = 1.0;
+  /// The scene's background as the 8-bit colour the images clear to: the
+  /// score counts only pixels where either image shows something else.
+  std::array<std::uint8_t, 3> background{};
 };
 
 /// The options both sides of a challenge are drawn with, on screen and offscreen.
@@ -33,7 +38,9 @@ std::optional<ChallengeImages> renderChallenge(SceneRenderer& renderer, const Sc
                                                MeshLibrary& meshes, const std::filesystem::path& baseFolder, int width,
                                                int height, std::string* error);
 
-/// The score of the live image against the target (compareImages within 3/255).
+/// The score of the live image against the target (compareImages within
+/// 3/255) over the pixels where either shows an object: counting the
+/// background, which always matches, would make any guess score high.
 ChallengeScore scoreChallenge(const ChallengeImages& images);
 
 }  // namespace lightlab

@@ -27,7 +27,9 @@ struct PositionHash {
   std::size_t operator()(const glm::vec3& p) const {
     std::uint32_t bits[3];
     std::memcpy(bits, &p, sizeof bits);
-    return (std::size_t{bits[0]} * 0x9E3779B97F4A7C15ull ^ bits[1]) * 0x9E3779B97F4A7C15ull ^ bits[2];
+    const std::uint64_t h =
+        (std::uint64_t{bits[0]} * 0x9E3779B97F4A7C15ull ^ bits[1]) * 0x9E3779B97F4A7C15ull ^ bits[2];
+    return static_cast<std::size_t>(h ^ (h >> 32));  // 32-bit size_t in the browser
   }
 };
 

@@ -75,8 +75,8 @@ struct ViewerApp::State {
   std::unique_ptr<SceneRenderer> renderer;
   MeshLibrary meshes;
   SceneView sceneView;
-  DetailChoice detail;          // large meshes simplified while something is dragged
   ChallengeView challengeView;  // the view and score of a challenge step
+  DetailChoice detail;          // large meshes simplified while something is dragged
 
   SceneDocument doc;
   UiState ui;
@@ -489,7 +489,13 @@ struct ViewerApp::State {
     detail.observe(navigation.dragging() || slider || wheel, now());
     const auto purpose = screenshots.requested() ? DetailChoice::Purpose::Screenshot : DetailChoice::Purpose::View;
     meshes.setDetail(detail.detailFor(purpose, now()));
-    sceneView.draw(shown(), view, framebuffer, windowSize, notices, now());
+    if (const Challenge* shownChallenge = lesson.challenge()) {
+      challengeView.draw(renderer.get(), doc.scene, *shownChallenge, meshes, doc.base(), view, framebuffer, windowSize,
+                         notices, now());
+      challengeCaptions(view, challengeView.panel());
+    } else {
+      sceneView.draw(shown(), view, framebuffer, windowSize, notices, now());
+    }
     bool simplified = false;
     if (meshes.detail() == MeshDetail::Simplified) {
       const TriangleCounts counts = meshes.triangleCounts(doc.scene, doc.base());
@@ -760,13 +766,7 @@ struct ViewerApp::State {
     }
     exportFrames(framebuffer);
 
-    if (const Challenge* shownChallenge = lesson.challenge()) {
-      challengeView.draw(renderer.get(), doc.scene, *shownChallenge, meshes, doc.base(), view, framebuffer, windowSize,
-                         notices, now());
-      challengeCaptions(view, challengeView.panel());
-    } else {
-      drawView(framebuffer, windowSize);
-    }
+    drawView(framebuffer, windowSize);
     captureScreenshot(false, framebuffer);
     imgui.endFrame();
     captureScreenshot(true, framebuffer);
@@ -1008,8 +1008,8 @@ void ViewerApp::shutdown() {
     s.windowToWake->store(nullptr);
   }
   s.sceneView.releaseGl();
-  s.exercise.releaseGl();
   s.challengeView.releaseGl();
+  s.exercise.releaseGl();
   s.teach.releaseGl();
   s.renderer.reset();
   s.imgui.shutdown();

@@ -26,8 +26,11 @@ bool LessonSession::open(const Viewer& v, const std::string& input, LessonParseR
   v.ui.lesson.showNotes = !v.ui.presentation.on;
   v.ui.lesson.editing = false;
   show(v, 0);
-  v.notices.info("Opened the lesson " + input + ": " + std::to_string(m_player.lesson().steps.size()) +
-                     " steps (Page Down, → or Space: next; Page Up, ← or Backspace: back)",
+  // A challenge opened alone is a lesson of one step: nothing to step through.
+  const std::size_t count = m_player.lesson().steps.size();
+  v.notices.info(count == 1 ? "Opened " + input
+                            : "Opened the lesson " + input + ": " + std::to_string(count) +
+                                  " steps (Page Down, → or Space: next; Page Up, ← or Backspace: back)",
                  v.now);
   return true;
 }

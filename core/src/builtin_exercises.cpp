@@ -96,7 +96,7 @@ constexpr std::string_view kPhongSpecular = R"json({
     {
       "name": "the highlight, close up",
       "scene": "builtin:default",
-      "set": ["camera.fovy_deg=8", "camera.target=[0.45,0.55,0.7]"],
+      "set": ["camera.fovy_deg=8", "camera.target=[0.22,0.42,0.88]"],
       "hint": "the highlight differs in size or place: Phong's term is max(r.v, 0)^alpha with r = reflect(-l, n) = 2 (n.l) n - l (n.h is Blinn-Phong's)"
     },
     {
@@ -165,7 +165,7 @@ constexpr std::string_view kBlinnPhong = R"json({
     {
       "name": "the highlight, close up",
       "scene": "builtin:default",
-      "set": ["lighting.model=\"blinn-phong\"", "objects[0].material.shininess=128", "camera.fovy_deg=8", "camera.target=[0.45,0.55,0.7]"],
+      "set": ["lighting.model=\"blinn-phong\"", "objects[0].material.shininess=128", "camera.fovy_deg=8", "camera.target=[0.22,0.42,0.88]"],
       "hint": "the highlight differs in size or place: Blinn-Phong's term is max(n.h, 0)^alpha with the unit halfway vector h = normalize(l + v) (r.v is Phong's)"
     },
     {

@@ -133,7 +133,10 @@ void LessonSession::fillUi(const Viewer& v) const {
   l.stepTitle = m_player.step().title;
   l.notes = m_player.step().notes;
   l.edited = m_player.edited();
-  l.stepChanged = v.doc.scene != m_player.step().scene || lessonToolsOf(v.ui.teach) != m_player.step().tools;
+  // An exercise step shows its exercise's scenes, not a scene of its own:
+  // the exercise panel picks them, and there is nothing to put back.
+  l.stepChanged = m_player.step().kind != "exercise" &&
+                  (v.doc.scene != m_player.step().scene || lessonToolsOf(v.ui.teach) != m_player.step().tools);
 }
 
 void LessonSession::textEdited(const UiState& ui) {

@@ -10,9 +10,9 @@
 #include "lightlab/shading.hpp"
 #include "render/term_view.hpp"
 
-#include <compare>
 #include <span>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace lightlab {
@@ -25,7 +25,11 @@ struct LightingVariant {
   SpecularNormalisation normalisation = SpecularNormalisation::None;
   TermView terms = TermView::All;
 
-  friend auto operator<=>(const LightingVariant&, const LightingVariant&) = default;
+  // Written out rather than a defaulted <=>, which clang-tidy 14 misreads
+  // (modernize-use-nullptr on the synthesised comparison).
+  auto tied() const { return std::tie(pointLights, directionalLights, model, shading, normalisation, terms); }
+  friend bool operator==(const LightingVariant& a, const LightingVariant& b) { return a.tied() == b.tied(); }
+  friend bool operator<(const LightingVariant& a, const LightingVariant& b) { return a.tied() < b.tied(); }
 };
 
 /// The variant that draws `lighting` with `lights` (only the first

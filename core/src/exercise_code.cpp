@@ -12,7 +12,7 @@ namespace {
 
 // A student's file is at most this long: far more than any one function
 // needs, and a bound on what reaches the compiler.
-constexpr std::size_t kMaxStudentCode = 64 * 1024;
+constexpr std::size_t kMaxStudentCode = std::size_t{64} * 1024;
 
 struct Token {
   std::string text;

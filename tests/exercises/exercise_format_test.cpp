@@ -85,8 +85,8 @@ TEST(ExerciseFormat, ASceneErrorHasTheCasesKeyPath) {
 
 TEST(ExerciseFormat, UnknownKeysMissingStubAndUnknownSeamAreErrors) {
   std::string text(kValid);
-  text.replace(text.find("\"replaces\": \"specularTerm\""), 26, "\"replaces\": \"shadePoint\", \"colour\": 1");
-  text.replace(text.find("\"hint\": \"h1\""), 12, "\"hnit\": \"h1\"");
+  text.replace(text.find(R"("replaces": "specularTerm")"), 26, R"("replaces": "shadePoint", "colour": 1)");
+  text.replace(text.find(R"("hint": "h1")"), 12, R"("hnit": "h1")");
   const ExerciseParseResult r = parseExercise(text, "my.json", {});
   EXPECT_TRUE(hasError(r, "replaces", "\"shadePoint\" is not a function an exercise can replace")) << r.describe();
   EXPECT_TRUE(hasError(r, "colour", "unknown key")) << r.describe();

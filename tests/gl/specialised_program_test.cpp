@@ -264,7 +264,7 @@ TEST(ProgramCache, BuildsTheLikelyNextVariantsOneAtATimeAhead) {
 
 // The shipped shaders in a folder of their own, `edit` applied to lighting.glsl.
 fs::path shaderFolder(const std::string& name) {
-  const fs::path folder = fs::temp_directory_path() / ("lightlab-cache-" + name + "-" + std::to_string(::getpid()));
+  fs::path folder = fs::temp_directory_path() / ("lightlab-cache-" + name + "-" + std::to_string(::getpid()));
   fs::create_directories(folder);
   const ShaderFileSource shipped;
   for (const char* file :

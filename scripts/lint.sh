@@ -2,9 +2,11 @@
 # Lints LightLab's own code, as CI does; exits non-zero on any finding.
 #   1. clang-format --dry-run --Werror on every tracked *.cpp / *.hpp outside
 #      third_party/ (style: .clang-format).
-#   2. clang-tidy 14 on every tracked .cpp of core/, app/, tests/, bench/ and
-#      fuzz/ (checks: .clang-tidy; headers are checked through the sources
-#      that include them, by its HeaderFilterRegex).
+#   2. clang-tidy 14 on every tracked .cpp of core/, app/, bench/ and fuzz/
+#      (checks: .clang-tidy; headers are checked through the sources that
+#      include them, by its HeaderFilterRegex); tests/ too with
+#      LIGHTLAB_LINT_TESTS=1. CI leaves tests/ out: its 53 files, each
+#      parsing GoogleTest, were over half of lint's 9 minutes on 2 cores.
 # Usage: scripts/lint.sh [BUILD_DIR]
 #   With no argument it configures build-lint/ with clang and every part on
 #   (tests, benchmarks, fuzz targets) for its compile database only; nothing
@@ -67,7 +69,7 @@ while IFS= read -r file; do
   else
     skipped+=("$file")
   fi
-done < <(git ls-files -- 'core/*.cpp' 'app/*.cpp' 'tests/*.cpp' 'bench/*.cpp' 'fuzz/*.cpp')
+done < <(git ls-files -- 'core/*.cpp' 'app/*.cpp' 'bench/*.cpp' 'fuzz/*.cpp' ${LIGHTLAB_LINT_TESTS:+'tests/*.cpp'})
 tidy_count="$(tr -cd '\0' <"$work/tidy-files" | wc -c)"
 for file in "${skipped[@]}"; do
   echo "lint: note: $file is not in $db (not built in this configuration); clang-tidy skipped it"

@@ -5,6 +5,7 @@
 #include "lightlab/exercise_code.hpp"
 
 #include "json_reader.hpp"
+#include "scene_source_reader.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -34,9 +35,9 @@ std::string seamNames() {
 
 // Reads one exercise, collecting every error with its key path, as the
 // scene and lesson readers do.
-class ExerciseReader : public json_reader::Reader<json> {
+class ExerciseReader : public json_reader::SceneSourceReader<json> {
  public:
-  ExerciseReader(std::string source, fs::path folder) : Reader(std::move(source)), m_folder(std::move(folder)) {}
+  ExerciseReader(std::string source, fs::path folder) : SceneSourceReader(std::move(source), std::move(folder)) {}
 
   std::optional<Exercise> read(const json& root) {
     Exercise ex;
@@ -116,78 +117,9 @@ class ExerciseReader : public json_reader::Reader<json> {
     if (!scene) {
       error(join(path, "scene"), R"(expected the case's scene: "builtin:ID", a scene file's path, or a scene object)");
     } else {
-      readScene(*scene, join(path, "scene"), c);
+      readScene(*scene, join(path, "scene"), c.set, c.sceneRef, c.scene);
     }
   }
-
-  void readOverrides(const json& j, const std::string& path, std::vector<SceneOverride>& out) {
-    if (!j.is_array()) {
-      error(path, std::string(R"(expected an array of "key.path=value" strings, got )") + typeName(j));
-      return;
-    }
-    for (std::size_t i = 0; i < j.size(); ++i) {
-      const auto o = j[i].is_string() ? parseOverride(j[i].get<std::string>()) : std::nullopt;
-      if (!o) {
-        error(path + "[" + std::to_string(i) + "]",
-              std::string(R"(expected "key.path=value", as for --set, got )") +
-                  (j[i].is_string() ? "\"" + j[i].get<std::string>() + "\"" : typeName(j[i])));
-        continue;
-      }
-      out.push_back(*o);
-    }
-  }
-
-  // The scene's own errors keep their key paths, under the case's:
-  // cases[2].scene.lights[0].position.
-  void takeSceneErrors(const SceneParseResult& parsed, const std::string& path) {
-    for (const SceneError& e : parsed.errors) {
-      error(e.keyPath.empty() ? path : join(path, e.keyPath), e.message);
-    }
-  }
-
-  void readScene(const json& j, const std::string& path, ExerciseCase& c) {
-    if (j.is_object()) {
-      const SceneParseResult parsed = parseScene(j.dump(), source(), c.set);
-      takeSceneErrors(parsed, path);
-      if (parsed.scene) {
-        c.scene = *parsed.scene;
-      }
-      return;
-    }
-    if (!j.is_string() || j.get<std::string>().empty()) {
-      error(path, std::string(R"(expected "builtin:ID", a scene file's path, or a scene object, got )") + typeName(j));
-      return;
-    }
-    c.sceneRef = j.get<std::string>();
-    if (c.sceneRef.starts_with(kBuiltin)) {
-      const std::string id = c.sceneRef.substr(kBuiltin.size());
-      const auto builtin = findBuiltinScene(id);
-      if (!builtin) {
-        std::string ids;
-        for (const BuiltinScene& b : builtinScenes()) {
-          ids += (ids.empty() ? "" : ", ") + std::string(b.id);
-        }
-        error(path, "no built-in scene \"" + id + "\" (expected one of: " + ids + ")");
-        return;
-      }
-      const SceneParseResult parsed = parseScene(sceneToJson(*builtin), source(), c.set);
-      takeSceneErrors(parsed, path);
-      if (parsed.scene) {
-        c.scene = *parsed.scene;
-      }
-      return;
-    }
-    const fs::path file = fs::path(c.sceneRef).is_absolute() ? fs::path(c.sceneRef) : m_folder / c.sceneRef;
-    const SceneParseResult parsed = loadSceneFile(file, c.set);
-    for (const SceneError& e : parsed.errors) {
-      error(path, "the scene file is not valid: " + e.describe());
-    }
-    if (parsed.scene) {
-      c.scene = *parsed.scene;
-    }
-  }
-
-  fs::path m_folder;
 };
 
 }  // namespace

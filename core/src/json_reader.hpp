@@ -67,6 +67,8 @@ class Reader {
 
   std::vector<SceneError> takeErrors() { return std::move(m_errors); }
   bool hasErrors() const { return !m_errors.empty(); }
+  /// How many errors were found so far: where a part's own begin.
+  std::size_t errorCount() const { return m_errors.size(); }
 
  protected:
   void error(const std::string& path, std::string message) {

@@ -4,6 +4,7 @@
 
 #include "json_reader.hpp"
 #include "number_text.hpp"
+#include "scene_source_reader.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -55,9 +56,9 @@ using json_reader::typeName;
 
 // Reads one lesson, collecting every error with its key path (the same
 // manner as the scene reader: nothing is silently ignored).
-class LessonReader : public json_reader::Reader<json> {
+class LessonReader : public json_reader::SceneSourceReader<json> {
  public:
-  LessonReader(std::string source, fs::path folder) : Reader(std::move(source)), m_folder(std::move(folder)) {}
+  LessonReader(std::string source, fs::path folder) : SceneSourceReader(std::move(source), std::move(folder)) {}
 
   std::optional<Lesson> read(const json& root) {
     Lesson lesson;
@@ -139,11 +140,11 @@ class LessonReader : public json_reader::Reader<json> {
     const std::size_t errorsBefore = errorCount();
     if (!scene && step.kind == "exercise") {
       // An exercise brings its own scenes; the view shows the default one.
-      readScene(json(std::string(kBuiltin) + "default"), join(path, "scene"), step);
+      readScene(json(std::string(kBuiltin) + "default"), join(path, "scene"), step.set, step.sceneRef, step.scene);
     } else if (!scene) {
       error(join(path, "scene"), R"(expected the step's scene: "builtin:ID", a scene file's path, or a scene object)");
     } else {
-      readScene(*scene, join(path, "scene"), step);
+      readScene(*scene, join(path, "scene"), step.set, step.sceneRef, step.scene);
     }
     const bool sceneOk = errorCount() == errorsBefore;
     if (const json* v = find(j, "tools")) {
@@ -169,17 +170,6 @@ class LessonReader : public json_reader::Reader<json> {
         error(join(path, "exercise"), R"(expected "builtin:exercise-ID" or an exercise file's path, got "")");
       }
     }
-  }
-
-  // How many errors were found so far: where a part's own begin. (The base
-  // keeps them; taken and put back, in order.)
-  std::size_t errorCount() {
-    std::vector<SceneError> all = takeErrors();
-    const std::size_t n = all.size();
-    for (SceneError& e : all) {
-      error(e.keyPath, std::move(e.message));
-    }
-    return n;
   }
 
   // The parameters are checked against the step's scene (when it is valid):
@@ -317,74 +307,6 @@ class LessonReader : public json_reader::Reader<json> {
     return errorCount() == before;
   }
 
-  void readOverrides(const json& j, const std::string& path, std::vector<SceneOverride>& out) {
-    if (!j.is_array()) {
-      error(path, std::string(R"(expected an array of "key.path=value" strings, got )") + typeName(j));
-      return;
-    }
-    for (std::size_t i = 0; i < j.size(); ++i) {
-      const std::string p = path + "[" + std::to_string(i) + "]";
-      const auto o = j[i].is_string() ? parseOverride(j[i].get<std::string>()) : std::nullopt;
-      if (!o) {
-        error(p, std::string(R"(expected "key.path=value", as for --set, got )") +
-                     (j[i].is_string() ? "\"" + j[i].get<std::string>() + "\"" : typeName(j[i])));
-        continue;
-      }
-      out.push_back(*o);
-    }
-  }
-
-  // The scene's own errors keep their key paths, under the step's:
-  // steps[2].scene.lights[0].position.
-  void takeSceneErrors(const SceneParseResult& parsed, const std::string& path) {
-    for (const SceneError& e : parsed.errors) {
-      error(e.keyPath.empty() ? path : join(path, e.keyPath), e.message);
-    }
-  }
-
-  void readScene(const json& j, const std::string& path, LessonStep& step) {
-    if (j.is_object()) {
-      const SceneParseResult parsed = parseScene(j.dump(), source(), step.set);
-      takeSceneErrors(parsed, path);
-      if (parsed.scene) {
-        step.scene = *parsed.scene;
-      }
-      return;
-    }
-    if (!j.is_string() || j.get<std::string>().empty()) {
-      error(path, std::string(R"(expected "builtin:ID", a scene file's path, or a scene object, got )") + typeName(j));
-      return;
-    }
-    step.sceneRef = j.get<std::string>();
-    if (step.sceneRef.starts_with(kBuiltin)) {
-      const std::string id = step.sceneRef.substr(kBuiltin.size());
-      const auto builtin = findBuiltinScene(id);
-      if (!builtin) {
-        std::string ids;
-        for (const BuiltinScene& b : builtinScenes()) {
-          ids += (ids.empty() ? "" : ", ") + std::string(b.id);
-        }
-        error(path, "no built-in scene \"" + id + "\" (expected one of: " + ids + ")");
-        return;
-      }
-      const SceneParseResult parsed = parseScene(sceneToJson(*builtin), source(), step.set);
-      takeSceneErrors(parsed, path);
-      if (parsed.scene) {
-        step.scene = *parsed.scene;
-      }
-      return;
-    }
-    const fs::path file = fs::path(step.sceneRef).is_absolute() ? fs::path(step.sceneRef) : m_folder / step.sceneRef;
-    const SceneParseResult parsed = loadSceneFile(file, step.set);
-    for (const SceneError& e : parsed.errors) {
-      // The file's own line, naming it: the lecturer fixes it there.
-      error(path, "the scene file is not valid: " + e.describe());
-    }
-    if (parsed.scene) {
-      step.scene = *parsed.scene;
-    }
-  }
-
   void readTools(const json& j, const std::string& path, const Scene& scene, LessonTools& t) {
     if (!expectObject(j, path,
                       {"open", "split", "matched", "difference", "divider", "probe", "probe_light", "normal_matrix",
@@ -485,8 +407,6 @@ class LessonReader : public json_reader::Reader<json> {
     }
     t.probePoint = p;
   }
-
-  fs::path m_folder;
 };
 
 json toolsToJson(const LessonTools& t) {

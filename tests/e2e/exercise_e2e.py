@@ -62,18 +62,7 @@ CHECK_TIMEOUT = 40.0  # a check starts a grading process (EGL, compiles, three c
 
 def columns(a, b, x0, x1):
     """(max channel difference, pixels differing by more than 2) of columns [x0, x1)."""
-    (w, h, pa), (wb, hb, pb) = a, b
-    if (w, h) != (wb, hb):
-        e2e.fail(f"sizes differ: {w}x{h} vs {wb}x{hb}")
-    worst, count = 0, 0
-    for y in range(h):
-        row = y * w * 3
-        for i in range(row + x0 * 3, row + x1 * 3, 3):
-            d = max(abs(pa[i] - pb[i]), abs(pa[i + 1] - pb[i + 1]), abs(pa[i + 2] - pb[i + 2]))
-            worst = max(worst, d)
-            count += d > 2
-    return worst, count
-
+    return e2e.compare(a, b, columns=(x0, x1))
 
 def main():
     parser = argparse.ArgumentParser()

@@ -69,14 +69,7 @@ def write_sphere_glb(path):
 
 def differing(a, b, x0, y0, x1, y1):
     """Pixels of the rectangle that differ by more than 2 in some channel."""
-    (w, _h, pa), (_w, _h2, pb) = a, b
-    count = 0
-    for y in range(y0, y1):
-        for x in range(x0, x1):
-            i = (y * w + x) * 3
-            if max(abs(pa[i] - pb[i]), abs(pa[i + 1] - pb[i + 1]), abs(pa[i + 2] - pb[i + 2])) > 2:
-                count += 1
-    return count
+    return e2e.compare(a, b, columns=(x0, x1), rows=(y0, y1))[1]
 
 
 def main():

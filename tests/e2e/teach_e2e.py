@@ -43,15 +43,7 @@ def pixel(image, x, y):
 
 def compare_columns(a, b, x0, x1, rows=None):
     """(worst channel difference, pixels differing by more than 2) over columns [x0, x1) (of rows [y0, y1))."""
-    (w, h, pa), (_, _, pb) = a, b
-    worst = count = 0
-    for y in range(*(rows or (0, h))):
-        for x in range(x0, x1):
-            i = (y * w + x) * 3
-            d = max(abs(pa[i + c] - pb[i + c]) for c in range(3))
-            worst = max(worst, d)
-            count += d > 2
-    return worst, count
+    return e2e.compare(a, b, columns=(x0, x1), rows=rows)
 
 
 def main():

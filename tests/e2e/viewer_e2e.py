@@ -140,18 +140,21 @@ def png_scene(path):
     fail(f"{path}: no lightlab:scene chunk")
 
 
-def compare(a, b):
-    """(max channel difference, number of pixels differing by more than 2)."""
+def compare(a, b, columns=None, rows=None):
+    """(max channel difference, number of pixels differing by more than 2),
+    over columns [x0, x1) and rows [y0, y1) when given, else the whole image."""
     (wa, ha, pa), (wb, hb, pb) = a, b
     if (wa, ha) != (wb, hb):
         fail(f"sizes differ: {wa}x{ha} vs {wb}x{hb}")
+    x0, x1 = columns or (0, wa)
+    y0, y1 = rows or (0, ha)
     worst, count = 0, 0
-    for i in range(0, len(pa), 3):
-        d = max(abs(pa[i] - pb[i]), abs(pa[i + 1] - pb[i + 1]), abs(pa[i + 2] - pb[i + 2]))
-        if d:
+    for y in range(y0, y1):
+        row = y * wa * 3
+        for i in range(row + x0 * 3, row + x1 * 3, 3):
+            d = max(abs(pa[i] - pb[i]), abs(pa[i + 1] - pb[i + 1]), abs(pa[i + 2] - pb[i + 2]))
             worst = max(worst, d)
-            if d > 2:
-                count += 1
+            count += d > 2
     return worst, count
 
 

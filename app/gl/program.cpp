@@ -91,13 +91,13 @@ Program Program::build(const AssembledStage& vs, std::string_view vertexName, co
 }
 
 GLint Program::location(std::string_view name) const {
-  const std::string key(name);
-  const auto it = m_locations.find(key);
+  const auto it = m_locations.find(name);
   if (it != m_locations.end()) {
     return it->second;
   }
+  std::string key(name);
   const GLint loc = glGetUniformLocation(m_id, key.c_str());
-  m_locations.emplace(key, loc);
+  m_locations.emplace(std::move(key), loc);
   return loc;
 }
 

@@ -8,6 +8,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -46,7 +47,14 @@ class Program {
  private:
   explicit Program(GLuint id) : m_id(id) {}
   GLuint m_id = 0;
-  mutable std::unordered_map<std::string, GLint> m_locations;
+  // Looked up by string_view without making a std::string (a uniform name
+  // such as u_PointLights[0].position is past the short-string buffer): the
+  // renderer sets some forty uniforms a draw and must not allocate for them.
+  struct NameHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view name) const { return std::hash<std::string_view>{}(name); }
+  };
+  mutable std::unordered_map<std::string, GLint, NameHash, std::equal_to<>> m_locations;
 };
 
 }  // namespace lightlab::gl

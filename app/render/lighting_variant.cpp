@@ -109,14 +109,13 @@ std::vector<LightingVariant> likelyNextVariants(const LightingVariant& v) {
   return next;
 }
 
-std::vector<int> lightUploadOrder(std::span<const Light> lights) {
+LightUploadOrder lightUploadOrder(std::span<const Light> lights) {
   const auto used = static_cast<int>(usedLights(lights));
-  std::vector<int> order;
-  order.reserve(static_cast<std::size_t>(used));
+  LightUploadOrder order;
   for (LightType type : {LightType::Point, LightType::Directional}) {
     for (int i = 0; i < used; ++i) {
       if (lights[static_cast<std::size_t>(i)].type == type) {
-        order.push_back(i);
+        order.indices[order.count++] = i;
       }
     }
   }

@@ -10,6 +10,7 @@
 #include "lightlab/shading.hpp"
 #include "render/term_view.hpp"
 
+#include <array>
 #include <span>
 #include <string>
 #include <tuple>
@@ -53,7 +54,14 @@ std::vector<LightingVariant> likelyNextVariants(const LightingVariant& v);
 
 /// The order in which a program of `lightingVariantFor(..., lights, ...)`
 /// takes the lights: indices into `lights`, point lights first, then
-/// directional ones, each in scene order, at most kMaxLights in all.
-std::vector<int> lightUploadOrder(std::span<const Light> lights);
+/// directional ones, each in scene order, at most kMaxLights in all. A
+/// fixed array: the renderer asks for it every draw, without allocating.
+struct LightUploadOrder {
+  std::array<int, kMaxLights> indices{};
+  std::size_t count = 0;
+  const int* begin() const { return indices.data(); }
+  const int* end() const { return indices.data() + count; }
+};
+LightUploadOrder lightUploadOrder(std::span<const Light> lights);
 
 }  // namespace lightlab

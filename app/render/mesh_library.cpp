@@ -33,7 +33,7 @@ const ResolvedMesh& MeshLibrary::resolve(const MeshSource& source, const std::fi
     auto [it, inserted] = m_entries.try_emplace(key);
     if (inserted) {
       it->second.mesh = std::make_shared<const TriangleMesh>(makeBuiltinMesh(*builtin, m_tessellation));
-      it->second.resolved.parts.push_back(MeshPart{key, it->second.mesh.get(), glm::mat4(1.0f)});
+      it->second.resolved.parts.push_back(MeshPart{key, it->second.mesh.get(), glm::mat4(1.0f), {}});
       it->second.resolved.bounds = it->second.mesh->bounds();
       requestCopies(it->second);
     }
@@ -83,7 +83,9 @@ const ResolvedMesh& MeshLibrary::resolve(const MeshSource& source, const std::fi
       // mesh of an earlier load of the same path (see forgetGltfModels).
       entry.resolved.parts.push_back(
           MeshPart{key + "@" + std::to_string(m_gltfLoads) + "#mesh" + std::to_string(instance.mesh),
-                   entry.gltfMeshes[instance.mesh].get(), instance.world});
+                   entry.gltfMeshes[instance.mesh].get(),
+                   instance.world,
+                   {}});
     }
     entry.resolved.bounds = model.bounds;
     entry.resolved.modelMaterial = model.material;
@@ -127,6 +129,7 @@ const ResolvedMesh& MeshLibrary::atDetail(Entry& entry) {
       for (const auto& [mesh, copy] : entry.copies) {
         if (part.mesh == mesh && copy->mesh) {
           part.mesh = &*copy->mesh;
+          part.fullKey = part.key;
           part.key += "~simplified";
         }
       }

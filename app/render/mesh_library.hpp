@@ -27,6 +27,10 @@ struct MeshPart {
   std::string key;  ///< stable identity for GPU caches
   const TriangleMesh* mesh = nullptr;
   glm::mat4 local{1.0f};
+  /// A simplified copy's: the key of the full mesh it stands in for, whose
+  /// GPU copy the renderer keeps while the copy is drawn (a drag of any
+  /// length must not cost the full mesh's upload when it ends). Else empty.
+  std::string fullKey;
 };
 
 struct ResolvedMesh {

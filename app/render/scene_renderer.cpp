@@ -51,6 +51,7 @@ struct SceneRenderer::Impl {
   // GPU copies of meshes by MeshPart::key, with the draw that last used
   // them. A copy unused for kEvictAfterDraws draws is deleted, so swapping
   // meshes, tessellations or reloaded glTF models never accumulates GPU memory.
+  // Drawing a simplified copy counts as a use of its full mesh's copy.
   struct CachedBuffer {
     gl::MeshBuffer buffer;
     std::uint64_t lastUsed = 0;
@@ -60,7 +61,6 @@ struct SceneRenderer::Impl {
   std::uint64_t drawCount = 0;
   gl::MeshBuffer markerMesh;
   gl::MeshBuffer lineMesh;
-  std::vector<int> lightOrder;  // reused each draw
 
   // Builds the last drawn variant from the new text (of `fresh`'s files, or
   // of the current ones after an edit) and the flat program; only when both
@@ -93,6 +93,11 @@ struct SceneRenderer::Impl {
       it = buffers.emplace(part.key, CachedBuffer{gl::MeshBuffer(*part.mesh), 0}).first;
     }
     it->second.lastUsed = drawCount;
+    if (!part.fullKey.empty()) {
+      if (const auto full = buffers.find(part.fullKey); full != buffers.end()) {
+        full->second.lastUsed = drawCount;
+      }
+    }
     return it->second.buffer;
   }
 
@@ -103,10 +108,10 @@ struct SceneRenderer::Impl {
   // The lights in the program's order (lightUploadOrder: points, then
   // directional); returns the place of scene light `termLight` in it, or -1.
   int setLights(const gl::Program& p, const Scene& scene, int termLight) {
-    lightOrder = lightUploadOrder(scene.lights);
+    const LightUploadOrder order = lightUploadOrder(scene.lights);
     int points = 0, directionals = 0, termPlace = -1;
-    for (std::size_t k = 0; k < lightOrder.size(); ++k) {
-      const int index = lightOrder[k];
+    for (std::size_t k = 0; k < order.count; ++k) {
+      const int index = order.indices[k];
       const Light& l = scene.lights[static_cast<std::size_t>(index)];
       if (index == termLight) {
         termPlace = static_cast<int>(k);
@@ -175,6 +180,10 @@ bool SceneRenderer::hasProgramsToPrepare() const {
 
 const ProgramCache& SceneRenderer::programs() const {
   return m_impl->programs;
+}
+
+bool SceneRenderer::holdsMeshCopy(const std::string& key) const {
+  return m_impl->buffers.contains(key);
 }
 
 RenderReport SceneRenderer::draw(const Scene& scene, const Camera& camera, MeshLibrary& meshes,

@@ -73,6 +73,9 @@ class SceneRenderer {
 
   /// The specialised programs built so far (tests, benchmarks).
   const ProgramCache& programs() const;
+  /// Whether the GPU copy of the mesh under MeshPart::key `key` is kept
+  /// (uploaded and not yet evicted); for tests.
+  bool holdsMeshCopy(const std::string& key) const;
 
   /// Clears the bound framebuffer's `viewport` to the background and draws
   /// the scene with `camera` (see effectiveCamera for camera.frame).

@@ -18,3 +18,12 @@ target_link_libraries(lightlab_gl_tests PRIVATE lightlab_cpu_reference lightlab_
 gtest_discover_tests(lightlab_gl_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   PROPERTIES LABELS gl ENVIRONMENT "EGL_PLATFORM=surfaceless")
+
+# The renderer's hot path: a repeated draw allocates nothing. Its own binary,
+# because it replaces the global operator new with a counting one.
+add_executable(lightlab_hot_path_tests hot_path_test.cpp allocation_counter.cpp gl_test_environment.cpp)
+target_compile_definitions(lightlab_hot_path_tests PRIVATE LIGHTLAB_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+target_link_libraries(lightlab_hot_path_tests PRIVATE lightlab_app_lib GTest::gtest lightlab_warnings)
+gtest_discover_tests(lightlab_hot_path_tests
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  PROPERTIES LABELS gl ENVIRONMENT "EGL_PLATFORM=surfaceless")

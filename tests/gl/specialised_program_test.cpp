@@ -201,7 +201,8 @@ TEST(LightingVariant, CountsTheFirstEightLightsByTypeAndUploadsPointsFirst) {
   const LightingVariant v = lightingVariantFor(LightingSettings{}, lights);
   EXPECT_EQ(v.pointLights, 6);
   EXPECT_EQ(v.directionalLights, 2);
-  EXPECT_EQ(lightUploadOrder(lights), (std::vector<int>{1, 3, 4, 5, 6, 7, 0, 2}));
+  const LightUploadOrder order = lightUploadOrder(lights);
+  EXPECT_EQ(std::vector<int>(order.begin(), order.end()), (std::vector<int>{1, 3, 4, 5, 6, 7, 0, 2}));
 }
 
 TEST(LightingVariant, LikelyNextOnesStayWithinEightLightsAndExcludeItself) {

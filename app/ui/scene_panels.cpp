@@ -266,8 +266,7 @@ bool materialPanel(Scene& scene, UiState& ui) {
       setPhongShininess(scene, ui, index, presetAlpha);
       changed = true;
     }
-    const std::string description(preset.description);
-    widgets::tooltip(description.c_str());
+    widgets::tooltip(preset.description);
   }
   return changed;
 }

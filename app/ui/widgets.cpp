@@ -216,10 +216,14 @@ void helpMarker(const char* text) {
 }
 
 void tooltip(const char* text) {
+  tooltip(std::string_view(text));
+}
+
+void tooltip(std::string_view text) {
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
     ImGui::BeginTooltip();
     ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30.0f);
-    ImGui::TextUnformatted(text);
+    ImGui::TextUnformatted(text.data(), text.data() + text.size());
     ImGui::PopTextWrapPos();
     ImGui::EndTooltip();
   }

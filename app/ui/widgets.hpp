@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <span>
+#include <string_view>
 
 namespace lightlab::widgets {
 
@@ -56,6 +57,7 @@ void helpMarker(const char* text);
 
 /// A tooltip on the previous item when hovered.
 void tooltip(const char* text);
+void tooltip(std::string_view text);  ///< the same, for text that is not a C string
 
 /// Width for a label column so sliders line up.
 float labelColumn();

@@ -422,6 +422,15 @@ struct ViewerApp::State {
   // --- undo, presentation, models -----------------------------------------
 
   EditSnapshot snapshot() const { return EditSnapshot{doc.scene, ui.matchHighlight, ui.phongShininess}; }
+  // The same into a kept snapshot: assignment reuses its vectors' and
+  // strings' storage, so the frame's before/after pair allocates nothing
+  // once it has seen the scene's size.
+  void takeSnapshot(EditSnapshot& into) const {
+    into.scene = doc.scene;
+    into.matchHighlight = ui.matchHighlight;
+    into.phongShininess = ui.phongShininess;
+  }
+  EditSnapshot editBefore, editAfter;  // frame()'s, kept between frames for their storage
 
   void applySnapshot(const EditSnapshot& s) {
     doc.scene = s.scene;
@@ -673,8 +682,8 @@ struct ViewerApp::State {
     const WindowSize windowSize = window->windowSize();
     imgui.beginFrame();
     syncLessonExercise();
-    const Scene before = doc.scene;
-    const EditSnapshot editBefore = snapshot();
+    takeSnapshot(editBefore);
+    const Scene& before = editBefore.scene;
     const int generation = doc.generation();
     showSelectedModel(doc.scene, doc.base(), ui.selectedObject, meshes, ui.model);
     lesson.fillUi(lessonHands());
@@ -742,7 +751,7 @@ struct ViewerApp::State {
     }
     if (generation == doc.generation()) {
       // Camera moves with the mouse or F / R are not undo steps.
-      EditSnapshot editAfter = snapshot();
+      takeSnapshot(editAfter);
       editAfter.scene.camera = cameraAfterPanels;
       doc.history().observe(editBefore, editAfter, ImGui::IsAnyItemActive() || navigation.draggingLight());
     }

@@ -82,7 +82,7 @@ class MeshLibrary {
   MeshDetail detail() const { return m_detail; }
   /// The scene's triangles as resolve() would draw them now, and in full.
   TriangleCounts triangleCounts(const Scene& scene, const std::filesystem::path& baseFolder);
-  /// The copy builder (runPending() in the browser, waitForAll() in tests).
+  /// The copy builder (frameShown() from the viewer, waitForAll() in tests).
   SimplifiedMeshBuilder& copyBuilder() { return m_builder; }
 
   /// Options for glTF loads from now on (already loaded models stay).

@@ -28,8 +28,9 @@ struct SimplifiedMeshBuilder::Impl {
   std::mutex mutex;
   std::condition_variable wake;  // the worker: a job or stop
   std::condition_variable idle;  // waitForAll: the queue ran empty
-  std::deque<Job> jobs;
-  bool busy = false;  // the worker holds a job outside the lock
+  std::deque<Job> held;          // requested since the last frame shown: not yet started
+  std::deque<Job> jobs;          // for the worker
+  bool busy = false;             // the worker holds a job outside the lock
   bool stop = false;
 #ifndef __EMSCRIPTEN__
   std::thread worker;
@@ -65,6 +66,7 @@ SimplifiedMeshBuilder::~SimplifiedMeshBuilder() {
     std::lock_guard lock(m_impl->mutex);
     m_impl->stop = true;
     m_impl->jobs.clear();
+    m_impl->held.clear();
   }
   m_impl->wake.notify_all();
   if (m_impl->worker.joinable()) {
@@ -78,37 +80,39 @@ std::shared_ptr<PendingCopy> SimplifiedMeshBuilder::request(std::shared_ptr<cons
   auto result = std::make_shared<PendingCopy>();
   {
     std::lock_guard lock(m_impl->mutex);
-    m_impl->jobs.push_back(Job{std::move(mesh), options, result});
-#ifndef __EMSCRIPTEN__
-    if (!m_impl->worker.joinable()) {
-      m_impl->worker = std::thread([impl = m_impl.get()] { impl->run(); });
-    }
-#endif
+    m_impl->held.push_back(Job{std::move(mesh), options, result});
   }
-  m_impl->wake.notify_one();
   return result;
 }
 
-bool SimplifiedMeshBuilder::runPending() {
-#ifdef __EMSCRIPTEN__
-  if (m_impl->jobs.empty()) {
+bool SimplifiedMeshBuilder::frameShown() {
+  std::unique_lock lock(m_impl->mutex);
+  if (m_impl->held.empty()) {
     return false;
   }
-  while (!m_impl->jobs.empty()) {
-    Job job = std::move(m_impl->jobs.front());
-    m_impl->jobs.pop_front();
+#ifdef __EMSCRIPTEN__
+  while (!m_impl->held.empty()) {
+    Job job = std::move(m_impl->held.front());
+    m_impl->held.pop_front();
     build(job);
   }
-  return true;
 #else
-  return false;
+  for (Job& job : m_impl->held) {
+    m_impl->jobs.push_back(std::move(job));
+  }
+  m_impl->held.clear();
+  if (!m_impl->worker.joinable()) {
+    m_impl->worker = std::thread([impl = m_impl.get()] { impl->run(); });
+  }
+  lock.unlock();
+  m_impl->wake.notify_one();
 #endif
+  return true;
 }
 
 void SimplifiedMeshBuilder::waitForAll() {
-#ifdef __EMSCRIPTEN__
-  runPending();
-#else
+  frameShown();
+#ifndef __EMSCRIPTEN__
   std::unique_lock lock(m_impl->mutex);
   m_impl->idle.wait(lock, [this] { return m_impl->jobs.empty() && !m_impl->busy; });
 #endif

@@ -19,11 +19,13 @@ struct PendingCopy {
 };
 
 /// Builds simplified copies (assets/mesh_simplification) away from the frame
-/// loop. On the desktop one worker thread, started with the first request,
-/// takes the requests in order; the frame loop never waits for it. In the
-/// browser, which has no threads here, runPending() builds them on the
-/// calling thread: the viewer calls it after a frame is on screen, so the
-/// first frame of a large model is never delayed by its copy.
+/// loop. A request waits until the viewer says a frame is on screen
+/// (frameShown()), so the first frame of a large model is never delayed by
+/// its copy: on 2 cores the copy's build would take one of the cores that
+/// llvmpipe draws that frame with. Then, on the desktop, one worker thread
+/// takes the requests in order and the frame loop never waits for it; in
+/// the browser, which has no threads here, frameShown() builds them on the
+/// calling thread.
 ///
 /// A request holds the original mesh by shared ownership, so dropping a
 /// model (a reload, another tessellation) while its copy is built is safe:
@@ -38,11 +40,13 @@ class SimplifiedMeshBuilder {
   std::shared_ptr<PendingCopy> request(std::shared_ptr<const TriangleMesh> mesh,
                                        const assets::SimplifyOptions& options);
 
-  /// Builds the requests not yet built on this thread when there is no
-  /// worker (the browser); true when it built any. A no-op on the desktop.
-  bool runPending();
+  /// A frame is on screen: the requests made before it start (the desktop's
+  /// worker takes them) or are built now (the browser). True when there
+  /// were any.
+  bool frameShown();
 
-  /// Blocks until every request so far is built (tests, benchmarks).
+  /// Starts every request so far and blocks until each is built (tests,
+  /// benchmarks).
   void waitForAll();
 
  private:

@@ -959,9 +959,9 @@ bool ViewerApp::update() {
     s.frame();
     s.frameLog.frameDrawn();
     ++s.framesDrawn;
-    // The browser has no worker thread: a large model's copy is built here,
-    // after its first full frame is on screen (a no-op on the desktop).
-    s.meshes.copyBuilder().runPending();
+    // A large model's simplified copy starts once its first full frame is
+    // on screen (the browser, which has no worker thread, builds it here).
+    s.meshes.copyBuilder().frameShown();
   } else if (s.renderer) {
     // An idle frame: one lighting program the scene may need next (the other
     // model or shading, a light more...), compiled before a switch needs it.

@@ -6,6 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <memory>
+#include <thread>
+
 namespace lightlab {
 namespace {
 
@@ -77,6 +81,20 @@ TEST(MeshLibraryDetail, SmallMeshesHaveNoCopy) {
   meshes.copyBuilder().waitForAll();
   meshes.setDetail(MeshDetail::Simplified);
   EXPECT_EQ(triangles(meshes.resolve(BuiltinMesh::Sphere, kNoFolder)), full);
+}
+
+// A copy starts only after a frame is on screen: its build would otherwise
+// take a core from the large model's first frame (2 cores, llvmpipe).
+TEST(SimplifiedMeshBuilder, ACopyWaitsForAFrameOnScreen) {
+  SimplifiedMeshBuilder builder;
+  const auto mesh = std::make_shared<const TriangleMesh>(makeSphere({64, 32}));  // built in milliseconds
+  const std::shared_ptr<PendingCopy> copy = builder.request(mesh, assets::SimplifyOptions{});
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_FALSE(copy->ready.load()) << "the copy was built before any frame was shown";
+  EXPECT_TRUE(builder.frameShown());
+  builder.waitForAll();
+  EXPECT_TRUE(copy->ready.load());
+  EXPECT_FALSE(builder.frameShown()) << "nothing is left to start";
 }
 
 }  // namespace

@@ -102,6 +102,7 @@ set(LIGHTLAB_VIEWER_SOURCES
   viewer/light_picking.cpp
   viewer/model_open.cpp
   viewer/scene_document.cpp
+  viewer/drawn_view.cpp
   viewer/scene_view.cpp
   viewer/screenshot_capture.cpp
   viewer/screenshot_files.cpp

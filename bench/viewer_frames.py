@@ -11,6 +11,9 @@ the process start to the first frame, for each row:
   α        the Material panel's α slider pressed and dragged back and forth,
            in the 1280×720 window (each SCENE given), and with --fullscreen
            at 1920×1080 full screen (F11: the projector)
+  hover    the mouse moved (no button) over the Material panel, in the
+           1280×720 window, with --hover: every frame redraws the panels,
+           while the scene, unchanged, need not be drawn again
   orbit    a 1M-triangle glTF (written at run time by --glb-writer, i.e.
            lightlab_load_time_bench --write-glb, the load-time benchmark's
            own model) orbited with the left button in the 1280×720 window
@@ -20,12 +23,13 @@ With --before BINARY every row runs with that binary too, in the same run,
 one after the other: the before/after figures of one machine.
 
     bench/viewer_frames.py [--lightlab build/app/lightlab] [--before OLD]
-                           [--seconds 8] [--fullscreen] [--glb-writer BENCH]
+                           [--seconds 8] [--fullscreen] [--hover] [--glb-writer BENCH]
                            [--json OUT] [SCENE ...]   (default: builtin:default
                                                        builtin:shininess-sweep)
 
 The drag must reach its target: the α (or the camera) of the scene the
-viewer keeps on exit must have changed, or the row is reported as failed.
+viewer keeps on exit must have changed, or the row is reported as failed;
+a hover must leave α as it was.
 """
 
 import argparse
@@ -82,7 +86,7 @@ def scene_kept(path):
 
 def watched(kept, action):
     """What the drag must change: α of the first object, or the camera."""
-    return kept["objects"][0]["material"]["shininess"] if action == "alpha" else kept["camera"]
+    return kept["camera"] if action == "orbit" else kept["objects"][0]["material"]["shininess"]
 
 
 def measure(lightlab, scene, action, fullscreen, seconds, display, tmp):
@@ -113,7 +117,7 @@ def measure(lightlab, scene, action, fullscreen, seconds, display, tmp):
             ["xdotool", "getwindowgeometry", "--shell", wid], env=env, capture_output=True, text=True,
             check=True).stdout.split())
         size = (int(geometry["WIDTH"]), int(geometry["HEIGHT"]))
-        if action == "alpha":
+        if action in ("alpha", "hover"):
             sx, sy = find_alpha_slider(wid, env, home)
             span, step = 30, 2  # 60 px one way, then back: α 100 … 1000
         else:
@@ -125,12 +129,14 @@ def measure(lightlab, scene, action, fullscreen, seconds, display, tmp):
         for i in range(moves):
             dx = step if (i // span) % 2 == 0 else -step
             steps += ["mousemove_relative", "--", str(dx), "0", "sleep", "0.004"]
-        subprocess.run(["xdotool", "mousemove", str(x), str(y), "mousedown", "1"], env=env, check=True)
+        press = [] if action == "hover" else ["mousedown", "1"]
+        subprocess.run(["xdotool", "mousemove", str(x), str(y), *press], env=env, check=True)
         start = time.monotonic()
         subprocess.run(["xdotool", *steps], env=env, check=True)
         end = time.monotonic()
-        subprocess.run(["xdotool", "mousemove_relative", "40", "0"], env=env, check=True)  # end off the start
-        subprocess.run(["xdotool", "mouseup", "1"], env=env, check=True)
+        if press:
+            subprocess.run(["xdotool", "mousemove_relative", "40", "0"], env=env, check=True)  # end off the start
+            subprocess.run(["xdotool", "mouseup", "1"], env=env, check=True)
         time.sleep(0.3)
         subprocess.run(["xdotool", "key", "ctrl+q"], env=env, check=True)
         viewer.wait(timeout=30)
@@ -154,7 +160,7 @@ def measure(lightlab, scene, action, fullscreen, seconds, display, tmp):
         "fps": len(during) / (end - start),
         "frame_ms_median": 1000 * statistics.median(intervals) if intervals else None,
         "frame_ms_p95": 1000 * sorted(intervals)[int(0.95 * (len(intervals) - 1))] if intervals else None,
-        "reached": after != before and len(during) > 0,
+        "reached": (after == before if action == "hover" else after != before) and len(during) > 0,
     }
 
 
@@ -164,6 +170,7 @@ def main():
     parser.add_argument("--before", help="another lightlab binary (e.g. built at an older commit), run in turn")
     parser.add_argument("--seconds", type=float, default=8.0)
     parser.add_argument("--fullscreen", action="store_true", help="also the α rows at 1920x1080 full screen")
+    parser.add_argument("--hover", action="store_true", help="also the mouse moved over the panels of each SCENE")
     parser.add_argument("--glb-writer", help="lightlab_load_time_bench: writes the 1M-triangle .glb to orbit")
     parser.add_argument("--json")
     parser.add_argument("scenes", nargs="*", default=["builtin:default", "builtin:shininess-sweep"])
@@ -176,6 +183,8 @@ def main():
     rows = [(scene, "alpha", False) for scene in args.scenes]
     if args.fullscreen:
         rows += [(scene, "alpha", True) for scene in args.scenes]
+    if args.hover:
+        rows += [(scene, "hover", False) for scene in args.scenes]
     if args.glb_writer:
         model = os.path.join(tmp, "sphere-1M.glb")
         subprocess.run([args.glb_writer, "--write-glb", model], check=True)
@@ -197,7 +206,8 @@ def main():
     print(f"{'row':44} {'binary':7} {'fps':>6} {'median ms':>10} {'p95 ms':>8} {'frames':>7} {'start→1st ms':>13}")
     for r in results:
         failed |= not r["reached"]
-        what = ("α " if r["action"] == "alpha" else "orbit ") + os.path.basename(r["scene"]) + " " + r["window"]
+        what = {"alpha": "α ", "hover": "hover ", "orbit": "orbit "}[r["action"]] + os.path.basename(r["scene"])
+        what += " " + r["window"]
         what += " full screen" if r["fullscreen"] else ""
         note = "" if r["reached"] else "  (the drag missed its target)"
         print(f"{what:44} {r['binary']:7} {r['fps']:6.1f} {r['frame_ms_median'] or 0:10.1f} "

@@ -32,6 +32,7 @@ const ResolvedMesh& MeshLibrary::resolve(const MeshSource& source, const std::fi
     }
     auto [it, inserted] = m_entries.try_emplace(key);
     if (inserted) {
+      ++m_revision;
       it->second.mesh = std::make_shared<const TriangleMesh>(makeBuiltinMesh(*builtin, m_tessellation));
       it->second.resolved.parts.push_back(MeshPart{key, it->second.mesh.get(), glm::mat4(1.0f), {}});
       it->second.resolved.bounds = it->second.mesh->bounds();
@@ -68,6 +69,7 @@ const ResolvedMesh& MeshLibrary::resolve(const MeshSource& source, const std::fi
   if (inserted) {
     Entry& entry = it->second;
     ++m_gltfLoads;
+    ++m_revision;
     GltfLoadResult loaded = loadGltf(path, m_gltfOptions);
     entry.resolved.notices = std::move(loaded.notices);
     if (!loaded.ok()) {
@@ -135,6 +137,7 @@ const ResolvedMesh& MeshLibrary::atDetail(Entry& entry) {
       }
     }
     entry.simplified = std::move(simplified);
+    ++m_revision;
   }
   return *entry.simplified;
 }
@@ -162,6 +165,7 @@ void MeshLibrary::setTessellation(Tessellation t) {
     return;
   }
   m_tessellation = t;
+  ++m_revision;
   // Curved built-ins carry their tessellation in the key: "builtin:sphere:64x32".
   std::erase_if(m_entries, [](const auto& item) {
     return item.first.starts_with("builtin:") && std::count(item.first.begin(), item.first.end(), ':') == 2;
@@ -169,6 +173,7 @@ void MeshLibrary::setTessellation(Tessellation t) {
 }
 
 void MeshLibrary::forgetGltfModels() {
+  ++m_revision;
   std::erase_if(m_entries, [](const auto& item) { return item.first.starts_with("gltf:"); });
 }
 

@@ -85,8 +85,17 @@ class MeshLibrary {
   /// The copy builder (frameShown() from the viewer, waitForAll() in tests).
   SimplifiedMeshBuilder& copyBuilder() { return m_builder; }
 
+  /// Changes whenever what resolve() hands out for a source may have
+  /// changed: a mesh built or loaded, models forgotten, another
+  /// tessellation or glTF option, a simplified copy taken into use. A view
+  /// whose scene, camera and this are unchanged need not be drawn again.
+  std::uint64_t revision() const { return m_revision; }
+
   /// Options for glTF loads from now on (already loaded models stay).
-  void setGltfOptions(const GltfLoadOptions& options) { m_gltfOptions = options; }
+  void setGltfOptions(const GltfLoadOptions& options) {
+    m_gltfOptions = options;
+    ++m_revision;
+  }
   const GltfLoadOptions& gltfOptions() const { return m_gltfOptions; }
   /// Drops every cached glTF model (e.g. after the file changed on disk).
   /// ResolvedMesh references obtained before are invalid afterwards.
@@ -120,6 +129,7 @@ class MeshLibrary {
   Tessellation m_tessellation;
   GltfLoadOptions m_gltfOptions;
   std::uint64_t m_gltfLoads = 0;
+  std::uint64_t m_revision = 0;
   std::map<std::string, Entry> m_entries;
   // resolve()'s key, built in place; a glTF reference's key by what it is made of.
   std::string m_keyBuffer;

@@ -59,6 +59,7 @@ struct SceneRenderer::Impl {
   static constexpr std::uint64_t kEvictAfterDraws = 120;
   std::map<std::string, CachedBuffer> buffers;
   std::uint64_t drawCount = 0;
+  std::uint64_t revision = 0;  // programs rebuilt (a shader reload, other files)
   gl::MeshBuffer markerMesh;
   gl::MeshBuffer lineMesh;
 
@@ -84,6 +85,7 @@ struct SceneRenderer::Impl {
       programs = std::move(*fresh);
     }
     flat = std::move(flatProgram);
+    ++revision;
     return true;
   }
 
@@ -180,6 +182,10 @@ bool SceneRenderer::hasProgramsToPrepare() const {
 
 const ProgramCache& SceneRenderer::programs() const {
   return m_impl->programs;
+}
+
+std::uint64_t SceneRenderer::revision() const {
+  return m_impl->revision;
 }
 
 bool SceneRenderer::holdsMeshCopy(const std::string& key) const {

@@ -7,6 +7,7 @@
 #include "render/shader_source.hpp"
 #include "render/term_view.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -23,6 +24,7 @@ struct RenderOptions {
   /// With drawLightMarkers: also mark directional lights (a sphere in the
   /// light's direction from the target, with a line pointing at the target).
   bool drawDirectionalMarkers = false;
+  friend bool operator==(const RenderOptions&, const RenderOptions&) = default;
 };
 
 /// Where a light's marker is drawn, in world space: a point light at its
@@ -73,6 +75,9 @@ class SceneRenderer {
 
   /// The specialised programs built so far (tests, benchmarks).
   const ProgramCache& programs() const;
+  /// Changes when the programs are rebuilt (reloadShaders, useProgramFiles):
+  /// the same scene may then draw differently.
+  std::uint64_t revision() const;
   /// Whether the GPU copy of the mesh under MeshPart::key `key` is kept
   /// (uploaded and not yet evicted); for tests.
   bool holdsMeshCopy(const std::string& key) const;

@@ -35,13 +35,36 @@ void SceneView::draw(const Shown& shown, const ViewRect& view, WindowSize frameb
     return;
   }
   if (!m_target.valid() || m_target.width() != w || m_target.height() != h) {
+    m_drawn.forget();
     m_target = gl::Framebuffer(w, h);
     if (!m_target.valid()) {
       return;
     }
   }
+  const Viewport vp{w, h};
+  const bool sceneAlone = !(shown.exercise && shown.exercise->active()) && shown.teach.drawsTheSceneAlone(shown.ui);
+  if (!sceneAlone) {
+    m_drawn.forget();
+  } else {
+    const Camera camera = effectiveCamera(shown.scene, shown.meshes, shown.base, vp.aspect());
+    const ViewInputs inputs{shown.scene,
+                            shown.base,
+                            camera,
+                            shown.options,
+                            vp,
+                            shown.renderer,
+                            shown.renderer->revision(),
+                            shown.meshes.detail(),
+                            shown.meshes.revision()};
+    if (m_drawn.sameAs(inputs)) {
+      // Nothing the picture is made of changed (a panel did): show it again.
+      gl::copyToWindow(m_target, x, top, framebuffer.width, framebuffer.height);
+      return;
+    }
+    m_drawn.remember(inputs);
+  }
   m_target.bind();
-  const RenderReport report = drawContent(shown, Viewport{w, h});
+  const RenderReport report = drawContent(shown, vp);
   gl::copyToWindow(m_target, x, top, framebuffer.width, framebuffer.height);
 
   std::string text;

@@ -4,6 +4,7 @@
 #include "labels/label_painter.hpp"
 #include "render/scene_renderer.hpp"
 #include "ui/ui_state.hpp"
+#include "viewer/drawn_view.hpp"
 #include "viewer/screenshot_capture.hpp"
 #include "window/window.hpp"
 
@@ -52,13 +53,17 @@ class SceneView {
                                                Notices& notices, double now);
 
   /// Frees the GL objects; call while the context is current.
-  void releaseGl() { m_target = gl::Framebuffer(); }
+  void releaseGl() {
+    m_target = gl::Framebuffer();
+    m_drawn.forget();
+  }
 
  private:
   RenderReport drawContent(const Shown& shown, Viewport vp);
   void paintLabels(const Shown& shown, const ViewRect& view, RgbaImage& image, Notices& notices, double now);
 
   gl::Framebuffer m_target;                    // the view at its size on screen
+  DrawnView m_drawn;                           // what m_target shows, while it is the scene alone
   std::optional<LabelPainter> m_labelPainter;  // loaded with the first labelled screenshot
   std::string m_lastProblems;                  // so a problem is told once, not every frame
 };

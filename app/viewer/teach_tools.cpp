@@ -56,6 +56,12 @@ std::optional<bool> onOff(const std::string& word) {
   return std::nullopt;
 }
 
+// The difference view, the probe's arrows and the normals draw with GL
+// objects of their own (render/comparison_renderer, render/teach_overlays).
+bool needsOwnGl(const TeachState& t) {
+  return t.difference || (t.probeOpen && t.probe) || (t.normalsOpen && (t.vertexNormals || t.faceNormals));
+}
+
 }  // namespace
 
 struct TeachTools::Impl {
@@ -253,13 +259,16 @@ bool TeachTools::frame(Scene& scene, UiState& ui, MeshLibrary& meshes, const fs:
   return changed;
 }
 
+bool TeachTools::drawsTheSceneAlone(const UiState& ui) const {
+  return ui.teach.split == SplitMode::Off && !needsOwnGl(ui.teach);
+}
+
 RenderReport TeachTools::draw(SceneRenderer& renderer, const Scene& scene, UiState& ui, const Camera& camera,
                               MeshLibrary& meshes, const fs::path& baseFolder, Viewport viewport,
                               const RenderOptions& options) {
   Impl& d = *m_impl;
   TeachState& t = ui.teach;
-  const bool needsGl =
-      t.difference || (t.probeOpen && t.probe) || (t.normalsOpen && (t.vertexNormals || t.faceNormals));
+  const bool needsGl = needsOwnGl(t);
   const bool haveGl = needsGl && d.ensureGl();
   RenderReport report;
   if (t.difference && haveGl) {

@@ -32,6 +32,10 @@ class TeachTools {
   /// The render options the lesson switches change (normal matrix, terms).
   void adjust(RenderOptions& options, const UiState& ui) const;
 
+  /// Whether draw() draws just `renderer.draw(scene, ...)`: no split, no
+  /// difference view, no probe arrows or normals over it.
+  bool drawsTheSceneAlone(const UiState& ui) const;
+
   /// Draws the scene into the bound framebuffer as the comparisons ask
   /// (plain, split or difference), then the probe's arrows and the normals.
   RenderReport draw(SceneRenderer& renderer, const Scene& scene, UiState& ui, const Camera& camera, MeshLibrary& meshes,

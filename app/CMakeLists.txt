@@ -26,6 +26,7 @@ add_subdirectory(assets)
 set(LIGHTLAB_IO_SOURCES io/atomic_file.cpp)
 set(LIGHTLAB_GL_SOURCES
   gl/debug_output.cpp
+  gl/driver_heap.cpp
   gl/framebuffer.cpp
   gl/mesh_buffer.cpp
   gl/program.cpp

@@ -1,5 +1,6 @@
 #include "headless/egl_context.hpp"
 
+#include "gl/driver_heap.hpp"
 #include "gl/gl.hpp"
 
 #include <EGL/egl.h>
@@ -24,6 +25,7 @@ std::string eglErrorText(EGLint code) {
 }  // namespace
 
 std::unique_ptr<HeadlessContext> HeadlessContext::create(std::string* error) {
+  gl::keepHeapForDrawing();
   const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!clientExtensions || !std::strstr(clientExtensions, "EGL_MESA_platform_surfaceless")) {
     *error = "EGL has no surfaceless platform (EGL_MESA_platform_surfaceless); install Mesa's libegl-mesa0";

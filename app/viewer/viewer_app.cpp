@@ -9,6 +9,7 @@
 #include "viewer/viewer_app.hpp"
 
 #include "gl/debug_output.hpp"
+#include "gl/driver_heap.hpp"
 #include "gl/window_framebuffer.hpp"
 #include "platform/platform.hpp"
 #include "render/mesh_library.hpp"
@@ -794,6 +795,7 @@ ViewerApp::~ViewerApp() {
 
 bool ViewerApp::init() {
   State& s = *m_state;
+  gl::keepHeapForDrawing();
   std::vector<std::string> startNotices;
   s.settings = s.config.loadSettings(&startNotices);
   s.ui.platform.browser = s.platform.inBrowser;

@@ -17,8 +17,9 @@ little to every figure.
     bench/frame_allocations.py [--lightlab build/app/lightlab] [--seconds 4]
                                [SCENE]   (default builtin:default)
 
-Needs heaptrack (scripts/install-deps.sh installs it) and a build with
-symbols (RelWithDebInfo: scripts/build.sh), so stacks name functions.
+Needs heaptrack (Debian's package; bench/run.sh skips this without it).
+A Release binary names its functions too; RelWithDebInfo (scripts/build.sh)
+also names the inlined ones, which Release counts under their callers.
 """
 
 import argparse

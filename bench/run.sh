@@ -36,12 +36,18 @@ if [ -x bench/viewer_idle.sh ]; then
 fi
 echo
 echo "== viewer frames per second while dragging (Xvfb): the α slider in the 1280x720 window and at 1920x1080"
-echo "   full screen, a 1M-triangle glTF orbited in the 1280x720 window; process start to first frame"
+echo "   full screen, the mouse over the panels, a 1M-triangle glTF orbited in the 1280x720 window; process start"
+echo "   to first frame"
 # LIGHTLAB_BENCH_BEFORE names another lightlab binary (built at an older
 # commit) to run in turn with this one: before/after figures of one run.
-python3 bench/viewer_frames.py --lightlab build-bench/app/lightlab --fullscreen \
+python3 bench/viewer_frames.py --lightlab build-bench/app/lightlab --fullscreen --hover \
   --glb-writer build-bench/bench/lightlab_load_time_bench ${LIGHTLAB_BENCH_BEFORE:+--before "$LIGHTLAB_BENCH_BEFORE"} \
   --json "$results/viewer_frames.json"
+if command -v heaptrack >/dev/null; then
+  echo
+  echo "== heap allocations a frame while α is dragged (heaptrack)"
+  python3 bench/frame_allocations.py --lightlab build-bench/app/lightlab | tee "$results/frame_allocations.txt"
+fi
 echo
 echo "== web page: size, navigation to first frame, fps dragging α (headless Chromium, SwiftShader WebGL2, 1280x720), beside the desktop"
 # The web build is used as it is when it is there (scripts/build-web.sh makes it).

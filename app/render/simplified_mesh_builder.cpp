@@ -94,11 +94,15 @@ bool SimplifiedMeshBuilder::frameShown() {
   while (!m_impl->held.empty()) {
     Job job = std::move(m_impl->held.front());
     m_impl->held.pop_front();
-    build(job);
+    if (job.result.use_count() > 1) {
+      build(job);
+    }
   }
 #else
   for (Job& job : m_impl->held) {
-    m_impl->jobs.push_back(std::move(job));
+    if (job.result.use_count() > 1) {  // else its model was dropped before the frame: nobody wants it
+      m_impl->jobs.push_back(std::move(job));
+    }
   }
   m_impl->held.clear();
   if (!m_impl->worker.joinable()) {

@@ -43,9 +43,9 @@ void SceneView::draw(const Shown& shown, const ViewRect& view, WindowSize frameb
   }
   const Viewport vp{w, h};
   const bool sceneAlone = !(shown.exercise && shown.exercise->active()) && shown.teach.drawsTheSceneAlone(shown.ui);
-  if (!sceneAlone) {
-    m_drawn.forget();
-  } else {
+  // What the picture is made of, read before a draw (to skip it) and after
+  // one (a draw may itself load a mesh or take a simplified copy into use).
+  const auto rememberOrCompare = [&](bool remember) {
     const Camera camera = effectiveCamera(shown.scene, shown.meshes, shown.base, vp.aspect());
     const ViewInputs inputs{shown.scene,
                             shown.base,
@@ -56,15 +56,23 @@ void SceneView::draw(const Shown& shown, const ViewRect& view, WindowSize frameb
                             shown.renderer->revision(),
                             shown.meshes.detail(),
                             shown.meshes.revision()};
-    if (m_drawn.sameAs(inputs)) {
-      // Nothing the picture is made of changed (a panel did): show it again.
-      gl::copyToWindow(m_target, x, top, framebuffer.width, framebuffer.height);
-      return;
+    if (remember) {
+      m_drawn.remember(inputs);
+      return true;
     }
-    m_drawn.remember(inputs);
+    return m_drawn.sameAs(inputs);
+  };
+  if (sceneAlone && rememberOrCompare(false)) {
+    // Nothing the picture is made of changed (a panel did): show it again.
+    gl::copyToWindow(m_target, x, top, framebuffer.width, framebuffer.height);
+    return;
   }
+  m_drawn.forget();
   m_target.bind();
   const RenderReport report = drawContent(shown, vp);
+  if (sceneAlone) {
+    rememberOrCompare(true);
+  }
   gl::copyToWindow(m_target, x, top, framebuffer.width, framebuffer.height);
 
   std::string text;

@@ -53,6 +53,7 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <optional>
 
 namespace lightlab {
 
@@ -499,6 +500,12 @@ struct ViewerApp::State {
     detail.observe(navigation.dragging() || slider || wheel, now());
     const auto purpose = screenshots.requested() ? DetailChoice::Purpose::Screenshot : DetailChoice::Purpose::View;
     meshes.setDetail(detail.detailFor(purpose, now()));
+    // Counted before the view is drawn: counting resolves the scene's meshes
+    // at this detail, which takes a copy that has just become ready into use,
+    // so the note and the picture (drawn again for it) agree.
+    const std::optional<TriangleCounts> counts = meshes.detail() == MeshDetail::Simplified
+                                                     ? std::optional(meshes.triangleCounts(doc.scene, doc.base()))
+                                                     : std::nullopt;
     if (const Challenge* shownChallenge = lesson.challenge()) {
       challengeView.draw(renderer.get(), doc.scene, *shownChallenge, meshes, doc.base(), view, framebuffer, windowSize,
                          notices, now());
@@ -506,13 +513,9 @@ struct ViewerApp::State {
     } else {
       sceneView.draw(shown(), view, framebuffer, windowSize, notices, now());
     }
-    bool simplified = false;
-    if (meshes.detail() == MeshDetail::Simplified) {
-      const TriangleCounts counts = meshes.triangleCounts(doc.scene, doc.base());
-      simplified = counts.simplified();
-      if (simplified) {
-        detailNote(view, simplifiedNoteText(counts));
-      }
+    const bool simplified = counts && counts->simplified();
+    if (simplified) {
+      detailNote(view, simplifiedNoteText(*counts));
     }
     meshes.setDetail(MeshDetail::Full);  // picking, the probe, exports and screenshots use the full meshes
     detail.viewDrawn(simplified);

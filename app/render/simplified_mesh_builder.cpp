@@ -87,6 +87,8 @@ std::shared_ptr<PendingCopy> SimplifiedMeshBuilder::request(std::shared_ptr<cons
 
 bool SimplifiedMeshBuilder::frameShown() {
   std::unique_lock lock(m_impl->mutex);
+  // A copy only its request holds belongs to a model dropped before the frame.
+  std::erase_if(m_impl->held, [](const Job& job) { return job.result.use_count() == 1; });
   if (m_impl->held.empty()) {
     return false;
   }
@@ -94,15 +96,11 @@ bool SimplifiedMeshBuilder::frameShown() {
   while (!m_impl->held.empty()) {
     Job job = std::move(m_impl->held.front());
     m_impl->held.pop_front();
-    if (job.result.use_count() > 1) {
-      build(job);
-    }
+    build(job);
   }
 #else
   for (Job& job : m_impl->held) {
-    if (job.result.use_count() > 1) {  // else its model was dropped before the frame: nobody wants it
-      m_impl->jobs.push_back(std::move(job));
-    }
+    m_impl->jobs.push_back(std::move(job));
   }
   m_impl->held.clear();
   if (!m_impl->worker.joinable()) {

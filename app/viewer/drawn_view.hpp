@@ -17,7 +17,7 @@ namespace lightlab {
 struct ViewInputs {
   const Scene& scene;
   const std::filesystem::path& base;
-  const Camera& camera;
+  Camera camera;  ///< as drawn: effectiveCamera at the view's aspect
   const RenderOptions& options;
   Viewport viewport;
   const SceneRenderer* renderer;

@@ -45,33 +45,28 @@ void SceneView::draw(const Shown& shown, const ViewRect& view, WindowSize frameb
   const bool sceneAlone = !(shown.exercise && shown.exercise->active()) && shown.teach.drawsTheSceneAlone(shown.ui);
   // What the picture is made of, read before a draw (to skip it) and after
   // one (a draw may itself load a mesh or take a simplified copy into use).
-  const auto rememberOrCompare = [&](bool remember) {
-    const Camera camera = effectiveCamera(shown.scene, shown.meshes, shown.base, vp.aspect());
-    const ViewInputs inputs{shown.scene,
-                            shown.base,
-                            camera,
-                            shown.options,
-                            vp,
-                            shown.renderer,
-                            shown.renderer->revision(),
-                            shown.meshes.detail(),
-                            shown.meshes.revision()};
-    if (remember) {
-      m_drawn.remember(inputs);
-      return true;
-    }
-    return m_drawn.sameAs(inputs);
+  const auto inputsNow = [&] {
+    return ViewInputs{shown.scene,
+                      shown.base,
+                      effectiveCamera(shown.scene, shown.meshes, shown.base, vp.aspect()),
+                      shown.options,
+                      vp,
+                      shown.renderer,
+                      shown.renderer->revision(),
+                      shown.meshes.detail(),
+                      shown.meshes.revision()};
   };
-  if (sceneAlone && rememberOrCompare(false)) {
+  if (sceneAlone && m_drawn.sameAs(inputsNow())) {
     // Nothing the picture is made of changed (a panel did): show it again.
     gl::copyToWindow(m_target, x, top, framebuffer.width, framebuffer.height);
     return;
   }
-  m_drawn.forget();
   m_target.bind();
   const RenderReport report = drawContent(shown, vp);
   if (sceneAlone) {
-    rememberOrCompare(true);
+    m_drawn.remember(inputsNow());
+  } else {
+    m_drawn.forget();
   }
   gl::copyToWindow(m_target, x, top, framebuffer.width, framebuffer.height);
 

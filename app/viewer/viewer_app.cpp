@@ -423,14 +423,18 @@ struct ViewerApp::State {
 
   // --- undo, presentation, models -----------------------------------------
 
-  EditSnapshot snapshot() const { return EditSnapshot{doc.scene, ui.matchHighlight, ui.phongShininess}; }
-  // The same into a kept snapshot: assignment reuses its vectors' and
-  // strings' storage, so the frame's before/after pair allocates nothing
-  // once it has seen the scene's size.
+  // Into a kept snapshot: assignment reuses its vectors' and strings'
+  // storage, so the frame's before/after pair allocates nothing once it has
+  // seen the scene's size.
   void takeSnapshot(EditSnapshot& into) const {
     into.scene = doc.scene;
     into.matchHighlight = ui.matchHighlight;
     into.phongShininess = ui.phongShininess;
+  }
+  EditSnapshot snapshot() const {
+    EditSnapshot s;
+    takeSnapshot(s);
+    return s;
   }
   EditSnapshot editBefore, editAfter;  // frame()'s, kept between frames for their storage
 

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -25,14 +26,10 @@ namespace {
 constexpr int kWidth = 64;
 constexpr int kHeight = 48;
 
-const Scene& builtin(std::string_view id) {
-  for (const BuiltinScene& b : builtinScenes()) {
-    if (b.id == id) {
-      return b.scene;
-    }
-  }
-  ADD_FAILURE() << "no built-in scene " << id;
-  return builtinScenes().front().scene;
+Scene builtin(std::string_view id) {
+  const std::optional<Scene> scene = findBuiltinScene(id);
+  EXPECT_TRUE(scene) << "no built-in scene " << id;
+  return scene.value_or(Scene{});
 }
 
 struct HotPathCase {

@@ -119,7 +119,9 @@ def main():
         check(os.listdir(shots) == mp4, f"the dialog's export left one file in the screenshot folder: "
                                         f"{os.listdir(shots)}")
         check(os.path.getsize(os.path.join(shots, mp4[0])) > 0, "the dialog's MP4 has contents")
-        subprocess.run(["xdotool", "key", "--window", wid, "ctrl+q"], env=env, check=True)
+        # Through XTEST, as the other e2e tests quit: with --window, xdotool sends
+        # the release to a window the press has just closed, and fails (BadWindow).
+        subprocess.run(["xdotool", "key", "ctrl+q"], env=env, check=True)
         viewer.wait(timeout=TIMEOUT)
         log.close()
         ini = os.path.join(env["XDG_CONFIG_HOME"], "lightlab", "imgui.ini")

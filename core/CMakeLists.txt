@@ -22,6 +22,7 @@ add_library(lightlab_core STATIC
   src/parameters.cpp
   src/raycast.cpp
   src/scene.cpp
+  src/scene_description.cpp
   src/scene_json.cpp
   src/scene_link.cpp
   src/number_text.cpp

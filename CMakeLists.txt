@@ -17,6 +17,10 @@ option(LIGHTLAB_BUILD_APP "Build the viewer and the headless renderer (needs GL,
 option(LIGHTLAB_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(LIGHTLAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(LIGHTLAB_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+# Each test target compiled as a few unity sources (CMake's UNITY_BUILD,
+# 8 files each): GoogleTest's and nlohmann::json's templates are then
+# compiled once a batch instead of once a file (tests/CMakeLists.txt).
+option(LIGHTLAB_UNITY_TESTS "Build each test target from unity sources" ON)
 option(LIGHTLAB_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 option(LIGHTLAB_GRADER_ONLY
   "Build only `lightlab grade`: core, the headless renderer and EGL; no GLFW, ImGui, FFmpeg, labels or viewer (what the autograders install)"

@@ -9,6 +9,9 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 bash scripts/install-deps.sh
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIGHTLAB_BUILD_TESTS=ON -DLIGHTLAB_WARNINGS_AS_ERRORS=ON \
-  -DLIGHTLAB_SHADERS_FROM_SOURCE=ON >/dev/null
+# -g1 (line tables: a backtrace's file:line) rather than -g: debug info was
+# a quarter of the compile time of core's largest files (scene_json.cpp: 34 s
+# against 25.5 s); for gdb's locals, configure a Debug tree.
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+  -DLIGHTLAB_BUILD_TESTS=ON -DLIGHTLAB_WARNINGS_AS_ERRORS=ON -DLIGHTLAB_SHADERS_FROM_SOURCE=ON >/dev/null
 cmake --build build -j"$(nproc)"

@@ -17,7 +17,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 if [[ $# -eq 0 ]]; then
   CC=clang CXX=clang++ cmake -S . -B build-lint -G Ninja -DLIGHTLAB_BUILD_TESTS=ON -DLIGHTLAB_BUILD_BENCHMARKS=ON \
-    -DLIGHTLAB_BUILD_FUZZERS=ON >/dev/null
+    -DLIGHTLAB_BUILD_FUZZERS=ON -DLIGHTLAB_UNITY_TESTS=OFF >/dev/null
   set -- build-lint
 fi
 build="$(cd "$1" 2>/dev/null && pwd)" || {

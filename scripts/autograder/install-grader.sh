@@ -5,6 +5,9 @@
 # Run as root by Gradescope's setup.sh and the PrairieLearn image's Dockerfile.
 #   install-grader.sh SOURCE_DIR [PREFIX]     # PREFIX: /usr/local by default
 # LIGHTLAB_SKIP_APT=1 skips apt-get (the packages are there already).
+# LIGHTLAB_GRADER_BUILD_TYPE: CMake's build type, Release by default. CI
+# builds Debug (-O0, no debug info): it checks that this configuration
+# builds, links no viewer library and grades, in a third of Release's time.
 #
 # Debian 12 and Ubuntu 22.04 (Gradescope's base image) have every package
 # below under the same name; Ubuntu keeps libtinygltf-dev, libmeshoptimizer-dev,
@@ -37,7 +40,11 @@ if [ "${LIGHTLAB_SKIP_APT:-0}" != 1 ]; then
   apt-get install -y -q --no-install-recommends "${packages[@]}"
 fi
 
-cmake -S "$src" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DLIGHTLAB_GRADER_ONLY=ON -DLIGHTLAB_BUILD_TESTS=OFF
+build_type="${LIGHTLAB_GRADER_BUILD_TYPE:-Release}"
+debug_flags=()
+[ "$build_type" = Debug ] && debug_flags=(-DCMAKE_CXX_FLAGS_DEBUG=-O0)
+cmake -S "$src" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" "${debug_flags[@]}" -DLIGHTLAB_GRADER_ONLY=ON \
+  -DLIGHTLAB_BUILD_TESTS=OFF
 cmake --build "$build" -j"$(nproc)"
 cmake --install "$build" --prefix "$prefix"
 "$prefix/bin/lightlab" --version

@@ -13,7 +13,9 @@
 #include <algorithm>
 #include <cstring>
 
-namespace lightlab {
+// Its own namespace: the tests build as unity sources (tests/CMakeLists.txt),
+// where another file of this target has helpers of the same names.
+namespace lightlab::gltf_units_tests {
 namespace {
 
 using nlohmann::json;
@@ -196,4 +198,4 @@ TEST(UriPolicy, Base64SizesAndAlphabet) {
 }
 
 }  // namespace
-}  // namespace lightlab
+}  // namespace lightlab::gltf_units_tests

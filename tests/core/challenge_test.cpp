@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
-namespace lightlab {
+// Its own namespace: the tests build as unity sources (tests/CMakeLists.txt),
+// where another file of this target has helpers of the same names.
+namespace lightlab::challenge_tests {
 namespace {
 
 std::vector<std::string> keyPaths(const LessonParseResult& r) {
@@ -282,4 +284,4 @@ TEST(BuiltinChallenges, TheBlinnPhongExponentsAnswerIsTheMatchedExponent) {
 }
 
 }  // namespace
-}  // namespace lightlab
+}  // namespace lightlab::challenge_tests

@@ -13,7 +13,9 @@
 #include <string>
 #include <string_view>
 
-namespace lightlab {
+// Its own namespace: the tests build as unity sources (tests/CMakeLists.txt),
+// where another file of this target has helpers of the same names.
+namespace lightlab::scene_json_tests {
 namespace {
 
 using test::vecNear;
@@ -617,4 +619,4 @@ TEST(SceneOverride, PathThroughANonObjectIsAnError) {
 }
 
 }  // namespace
-}  // namespace lightlab
+}  // namespace lightlab::scene_json_tests

@@ -12,7 +12,9 @@
 #include <functional>
 #include <random>
 
-namespace lightlab {
+// Its own namespace: the tests build as unity sources (tests/CMakeLists.txt),
+// where another file of this target has helpers of the same names.
+namespace lightlab::transform_tests {
 namespace {
 
 using test::matNear;
@@ -304,4 +306,4 @@ TEST(Inverse, TimesModelIsIdentity) {
 }
 
 }  // namespace
-}  // namespace lightlab
+}  // namespace lightlab::transform_tests

@@ -15,7 +15,9 @@
 #include <string>
 #include <vector>
 
-namespace lightlab {
+// Its own namespace: the tests build as unity sources (tests/CMakeLists.txt),
+// where another file of this target has helpers of the same names.
+namespace lightlab::lesson_format_doc_tests {
 namespace {
 
 std::string readDoc(const char* name) {
@@ -126,4 +128,4 @@ TEST(LessonFormatDoc, BuiltinChallengesTableListsEveryBuiltinChallenge) {
 }
 
 }  // namespace
-}  // namespace lightlab
+}  // namespace lightlab::lesson_format_doc_tests

@@ -17,7 +17,9 @@
 #include <string_view>
 #include <vector>
 
-namespace lightlab {
+// Its own namespace: the tests build as unity sources (tests/CMakeLists.txt),
+// where another file of this target has helpers of the same names.
+namespace lightlab::scene_format_doc_tests {
 namespace {
 
 std::string readDoc(const char* name) {
@@ -124,4 +126,4 @@ TEST(SceneFormatDoc, StatesTheParameterTablesRanges) {
 }
 
 }  // namespace
-}  // namespace lightlab
+}  // namespace lightlab::scene_format_doc_tests

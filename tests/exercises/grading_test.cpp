@@ -17,7 +17,9 @@
 #include <sstream>
 #include <string>
 
-namespace lightlab {
+// Its own namespace: the tests build as unity sources (tests/CMakeLists.txt),
+// where another file of this target has helpers of the same names.
+namespace lightlab::grading_tests {
 namespace {
 
 std::string readData(const std::string& name) {
@@ -185,4 +187,4 @@ TEST(Grading, TheReportSurvivesItsJson) {
 }
 
 }  // namespace
-}  // namespace lightlab
+}  // namespace lightlab::grading_tests

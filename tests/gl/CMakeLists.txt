@@ -22,6 +22,10 @@ gtest_discover_tests(lightlab_gl_tests
 # The renderer's hot path: a repeated draw allocates nothing. Its own binary,
 # because it replaces the global operator new with a counting one.
 add_executable(lightlab_hot_path_tests hot_path_test.cpp allocation_counter.cpp gl_test_environment.cpp)
+# The replaced operator new and delete stay a file of their own: in one
+# source with the tests GCC inlines them into GoogleTest's and warns
+# (-Wmismatched-new-delete) on a free() it cannot see is theirs.
+set_source_files_properties(allocation_counter.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_compile_definitions(lightlab_hot_path_tests PRIVATE LIGHTLAB_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 target_link_libraries(lightlab_hot_path_tests PRIVATE lightlab_app_lib GTest::gtest lightlab_warnings)
 gtest_discover_tests(lightlab_hot_path_tests

@@ -24,7 +24,9 @@ void PrintTo(const BuiltinChallenge& b, std::ostream* os) {
 }
 }  // namespace lightlab
 
-namespace lightlab::testing {
+// Its own namespace: the tests build as unity sources (tests/CMakeLists.txt),
+// where another file of this target has helpers of the same names.
+namespace lightlab::testing::challenge_tests {
 namespace {
 
 constexpr int kWidth = 320;
@@ -114,4 +116,4 @@ TEST(ChallengeScore, TheMatchedExponentIsTheBestBlinnPhongAnswerToAPhongHighligh
 }
 
 }  // namespace
-}  // namespace lightlab::testing
+}  // namespace lightlab::testing::challenge_tests

@@ -24,7 +24,9 @@
 #include <string>
 #include <vector>
 
-namespace lightlab::testing {
+// Its own namespace: the tests build as unity sources (tests/CMakeLists.txt),
+// where another file of this target has helpers of the same names.
+namespace lightlab::testing::specialised_program_tests {
 namespace {
 
 namespace fs = std::filesystem;
@@ -383,4 +385,4 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<BrokenPath>& param) { return param.param.name; });
 
 }  // namespace
-}  // namespace lightlab::testing
+}  // namespace lightlab::testing::specialised_program_tests

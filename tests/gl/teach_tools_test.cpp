@@ -27,7 +27,9 @@
 #include <string>
 #include <vector>
 
-namespace lightlab::testing {
+// Its own namespace: the tests build as unity sources (tests/CMakeLists.txt),
+// where another file of this target has helpers of the same names.
+namespace lightlab::testing::teach_tools_tests {
 namespace {
 
 constexpr int kWidth = 200;
@@ -528,4 +530,4 @@ TEST(NormalSample, IsEvenOverTheSurfaceStableAndCarriesTheMeshNormals) {
 }
 
 }  // namespace
-}  // namespace lightlab::testing
+}  // namespace lightlab::testing::teach_tools_tests

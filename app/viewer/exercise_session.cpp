@@ -71,6 +71,20 @@ std::string verdictOf(const ExerciseGradeResult& r) {
   return r.message.empty() ? std::string("Grading failed") : r.message;
 }
 
+// A result that grading the same text again would repeat: a time limit or a
+// grader that did not run can go otherwise on a second try.
+bool settles(const ExerciseGradeResult& r) {
+  switch (r.kind) {
+    case ExerciseGradeResult::Kind::Passed:
+    case ExerciseGradeResult::Kind::Failed:
+    case ExerciseGradeResult::Kind::Refused:
+    case ExerciseGradeResult::Kind::CompileError: return true;
+    case ExerciseGradeResult::Kind::TimedOut:
+    case ExerciseGradeResult::Kind::Error: break;
+  }
+  return false;
+}
+
 // core's outcomeName for the same outcome: "passed", "failed", "refused"...
 std::string_view outcomeWord(ExerciseGradeResult::Kind kind) {
   switch (kind) {
@@ -174,6 +188,7 @@ void ExerciseSession::close(const Viewer& v) {
   }
   m_checkResult.reset();
   m_gradeResult.reset();
+  m_gradeAwaitsCheck = false;
   m_ui.grading = false;
   m_exercise.reset();
   m_ui = ExerciseUi();
@@ -251,6 +266,24 @@ bool ExerciseSession::pollJobs(const Viewer&) {
   return drew;
 }
 
+void ExerciseSession::grade(const Viewer& v) {
+  if (!available() || m_ui.grading) {
+    return;
+  }
+  keepWork(v);
+  m_gradingText = m_ui.text;
+  m_ui.grading = true;
+  const bool checkOfThisText = m_live.checkedSource() == m_gradingText;
+  if (checkOfThisText && m_checkJob) {
+    m_gradeAwaitsCheck = true;
+  } else if (checkOfThisText && m_live.last() && settles(*m_live.last())) {
+    m_gradeResult = *m_live.last();  // collected on the next turn
+  } else {
+    m_gradeJob = startJob(m_gradingText, kGradeSeconds);
+    m_ui.grading = m_gradeJob != nullptr;
+  }
+}
+
 void ExerciseSession::collect(const Viewer& v) {
   if (m_checkResult) {
     const ExerciseGradeResult r = std::move(*m_checkResult);
@@ -258,6 +291,14 @@ void ExerciseSession::collect(const Viewer& v) {
     m_live.finish(r);
     std::cout << "exercise: checked " << m_live.checkedSource().size() << " bytes in "
               << std::lround(r.seconds * 1000.0) << " ms: " << (r.ran() ? "runs, drawn" : verdictOf(r)) << std::endl;
+    if (std::exchange(m_gradeAwaitsCheck, false)) {
+      if (settles(r)) {
+        m_gradeResult = r;
+      } else {
+        m_gradeJob = startJob(m_gradingText, kGradeSeconds);
+        m_ui.grading = m_gradeJob != nullptr;
+      }
+    }
   }
   if (m_gradeResult) {
     const ExerciseGradeResult r = std::move(*m_gradeResult);
@@ -405,11 +446,8 @@ float ExerciseSession::panel(const Viewer& v, float top, bool presentation, std:
                      v.now);
     }
   }
-  if (actions.grade && available() && !m_ui.grading) {
-    keepWork(v);
-    m_gradingText = m_ui.text;
-    m_gradeJob = startJob(m_gradingText, kGradeSeconds);
-    m_ui.grading = m_gradeJob != nullptr;
+  if (actions.grade) {
+    grade(v);
   }
   if (actions.download) {
     m_downloadAsked = true;

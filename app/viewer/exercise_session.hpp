@@ -102,6 +102,15 @@ class ExerciseSession {
   RenderReport draw(SceneRenderer& reference, const Scene& scene, const Camera& camera, MeshLibrary& meshes,
                     const std::filesystem::path& baseFolder, Viewport viewport, const RenderOptions& options);
 
+  /// Grade (the button, Ctrl+Shift+Enter): the verdict of the editor's text.
+  /// The live check grades the same cases with the same grader, so when it
+  /// has already settled this text (passed, failed, refused or did not
+  /// compile) its result is the verdict at once, and a check of this text
+  /// still running becomes the verdict when it ends; only otherwise (no
+  /// check of this text, or one that timed out or failed to run) does a
+  /// grade of its own start.
+  void grade(const Viewer& v);
+
   /// Writes the work now (the viewer closing). nullopt or why not.
   std::optional<std::string> keep();
 
@@ -155,6 +164,7 @@ class ExerciseSession {
   std::optional<ExerciseGradeResult> m_checkResult;  // polled, collected next
   std::optional<ExerciseGradeResult> m_gradeResult;
   std::string m_gradingText;                                   // what the running grade is of
+  bool m_gradeAwaitsCheck = false;                             // the running check is of m_gradingText
   std::string m_gradedText;                                    // what the verdict shown is of
   std::vector<std::unique_ptr<ExerciseGradeJob>> m_abandoned;  // of a closed exercise, left to end
   bool m_downloadAsked = false;

@@ -130,6 +130,66 @@ TEST_F(ExerciseSessionTest, TheOpenedWorkIsCheckedOffTheUiThreadAndThenDrawn) {
   EXPECT_EQ(*s.liveCheck().drawn(), exercise->stub);
 }
 
+// Grade after the live check: the same grader on the same cases has the
+// verdict already; grading again would double the student's wait.
+TEST_F(ExerciseSessionTest, GradeTakesTheSettledCheckOfTheSameTextAndGradesOnlyWhatItHasNot) {
+  const auto exercise = findBuiltinExercise("exercise-phong-specular");
+  ASSERT_TRUE(exercise);
+  auto grading = std::make_unique<FakeGrading>(ranAndFailed());
+  FakeGrading* fake = grading.get();
+  ExerciseSession s;
+  s.setGrading(std::move(grading));
+  s.setWorkFolder(m_folder);
+  s.open({m_notices, 0.0}, "builtin:exercise-phong-specular", *exercise);
+  settle(s);
+  ASSERT_EQ(fake->calls().size(), 1u);
+  s.grade({m_notices, 10.0});
+  s.update({m_notices, 10.1});
+  EXPECT_EQ(fake->calls().size(), 1u) << "the check of this text was its grade";
+  EXPECT_TRUE(s.ui().graded);
+  EXPECT_FALSE(s.ui().grading);
+
+  // A check still running for this text becomes the verdict when it ends.
+  ExerciseSession waiting;
+  auto second = std::make_unique<FakeGrading>(ranAndFailed());
+  FakeGrading* secondFake = second.get();
+  waiting.setGrading(std::move(second));
+  waiting.setWorkFolder(m_folder / "waiting");
+  waiting.open({m_notices, 0.0}, "builtin:exercise-phong-specular", *exercise);
+  waiting.update({m_notices, 0.0});  // the check starts
+  ASSERT_EQ(waiting.liveCheck().phase(), ExerciseLiveCheck::Phase::Checking);
+  waiting.grade({m_notices, 0.05});
+  EXPECT_TRUE(waiting.ui().grading);
+  settle(waiting);
+  waiting.update({m_notices, 20.0});
+  EXPECT_EQ(secondFake->calls().size(), 1u);
+  EXPECT_TRUE(waiting.ui().graded);
+}
+
+TEST_F(ExerciseSessionTest, GradeRunsItsOwnWhenTheCheckTimedOut) {
+  const auto exercise = findBuiltinExercise("exercise-phong-specular");
+  ASSERT_TRUE(exercise);
+  ExerciseGradeResult late;
+  late.kind = ExerciseGradeResult::Kind::TimedOut;
+  auto grading = std::make_unique<FakeGrading>(late);
+  FakeGrading* fake = grading.get();
+  ExerciseSession s;
+  s.setGrading(std::move(grading));
+  s.setWorkFolder(m_folder);
+  s.open({m_notices, 0.0}, "builtin:exercise-phong-specular", *exercise);
+  settle(s);
+  ASSERT_EQ(fake->calls().size(), 1u);
+  s.grade({m_notices, 10.0});
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  double now = 10.0;
+  while (s.ui().grading && std::chrono::steady_clock::now() < until) {
+    s.update({m_notices, now += 0.1});
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_EQ(fake->calls().size(), 2u) << "a time limit may go otherwise on a second try";
+  EXPECT_TRUE(s.ui().graded);
+}
+
 TEST_F(ExerciseSessionTest, CodeThatDoesNotCompileIsNeverDrawn) {
   const auto exercise = findBuiltinExercise("exercise-phong-specular");
   ASSERT_TRUE(exercise);

@@ -73,6 +73,7 @@ set(LIGHTLAB_HEADLESS_SOURCES headless/animation_command.cpp headless/handout.cp
 # browser's own sides are in the platform lists below).
 set(LIGHTLAB_WINDOW_SOURCES window/input.cpp window/window.cpp)
 set(LIGHTLAB_UI_SOURCES
+  ui/accessible_controls.cpp
   ui/animation_export_panel.cpp
   ui/chrome.cpp
   ui/commands.cpp
@@ -117,6 +118,7 @@ set(LIGHTLAB_VIEWER_SOURCES
   viewer/start_scene.cpp
   viewer/teach_tools.cpp
   viewer/undo_history.cpp
+  viewer/view_description.cpp
   viewer/view_navigation.cpp
   viewer/viewer_app.cpp
   viewer/viewer_settings.cpp

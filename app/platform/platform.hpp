@@ -77,12 +77,28 @@ class Clipboard {
   virtual void copy(const std::string& text) = 0;
 };
 
+/// What a screen reader is given: the web page's mirror of the panels as
+/// HTML elements (web/page.js), and the view described in words. None on
+/// the desktop, where GLFW exposes no accessibility tree.
+class AccessibleMirror {
+ public:
+  virtual ~AccessibleMirror() = default;
+  /// The panels' controls changed: ui/accessible_controls' controlsJson.
+  virtual void controlsChanged(const std::string& json) = 0;
+  /// Whether Dear ImGui has the keyboard for text (an editor, a field), so
+  /// that Tab and Escape stay the editor's.
+  virtual void textInputChanged(bool wanted) = 0;
+  /// What the view shows, in words (viewer/view_description), once a change settled.
+  virtual void viewDescribed(const std::string& text) = 0;
+};
+
 /// The set for this build.
 struct Platform {
   std::unique_ptr<FileChooser> files;
   std::unique_ptr<ExportTarget> exports;
   std::unique_ptr<SettingsStorage> settings;
   std::unique_ptr<Clipboard> clipboard;
+  std::unique_ptr<AccessibleMirror> mirror;  ///< null on the desktop
   /// In a web page: no Quit, no shader files to reload, browser shortcuts.
   bool inBrowser = false;
   /// The address a scene link starts with (the web page's, up to its `#`);

@@ -4,9 +4,11 @@
 // handed out as downloads (/downloads/), the settings folder (/config) is
 // mirrored into localStorage, and the clipboard is the browser's.
 #include "platform/platform.hpp"
+#include "ui/accessible_controls.hpp"
 
 #include <emscripten.h>
 
+#include <cstdint>
 #include <cstdlib>
 
 namespace lightlab {
@@ -133,6 +135,15 @@ class BrowserClipboard final : public Clipboard {
 };
 
 // clang-format off
+EM_JS(void, lightlab_controls_changed, (const char* json), {
+  if (Module.lightlabControls) Module.lightlabControls(UTF8ToString(json));
+});
+EM_JS(void, lightlab_view_described, (const char* text), {
+  if (Module.lightlabDescribeView) Module.lightlabDescribeView(UTF8ToString(text));
+});
+EM_JS(void, lightlab_text_input_changed, (int wanted), {
+  Module.lightlabWantsText = wanted != 0;
+});
 EM_JS(char*, lightlab_page_address, (), {
   var href = String(window.location.href);
   var hash = href.indexOf("#");
@@ -146,12 +157,42 @@ EM_JS(char*, lightlab_page_address, (), {
 
 }  // namespace
 
+// The mirror's elements are page.js's; the controls come as JSON, one
+// string a changed frame (a few kB: parsed in well under a millisecond).
+class PageMirror final : public AccessibleMirror {
+ public:
+  PageMirror() { accessible::setRecording(true); }
+  void controlsChanged(const std::string& json) override { lightlab_controls_changed(json.c_str()); }
+  void textInputChanged(bool wanted) override { lightlab_text_input_changed(wanted ? 1 : 0); }
+  void viewDescribed(const std::string& text) override { lightlab_view_described(text.c_str()); }
+};
+
+}  // namespace lightlab
+
+extern "C" {
+// Called by the page's mirror of the panels (web/page.js) when a student
+// operates one of its elements: kind 0 presses control `key` (a button, a
+// box, a choice, a section), kind 1 sets its value, kind 2 moves it `value`
+// of its own steps (a slider's arrow keys). The control's widget
+// applies it on the next frame (the page wakes the viewer for it).
+EMSCRIPTEN_KEEPALIVE void lightlab_accessible_input(double key, int kind, double value) {
+  lightlab::accessible::post({static_cast<std::uint32_t>(key),
+                              kind == 2   ? lightlab::accessible::Input::Kind::Step
+                              : kind == 1 ? lightlab::accessible::Input::Kind::SetValue
+                                          : lightlab::accessible::Input::Kind::Activate,
+                              static_cast<float>(value)});
+}
+}
+
+namespace lightlab {
+
 Platform makePlatform() {
   Platform p;
   p.files = std::make_unique<PickerFileChooser>();
   p.exports = std::make_unique<DownloadExports>();
   p.settings = std::make_unique<LocalStorageSettings>();
   p.clipboard = std::make_unique<BrowserClipboard>();
+  p.mirror = std::make_unique<PageMirror>();
   p.inBrowser = true;
   char* address = lightlab_page_address();
   p.linkBase = address;

@@ -255,25 +255,25 @@ float sidebar(Scene& scene, UiState& ui, UiActions& actions, float top, int view
                                  ImGuiWindowFlags_NoBringToFrontOnFocus;
   if (ImGui::Begin("Controls", nullptr, flags)) {
     ImGui::PushItemWidth(-font * 7.5f);
-    if (!ui.model.path.empty() && ImGui::CollapsingHeader("Model file", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (!ui.model.path.empty() && widgets::section("Model file", true)) {
       modelFilePanel(ui, actions);
     }
-    if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (widgets::section("Material", true)) {
       *changed |= materialPanel(scene, ui);
     }
-    if (ImGui::CollapsingHeader("Lighting model", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (widgets::section("Lighting model", true)) {
       *changed |= modelPanel(scene, ui);
     }
-    if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (widgets::section("Lights", true)) {
       *changed |= lightsPanel(scene, ui);
     }
-    if (ImGui::CollapsingHeader("Object")) {
+    if (widgets::section("Object", false)) {
       *changed |= objectPanel(scene, ui);
     }
-    if (ImGui::CollapsingHeader("Camera")) {
+    if (widgets::section("Camera", false)) {
       *changed |= cameraPanel(scene, ui, actions);
     }
-    if (ImGui::CollapsingHeader("Screenshot")) {
+    if (widgets::section("Screenshot", false)) {
       screenshotPanel(ui, actions, viewWidth, viewHeight);
     }
     ImGui::PopItemWidth();

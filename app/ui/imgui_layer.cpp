@@ -1,5 +1,7 @@
 #include "ui/imgui_layer.hpp"
 
+#include "ui/accessible_controls.hpp"
+
 #include "io/atomic_file.hpp"
 #include "labels/label_painter.hpp"
 #include "ui/presentation.hpp"
@@ -155,6 +157,7 @@ void ImGuiLayer::beginFrame() {
   ImGui_ImplOpenGL3_NewFrame();
   m_window->newImGuiFrame();
   ImGui::NewFrame();
+  accessible::beginFrame();
 }
 
 void ImGuiLayer::endFrame() {

@@ -81,10 +81,11 @@ bool editOp(TransformOp& op) {
     const float buttonWidth = ImGui::GetFontSize() * 2.2f;
     const glm::vec3 units[] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     const char* names[] = {"x", "y", "z"};
+    const char* axisNames[] = {"Rotate about x", "Rotate about y", "Rotate about z"};
     ImGui::TextDisabled("about");
     for (int i = 0; i < 3; ++i) {
       ImGui::SameLine();
-      if (ImGui::Button(names[i], ImVec2(buttonWidth, 0))) {
+      if (widgets::button(names[i], buttonWidth, 0.0f, axisNames[i])) {
         r->axis = units[i];
         changed = true;
       }
@@ -94,7 +95,7 @@ bool editOp(TransformOp& op) {
     changed |= widgets::slider3("Factors", &s.factors, ui_ranges::kScale);
     s.factors = glm::max(s.factors, glm::vec3(ui_ranges::kScale.min));
     ImGui::SameLine();
-    if (ImGui::SmallButton("1:1:1")) {
+    if (widgets::smallButton("1:1:1", "Uniform scale")) {
       s.factors = glm::vec3(s.factors.x);
       changed = true;
     }
@@ -129,20 +130,20 @@ bool transformStackEditor(TransformStack& stack) {
     const float w = ImGui::GetFrameHeight();
     ImGui::SameLine(ImGui::GetContentRegionMax().x - 3.0f * w - 2.0f * ImGui::GetStyle().ItemSpacing.x);
     ImGui::BeginDisabled(i == 0);
-    if (ImGui::ArrowButton("up", ImGuiDir_Up)) {
+    if (widgets::arrowButton("up", ImGuiDir_Up, "Move up")) {
       moveUp = i;
     }
     widgets::tooltip("Move up: earlier in the product, acts later");
     ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::BeginDisabled(i + 1 == stack.size());
-    if (ImGui::ArrowButton("down", ImGuiDir_Down)) {
+    if (widgets::arrowButton("down", ImGuiDir_Down, "Move down")) {
       moveDown = i;
     }
     widgets::tooltip("Move down: later in the product, acts earlier");
     ImGui::EndDisabled();
     ImGui::SameLine();
-    if (ImGui::Button("x", ImVec2(w, w))) {
+    if (widgets::button("x", w, w, "Remove this operation")) {
       removeAt = i;
     }
     widgets::tooltip("Remove this operation");
@@ -162,22 +163,22 @@ bool transformStackEditor(TransformStack& stack) {
     changed = true;
   }
   ImGui::Separator();
-  if (ImGui::Button("+ Translate")) {
+  if (widgets::button("+ Translate")) {
     stack.push_back(Translate{});
     changed = true;
   }
   ImGui::SameLine();
-  if (ImGui::Button("+ Rotate")) {
+  if (widgets::button("+ Rotate")) {
     stack.push_back(Rotate{});
     changed = true;
   }
   ImGui::SameLine();
-  if (ImGui::Button("+ Scale")) {
+  if (widgets::button("+ Scale")) {
     stack.push_back(Scale{});
     changed = true;
   }
   ImGui::SameLine();
-  if (ImGui::Button("Reset")) {
+  if (widgets::button("Reset", 0.0f, 0.0f, "Reset the transform stack")) {
     stack.clear();
     changed = true;
   }
@@ -203,7 +204,7 @@ bool objectPanel(Scene& scene, UiState& ui) {
     if (i) {
       ImGui::SameLine();
     }
-    if (ImGui::RadioButton(kMeshLabels[i], current == i)) {
+    if (widgets::radio("Mesh", kMeshLabels[i], current == i)) {
       object.mesh = kMeshes[i];
       changed = true;
     }
@@ -247,7 +248,7 @@ bool materialPanel(Scene& scene, UiState& ui) {
                        static_cast<double>(m.shininess), static_cast<double>(alpha));
   }
   if (m.ks == glm::vec3(0.0f)) {
-    if (ImGui::Button("Add the specular term")) {
+    if (widgets::button("Add the specular term")) {
       m.ks = glm::vec3(1.0f);
       setPhongShininess(scene, ui, index, 32.0f);
       changed = true;
@@ -260,7 +261,7 @@ bool materialPanel(Scene& scene, UiState& ui) {
       ImGui::SameLine();
     }
     const std::string name(preset.name);
-    if (ImGui::Button(name.c_str())) {
+    if (widgets::button(name.c_str())) {
       const float presetAlpha = preset.shininess;
       m = applyPreset(m, preset);
       setPhongShininess(scene, ui, index, presetAlpha);
@@ -274,19 +275,19 @@ bool materialPanel(Scene& scene, UiState& ui) {
 bool modelPanel(Scene& scene, UiState& ui) {
   bool changed = false;
   const LightingModel before = scene.lighting.model;
-  if (ImGui::RadioButton("Phong", before == LightingModel::Phong)) {
+  if (widgets::radio("Lighting model", "Phong", before == LightingModel::Phong)) {
     setLightingModel(scene, ui, LightingModel::Phong);
   }
   widgets::tooltip("s = max(r·v, 0), r = 2(n·l)n − l");
   ImGui::SameLine();
-  if (ImGui::RadioButton("Blinn-Phong", before == LightingModel::BlinnPhong)) {
+  if (widgets::radio("Lighting model", "Blinn-Phong", before == LightingModel::BlinnPhong)) {
     setLightingModel(scene, ui, LightingModel::BlinnPhong);
   }
   widgets::tooltip("s = max(n·h, 0), h = normalize(l + v)");
   changed |= scene.lighting.model != before;
 
   bool match = ui.matchHighlight;
-  if (ImGui::Checkbox("Match highlight size", &match)) {
+  if (widgets::checkbox("Match highlight size", &match)) {
     setMatchHighlight(scene, ui, match);
     changed = true;
   }
@@ -296,13 +297,13 @@ bool modelPanel(Scene& scene, UiState& ui) {
 
   ImGui::TextUnformatted("Shading");
   ImGui::SameLine(widgets::labelColumn());
-  if (ImGui::RadioButton("Per fragment", scene.lighting.shading == ShadingMode::Fragment)) {
+  if (widgets::radio("Shading", "Per fragment", scene.lighting.shading == ShadingMode::Fragment)) {
     scene.lighting.shading = ShadingMode::Fragment;
     changed = true;
   }
   widgets::tooltip("Phong shading: the equation at every pixel");
   ImGui::SameLine();
-  if (ImGui::RadioButton("Per vertex", scene.lighting.shading == ShadingMode::Vertex)) {
+  if (widgets::radio("Shading", "Per vertex", scene.lighting.shading == ShadingMode::Vertex)) {
     scene.lighting.shading = ShadingMode::Vertex;
     changed = true;
   }
@@ -312,13 +313,13 @@ bool modelPanel(Scene& scene, UiState& ui) {
   // Energy normalisation of the specular term; the slides' equation has none.
   ImGui::TextUnformatted("Specular");
   ImGui::SameLine(widgets::labelColumn());
-  if (ImGui::RadioButton("Not normalised", scene.lighting.normalisation == SpecularNormalisation::None)) {
+  if (widgets::radio("Specular", "Not normalised", scene.lighting.normalisation == SpecularNormalisation::None)) {
     scene.lighting.normalisation = SpecularNormalisation::None;
     changed = true;
   }
   widgets::tooltip("ks·Ls·s^α: the slides' equation");
   ImGui::SameLine();
-  if (ImGui::RadioButton("Energy", scene.lighting.normalisation == SpecularNormalisation::Energy)) {
+  if (widgets::radio("Specular", "Energy", scene.lighting.normalisation == SpecularNormalisation::Energy)) {
     scene.lighting.normalisation = SpecularNormalisation::Energy;
     changed = true;
   }
@@ -356,21 +357,25 @@ bool lightsPanel(Scene& scene, UiState& ui) {
     std::snprintf(title, sizeof title, "Light %zu: %s%s###light", i + 1,
                   l.type == LightType::Point ? "point" : "directional",
                   ui.activeLight && *ui.activeLight == static_cast<int>(i) ? " (dragging)" : "");
-    if (ImGui::TreeNodeEx(title, ImGuiTreeNodeFlags_DefaultOpen)) {
+    char typeGroup[48];
+    std::snprintf(typeGroup, sizeof typeGroup, "Light %zu type", i + 1);
+    char removeName[48];
+    std::snprintf(removeName, sizeof removeName, "Remove light %zu", i + 1);
+    if (widgets::treeSection(title, true)) {
       int type = l.type == LightType::Point ? 0 : 1;
-      if (ImGui::RadioButton("Point", type == 0)) {
+      if (widgets::radio(typeGroup, "Point", type == 0)) {
         l.type = LightType::Point;
         changed = true;
       }
       ImGui::SameLine();
-      if (ImGui::RadioButton("Directional", type == 1)) {
+      if (widgets::radio(typeGroup, "Directional", type == 1)) {
         l.type = LightType::Directional;
         changed = true;
       }
       ImGui::SameLine(ImGui::GetContentRegionMax().x - ImGui::CalcTextSize("Remove").x -
                       2.0f * ImGui::GetStyle().FramePadding.x);
       ImGui::BeginDisabled(scene.lights.size() <= 1);
-      if (ImGui::Button("Remove")) {
+      if (widgets::button("Remove", 0.0f, 0.0f, removeName)) {
         removeAt = i;
       }
       ImGui::EndDisabled();
@@ -408,7 +413,7 @@ bool lightsPanel(Scene& scene, UiState& ui) {
     changed = true;
   }
   ImGui::BeginDisabled(scene.lights.size() >= kMaxLights);
-  if (ImGui::Button("+ Add light")) {
+  if (widgets::button("+ Add light")) {
     Light l;
     l.ambient = glm::vec3(0.0f);
     l.position = {-3.0f, 3.0f, 3.0f};
@@ -442,11 +447,11 @@ bool cameraPanel(Scene& scene, UiState&, UiActions& actions) {
   if (changed) {
     c.frame = false;
   }
-  if (ImGui::Button("Frame object (F)")) {
+  if (widgets::button("Frame object (F)")) {
     actions.ask(Command::FrameCamera);
   }
   ImGui::SameLine();
-  if (ImGui::Button("Reset camera (R)")) {
+  if (widgets::button("Reset camera (R)")) {
     actions.ask(Command::ResetCamera);
   }
   changed |= widgets::colour3("Background", &scene.background, parameters::kBackground);

@@ -1,8 +1,10 @@
 #include "ui/widgets.hpp"
 
 #include "labels/number_text.hpp"
+#include "ui/accessible_controls.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include <glm/common.hpp>
 
@@ -11,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 
 namespace lightlab::widgets {
 
@@ -46,7 +49,178 @@ float shownValue(float value, const char* format) {
   return static_cast<float>(displayed(value, decimalsOf(format)));
 }
 
+using accessible::Control;
+using accessible::Role;
+
+// The last item's place and state, for the control about to be recorded.
+Control lastItem(Role role, std::uint32_t key, std::string name) {
+  Control c;
+  c.key = key;
+  c.role = role;
+  c.name = std::move(name);
+  const ImVec2 min = ImGui::GetItemRectMin();
+  const ImVec2 max = ImGui::GetItemRectMax();
+  c.left = min.x;
+  c.top = min.y;
+  c.right = max.x;
+  c.bottom = max.y;
+  c.disabled = (GImGui->CurrentItemFlags & ImGuiItemFlags_Disabled) != 0;
+  c.item = ImGui::GetItemID();
+  return c;
+}
+
+// A key for component `index` of the control `base` (the x of Position).
+std::uint32_t componentKey(ImGuiID base, int index) {
+  return ImHashData(&index, sizeof index, base);
+}
+
+// An arrow key's step on a slider of the mirror: a hundredth of the range,
+// so that Page Up/Down (ten steps) crosses it in ten presses.
+float stepOf(float min, float max) {
+  return (max - min) / 100.0f;
+}
+
+constexpr const char* kAxes[] = {"x", "y", "z"};
+constexpr const char* kChannels[] = {"red", "green", "blue"};
+
+// A vector's components as sliders of the mirror, where ImGui drew the row
+// (split in three, as SliderFloat3 and ColorEdit3 lay them out).
+// `fieldsWidth`: the three fields' width together, from the row's left
+// edge (the label and a colour's swatch come after them).
+void recordComponents(ImGuiID base, const std::string& name, const glm::vec3& value, float min, float max,
+                      const char* format, const char* const* componentNames, float fieldsWidth) {
+  if (!accessible::recording()) {
+    return;
+  }
+  const ImVec2 rowMin = ImGui::GetItemRectMin();
+  const float spacing = ImGui::GetStyle().ItemInnerSpacing.x;
+  const float width = (fieldsWidth - 2.0f * spacing) / 3.0f;
+  for (int c = 0; c < 3; ++c) {
+    Control control = lastItem(Role::Slider, componentKey(base, c), name + " " + componentNames[c]);
+    control.group = name;
+    control.value = value[c];
+    control.min = min;
+    control.max = max;
+    control.step = stepOf(min, max);
+    char text[48];
+    std::snprintf(text, sizeof text, format, static_cast<double>(shownValue(value[c], format)));
+    control.valueText = text;
+    control.left = rowMin.x + (width + spacing) * static_cast<float>(c);
+    control.right = control.left + width;
+    accessible::record(std::move(control));
+  }
+}
+
+// Values the mirror set for the components of `base`: true when one came.
+bool takeComponents(ImGuiID base, glm::vec3* value, const ParameterRange& range) {
+  bool changed = false;
+  for (int c = 0; c < 3; ++c) {
+    if (const auto v = accessible::takeValue(componentKey(base, c))) {
+      (*value)[c] = keepInFileLimits(*v, range);
+      changed = true;
+    }
+    if (const auto steps = accessible::takeSteps(componentKey(base, c))) {
+      (*value)[c] = std::clamp((*value)[c] + *steps * stepOf(range.min, range.max), range.min, range.max);
+      changed = true;
+    }
+  }
+  return changed;
+}
+
 }  // namespace
+
+bool button(const char* label, float width, float height, const char* name) {
+  const ImGuiID key = ImGui::GetID(label);
+  const bool asked = accessible::takeActivate(key);
+  bool pressed = ImGui::Button(label, ImVec2(width, height));
+  const bool disabled = (GImGui->CurrentItemFlags & ImGuiItemFlags_Disabled) != 0;
+  pressed = pressed || (asked && !disabled);
+  if (accessible::recording()) {
+    accessible::record(lastItem(Role::Button, key, name ? name : accessible::visibleName(label)));
+  }
+  return pressed;
+}
+
+bool smallButton(const char* label, const char* name) {
+  const ImGuiID key = ImGui::GetID(label);
+  const bool asked = accessible::takeActivate(key);
+  bool pressed = ImGui::SmallButton(label);
+  pressed = pressed || (asked && (GImGui->CurrentItemFlags & ImGuiItemFlags_Disabled) == 0);
+  if (accessible::recording()) {
+    accessible::record(lastItem(Role::Button, key, name ? name : accessible::visibleName(label)));
+  }
+  return pressed;
+}
+
+bool arrowButton(const char* id, int dir, const char* name) {
+  const ImGuiID key = ImGui::GetID(id);
+  const bool asked = accessible::takeActivate(key);
+  bool pressed = ImGui::ArrowButton(id, dir);
+  pressed = pressed || (asked && (GImGui->CurrentItemFlags & ImGuiItemFlags_Disabled) == 0);
+  if (accessible::recording()) {
+    accessible::record(lastItem(Role::Button, key, name));
+  }
+  return pressed;
+}
+
+bool checkbox(const char* label, bool* value) {
+  const ImGuiID key = ImGui::GetID(label);
+  bool changed = false;
+  if (accessible::takeActivate(key) && (GImGui->CurrentItemFlags & ImGuiItemFlags_Disabled) == 0) {
+    *value = !*value;
+    changed = true;
+  }
+  changed = ImGui::Checkbox(label, value) || changed;
+  if (accessible::recording()) {
+    Control c = lastItem(Role::Checkbox, key, accessible::visibleName(label));
+    c.checked = *value;
+    accessible::record(std::move(c));
+  }
+  return changed;
+}
+
+bool radio(const char* group, const char* label, bool active) {
+  const ImGuiID key = ImGui::GetID(label);
+  const bool asked = accessible::takeActivate(key);
+  bool pressed = ImGui::RadioButton(label, active);
+  pressed = pressed || (asked && (GImGui->CurrentItemFlags & ImGuiItemFlags_Disabled) == 0);
+  if (accessible::recording()) {
+    Control c = lastItem(Role::Radio, key, accessible::visibleName(label));
+    c.group = group;
+    c.checked = active;
+    accessible::record(std::move(c));
+  }
+  return pressed;
+}
+
+namespace {
+
+bool sectionOf(const char* label, bool defaultOpen, int level, bool treeNode) {
+  const ImGuiID key = ImGui::GetID(label);
+  const ImGuiTreeNodeFlags flags =
+      (defaultOpen ? ImGuiTreeNodeFlags_DefaultOpen : 0) | (treeNode ? 0 : ImGuiTreeNodeFlags_CollapsingHeader);
+  if (accessible::takeActivate(key)) {
+    ImGui::SetNextItemOpen(!ImGui::TreeNodeBehaviorIsOpen(key, flags));
+  }
+  const bool open = treeNode ? ImGui::TreeNodeEx(label, flags) : ImGui::CollapsingHeader(label, flags);
+  if (accessible::recording()) {
+    Control c = lastItem(Role::Section, key, accessible::visibleName(label));
+    c.checked = open;
+    c.level = level;
+    accessible::record(std::move(c));
+  }
+  return open;
+}
+
+}  // namespace
+
+bool section(const char* label, bool defaultOpen) {
+  return sectionOf(label, defaultOpen, 2, false);
+}
+
+bool treeSection(const char* label, bool defaultOpen) {
+  return sectionOf(label, defaultOpen, 3, true);
+}
 
 bool ctrlClickedNext(const char* id, float width) {
   if (!ImGui::GetIO().KeyCtrl) {
@@ -77,9 +251,40 @@ bool logSlider(const char* label, float* value, const ParameterRange& range, std
   ImGui::SetNextItemWidth(fieldWidth);
   bool changed = false;
   float typed = *value;
+  const ImGuiID exactKey = ImGui::GetID("##exact");
+  const ImGuiID logKey = ImGui::GetID("##log");
+  if (const auto v = accessible::takeValue(exactKey)) {
+    *value = glm::clamp(*v, range.min, range.max);
+    typed = *value;
+    changed = true;
+  }
+  if (const auto v = accessible::takeValue(logKey)) {
+    *value = glm::clamp(*v, range.min, range.max);
+    typed = *value;
+    changed = true;
+  }
+  if (const auto steps = accessible::takeSteps(logKey)) {
+    // Steps in the slider's log space: a hundredth of its length each.
+    const float u = glm::clamp(valueToLogSlider(range, *value) + *steps / 100.0f, 0.0f, 1.0f);
+    *value = logSliderToValue(range, u);
+    typed = *value;
+    changed = true;
+  }
   if (ImGui::InputFloat("##exact", &typed, 0.0f, 0.0f, "%.1f", ImGuiInputTextFlags_EnterReturnsTrue)) {
     *value = glm::clamp(typed, range.min, range.max);
     changed = true;
+  }
+  const std::string name = accessible::visibleName(label);
+  if (accessible::recording()) {
+    Control exact = lastItem(Role::Number, exactKey, name + ", exact value");
+    exact.value = *value;
+    exact.min = range.min;
+    exact.max = range.max;
+    exact.step = 0.1f;
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", static_cast<double>(*value));
+    exact.valueText = text;
+    accessible::record(std::move(exact));
   }
   tooltip("Type an exact value and press Enter");
 
@@ -96,6 +301,15 @@ bool logSlider(const char* label, float* value, const ParameterRange& range, std
   if (ImGui::SliderFloat("##log", &u, 0.0f, 1.0f, shown, ImGuiSliderFlags_NoInput)) {
     *value = logSliderToValue(range, u);
     changed = true;
+  }
+  if (accessible::recording()) {
+    Control slider = lastItem(Role::Slider, logKey, name);
+    slider.value = *value;
+    slider.min = range.min;
+    slider.max = range.max;
+    slider.step = 0.0f;  // steps in log space: 100 from end to end, each about ×1.1 of α
+    slider.valueText = shown;
+    accessible::record(std::move(slider));
   }
   const ImVec2 min = ImGui::GetItemRectMin();
   const ImVec2 max = ImGui::GetItemRectMax();
@@ -143,14 +357,45 @@ bool logSlider(const char* label, float* value, const ParameterRange& range, std
   return changed;
 }
 
+namespace {
+
+void recordSlider(ImGuiID key, const char* label, float value, const ParameterRange& range, const char* format) {
+  if (!accessible::recording()) {
+    return;
+  }
+  Control c = lastItem(Role::Slider, key, accessible::visibleName(label));
+  c.value = value;
+  c.min = range.min;
+  c.max = range.max;
+  c.step = stepOf(range.min, range.max);
+  char text[48];
+  std::snprintf(text, sizeof text, format, static_cast<double>(shownValue(value, format)));
+  c.valueText = text;
+  accessible::record(std::move(c));
+}
+
+}  // namespace
+
 bool slider(const char* label, float* value, const ParameterRange& range, const char* format,
             std::optional<float> resetTo) {
+  const ImGuiID key = ImGui::GetID(label);
   if (ctrlClickedNext(label, ImGui::CalcItemWidth())) {
     const float reset = resetTo.value_or(range.defaultValue);
     const bool changed = *value != reset;
     *value = reset;
     ImGui::SliderFloat(label, value, range.min, range.max, format);  // drawn, not hovered
+    recordSlider(key, label, *value, range, format);
     return changed;
+  }
+  bool fromMirror = false;
+  if (const auto v = accessible::takeValue(key)) {
+    fromMirror = *v != *value;
+    *value = keepInFileLimits(*v, range);
+  }
+  if (const auto steps = accessible::takeSteps(key)) {
+    const float stepped = std::clamp(*value + *steps * stepOf(range.min, range.max), range.min, range.max);
+    fromMirror = fromMirror || stepped != *value;
+    *value = stepped;
   }
   float shown = shownValue(*value, format);
   const bool changed = ImGui::SliderFloat(label, &shown, range.min, range.max, format,
@@ -158,18 +403,25 @@ bool slider(const char* label, float* value, const ParameterRange& range, const 
   if (changed) {
     *value = keepInFileLimits(shown, range);
   }
-  return changed;
+  recordSlider(key, label, *value, range, format);
+  return changed || fromMirror;
 }
 
 bool slider3(const char* label, glm::vec3* value, const ParameterRange& range, const char* format,
              std::optional<glm::vec3> resetTo) {
+  const ImGuiID key = ImGui::GetID(label);
+  const std::string name = accessible::visibleName(label);
+  const float fields = ImGui::CalcItemWidth();
   if (ctrlClickedNext(label, ImGui::CalcItemWidth())) {
     const glm::vec3 reset = resetTo.value_or(glm::vec3(range.defaultValue));
     const bool changed = *value != reset;
     *value = reset;
     ImGui::SliderFloat3(label, &value->x, range.min, range.max, format);
+    recordComponents(key, name, *value, range.min, range.max, format, kAxes, fields);
     return changed;
   }
+  const glm::vec3 before = *value;
+  const bool fromMirror = takeComponents(key, value, range) && *value != before;
   glm::vec3 shown(shownValue(value->x, format), shownValue(value->y, format), shownValue(value->z, format));
   const bool changed = ImGui::SliderFloat3(label, &shown.x, range.min, range.max, format);
   if (changed) {
@@ -180,23 +432,34 @@ bool slider3(const char* label, glm::vec3* value, const ParameterRange& range, c
       }
     }
   }
-  return changed;
+  recordComponents(key, name, *value, range.min, range.max, format, kAxes, fields);
+  return changed || fromMirror;
 }
 
-bool colour3(const char* label, glm::vec3* value, const ParameterRange& range) {
-  const bool changed = ImGui::ColorEdit3(label, &value->x, ImGuiColorEditFlags_Float);
+namespace {
+
+bool colourEdit(const char* label, glm::vec3* value, const ParameterRange& range, ImGuiColorEditFlags flags) {
+  const ImGuiID key = ImGui::GetID(label);
+  const glm::vec3 before = *value;
+  const bool fromMirror = takeComponents(key, value, range) && *value != before;
+  // ColorEdit3's fields share its width with the swatch after them.
+  const float fields = ImGui::CalcItemWidth() - ImGui::GetFrameHeight() - ImGui::GetStyle().ItemInnerSpacing.x;
+  const bool changed = ImGui::ColorEdit3(label, &value->x, ImGuiColorEditFlags_Float | flags);
   if (changed) {
     *value = glm::clamp(*value, range.min, range.max);
   }
-  return changed;
+  recordComponents(key, accessible::visibleName(label), *value, range.min, range.max, "%.2f", kChannels, fields);
+  return changed || fromMirror;
+}
+
+}  // namespace
+
+bool colour3(const char* label, glm::vec3* value, const ParameterRange& range) {
+  return colourEdit(label, value, range, ImGuiColorEditFlags_None);
 }
 
 bool intensity3(const char* label, glm::vec3* value, const ParameterRange& range) {
-  const bool changed = ImGui::ColorEdit3(label, &value->x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
-  if (changed) {
-    *value = glm::clamp(*value, range.min, range.max);
-  }
-  return changed;
+  return colourEdit(label, value, range, ImGuiColorEditFlags_HDR);
 }
 
 void sameLineIfFits(const char* nextLabel, float rowWidth) {
@@ -210,6 +473,7 @@ void sameLineIfFits(const char* nextLabel, float rowWidth) {
 }
 
 void helpMarker(const char* text) {
+  accessible::describeLast(text, ImGui::GetItemID());  // the "(?)" explains the control before it
   ImGui::SameLine();
   ImGui::TextDisabled("(?)");
   tooltip(text);
@@ -220,6 +484,7 @@ void tooltip(const char* text) {
 }
 
 void tooltip(std::string_view text) {
+  accessible::describeLast(text, ImGui::GetItemID());
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
     ImGui::BeginTooltip();
     ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30.0f);

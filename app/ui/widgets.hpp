@@ -52,6 +52,26 @@ bool intensity3(const char* label, glm::vec3* value, const ParameterRange& range
 /// content, which would otherwise grow as wide as the whole row.
 void sameLineIfFits(const char* nextLabel, float rowWidth);
 
+// The panels' buttons, boxes, choices and sections: Dear ImGui's own, each
+// recorded for the accessible mirror as it is drawn (ui/accessible_controls)
+// and operated from it. Panels use these rather than ImGui's directly, so
+// that every control they draw reaches a screen reader. Each returns what
+// ImGui's returns; a press or value from the mirror returns the same.
+
+/// ImGui::Button (width/height 0: fit the label). `name`: what a screen
+/// reader says when the label is a symbol ("x" -> "Remove this operation").
+bool button(const char* label, float width = 0.0f, float height = 0.0f, const char* name = nullptr);
+bool smallButton(const char* label, const char* name = nullptr);
+/// ImGui::ArrowButton; `dir` an ImGuiDir.
+bool arrowButton(const char* id, int dir, const char* name);
+bool checkbox(const char* label, bool* value);
+/// ImGui::RadioButton, one choice of `group` ("Lighting model").
+bool radio(const char* group, const char* label, bool active);
+/// ImGui::CollapsingHeader: a panel's heading, opened and closed from the mirror too.
+bool section(const char* label, bool defaultOpen);
+/// ImGui::TreeNodeEx inside a panel (a light); TreePop when true.
+bool treeSection(const char* label, bool defaultOpen);
+
 /// A "(?)" after the previous item with `text` as its tooltip.
 void helpMarker(const char* text);
 

@@ -15,6 +15,7 @@
 #include "render/mesh_library.hpp"
 #include "render/scene_renderer.hpp"
 #include "scene_input.hpp"
+#include "ui/accessible_controls.hpp"
 #include "ui/challenge_panel.hpp"
 #include "ui/detail_note.hpp"
 #include "ui/imgui_layer.hpp"
@@ -37,6 +38,7 @@
 #include "viewer/start_scene.hpp"
 #include "viewer/teach_tools.hpp"
 #include "viewer/undo_history.hpp"
+#include "viewer/view_description.hpp"
 #include "viewer/view_navigation.hpp"
 #include "viewer/viewer_settings.hpp"
 #include "window/window.hpp"
@@ -90,6 +92,8 @@ struct ViewerApp::State {
   // The lesson step whose exercise is open (or was closed by the student):
   // a step of kind "exercise" opens its exercise once, as it is shown.
   std::optional<std::size_t> lessonExerciseStep;
+  ViewDescription description;       // the view in words, for the page's screen reader
+  bool mirroredTextInput = false;    // what the page's mirror was last told (platform.mirror)
   bool exerciseSavePending = false;  // the file chooser's next save is the student's function
 
   std::vector<KeyEvent> keys;
@@ -665,6 +669,9 @@ struct ViewerApp::State {
     if (const double check = exercise.secondsToNextUpdate(now()); check >= 0.0) {
       earliest(check);  // a pause in typing ends, or a check's result is to be collected
     }
+    if (const double describe = description.secondsToDue(now()); describe >= 0.0) {
+      earliest(describe);  // the view's words, once a change has settled
+    }
     return t;
   }
 
@@ -692,6 +699,35 @@ struct ViewerApp::State {
         notices.error("Could not keep the panel layout for next time: " + error, now());
       }
       platform.settings->written();
+    }
+  }
+
+  // The view in words to the page, once the scene as drawn has settled.
+  void describeView() {
+    if (!platform.mirror) {
+      return;
+    }
+    Scene drawn = doc.scene;
+    drawn.camera = drawnCamera();
+    drawn.camera.frame = false;
+    description.observe(drawn, viewViewport().aspect(), now());
+    if (auto text = description.take(now())) {
+      platform.mirror->viewDescribed(*text);
+    }
+  }
+
+  // The panels' controls to the page's mirror, when they changed this frame.
+  void publishControls() {
+    if (!platform.mirror) {
+      return;
+    }
+    if (accessible::endFrame()) {
+      platform.mirror->controlsChanged(accessible::controlsJson(accessible::controls()));
+    }
+    const bool text = imgui.wantsTextInput();
+    if (text != mirroredTextInput) {
+      mirroredTextInput = text;
+      platform.mirror->textInputChanged(text);
     }
   }
 
@@ -723,6 +759,7 @@ struct ViewerApp::State {
     helpWindow(ui);
     aboutWindow(ui);
     animationExportWindow(doc.scene, ui.selectedObject, ui.animationExport, actions);
+    publishControls();
     if (auto chosen = platform.files->poll()) {
       if (chosen->purpose == FileChooser::Purpose::Open) {
         openScene(chosen->path.string());
@@ -971,6 +1008,7 @@ bool ViewerApp::update() {
     s.framesToDraw = std::max(s.framesToDraw, 1);
   }
   s.autosave(false);
+  s.describeView();
   if (s.window->shouldClose()) {
     return false;
   }

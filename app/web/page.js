@@ -143,11 +143,23 @@ document.getElementById("lightlab-open").addEventListener("change", function(e) 
 // The viewer's shortcuts that are also the browser's (save page, open file,
 // reload, help, full screen) go to the viewer while the page has the focus.
 // Registered before Emscripten's GLFW listeners, which still see the keys.
+// Tab is the browser's, to move between the view and the panels' elements
+// (WCAG 2.1.1, 2.1.2), except while the program edits text (the exercise
+// editor), where it is the editor's; the viewer's Tab (hide the panels)
+// is View ▸ Panels here.
 window.addEventListener("keydown", function(e) {
   var k = e.key;
   var ctrl = e.ctrlKey || e.metaKey;
+  if (k === "Tab") {
+    if (e.target === Module.canvas && Module.lightlabWantsText) {
+      e.preventDefault();
+    } else {
+      e.stopImmediatePropagation();
+    }
+    return;
+  }
   if ((ctrl && (k === "s" || k === "S" || k === "o" || k === "O" || k === "z" || k === "Z" || k === "y")) ||
-      k === "F1" || k === "F5" || k === "F9" || k === "F11" || k === "F12" || k === "Tab") {
+      k === "F1" || k === "F5" || k === "F9" || k === "F11" || k === "F12") {
     e.preventDefault();
   }
 }, true);
@@ -252,3 +264,188 @@ document.addEventListener("visibilitychange", function() {
 });
 // A new scene link pasted into the address bar: open it.
 window.addEventListener("hashchange", function() { window.location.reload(); });
+
+// --- the panels for a screen reader and the keyboard ------------------------
+// The program records every control its panels draw (ui/accessible_controls)
+// and hands the list here whenever it changes; each becomes a real HTML
+// element (a button, a checkbox, a radio group, a range or number input, a
+// heading with a disclosure button) laid exactly over the control it stands
+// for, transparent, so that Tab reaches it, a screen reader reads its role,
+// name and value, and its focus ring is drawn around the control on the
+// canvas. Operating an element sends the input back to the program
+// (_lightlab_accessible_input), whose widget applies it when next drawn,
+// as a click or a drag there would.
+var lightlabMirror = {elements: new Map(), order: ""};
+
+function lightlabMirrorSend(key, kind, value) {
+  if (!Module._lightlab_accessible_input) return;
+  Module._lightlab_accessible_input(key, kind, value);
+  if (Module._lightlab_wake) Module._lightlab_wake();  // an idle viewer draws the frame that applies it
+}
+
+function lightlabMirrorElement(c) {
+  var el;
+  if (c.r === "section") {
+    el = document.createElement("h" + Math.min(6, Math.max(2, c.l || 2)));
+    var b = document.createElement("button");
+    b.type = "button";
+    b.addEventListener("click", function() { lightlabMirrorSend(c.k, 0, 0); });
+    el.appendChild(b);
+    el.lightlabFocusable = b;
+  } else if (c.r === "button") {
+    el = document.createElement("button");
+    el.type = "button";
+    el.addEventListener("click", function() {
+      if (el.getAttribute("aria-disabled") !== "true") lightlabMirrorSend(c.k, 0, 0);
+    });
+  } else if (c.r === "checkbox" || c.r === "radio") {
+    el = document.createElement("input");
+    el.type = c.r;
+    el.addEventListener("change", function() {
+      // The program's state decides: it comes back with the next list.
+      lightlabMirrorSend(c.k, 0, 0);
+    });
+  } else if (c.r === "slider") {
+    // step="any": the element holds the scene's exact value (a step grid
+    // would round 3 to 3.2); the keys step as the program says, in its own
+    // steps (a hundredth of the range, or of α's log scale), so they are
+    // sent as steps, and a screen reader's "set value" as a value.
+    el = document.createElement("input");
+    el.type = "range";
+    el.step = "any";
+    el.addEventListener("input", function() { lightlabMirrorSend(c.k, 1, Number(el.value)); });
+    el.lightlabSteps = {ArrowRight: 1, ArrowUp: 1, ArrowLeft: -1, ArrowDown: -1, PageUp: 10, PageDown: -10,
+                        Home: -1000, End: 1000};  // taken by the key listener below
+  } else {
+    el = document.createElement("input");
+    el.type = "number";
+    el.addEventListener("change", function() {
+      if (el.value !== "" && isFinite(Number(el.value))) lightlabMirrorSend(c.k, 1, Number(el.value));
+    });
+  }
+  el.lightlabFocusable = el.lightlabFocusable || el;
+  el.classList.add("lightlab-control");
+  return el;
+}
+
+function lightlabMirrorUpdate(el, c, scale) {
+  var f = el.lightlabFocusable;
+  var focused = document.activeElement === f;
+  if (c.r === "section") {
+    f.textContent = c.n;
+    f.setAttribute("aria-expanded", c.c ? "true" : "false");
+  } else if (c.r === "button") {
+    f.textContent = c.n;
+  } else {
+    f.setAttribute("aria-label", c.n);
+  }
+  if (c.r === "checkbox" || c.r === "radio") f.checked = !!c.c;
+  if (c.r === "slider" || c.r === "number") {
+    f.min = String(c.min);
+    f.max = String(c.max);
+    if (c.r === "number") f.step = "any";
+    // A field being typed in keeps what is typed until it is committed.
+    if (!(focused && c.r === "number")) f.value = String(c.v);
+    if (c.r === "slider") f.setAttribute("aria-valuetext", c.t);
+  }
+  if (c.d) f.setAttribute("aria-description", c.d); else f.removeAttribute("aria-description");
+  if (c.x) f.setAttribute("aria-disabled", "true"); else f.removeAttribute("aria-disabled");
+  var box = c.r === "section" ? el.lightlabFocusable : el;
+  box.style.left = (c.b[0] * scale) + "px";
+  box.style.top = (c.b[1] * scale) + "px";
+  box.style.width = Math.max(1, (c.b[2] - c.b[0]) * scale) + "px";
+  box.style.height = Math.max(1, (c.b[3] - c.b[1]) * scale) + "px";
+}
+
+Module.lightlabControls = function(json) {
+  var root = document.getElementById("lightlab-controls");
+  if (!root) return;
+  var controls;
+  try { controls = JSON.parse(json); } catch (e) { console.error("LightLab: controls: " + e); return; }
+  var scale = Module.canvas.clientWidth / Math.max(1, Module.canvas.width);
+  var seen = new Map();
+  var order = [];
+  controls.forEach(function(c) {
+    var id = c.k + ":" + c.r;
+    var el = lightlabMirror.elements.get(id);
+    if (!el) el = lightlabMirrorElement(c);
+    seen.set(id, el);
+    lightlabMirrorUpdate(el, c, scale);
+    order.push(id + (c.r === "radio" ? "@" + c.g : ""));
+    el.lightlabControl = c;
+  });
+  lightlabMirror.elements = seen;
+  var shape = order.join(",");
+  if (shape === lightlabMirror.order) return;
+  // The set or order of controls changed (a section opened, a light added):
+  // lay the elements out again in the panels' order, radios of one group
+  // in a radio group. Elements that stay are moved, not made again, so a
+  // screen reader keeps its place.
+  lightlabMirror.order = shape;
+  var nodes = [];
+  var group = null;
+  controls.forEach(function(c) {
+    var el = seen.get(c.k + ":" + c.r);
+    if (c.r === "radio") {
+      if (!group || group.lightlabGroup !== c.g) {
+        group = lightlabMirror.groups && lightlabMirror.groups.get(c.g) || document.createElement("div");
+        group.setAttribute("role", "radiogroup");
+        group.setAttribute("aria-label", c.g);
+        group.lightlabGroup = c.g;
+        nodes.push(group);
+        group.lightlabChildren = [];
+      }
+      el.name = "lightlab-" + c.g;
+      group.lightlabChildren.push(el);
+      return;
+    }
+    group = null;
+    nodes.push(el);
+  });
+  lightlabMirror.groups = new Map();
+  nodes.forEach(function(n) {
+    if (n.lightlabChildren) {
+      lightlabMirror.groups.set(n.lightlabGroup, n);
+      n.lightlabChildren.forEach(function(child, i) {
+        if (n.children[i] !== child) n.insertBefore(child, n.children[i] || null);
+      });
+      while (n.children.length > n.lightlabChildren.length) n.removeChild(n.lastChild);
+    }
+  });
+  nodes.forEach(function(n, i) {
+    if (root.children[i] !== n) root.insertBefore(n, root.children[i] || null);
+  });
+  while (root.children.length > nodes.length) root.removeChild(root.lastChild);
+};
+
+// Keys typed in the mirror are the element's (arrows move a range, Space
+// presses a button): the viewer's shortcuts must not also see them.
+// Escape goes back to the view. Registered before Emscripten's GLFW
+// listeners (this file runs first), which therefore never see these keys.
+["keydown", "keypress", "keyup"].forEach(function(type) {
+  window.addEventListener(type, function(e) {
+    var root = document.getElementById("lightlab-controls");
+    if (!root || !root.contains(e.target)) return;
+    // The viewer's global shortcuts (Ctrl+S, F1, F12...) still reach it.
+    if (e.ctrlKey || e.metaKey || /^F\d+$/.test(e.key)) return;
+    e.stopImmediatePropagation();
+    if (type === "keydown" && e.key === "Escape") Module.canvas.focus();
+    var steps = e.target.lightlabSteps && e.target.lightlabSteps[e.key];
+    if (steps !== undefined) {
+      e.preventDefault();  // not the browser's step: the program's
+      if (type === "keydown") lightlabMirrorSend(e.target.lightlabControl.k, 2, steps);
+    }
+  }, true);
+});
+
+// What the view shows, in words (core's describeScene, once a change has
+// settled): the canvas's description, and announced politely after the
+// first (which the page's opening reads anyway).
+Module.lightlabDescribeView = function(text) {
+  var description = document.getElementById("lightlab-view-description");
+  if (!description) return;
+  var first = description.textContent === "";
+  description.textContent = text;
+  var live = document.getElementById("lightlab-live");
+  if (live && !first) live.textContent = text;
+};

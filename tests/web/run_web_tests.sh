@@ -40,7 +40,7 @@ desktop_tools() {
 timed "desktop tools ($desktop/)" desktop_tools
 
 npm_deps() {
-  if [ -d tests/web/node_modules/puppeteer-core ]; then
+  if [ -d tests/web/node_modules/puppeteer-core ] && [ -d tests/web/node_modules/axe-core ]; then
     echo "tests/web/node_modules is there"
   else
     (cd tests/web && npm ci --no-audit --no-fund)
@@ -50,5 +50,6 @@ timed "npm ci (tests/web)" npm_deps
 
 export LIGHTLAB_DESKTOP_BUILD="$root/$desktop"
 export LIGHTLAB_WEB_BROKEN_SITE="$root/build-web/site-variant"
-timed "node --test tests/web/web_test.mjs tests/web/exercise_test.mjs" \
-  node --test --test-concurrency=1 --test-reporter=spec "$@" tests/web/web_test.mjs tests/web/exercise_test.mjs
+timed "node --test tests/web/web_test.mjs tests/web/accessibility_test.mjs tests/web/exercise_test.mjs" \
+  node --test --test-concurrency=1 --test-reporter=spec "$@" tests/web/web_test.mjs tests/web/accessibility_test.mjs \
+  tests/web/exercise_test.mjs

@@ -1,0 +1,242 @@
+#include "ui/accessible_controls.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <utility>
+
+namespace lightlab::accessible {
+
+namespace {
+
+// One viewer, one ImGui context, one frame at a time (the UI thread): the
+// list is module state, as ImGui's own context is.
+struct Pending {
+  Input input;
+  int framesWaited = 0;
+};
+
+struct State {
+  bool recording = false;
+  std::vector<Control> building;
+  std::vector<Control> finished;
+  std::vector<Pending> pending;
+};
+
+State& state() {
+  static State s;
+  return s;
+}
+
+const char* roleName(Role role) {
+  switch (role) {
+    case Role::Section: return "section";
+    case Role::Button: return "button";
+    case Role::Checkbox: return "checkbox";
+    case Role::Radio: return "radio";
+    case Role::Slider: return "slider";
+    case Role::Number: return "number";
+  }
+  return "button";
+}
+
+void appendString(std::string& out, std::string_view text) {
+  out += '"';
+  for (const char c : text) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char escaped[8];
+          std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+          out += escaped;
+        } else {
+          out += c;  // UTF-8 passes through: JSON is UTF-8
+        }
+    }
+  }
+  out += '"';
+}
+
+void appendNumber(std::string& out, float value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", std::isfinite(value) ? static_cast<double>(value) : 0.0);
+  out += text;
+}
+
+bool sameControl(const Control& a, const Control& b) {
+  return a.key == b.key && a.role == b.role && a.name == b.name && a.group == b.group &&
+         a.description == b.description && a.checked == b.checked && a.disabled == b.disabled && a.level == b.level &&
+         a.value == b.value && a.min == b.min && a.max == b.max && a.step == b.step && a.valueText == b.valueText &&
+         a.left == b.left && a.top == b.top && a.right == b.right && a.bottom == b.bottom;
+}
+
+}  // namespace
+
+void setRecording(bool on) {
+  state().recording = on;
+}
+
+bool recording() {
+  return state().recording;
+}
+
+void beginFrame() {
+  State& s = state();
+  s.building.clear();
+  // Input for a control no longer drawn (its section closed, its exercise
+  // gone) would otherwise apply to whatever later takes its place.
+  std::erase_if(s.pending, [](Pending& p) { return ++p.framesWaited > 2; });
+}
+
+void record(Control control) {
+  if (state().recording) {
+    state().building.push_back(std::move(control));
+  }
+}
+
+void describeLast(std::string_view text, std::uint32_t item) {
+  State& s = state();
+  if (!s.recording) {
+    return;
+  }
+  if (s.building.empty() || s.building.back().item != item) {
+    return;
+  }
+  // A row's components (Position x, y, z) share the row's item and its
+  // group; any other control is one item.
+  const std::string group = s.building.back().group;
+  for (auto it = s.building.rbegin(); it != s.building.rend() && it->item == item; ++it) {
+    if (it != s.building.rbegin() && (group.empty() || it->group != group)) {
+      break;
+    }
+    it->description.assign(text);
+  }
+}
+
+const std::vector<Control>& controls() {
+  return state().finished;
+}
+
+bool endFrame() {
+  State& s = state();
+  if (!s.recording) {
+    return false;
+  }
+  const bool changed =
+      !std::equal(s.building.begin(), s.building.end(), s.finished.begin(), s.finished.end(), sameControl);
+  std::swap(s.building, s.finished);
+  return changed;
+}
+
+void post(Input input) {
+  state().pending.push_back({input, 0});
+}
+
+bool takeActivate(std::uint32_t key) {
+  State& s = state();
+  const auto it = std::find_if(s.pending.begin(), s.pending.end(), [key](const Pending& p) {
+    return p.input.key == key && p.input.kind == Input::Kind::Activate;
+  });
+  if (it == s.pending.end()) {
+    return false;
+  }
+  s.pending.erase(it);
+  return true;
+}
+
+std::optional<float> takeValue(std::uint32_t key) {
+  State& s = state();
+  const auto it = std::find_if(s.pending.begin(), s.pending.end(), [key](const Pending& p) {
+    return p.input.key == key && p.input.kind == Input::Kind::SetValue;
+  });
+  if (it == s.pending.end()) {
+    return std::nullopt;
+  }
+  const float value = it->input.value;
+  s.pending.erase(it);
+  return value;
+}
+
+std::optional<float> takeSteps(std::uint32_t key) {
+  State& s = state();
+  std::optional<float> total;
+  std::erase_if(s.pending, [key, &total](const Pending& p) {
+    if (p.input.key != key || p.input.kind != Input::Kind::Step) {
+      return false;
+    }
+    total = total.value_or(0.0f) + p.input.value;
+    return true;
+  });
+  return total;
+}
+
+bool inputWaiting() {
+  return !state().pending.empty();
+}
+
+std::string controlsJson(const std::vector<Control>& controls) {
+  std::string out = "[";
+  for (const Control& c : controls) {
+    if (out.size() > 1) {
+      out += ',';
+    }
+    out += "{\"k\":";
+    out += std::to_string(c.key);
+    out += ",\"r\":\"";
+    out += roleName(c.role);
+    out += "\",\"n\":";
+    appendString(out, c.name);
+    if (!c.group.empty()) {
+      out += ",\"g\":";
+      appendString(out, c.group);
+    }
+    if (!c.description.empty()) {
+      out += ",\"d\":";
+      appendString(out, c.description);
+    }
+    if (c.checked) {
+      out += ",\"c\":1";
+    }
+    if (c.disabled) {
+      out += ",\"x\":1";
+    }
+    if (c.role == Role::Section) {
+      out += ",\"l\":" + std::to_string(c.level);
+    }
+    if (c.role == Role::Slider || c.role == Role::Number) {
+      out += ",\"v\":";
+      appendNumber(out, c.value);
+      out += ",\"min\":";
+      appendNumber(out, c.min);
+      out += ",\"max\":";
+      appendNumber(out, c.max);
+      out += ",\"s\":";
+      appendNumber(out, c.step);
+      out += ",\"t\":";
+      appendString(out, c.valueText);
+    }
+    out += ",\"b\":[";
+    appendNumber(out, c.left);
+    out += ',';
+    appendNumber(out, c.top);
+    out += ',';
+    appendNumber(out, c.right);
+    out += ',';
+    appendNumber(out, c.bottom);
+    out += "]}";
+  }
+  out += ']';
+  return out;
+}
+
+std::string visibleName(std::string_view label) {
+  const std::size_t hidden = label.find("##");
+  return std::string(label.substr(0, hidden));
+}
+
+}  // namespace lightlab::accessible

@@ -187,9 +187,9 @@ std::string controlsJson(const std::vector<Control>& controls) {
     }
     out += "{\"k\":";
     out += std::to_string(c.key);
-    out += ",\"r\":\"";
+    out += R"(,"r":")";
     out += roleName(c.role);
-    out += "\",\"n\":";
+    out += R"(","n":)";
     appendString(out, c.name);
     if (!c.group.empty()) {
       out += ",\"g\":";

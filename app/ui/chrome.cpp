@@ -278,7 +278,10 @@ float sidebar(Scene& scene, UiState& ui, UiActions& actions, float top, int view
     }
     ImGui::PopItemWidth();
     ImGui::Spacing();
-    ImGui::TextDisabled("F1: shortcuts · Tab: hide panels");
+    // In the page Tab moves the browser's focus into the panels' elements
+    // (web/page.js): hiding the panels is View ▸ Panels there.
+    ImGui::TextDisabled(ui.platform.browser ? "F1: shortcuts · Tab: to the controls"
+                                            : "F1: shortcuts · Tab: hide panels");
   }
   width = ImGui::GetWindowWidth();
   ui.sidebarWidth = width;

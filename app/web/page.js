@@ -147,10 +147,12 @@ document.getElementById("lightlab-open").addEventListener("change", function(e) 
 // (WCAG 2.1.1, 2.1.2), except while the program edits text (the exercise
 // editor), where it is the editor's; the viewer's Tab (hide the panels)
 // is View ▸ Panels here.
+window.addEventListener("mousedown", function() { document.body.classList.remove("lightlab-keyboard"); }, true);
 window.addEventListener("keydown", function(e) {
   var k = e.key;
   var ctrl = e.ctrlKey || e.metaKey;
   if (k === "Tab") {
+    document.body.classList.add("lightlab-keyboard");
     if (e.target === Module.canvas && Module.lightlabWantsText) {
       e.preventDefault();
     } else {

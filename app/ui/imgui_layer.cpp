@@ -1,9 +1,8 @@
 #include "ui/imgui_layer.hpp"
 
-#include "ui/accessible_controls.hpp"
-
 #include "io/atomic_file.hpp"
 #include "labels/label_painter.hpp"
+#include "ui/accessible_controls.hpp"
 #include "ui/presentation.hpp"
 #include "window/window.hpp"
 

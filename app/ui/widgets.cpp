@@ -52,6 +52,18 @@ float shownValue(float value, const char* format) {
 using accessible::Control;
 using accessible::Role;
 
+// Whether the items drawn now are disabled (BeginDisabled): a press from the
+// mirror is then ignored, as ImGui ignores a click.
+bool itemsDisabled() {
+  return (GImGui->CurrentItemFlags & ImGuiItemFlags_Disabled) != 0;
+}
+
+// ImGui's press of control `key`, or the mirror's.
+bool pressedOrAsked(ImGuiID key, bool pressed) {
+  const bool asked = accessible::takeActivate(key);
+  return pressed || (asked && !itemsDisabled());
+}
+
 // The last item's place and state, for the control about to be recorded.
 Control lastItem(Role role, std::uint32_t key, std::string name) {
   Control c;
@@ -64,7 +76,7 @@ Control lastItem(Role role, std::uint32_t key, std::string name) {
   c.top = min.y;
   c.right = max.x;
   c.bottom = max.y;
-  c.disabled = (GImGui->CurrentItemFlags & ImGuiItemFlags_Disabled) != 0;
+  c.disabled = itemsDisabled();
   c.item = ImGui::GetItemID();
   return c;
 }
@@ -80,6 +92,35 @@ float stepOf(float min, float max) {
   return (max - min) / 100.0f;
 }
 
+// A linear slider of the mirror: its value, range, steps and the text the
+// slider shows.
+Control sliderControl(std::uint32_t key, std::string name, float value, float min, float max, const char* format) {
+  Control c = lastItem(Role::Slider, key, std::move(name));
+  c.value = value;
+  c.min = min;
+  c.max = max;
+  c.step = stepOf(min, max);
+  char text[48];
+  std::snprintf(text, sizeof text, format, static_cast<double>(shownValue(value, format)));
+  c.valueText = text;
+  return c;
+}
+
+// What the mirror asked of the linear slider `key` (a value, or steps):
+// applied to `value` within the file's limits; true when something came.
+bool takeSliderInput(std::uint32_t key, float* value, const ParameterRange& range) {
+  bool came = false;
+  if (const auto v = accessible::takeValue(key)) {
+    *value = keepInFileLimits(*v, range);
+    came = true;
+  }
+  if (const auto steps = accessible::takeSteps(key)) {
+    *value = std::clamp(*value + *steps * stepOf(range.min, range.max), range.min, range.max);
+    came = true;
+  }
+  return came;
+}
+
 constexpr const char* kAxes[] = {"x", "y", "z"};
 constexpr const char* kChannels[] = {"red", "green", "blue"};
 
@@ -87,54 +128,39 @@ constexpr const char* kChannels[] = {"red", "green", "blue"};
 // (split in three, as SliderFloat3 and ColorEdit3 lay them out).
 // `fieldsWidth`: the three fields' width together, from the row's left
 // edge (the label and a colour's swatch come after them).
-void recordComponents(ImGuiID base, const std::string& name, const glm::vec3& value, float min, float max,
+void recordComponents(ImGuiID base, const char* label, const glm::vec3& value, const ParameterRange& range,
                       const char* format, const char* const* componentNames, float fieldsWidth) {
   if (!accessible::recording()) {
     return;
   }
+  const std::string name = accessible::visibleName(label);
   const ImVec2 rowMin = ImGui::GetItemRectMin();
   const float spacing = ImGui::GetStyle().ItemInnerSpacing.x;
   const float width = (fieldsWidth - 2.0f * spacing) / 3.0f;
   for (int c = 0; c < 3; ++c) {
-    Control control = lastItem(Role::Slider, componentKey(base, c), name + " " + componentNames[c]);
+    Control control =
+        sliderControl(componentKey(base, c), name + " " + componentNames[c], value[c], range.min, range.max, format);
     control.group = name;
-    control.value = value[c];
-    control.min = min;
-    control.max = max;
-    control.step = stepOf(min, max);
-    char text[48];
-    std::snprintf(text, sizeof text, format, static_cast<double>(shownValue(value[c], format)));
-    control.valueText = text;
     control.left = rowMin.x + (width + spacing) * static_cast<float>(c);
     control.right = control.left + width;
     accessible::record(std::move(control));
   }
 }
 
-// Values the mirror set for the components of `base`: true when one came.
+// The mirror's input for the components of `base`: true when one changed.
 bool takeComponents(ImGuiID base, glm::vec3* value, const ParameterRange& range) {
-  bool changed = false;
+  const glm::vec3 before = *value;
   for (int c = 0; c < 3; ++c) {
-    if (const auto v = accessible::takeValue(componentKey(base, c))) {
-      (*value)[c] = keepInFileLimits(*v, range);
-      changed = true;
-    }
-    if (const auto steps = accessible::takeSteps(componentKey(base, c))) {
-      (*value)[c] = std::clamp((*value)[c] + *steps * stepOf(range.min, range.max), range.min, range.max);
-      changed = true;
-    }
+    takeSliderInput(componentKey(base, c), &(*value)[c], range);
   }
-  return changed;
+  return *value != before;
 }
 
 }  // namespace
 
 bool button(const char* label, float width, float height, const char* name) {
   const ImGuiID key = ImGui::GetID(label);
-  const bool asked = accessible::takeActivate(key);
-  bool pressed = ImGui::Button(label, ImVec2(width, height));
-  const bool disabled = (GImGui->CurrentItemFlags & ImGuiItemFlags_Disabled) != 0;
-  pressed = pressed || (asked && !disabled);
+  const bool pressed = pressedOrAsked(key, ImGui::Button(label, ImVec2(width, height)));
   if (accessible::recording()) {
     accessible::record(lastItem(Role::Button, key, name ? name : accessible::visibleName(label)));
   }
@@ -143,9 +169,7 @@ bool button(const char* label, float width, float height, const char* name) {
 
 bool smallButton(const char* label, const char* name) {
   const ImGuiID key = ImGui::GetID(label);
-  const bool asked = accessible::takeActivate(key);
-  bool pressed = ImGui::SmallButton(label);
-  pressed = pressed || (asked && (GImGui->CurrentItemFlags & ImGuiItemFlags_Disabled) == 0);
+  const bool pressed = pressedOrAsked(key, ImGui::SmallButton(label));
   if (accessible::recording()) {
     accessible::record(lastItem(Role::Button, key, name ? name : accessible::visibleName(label)));
   }
@@ -154,9 +178,7 @@ bool smallButton(const char* label, const char* name) {
 
 bool arrowButton(const char* id, int dir, const char* name) {
   const ImGuiID key = ImGui::GetID(id);
-  const bool asked = accessible::takeActivate(key);
-  bool pressed = ImGui::ArrowButton(id, dir);
-  pressed = pressed || (asked && (GImGui->CurrentItemFlags & ImGuiItemFlags_Disabled) == 0);
+  const bool pressed = pressedOrAsked(key, ImGui::ArrowButton(id, dir));
   if (accessible::recording()) {
     accessible::record(lastItem(Role::Button, key, name));
   }
@@ -165,12 +187,12 @@ bool arrowButton(const char* id, int dir, const char* name) {
 
 bool checkbox(const char* label, bool* value) {
   const ImGuiID key = ImGui::GetID(label);
-  bool changed = false;
-  if (accessible::takeActivate(key) && (GImGui->CurrentItemFlags & ImGuiItemFlags_Disabled) == 0) {
+  // Toggled before it is drawn, so that it is drawn as it now is.
+  const bool toggled = pressedOrAsked(key, false);
+  if (toggled) {
     *value = !*value;
-    changed = true;
   }
-  changed = ImGui::Checkbox(label, value) || changed;
+  const bool changed = ImGui::Checkbox(label, value) || toggled;
   if (accessible::recording()) {
     Control c = lastItem(Role::Checkbox, key, accessible::visibleName(label));
     c.checked = *value;
@@ -181,9 +203,7 @@ bool checkbox(const char* label, bool* value) {
 
 bool radio(const char* group, const char* label, bool active) {
   const ImGuiID key = ImGui::GetID(label);
-  const bool asked = accessible::takeActivate(key);
-  bool pressed = ImGui::RadioButton(label, active);
-  pressed = pressed || (asked && (GImGui->CurrentItemFlags & ImGuiItemFlags_Disabled) == 0);
+  const bool pressed = pressedOrAsked(key, ImGui::RadioButton(label, active));
   if (accessible::recording()) {
     Control c = lastItem(Role::Radio, key, accessible::visibleName(label));
     c.group = group;
@@ -253,15 +273,12 @@ bool logSlider(const char* label, float* value, const ParameterRange& range, std
   float typed = *value;
   const ImGuiID exactKey = ImGui::GetID("##exact");
   const ImGuiID logKey = ImGui::GetID("##log");
-  if (const auto v = accessible::takeValue(exactKey)) {
-    *value = glm::clamp(*v, range.min, range.max);
-    typed = *value;
-    changed = true;
-  }
-  if (const auto v = accessible::takeValue(logKey)) {
-    *value = glm::clamp(*v, range.min, range.max);
-    typed = *value;
-    changed = true;
+  for (const ImGuiID key : {exactKey, logKey}) {
+    if (const auto v = accessible::takeValue(key)) {
+      *value = glm::clamp(*v, range.min, range.max);
+      typed = *value;
+      changed = true;
+    }
   }
   if (const auto steps = accessible::takeSteps(logKey)) {
     // Steps in the slider's log space: a hundredth of its length each.
@@ -274,9 +291,8 @@ bool logSlider(const char* label, float* value, const ParameterRange& range, std
     *value = glm::clamp(typed, range.min, range.max);
     changed = true;
   }
-  const std::string name = accessible::visibleName(label);
   if (accessible::recording()) {
-    Control exact = lastItem(Role::Number, exactKey, name + ", exact value");
+    Control exact = lastItem(Role::Number, exactKey, accessible::visibleName(label) + ", exact value");
     exact.value = *value;
     exact.min = range.min;
     exact.max = range.max;
@@ -303,7 +319,7 @@ bool logSlider(const char* label, float* value, const ParameterRange& range, std
     changed = true;
   }
   if (accessible::recording()) {
-    Control slider = lastItem(Role::Slider, logKey, name);
+    Control slider = lastItem(Role::Slider, logKey, accessible::visibleName(label));
     slider.value = *value;
     slider.min = range.min;
     slider.max = range.max;
@@ -360,18 +376,9 @@ bool logSlider(const char* label, float* value, const ParameterRange& range, std
 namespace {
 
 void recordSlider(ImGuiID key, const char* label, float value, const ParameterRange& range, const char* format) {
-  if (!accessible::recording()) {
-    return;
+  if (accessible::recording()) {
+    accessible::record(sliderControl(key, accessible::visibleName(label), value, range.min, range.max, format));
   }
-  Control c = lastItem(Role::Slider, key, accessible::visibleName(label));
-  c.value = value;
-  c.min = range.min;
-  c.max = range.max;
-  c.step = stepOf(range.min, range.max);
-  char text[48];
-  std::snprintf(text, sizeof text, format, static_cast<double>(shownValue(value, format)));
-  c.valueText = text;
-  accessible::record(std::move(c));
 }
 
 }  // namespace
@@ -387,16 +394,8 @@ bool slider(const char* label, float* value, const ParameterRange& range, const 
     recordSlider(key, label, *value, range, format);
     return changed;
   }
-  bool fromMirror = false;
-  if (const auto v = accessible::takeValue(key)) {
-    fromMirror = *v != *value;
-    *value = keepInFileLimits(*v, range);
-  }
-  if (const auto steps = accessible::takeSteps(key)) {
-    const float stepped = std::clamp(*value + *steps * stepOf(range.min, range.max), range.min, range.max);
-    fromMirror = fromMirror || stepped != *value;
-    *value = stepped;
-  }
+  const float before = *value;
+  const bool fromMirror = takeSliderInput(key, value, range) && *value != before;
   float shown = shownValue(*value, format);
   const bool changed = ImGui::SliderFloat(label, &shown, range.min, range.max, format,
                                           range.logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
@@ -410,18 +409,16 @@ bool slider(const char* label, float* value, const ParameterRange& range, const 
 bool slider3(const char* label, glm::vec3* value, const ParameterRange& range, const char* format,
              std::optional<glm::vec3> resetTo) {
   const ImGuiID key = ImGui::GetID(label);
-  const std::string name = accessible::visibleName(label);
   const float fields = ImGui::CalcItemWidth();
   if (ctrlClickedNext(label, ImGui::CalcItemWidth())) {
     const glm::vec3 reset = resetTo.value_or(glm::vec3(range.defaultValue));
     const bool changed = *value != reset;
     *value = reset;
     ImGui::SliderFloat3(label, &value->x, range.min, range.max, format);
-    recordComponents(key, name, *value, range.min, range.max, format, kAxes, fields);
+    recordComponents(key, label, *value, range, format, kAxes, fields);
     return changed;
   }
-  const glm::vec3 before = *value;
-  const bool fromMirror = takeComponents(key, value, range) && *value != before;
+  const bool fromMirror = takeComponents(key, value, range);
   glm::vec3 shown(shownValue(value->x, format), shownValue(value->y, format), shownValue(value->z, format));
   const bool changed = ImGui::SliderFloat3(label, &shown.x, range.min, range.max, format);
   if (changed) {
@@ -432,7 +429,7 @@ bool slider3(const char* label, glm::vec3* value, const ParameterRange& range, c
       }
     }
   }
-  recordComponents(key, name, *value, range.min, range.max, format, kAxes, fields);
+  recordComponents(key, label, *value, range, format, kAxes, fields);
   return changed || fromMirror;
 }
 
@@ -440,15 +437,14 @@ namespace {
 
 bool colourEdit(const char* label, glm::vec3* value, const ParameterRange& range, ImGuiColorEditFlags flags) {
   const ImGuiID key = ImGui::GetID(label);
-  const glm::vec3 before = *value;
-  const bool fromMirror = takeComponents(key, value, range) && *value != before;
+  const bool fromMirror = takeComponents(key, value, range);
   // ColorEdit3's fields share its width with the swatch after them.
   const float fields = ImGui::CalcItemWidth() - ImGui::GetFrameHeight() - ImGui::GetStyle().ItemInnerSpacing.x;
   const bool changed = ImGui::ColorEdit3(label, &value->x, ImGuiColorEditFlags_Float | flags);
   if (changed) {
     *value = glm::clamp(*value, range.min, range.max);
   }
-  recordComponents(key, accessible::visibleName(label), *value, range.min, range.max, "%.2f", kChannels, fields);
+  recordComponents(key, label, *value, range, "%.2f", kChannels, fields);
   return changed || fromMirror;
 }
 

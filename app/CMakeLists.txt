@@ -175,7 +175,8 @@ lightlab_layer(headless SOURCES ${LIGHTLAB_HEADLESS_SOURCES}
 lightlab_layer(window SOURCES ${LIGHTLAB_WINDOW_SOURCES} ${LIGHTLAB_DESKTOP_WINDOW_SOURCES}
   PUBLIC LightLab::ImGui glfw)
 lightlab_layer(ui SOURCES ${LIGHTLAB_UI_SOURCES} ${LIGHTLAB_DESKTOP_UI_SOURCES}
-  PUBLIC lightlab_window lightlab_labels lightlab_render lightlab_io LightLab::ImGui)
+  PUBLIC lightlab_window lightlab_labels lightlab_render lightlab_io LightLab::ImGui
+  PRIVATE nlohmann_json::nlohmann_json)
 find_package(Threads REQUIRED)
 lightlab_layer(viewer SOURCES ${LIGHTLAB_VIEWER_SOURCES} ${LIGHTLAB_DESKTOP_VIEWER_SOURCES}
   PUBLIC lightlab_ui lightlab_window lightlab_input lightlab_labels lightlab_render

@@ -1,8 +1,9 @@
 #include "ui/accessible_controls.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <utility>
 
 namespace lightlab::accessible {
@@ -40,32 +41,9 @@ const char* roleName(Role role) {
   return "button";
 }
 
-void appendString(std::string& out, std::string_view text) {
-  out += '"';
-  for (const char c : text) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char escaped[8];
-          std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
-          out += escaped;
-        } else {
-          out += c;  // UTF-8 passes through: JSON is UTF-8
-        }
-    }
-  }
-  out += '"';
-}
-
-void appendNumber(std::string& out, float value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", std::isfinite(value) ? static_cast<double>(value) : 0.0);
-  out += text;
+// A number for the page; JSON has no infinity or NaN.
+double finite(float value) {
+  return std::isfinite(value) ? static_cast<double>(value) : 0.0;
 }
 
 bool sameControl(const Control& a, const Control& b) {
@@ -180,58 +158,36 @@ bool inputWaiting() {
 }
 
 std::string controlsJson(const std::vector<Control>& controls) {
-  std::string out = "[";
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const Control& c : controls) {
-    if (out.size() > 1) {
-      out += ',';
-    }
-    out += "{\"k\":";
-    out += std::to_string(c.key);
-    out += R"(,"r":")";
-    out += roleName(c.role);
-    out += R"(","n":)";
-    appendString(out, c.name);
+    nlohmann::ordered_json item{{"k", c.key}, {"r", roleName(c.role)}, {"n", c.name}};
     if (!c.group.empty()) {
-      out += ",\"g\":";
-      appendString(out, c.group);
+      item["g"] = c.group;
     }
     if (!c.description.empty()) {
-      out += ",\"d\":";
-      appendString(out, c.description);
+      item["d"] = c.description;
     }
     if (c.checked) {
-      out += ",\"c\":1";
+      item["c"] = 1;
     }
     if (c.disabled) {
-      out += ",\"x\":1";
+      item["x"] = 1;
     }
     if (c.role == Role::Section) {
-      out += ",\"l\":" + std::to_string(c.level);
+      item["l"] = c.level;
     }
     if (c.role == Role::Slider || c.role == Role::Number) {
-      out += ",\"v\":";
-      appendNumber(out, c.value);
-      out += ",\"min\":";
-      appendNumber(out, c.min);
-      out += ",\"max\":";
-      appendNumber(out, c.max);
-      out += ",\"s\":";
-      appendNumber(out, c.step);
-      out += ",\"t\":";
-      appendString(out, c.valueText);
+      item["v"] = finite(c.value);
+      item["min"] = finite(c.min);
+      item["max"] = finite(c.max);
+      item["s"] = finite(c.step);
+      item["t"] = c.valueText;
     }
-    out += ",\"b\":[";
-    appendNumber(out, c.left);
-    out += ',';
-    appendNumber(out, c.top);
-    out += ',';
-    appendNumber(out, c.right);
-    out += ',';
-    appendNumber(out, c.bottom);
-    out += "]}";
+    item["b"] = {finite(c.left), finite(c.top), finite(c.right), finite(c.bottom)};
+    list.push_back(std::move(item));
   }
-  out += ']';
-  return out;
+  // A label cut inside a UTF-8 sequence must not throw at the page.
+  return list.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 std::string visibleName(std::string_view label) {

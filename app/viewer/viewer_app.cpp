@@ -702,15 +702,22 @@ struct ViewerApp::State {
     }
   }
 
+  // The scene as this frame drew it, for its words (the page's screen
+  // reader): only a drawn frame can have changed it.
+  void observeDrawnView() {
+    if (platform.mirror) {
+      Scene drawn = doc.scene;
+      drawn.camera = drawnCamera();
+      drawn.camera.frame = false;
+      description.observe(drawn, viewViewport().aspect(), now());
+    }
+  }
+
   // The view in words to the page, once the scene as drawn has settled.
   void describeView() {
     if (!platform.mirror) {
       return;
     }
-    Scene drawn = doc.scene;
-    drawn.camera = drawnCamera();
-    drawn.camera.frame = false;
-    description.observe(drawn, viewViewport().aspect(), now());
     if (auto text = description.take(now())) {
       platform.mirror->viewDescribed(*text);
     }
@@ -836,6 +843,7 @@ struct ViewerApp::State {
     captureScreenshot(false, framebuffer);
     imgui.endFrame();
     captureScreenshot(true, framebuffer);
+    observeDrawnView();
     keepPanelLayout();
     window->swapBuffers();
   }

@@ -277,7 +277,10 @@ window.addEventListener("hashchange", function() { window.location.reload(); });
 // canvas. Operating an element sends the input back to the program
 // (_lightlab_accessible_input), whose widget applies it when next drawn,
 // as a click or a drag there would.
-var lightlabMirror = {elements: new Map(), order: ""};
+var lightlabMirror = {elements: new Map(), groups: new Map(), order: ""};
+// A slider's keys, in the program's own steps (sent as steps, kind 2).
+var lightlabSliderSteps = {ArrowRight: 1, ArrowUp: 1, ArrowLeft: -1, ArrowDown: -1, PageUp: 10, PageDown: -10,
+                           Home: -1000, End: 1000};
 
 function lightlabMirrorSend(key, kind, value) {
   if (!Module._lightlab_accessible_input) return;
@@ -297,9 +300,8 @@ function lightlabMirrorElement(c) {
   } else if (c.r === "button") {
     el = document.createElement("button");
     el.type = "button";
-    el.addEventListener("click", function() {
-      if (el.getAttribute("aria-disabled") !== "true") lightlabMirrorSend(c.k, 0, 0);
-    });
+    // A press of a disabled button is the program's to ignore, as ImGui ignores a click.
+    el.addEventListener("click", function() { lightlabMirrorSend(c.k, 0, 0); });
   } else if (c.r === "checkbox" || c.r === "radio") {
     el = document.createElement("input");
     el.type = c.r;
@@ -316,11 +318,11 @@ function lightlabMirrorElement(c) {
     el.type = "range";
     el.step = "any";
     el.addEventListener("input", function() { lightlabMirrorSend(c.k, 1, Number(el.value)); });
-    el.lightlabSteps = {ArrowRight: 1, ArrowUp: 1, ArrowLeft: -1, ArrowDown: -1, PageUp: 10, PageDown: -10,
-                        Home: -1000, End: 1000};  // taken by the key listener below
+    el.lightlabSteps = lightlabSliderSteps;  // taken by the key listener below
   } else {
     el = document.createElement("input");
     el.type = "number";
+    el.step = "any";
     el.addEventListener("change", function() {
       if (el.value !== "" && isFinite(Number(el.value))) lightlabMirrorSend(c.k, 1, Number(el.value));
     });
@@ -345,7 +347,6 @@ function lightlabMirrorUpdate(el, c, scale) {
   if (c.r === "slider" || c.r === "number") {
     f.min = String(c.min);
     f.max = String(c.max);
-    if (c.r === "number") f.step = "any";
     // A field being typed in keeps what is typed until it is committed.
     if (!(focused && c.r === "number")) f.value = String(c.v);
     if (c.r === "slider") f.setAttribute("aria-valuetext", c.t);
@@ -357,6 +358,15 @@ function lightlabMirrorUpdate(el, c, scale) {
   box.style.top = (c.b[1] * scale) + "px";
   box.style.width = Math.max(1, (c.b[2] - c.b[0]) * scale) + "px";
   box.style.height = Math.max(1, (c.b[3] - c.b[1]) * scale) + "px";
+}
+
+// Makes `parent`'s children `nodes`, in that order, moving those already
+// there rather than making them again (a screen reader keeps its place).
+function lightlabSyncChildren(parent, nodes) {
+  nodes.forEach(function(n, i) {
+    if (parent.children[i] !== n) parent.insertBefore(n, parent.children[i] || null);
+  });
+  while (parent.children.length > nodes.length) parent.removeChild(parent.lastChild);
 }
 
 Module.lightlabControls = function(json) {
@@ -381,43 +391,35 @@ Module.lightlabControls = function(json) {
   if (shape === lightlabMirror.order) return;
   // The set or order of controls changed (a section opened, a light added):
   // lay the elements out again in the panels' order, radios of one group
-  // in a radio group. Elements that stay are moved, not made again, so a
-  // screen reader keeps its place.
+  // in a radio group.
   lightlabMirror.order = shape;
   var nodes = [];
+  var groups = new Map();  // name -> {element, radios}, this list's
   var group = null;
   controls.forEach(function(c) {
     var el = seen.get(c.k + ":" + c.r);
-    if (c.r === "radio") {
-      if (!group || group.lightlabGroup !== c.g) {
-        group = lightlabMirror.groups && lightlabMirror.groups.get(c.g) || document.createElement("div");
-        group.setAttribute("role", "radiogroup");
-        group.setAttribute("aria-label", c.g);
-        group.lightlabGroup = c.g;
-        nodes.push(group);
-        group.lightlabChildren = [];
-      }
-      el.name = "lightlab-" + c.g;
-      group.lightlabChildren.push(el);
+    if (c.r !== "radio") {
+      group = null;
+      nodes.push(el);
       return;
     }
-    group = null;
-    nodes.push(el);
+    if (!group || group.name !== c.g) {
+      var element = lightlabMirror.groups.get(c.g) || document.createElement("div");
+      element.setAttribute("role", "radiogroup");
+      element.setAttribute("aria-label", c.g);
+      group = {name: c.g, element: element, radios: []};
+      groups.set(c.g, group);
+      nodes.push(element);
+    }
+    el.name = "lightlab-" + c.g;
+    group.radios.push(el);
   });
   lightlabMirror.groups = new Map();
-  nodes.forEach(function(n) {
-    if (n.lightlabChildren) {
-      lightlabMirror.groups.set(n.lightlabGroup, n);
-      n.lightlabChildren.forEach(function(child, i) {
-        if (n.children[i] !== child) n.insertBefore(child, n.children[i] || null);
-      });
-      while (n.children.length > n.lightlabChildren.length) n.removeChild(n.lastChild);
-    }
+  groups.forEach(function(g, name) {
+    lightlabSyncChildren(g.element, g.radios);
+    lightlabMirror.groups.set(name, g.element);
   });
-  nodes.forEach(function(n, i) {
-    if (root.children[i] !== n) root.insertBefore(n, root.children[i] || null);
-  });
-  while (root.children.length > nodes.length) root.removeChild(root.lastChild);
+  lightlabSyncChildren(root, nodes);
 };
 
 // Keys typed in the mirror are the element's (arrows move a range, Space

@@ -98,6 +98,17 @@ class ExerciseSessionTest : public ::testing::Test {
     } while ((s.liveCheck().phase() != ExerciseLiveCheck::Phase::Idle) && std::chrono::steady_clock::now() < until);
   }
 
+  // `s` opened on exercise-phong-specular with its work in `folder` and a
+  // grading that answers `answer`; the grading, to see what it was asked.
+  FakeGrading* openPhong(ExerciseSession& s, ExerciseGradeResult answer, const fs::path& folder) {
+    auto grading = std::make_unique<FakeGrading>(std::move(answer));
+    FakeGrading* fake = grading.get();
+    s.setGrading(std::move(grading));
+    s.setWorkFolder(folder);
+    s.open({m_notices, 0.0}, "builtin:exercise-phong-specular", *findBuiltinExercise("exercise-phong-specular"));
+    return fake;
+  }
+
   fs::path m_folder;
   Notices m_notices;
 };
@@ -111,12 +122,8 @@ ExerciseGradeResult ranAndFailed() {
 TEST_F(ExerciseSessionTest, TheOpenedWorkIsCheckedOffTheUiThreadAndThenDrawn) {
   const auto exercise = findBuiltinExercise("exercise-phong-specular");
   ASSERT_TRUE(exercise);
-  auto grading = std::make_unique<FakeGrading>(ranAndFailed());
-  FakeGrading* fake = grading.get();
   ExerciseSession s;
-  s.setGrading(std::move(grading));
-  s.setWorkFolder(m_folder);
-  s.open({m_notices, 0.0}, "builtin:exercise-phong-specular", *exercise);
+  FakeGrading* fake = openPhong(s, ranAndFailed(), m_folder);
   ASSERT_TRUE(s.active());
   EXPECT_EQ(s.ui().text, exercise->stub);
   settle(s);
@@ -135,12 +142,8 @@ TEST_F(ExerciseSessionTest, TheOpenedWorkIsCheckedOffTheUiThreadAndThenDrawn) {
 TEST_F(ExerciseSessionTest, GradeTakesTheSettledCheckOfTheSameTextAndGradesOnlyWhatItHasNot) {
   const auto exercise = findBuiltinExercise("exercise-phong-specular");
   ASSERT_TRUE(exercise);
-  auto grading = std::make_unique<FakeGrading>(ranAndFailed());
-  FakeGrading* fake = grading.get();
   ExerciseSession s;
-  s.setGrading(std::move(grading));
-  s.setWorkFolder(m_folder);
-  s.open({m_notices, 0.0}, "builtin:exercise-phong-specular", *exercise);
+  FakeGrading* fake = openPhong(s, ranAndFailed(), m_folder);
   settle(s);
   ASSERT_EQ(fake->calls().size(), 1u);
   s.grade({m_notices, 10.0});
@@ -151,11 +154,7 @@ TEST_F(ExerciseSessionTest, GradeTakesTheSettledCheckOfTheSameTextAndGradesOnlyW
 
   // A check still running for this text becomes the verdict when it ends.
   ExerciseSession waiting;
-  auto second = std::make_unique<FakeGrading>(ranAndFailed());
-  FakeGrading* secondFake = second.get();
-  waiting.setGrading(std::move(second));
-  waiting.setWorkFolder(m_folder / "waiting");
-  waiting.open({m_notices, 0.0}, "builtin:exercise-phong-specular", *exercise);
+  FakeGrading* secondFake = openPhong(waiting, ranAndFailed(), m_folder / "waiting");
   waiting.update({m_notices, 0.0});  // the check starts
   ASSERT_EQ(waiting.liveCheck().phase(), ExerciseLiveCheck::Phase::Checking);
   waiting.grade({m_notices, 0.05});
@@ -171,12 +170,8 @@ TEST_F(ExerciseSessionTest, GradeRunsItsOwnWhenTheCheckTimedOut) {
   ASSERT_TRUE(exercise);
   ExerciseGradeResult late;
   late.kind = ExerciseGradeResult::Kind::TimedOut;
-  auto grading = std::make_unique<FakeGrading>(late);
-  FakeGrading* fake = grading.get();
   ExerciseSession s;
-  s.setGrading(std::move(grading));
-  s.setWorkFolder(m_folder);
-  s.open({m_notices, 0.0}, "builtin:exercise-phong-specular", *exercise);
+  FakeGrading* fake = openPhong(s, late, m_folder);
   settle(s);
   ASSERT_EQ(fake->calls().size(), 1u);
   s.grade({m_notices, 10.0});
@@ -212,12 +207,8 @@ TEST_F(ExerciseSessionTest, KeptWorkOpensInsteadOfTheStubAndIsWhatIsChecked) {
   fs::create_directories(m_folder);
   const std::string kept = "float specularTerm(vec3 n, vec3 l, vec3 v, float alpha) {\n  return 1.0;\n}\n";
   std::ofstream(m_folder / "exercise-phong-specular.glsl") << kept;
-  auto grading = std::make_unique<FakeGrading>(ranAndFailed());
-  FakeGrading* fake = grading.get();
   ExerciseSession s;
-  s.setGrading(std::move(grading));
-  s.setWorkFolder(m_folder);
-  s.open({m_notices, 0.0}, "builtin:exercise-phong-specular", *exercise);
+  FakeGrading* fake = openPhong(s, ranAndFailed(), m_folder);
   EXPECT_EQ(s.ui().text, kept);
   settle(s);
   ASSERT_EQ(fake->calls().size(), 1u);

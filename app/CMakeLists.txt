@@ -127,7 +127,7 @@ set(LIGHTLAB_VIEWER_SOURCES
 set(LIGHTLAB_DESKTOP_WINDOW_SOURCES window/desktop_window.cpp)
 set(LIGHTLAB_DESKTOP_UI_SOURCES ui/file_dialog.cpp)
 set(LIGHTLAB_DESKTOP_VIEWER_SOURCES platform/desktop_platform.cpp viewer/animation_export.cpp viewer/exercise_grading.cpp
-  viewer/signal_watcher.cpp viewer/run_viewer.cpp)
+  viewer/crash_report.cpp viewer/signal_watcher.cpp viewer/run_viewer.cpp)
 
 if(EMSCRIPTEN)
   include(web/web.cmake)

@@ -2,6 +2,7 @@
 // its close button does, and the loop sleeps in the window's event wait.
 #include "gl/debug_output.hpp"
 #include "viewer/animation_export.hpp"
+#include "viewer/crash_report.hpp"
 #include "viewer/exercise_grading.hpp"
 #include "viewer/signal_watcher.hpp"
 #include "viewer/viewer_app.hpp"
@@ -14,6 +15,7 @@
 namespace lightlab {
 
 int runViewer(const ViewerOptions& options) {
+  installCrashReport();
   // Ctrl+C or kill closes the window as the close button does (state saved).
   std::atomic<bool> interrupted{false};
   std::atomic<Window*> toWake{nullptr};

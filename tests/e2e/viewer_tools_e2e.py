@@ -80,7 +80,7 @@ class Viewer:
         self.stderr.close()
         if code != 0:
             print(open(self.stderr_path).read()[-2000:], file=sys.stderr)
-        check(code == 0, what + " exited cleanly")
+        check(code == 0, f"{what} exited cleanly (exit status {code})")
 
     def kill(self):
         if self.proc.poll() is None:

@@ -79,6 +79,7 @@ set(LIGHTLAB_UI_SOURCES
   ui/commands.cpp
   ui/exercise_panel.cpp
   ui/imgui_layer.cpp
+  ui/keyboard_focus.cpp
   ui/challenge_panel.cpp
   ui/lesson_panel.cpp
   ui/lighting_model.cpp
@@ -106,6 +107,7 @@ set(LIGHTLAB_VIEWER_SOURCES
   viewer/challenge_view.cpp
   viewer/lesson_session.cpp
   viewer/lesson_tools.cpp
+  viewer/light_nudge.cpp
   viewer/light_picking.cpp
   viewer/model_open.cpp
   viewer/scene_document.cpp

@@ -75,7 +75,7 @@ float challengePanel(Scene& scene, const Challenge& challenge, ChallengePanelSta
   ImGui::SetNextWindowSize(ImVec2(width, viewport->Size.y - top), ImGuiCond_Always);
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
                                  ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings |
-                                 ImGuiWindowFlags_NoBringToFrontOnFocus;
+                                 ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoFocusOnAppearing;
   if (ImGui::Begin("Challenge", nullptr, flags)) {
     ImGui::TextUnformatted("Challenge: match the target");
     ImGui::PushTextWrapPos(0.0f);

@@ -251,8 +251,10 @@ float sidebar(Scene& scene, UiState& ui, UiActions& actions, float top, int view
   }
   ImGui::SetNextWindowSizeConstraints(ImVec2(narrowest, height), ImVec2(widest, height));
   float width = 0.0f;
+  // NoFocusOnAppearing: at the start the keyboard is the view's (its arrow
+  // keys move the light); a click or F6 gives it to the panels.
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
-                                 ImGuiWindowFlags_NoBringToFrontOnFocus;
+                                 ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoFocusOnAppearing;
   if (ImGui::Begin("Controls", nullptr, flags)) {
     ImGui::PushItemWidth(-font * 7.5f);
     if (!ui.model.path.empty() && widgets::section("Model file", true)) {

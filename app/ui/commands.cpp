@@ -40,6 +40,27 @@ constexpr CommandInfo kCommands[] = {
      {{Key::F}, kNone}, false, true, false, false},
     {Command::ResetCamera, "Reset camera", "Reset the camera to the scene's",
      {{Key::R}, {Key::Home}}, false, true, false, false},
+    {Command::OrbitLeft, "Orbit left", "Orbit the camera 5° left", {{Key::Left, true}, kNone}, false, true, false, false},
+    {Command::OrbitRight, "Orbit right", "Orbit the camera 5° right", {{Key::Right, true}, kNone}, false, true, false, false},
+    {Command::OrbitUp, "Orbit up", "Orbit the camera 5° up", {{Key::Up, true}, kNone}, false, true, false, false},
+    {Command::OrbitDown, "Orbit down", "Orbit the camera 5° down", {{Key::Down, true}, kNone}, false, true, false, false},
+    {Command::ZoomIn, "Zoom in", "Zoom in (the camera 10% nearer its target)",
+     {{Key::Plus}, {Key::Plus, false, true}}, false, true, false, false},
+    {Command::ZoomOut, "Zoom out", "Zoom out", {{Key::Minus}, kNone}, false, true, false, false},
+    {Command::SelectNextLight, "Select next light", "Select the next light, for the arrow keys",
+     {{Key::L}, kNone}, false, false, false, false},
+    {Command::LightLeft, "Move light left", "Move the selected light left (directional: turn it); in a lesson ← steps",
+     {{Key::Left}, kNone}, false, true, false, false},
+    {Command::LightRight, "Move light right", "Move the selected light right; in a lesson → steps",
+     {{Key::Right}, kNone}, false, true, false, false},
+    {Command::LightUp, "Move light up", "Move the selected light up", {{Key::Up}, kNone}, false, true, false, false},
+    {Command::LightDown, "Move light down", "Move the selected light down", {{Key::Down}, kNone}, false, true, false, false},
+    {Command::LightNearer, "Move light nearer", "Move the selected point light towards the camera",
+     {{Key::Up, false, true}, kNone}, false, true, false, false},
+    {Command::LightFarther, "Move light farther", "Move the selected point light away from the camera",
+     {{Key::Down, false, true}, kNone}, false, true, false, false},
+    {Command::KeyboardToPanels, "Keyboard to the panels", "The keyboard to the panels (arrows, Space, Enter) and back to the view",
+     {{Key::F6}, kNone}, true, false, false, false},
     {Command::ReloadShaders, "Reload shaders", "Reload shaders (errors are shown; the last good ones stay)",
      {{Key::F5}, kNone}, true, true, true, false},
     {Command::Help, "Shortcuts", "This help",
@@ -102,11 +123,30 @@ std::string shortcutText(const CommandInfo& info) {
   return text;
 }
 
-std::optional<Command> commandForKey(const KeyEvent& event, bool typing, bool inLesson) {
-  // A lesson's keys first while one is open; never when none is.
+bool editsScene(Command command) {
+  switch (command) {
+    case Command::LightLeft:
+    case Command::LightRight:
+    case Command::LightUp:
+    case Command::LightDown:
+    case Command::LightNearer:
+    case Command::LightFarther: return true;
+    default: return false;
+  }
+}
+
+std::optional<Command> commandForKey(const KeyEvent& event, KeyboardFocus focus) {
+  const bool panelKey = event.key == Key::Left || event.key == Key::Right || event.key == Key::Up ||
+                        event.key == Key::Down || event.key == Key::Space || event.key == Key::Backspace;
+  const bool typing = focus.typing;
+  // A lesson's keys first while one is open (a clicker keeps stepping after
+  // the lecturer touched a slider); never when none is.
   for (const bool lessonPass : {true, false}) {
-    if (lessonPass && !inLesson) {
+    if (lessonPass && !focus.inLesson) {
       continue;
+    }
+    if (!lessonPass && focus.panels && panelKey && !event.mods.ctrl) {
+      return std::nullopt;  // Dear ImGui's keyboard navigation moves and presses with them
     }
     for (const CommandInfo& c : kCommands) {
       if (c.lessonOnly != lessonPass) {

@@ -29,6 +29,22 @@ enum class Command {
   Presentation,
   FrameCamera,
   ResetCamera,
+  // The keyboard's way to do what the mouse does in the 3D view (WCAG 2.5.7:
+  // no drag needed): orbit, zoom, pick a light and move it.
+  OrbitLeft,
+  OrbitRight,
+  OrbitUp,
+  OrbitDown,
+  ZoomIn,
+  ZoomOut,
+  SelectNextLight,
+  LightLeft,
+  LightRight,
+  LightUp,
+  LightDown,
+  LightNearer,
+  LightFarther,
+  KeyboardToPanels,
   Help,
   // A lesson's (ui/lesson_panel.hpp): their keys act only while one is open,
   // and then before the others (Home is Reset camera otherwise).
@@ -70,10 +86,25 @@ const CommandInfo& commandInfo(Command command);
 /// "F12, Ctrl+S": the keys as menus and Help write them.
 std::string shortcutText(const CommandInfo& info);
 
-/// The command a key press asks for, if any. `typing`: a text field has
-/// the keyboard, so plain letters and Tab belong to it. `inLesson`: a
-/// lesson is open, so its keys step through it (a presenter clicker sends
-/// Page Down / Page Up, some → / ←; a keyboard also Space / Backspace).
-std::optional<Command> commandForKey(const KeyEvent& event, bool typing, bool inLesson = false);
+/// Where the keyboard is, for commandForKey.
+struct KeyboardFocus {
+  /// A text field has the keyboard: plain letters and Tab belong to it.
+  bool typing = false;
+  /// A lesson is open, so its keys step through it (a presenter clicker
+  /// sends Page Down / Page Up, some → / ←; a keyboard also Space /
+  /// Backspace), before the view's arrow keys.
+  bool inLesson = false;
+  /// A panel has the keyboard (clicked, or F6): the arrows, Space and
+  /// Backspace move and press in it, not in the view. A lesson's keys
+  /// still step it.
+  bool panels = false;
+};
+
+/// The command a key press asks for, if any.
+std::optional<Command> commandForKey(const KeyEvent& event, KeyboardFocus focus);
+
+/// Whether a command edits the scene (a light's move): it is carried out
+/// with the panels' edits of a frame, so each press is one undo step.
+bool editsScene(Command command);
 
 }  // namespace lightlab

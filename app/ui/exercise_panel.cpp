@@ -302,7 +302,8 @@ float exercisePanel(ExerciseUi& ui, ExerciseActions& actions, float top, bool pr
   }
   ImGui::SetNextWindowSizeConstraints(ImVec2(narrowest, height), ImVec2(widest, height));
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
-                                 ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoScrollbar;
+                                 ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoScrollbar |
+                                 ImGuiWindowFlags_NoFocusOnAppearing;  // the keyboard starts in the view
   float width = 0.0f;
   if (ImGui::Begin("Exercise", nullptr, flags)) {
     const ImGuiStyle& style = ImGui::GetStyle();

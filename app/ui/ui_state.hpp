@@ -52,6 +52,8 @@ struct UiState {
   bool helpOpen = false;
   bool aboutOpen = false;
   int selectedObject = 0;
+  /// The light the arrow keys move (L selects the next); kept within the scene's lights.
+  int selectedLight = 0;
   /// "Match highlight size": in Blinn-Phong, each object's exponent is the
   /// core's e'(α) for the Phong α kept here, so switching models keeps the
   /// highlight's size.

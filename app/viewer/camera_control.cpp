@@ -42,6 +42,11 @@ Camera orbit(const Camera& camera, glm::vec2 deltaPixels, const Viewport& viewpo
   return c;
 }
 
+Camera orbitByDegrees(const Camera& camera, float yawDeg, float pitchDeg) {
+  // orbit() turns π per view height: on a view 180 pixels high, a pixel is a degree.
+  return orbit(camera, glm::vec2(yawDeg, pitchDeg), Viewport{180, 180});
+}
+
 Camera pan(const Camera& camera, glm::vec2 deltaPixels, const Viewport& viewport) {
   Camera c = camera;
   const glm::vec3 forward = camera.target - camera.eye;

@@ -13,6 +13,10 @@ namespace lightlab::camera_control {
 /// distance and never passes over the poles of `up` (the view would flip).
 Camera orbit(const Camera& camera, glm::vec2 deltaPixels, const Viewport& viewport);
 
+/// The keyboard's orbit: the same turn as a mouse drag, in degrees
+/// (positive yaw turns the object right, positive pitch tilts it down).
+Camera orbitByDegrees(const Camera& camera, float yawDeg, float pitchDeg);
+
 /// Moves eye and target together in the view plane so that the point under
 /// the target follows the mouse.
 Camera pan(const Camera& camera, glm::vec2 deltaPixels, const Viewport& viewport);

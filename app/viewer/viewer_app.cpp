@@ -19,6 +19,7 @@
 #include "ui/challenge_panel.hpp"
 #include "ui/detail_note.hpp"
 #include "ui/imgui_layer.hpp"
+#include "ui/keyboard_focus.hpp"
 #include "ui/lesson_panel.hpp"
 #include "ui/notices.hpp"
 #include "ui/panels.hpp"
@@ -39,6 +40,8 @@
 #include "viewer/teach_tools.hpp"
 #include "viewer/undo_history.hpp"
 #include "viewer/view_description.hpp"
+#include "viewer/camera_control.hpp"
+#include "viewer/light_nudge.hpp"
 #include "viewer/view_navigation.hpp"
 #include "viewer/viewer_settings.hpp"
 #include "window/window.hpp"
@@ -97,6 +100,7 @@ struct ViewerApp::State {
   bool exerciseSavePending = false;  // the file chooser's next save is the student's function
 
   std::vector<KeyEvent> keys;
+  std::vector<Command> sceneKeys;  // key presses that edit the scene, for the next frame
   std::vector<std::string> drops;
   // The window's drop callback; `drop FILE` in a script calls it too.
   std::function<void(const std::vector<std::string>&)> onDrop;
@@ -323,9 +327,68 @@ struct ViewerApp::State {
     if (platform.files->choosing()) {
       return;  // the dialog has the keyboard
     }
-    if (auto c = commandForKey(e, imgui.wantsTextInput(), lesson.active())) {
-      run(*c);
+    const KeyboardFocus focus{imgui.wantsTextInput(), lesson.active(), keyboard_focus::inPanels()};
+    if (auto c = commandForKey(e, focus)) {
+      if (editsScene(*c)) {
+        sceneKeys.push_back(*c);  // with the frame's panel edits: one undo step each
+      } else {
+        run(*c);
+      }
     }
+  }
+
+  // The arrow keys on the selected light (not in a challenge: its lights
+  // are part of what is to be found).
+  void moveSelectedLight(Command c, bool inChallenge) {
+    if (doc.scene.lights.empty() || inChallenge) {
+      return;
+    }
+    ui.selectedLight = std::clamp(ui.selectedLight, 0, static_cast<int>(doc.scene.lights.size()) - 1);
+    const LightNudge nudge = c == Command::LightLeft     ? LightNudge::Left
+                             : c == Command::LightRight  ? LightNudge::Right
+                             : c == Command::LightUp     ? LightNudge::Up
+                             : c == Command::LightDown   ? LightNudge::Down
+                             : c == Command::LightNearer ? LightNudge::Nearer
+                                                         : LightNudge::Farther;
+    Light& light = doc.scene.lights[static_cast<std::size_t>(ui.selectedLight)];
+    light = nudgeLight(light, drawnCamera(), nudge);
+  }
+
+  void selectNextLight() {
+    if (doc.scene.lights.empty()) {
+      return;
+    }
+    const int count = static_cast<int>(doc.scene.lights.size());
+    ui.selectedLight = (std::clamp(ui.selectedLight, 0, count - 1) + 1) % count;
+    notices.info("Light " + std::to_string(ui.selectedLight + 1) + " of " + std::to_string(count) +
+                     " selected: the arrow keys move it",
+                 now());
+  }
+
+  // The keyboard's camera moves start from the camera as drawn, as the mouse's do.
+  void moveCameraByKey(Command c) {
+    if (doc.scene.camera.frame) {
+      doc.scene.camera = drawnCamera();
+      doc.scene.camera.frame = false;
+    }
+    Camera& camera = doc.scene.camera;
+    constexpr float kStepDeg = 5.0f;
+    switch (c) {
+      case Command::OrbitLeft: camera = camera_control::orbitByDegrees(camera, -kStepDeg, 0.0f); break;
+      case Command::OrbitRight: camera = camera_control::orbitByDegrees(camera, kStepDeg, 0.0f); break;
+      case Command::OrbitUp: camera = camera_control::orbitByDegrees(camera, 0.0f, -kStepDeg); break;
+      case Command::OrbitDown: camera = camera_control::orbitByDegrees(camera, 0.0f, kStepDeg); break;
+      case Command::ZoomIn: camera = camera_control::zoom(camera, 1.0f); break;
+      case Command::ZoomOut: camera = camera_control::zoom(camera, -1.0f); break;
+      default: break;
+    }
+    sceneChanged();
+  }
+
+  void keyboardToPanels() {
+    static constexpr const char* kColumns[] = {"Controls", "Challenge", "Exercise"};
+    keyboard_focus::toggle(kColumns, 3);
+    framesToDraw = std::max(framesToDraw, kFramesAfterInput);
   }
 
   // Every command, from a key, a menu, a button or a script, is carried
@@ -372,6 +435,14 @@ struct ViewerApp::State {
       case Command::FrameCamera: frameCamera(); break;
       case Command::ResetCamera: resetCamera(); break;
       case Command::Help: ui.helpOpen = !ui.helpOpen; break;
+      case Command::OrbitLeft:
+      case Command::OrbitRight:
+      case Command::OrbitUp:
+      case Command::OrbitDown:
+      case Command::ZoomIn:
+      case Command::ZoomOut: moveCameraByKey(c); break;
+      case Command::SelectNextLight: selectNextLight(); break;
+      case Command::KeyboardToPanels: keyboardToPanels(); break;
       default:
         if (lesson.run(lessonHands(), c)) {
           framesToDraw = std::max(framesToDraw, kFramesAfterInput);
@@ -810,6 +881,9 @@ struct ViewerApp::State {
         run(c);
       }
     }
+    for (Command c : std::exchange(sceneKeys, {})) {
+      moveSelectedLight(c, challenge != nullptr);
+    }
     if (changed || doc.scene != before) {
       sceneChanged();
     }
@@ -877,7 +951,10 @@ bool ViewerApp::init() {
   s.ui.panelsVisible = s.ui.panelsVisible && !s.options.embed;
   s.applyModelNormals();
   s.meshes.enableSimplifiedCopies();
-  s.imgui.setAppearance(presentation::uiScale(s.ui.presentation), presentation::highContrast(s.ui.presentation));
+  if (!s.settings.theme && s.platform.prefersMoreContrast) {
+    s.ui.theme = Theme::HighContrast;  // a first start in a browser asked for more contrast
+  }
+  s.imgui.setAppearance(presentation::uiScale(s.ui.presentation), s.ui.theme);
 
   WindowSettings ws;
   ws.size = {s.settings.windowWidth, s.settings.windowHeight};

@@ -29,6 +29,14 @@ inline Key translateKey(int key) {
     case GLFW_KEY_PAGE_DOWN: return Key::PageDown;
     case GLFW_KEY_LEFT: return Key::Left;
     case GLFW_KEY_RIGHT: return Key::Right;
+    case GLFW_KEY_UP: return Key::Up;
+    case GLFW_KEY_DOWN: return Key::Down;
+    case GLFW_KEY_EQUAL:
+    case GLFW_KEY_KP_ADD: return Key::Plus;
+    case GLFW_KEY_MINUS:
+    case GLFW_KEY_KP_SUBTRACT: return Key::Minus;
+    case GLFW_KEY_F6: return Key::F6;
+    case GLFW_KEY_L: return Key::L;
     case GLFW_KEY_SPACE: return Key::Space;
     case GLFW_KEY_BACKSPACE: return Key::Backspace;
     case GLFW_KEY_F1: return Key::F1;

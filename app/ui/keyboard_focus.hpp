@@ -1,0 +1,20 @@
+#pragma once
+
+// Where the keyboard is: in the panels (Dear ImGui's keyboard navigation
+// moves through them with the arrow keys, Space presses) or in the 3D view
+// (the arrow keys move the selected light, Ctrl+arrows orbit). A click on a
+// panel gives it the keyboard, a click in the view takes it back, and F6
+// switches between them for a keyboard alone.
+
+namespace lightlab::keyboard_focus {
+
+/// A panel has the keyboard (a Dear ImGui window is focused and navigable).
+bool inPanels();
+
+/// F6: the keyboard to the first of `windows` that is shown (by title:
+/// the sidebar, a challenge's or an exercise's column), with the focus ring
+/// on its first control; or, when a panel has it, back to the view.
+/// Between frames or in one.
+void toggle(const char* const* windows, int count);
+
+}  // namespace lightlab::keyboard_focus

@@ -92,6 +92,7 @@ set(LIGHTLAB_UI_SOURCES
   ui/scene_panels.cpp
   ui/shininess_explorer.cpp
   ui/teach_panels.cpp
+  ui/theme.cpp
   ui/widgets.cpp
 )
 set(LIGHTLAB_VIEWER_SOURCES

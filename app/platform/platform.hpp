@@ -101,6 +101,9 @@ struct Platform {
   std::unique_ptr<AccessibleMirror> mirror;  ///< null on the desktop
   /// In a web page: no Quit, no shader files to reload, browser shortcuts.
   bool inBrowser = false;
+  /// The browser asks for more contrast (CSS `prefers-contrast: more`): a
+  /// first start, with no theme saved, opens in the high-contrast theme.
+  bool prefersMoreContrast = false;
   /// The address a scene link starts with (the web page's, up to its `#`);
   /// empty where scenes are not handed on as links (the desktop).
   std::string linkBase;

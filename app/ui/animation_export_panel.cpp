@@ -1,4 +1,5 @@
 #include "ui/animation_export_panel.hpp"
+#include "ui/theme_colours.hpp"
 
 #include "ui/ui_state.hpp"
 #include "ui/widgets.hpp"
@@ -171,7 +172,7 @@ void animationExportWindow(const Scene& scene, int selectedObject, AnimationExpo
   ImGui::EndDisabled();
 
   if (!ui.error.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+    ImGui::PushStyleColor(ImGuiCol_Text, theme::colours().errorText);
     ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + ImGui::GetFontSize() * 30.0f);
     ImGui::TextUnformatted(ui.error.c_str());
     ImGui::PopTextWrapPos();

@@ -1,4 +1,5 @@
 #include "ui/challenge_panel.hpp"
+#include "ui/theme_colours.hpp"
 
 #include "lightlab/scene_json.hpp"
 
@@ -12,6 +13,8 @@ namespace lightlab {
 
 namespace {
 
+// The "Yours - Matched!" caption over the view: on its own black box, so
+// the same green in every theme (the panel's "Matched!" is the theme's).
 const ImVec4 kMatchedGreen(0.35f, 0.9f, 0.4f, 1.0f);
 
 // Writes `value` at the parameter's key path, by the scene file's rules
@@ -106,7 +109,7 @@ float challengePanel(Scene& scene, const Challenge& challenge, ChallengePanelSta
       if (s.matched()) {
         ImGui::Spacing();
         ImGui::SetWindowFontScale(1.6f);
-        ImGui::TextColored(kMatchedGreen, "Matched!");
+        ImGui::TextColored(theme::colours().successText, "Matched!");
         ImGui::SetWindowFontScale(1.0f);
       }
     } else if (!state.problem.empty()) {

@@ -1,4 +1,5 @@
 #include "ui/file_dialog.hpp"
+#include "ui/theme_colours.hpp"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -112,9 +113,9 @@ std::optional<fs::path> FileDialog::draw() {
     ImGui::SetNextItemWidth(-1.0f);
     const bool entered = ImGui::InputText("##path", &m_pathText, ImGuiInputTextFlags_EnterReturnsTrue);
     if (!m_error.empty()) {
-      ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.45f, 1.0f), "%s", m_error.c_str());
+      ImGui::TextColored(theme::colours().errorText, "%s", m_error.c_str());
     } else if (m_confirmReplace) {
-      ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1.0f), "The file exists. Press Replace to overwrite it.");
+      ImGui::TextColored(theme::colours().warningText, "The file exists. Press Replace to overwrite it.");
     } else {
       ImGui::NewLine();
     }

@@ -3,7 +3,7 @@
 #include "io/atomic_file.hpp"
 #include "labels/label_painter.hpp"
 #include "ui/accessible_controls.hpp"
-#include "ui/presentation.hpp"
+#include "ui/theme.hpp"
 #include "window/window.hpp"
 
 #include <backends/imgui_impl_opengl3.h>
@@ -37,9 +37,8 @@ const ImWchar* glyphRanges() {
   return ranges;
 }
 
-void applyStyle(float scale, bool highContrast) {
+void applyStyle(float scale, Theme theme) {
   ImGuiStyle style;
-  ImGui::StyleColorsDark(&style);
   style.WindowRounding = 6.0f;
   style.ChildRounding = 4.0f;
   style.FrameRounding = 4.0f;
@@ -52,17 +51,10 @@ void applyStyle(float scale, bool highContrast) {
   style.ItemSpacing = ImVec2(8.0f, 5.0f);
   style.WindowPadding = ImVec2(10.0f, 10.0f);
   style.GrabMinSize = 12.0f;
-  ImVec4* c = style.Colors;
-  c[ImGuiCol_WindowBg] = ImVec4(0.11f, 0.12f, 0.14f, 0.97f);
-  c[ImGuiCol_MenuBarBg] = ImVec4(0.14f, 0.15f, 0.18f, 1.0f);
-  c[ImGuiCol_Header] = ImVec4(0.22f, 0.30f, 0.42f, 1.0f);
-  c[ImGuiCol_HeaderHovered] = ImVec4(0.28f, 0.38f, 0.55f, 1.0f);
-  c[ImGuiCol_HeaderActive] = ImVec4(0.30f, 0.42f, 0.62f, 1.0f);
-  if (highContrast) {
-    presentation::applyHighContrast(style);
-  }
+  theme::apply(style, theme);
   style.ScaleAllSizes(scale);
   ImGui::GetStyle() = style;
+  theme::makeCurrent(theme);
 }
 
 }  // namespace
@@ -128,7 +120,7 @@ void ImGuiLayer::buildFonts(float scale) {
     fallback.SizePixels = 13.0f * scale;
     io.Fonts->AddFontDefault(&fallback);
   }
-  applyStyle(scale, m_highContrast);
+  applyStyle(scale, m_theme);
 }
 
 void ImGuiLayer::setContentScale(float contentScale) {
@@ -138,10 +130,10 @@ void ImGuiLayer::setContentScale(float contentScale) {
   }
 }
 
-void ImGuiLayer::setAppearance(float uiScale, bool highContrast) {
-  if (uiScale > 0.0f && (uiScale != m_uiScale || highContrast != m_highContrast)) {
+void ImGuiLayer::setAppearance(float uiScale, Theme theme) {
+  if (uiScale > 0.0f && (uiScale != m_uiScale || theme != m_theme)) {
     m_uiScale = uiScale;
-    m_highContrast = highContrast;
+    m_theme = theme;
     m_pendingRebuild = m_active;  // before init(), init builds them
   }
 }

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "ui/theme.hpp"
+
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -31,10 +33,10 @@ class ImGuiLayer {
 
   /// Rebuilds fonts and sizes after the window moved to a monitor of another scale.
   void setContentScale(float contentScale);
-  /// Presentation mode: `uiScale` on top of the content scale (the font atlas
-  /// is rebuilt at the scaled size, so text stays sharp) and the
-  /// high-contrast colours. Applied between frames.
-  void setAppearance(float uiScale, bool highContrast);
+  /// Presentation mode's `uiScale` on top of the content scale (the font
+  /// atlas is rebuilt at the scaled size, so text stays sharp) and the
+  /// colour theme. Applied between frames.
+  void setAppearance(float uiScale, Theme theme);
 
   void beginFrame();
   /// Ends the frame and draws it into the bound framebuffer.
@@ -53,7 +55,7 @@ class ImGuiLayer {
   bool m_pendingRebuild = false;
   float m_scale = 1.0f;
   float m_uiScale = 1.0f;
-  bool m_highContrast = false;
+  Theme m_theme = Theme::Dark;
 };
 
 }  // namespace lightlab

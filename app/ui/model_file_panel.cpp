@@ -1,6 +1,7 @@
 // The Model file panel: which glTF file the object shows, what the loader
 // said about it, and how missing normals are generated.
 #include "ui/model_file_panel.hpp"
+#include "ui/theme_colours.hpp"
 
 #include "ui/widgets.hpp"
 
@@ -20,7 +21,7 @@ bool modelFilePanel(UiState& ui, UiActions& actions) {
     generated |= n.find("normals were generated") != std::string::npos;
   }
   if (generated) {
-    ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "Normals were generated (the file has none):");
+    ImGui::TextColored(theme::colours().warningText, "Normals were generated (the file has none):");
   }
   ImGui::PopTextWrapPos();
 

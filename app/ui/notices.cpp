@@ -1,4 +1,5 @@
 #include "ui/notices.hpp"
+#include "ui/theme_colours.hpp"
 
 #include <imgui.h>
 
@@ -65,13 +66,9 @@ void Notices::draw(const ViewRect& view, double now) {
     ImGui::SetNextWindowBgAlpha(0.85f * alpha);
     ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(std::max(200.0f, view.width - 2 * pad), view.height));
     ImGui::PushStyleVar(ImGuiStyleVar_Alpha, alpha);
-    if (n.isError) {
-      ImGui::PushStyleColor(ImGuiCol_WindowBg, IM_COL32(120, 25, 25, 235));
-      ImGui::PushStyleColor(ImGuiCol_Border, IM_COL32(255, 90, 90, 255));
-    } else {
-      ImGui::PushStyleColor(ImGuiCol_WindowBg, IM_COL32(25, 45, 70, 235));
-      ImGui::PushStyleColor(ImGuiCol_Border, IM_COL32(90, 150, 230, 255));
-    }
+    const ThemeColours& colours = theme::colours();
+    ImGui::PushStyleColor(ImGuiCol_WindowBg, n.isError ? colours.noticeErrorBg : colours.noticeInfoBg);
+    ImGui::PushStyleColor(ImGuiCol_Border, n.isError ? colours.noticeErrorBorder : colours.noticeInfoBorder);
     char name[32];
     std::snprintf(name, sizeof name, "##notice%d", n.id);
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
@@ -80,7 +77,7 @@ void Notices::draw(const ViewRect& view, double now) {
     if (ImGui::Begin(name, nullptr, flags)) {
       ImGui::PushTextWrapPos(std::max(200.0f, view.width - 4 * pad));
       if (n.isError) {
-        ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.75f, 1.0f), "Error");
+        ImGui::TextColored(colours.noticeErrorText, "Error");
         ImGui::SameLine();
         if (ImGui::SmallButton("Close")) {
           closeId = n.id;

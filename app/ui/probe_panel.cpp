@@ -1,6 +1,7 @@
 // The vector probe's read-out: the contract's equation at one surface point,
 // each term with the numbers in use, summed to the pixel's RGB.
 #include "ui/teach_panels.hpp"
+#include "ui/theme_colours.hpp"
 #include "ui/widgets.hpp"
 
 #include "labels/number_text.hpp"
@@ -35,29 +36,26 @@ void vec3Text(const char* label, const glm::vec3& v) {
   ImGui::Unindent();
 }
 
-ImVec4 colourOf(unsigned int rgba) {
-  return ImGui::ColorConvertU32ToFloat4(rgba);
-}
-
 void legend() {
   struct Entry {
     char name;
-    unsigned int colour;
+    ImVec4 colour;
     const char* what;
   };
-  // The colours of probeArrows (render/surface_probe.cpp).
-  const Entry entries[] = {{'n', IM_COL32(255, 220, 40, 255), "normal"},
-                           {'l', IM_COL32(255, 110, 60, 255), "to light"},
-                           {'v', IM_COL32(60, 210, 255, 255), "to eye"},
-                           {'r', IM_COL32(240, 90, 230, 255), "mirror of l"},
-                           {'h', IM_COL32(110, 255, 120, 255), "halfway"}};
+  // The hues of probeArrows (render/surface_probe.cpp), in the theme's inks.
+  const ThemeColours& c = theme::colours();
+  const Entry entries[] = {{'n', c.vectorN, "normal"},
+                           {'l', c.vectorL, "to light"},
+                           {'v', c.vectorV, "to eye"},
+                           {'r', c.vectorR, "mirror of l"},
+                           {'h', c.vectorH, "halfway"}};
   for (const Entry& e : entries) {
     char text[32];
     std::snprintf(text, sizeof text, "%c %s", e.name, e.what);
     if (&e != entries) {
       widgets::sameLineIfFits(text, ImGui::GetFontSize() * kWrapFonts);
     }
-    ImGui::TextColored(colourOf(e.colour), "%s", text);
+    ImGui::TextColored(e.colour, "%s", text);
   }
 }
 
@@ -111,7 +109,7 @@ void readout(const Scene& scene, const ProbeReading& r, bool compact) {
   ImGui::Separator();
   vec3Text("Σ", r.shading.unclamped);
   if (r.perVertex) {
-    ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1.0f), "Per-vertex shading: the pixel is not Σ at this point but");
+    ImGui::TextColored(theme::colours().warningText, "Per-vertex shading: the pixel is not Σ at this point but");
     ImGui::Text("b0·c0 + b1·c1 + b2·c2, b = (%.3f, %.3f, %.3f), the equation at the triangle's corners:",
                 displayed(r.anchor.barycentric.x, 3), displayed(r.anchor.barycentric.y, 3),
                 displayed(r.anchor.barycentric.z, 3));

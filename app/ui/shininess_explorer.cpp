@@ -3,6 +3,7 @@
 // the lobe around the mirror direction as a polar plot.
 #include "ui/panels.hpp"
 #include "ui/teach_panels.hpp"
+#include "ui/theme_colours.hpp"
 #include "ui/ui_ranges.hpp"
 #include "ui/widgets.hpp"
 
@@ -27,13 +28,11 @@ namespace {
 constexpr float kPi = 3.14159265358979f;
 constexpr float kBroadExamples[] = {5.0f, 20.0f, 50.0f};
 constexpr float kMetalExamples[] = {100.0f, 250.0f, 500.0f};
-constexpr ImU32 kPhongColour = IM_COL32(255, 255, 255, 255);
-constexpr ImU32 kBlinnSameColour = IM_COL32(110, 255, 120, 255);
-constexpr ImU32 kMatchedColour = IM_COL32(255, 170, 40, 255);
-constexpr ImU32 kBroadColour = IM_COL32(90, 160, 255, 150);
-constexpr ImU32 kMetalColour = IM_COL32(255, 210, 90, 130);
-constexpr ImU32 kGridColour = IM_COL32(255, 255, 255, 40);
-constexpr ImU32 kAxisColour = IM_COL32(255, 255, 255, 140);
+// The plots' inks are the theme's (ui/theme_colours.hpp): white curves on
+// the dark panels, black ones on the projector's light panels.
+ImU32 ink(ImVec4 ThemeColours::*which) {
+  return theme::u32(theme::colours().*which);
+}
 
 float power(float s, float e) {
   if (e <= 0.0f) {
@@ -100,56 +99,57 @@ void anglePlot(float alpha, bool examples, bool zoom) {
   // Grid and axes.
   const float tickStep = maxDeg > 45.0f ? 15.0f : (maxDeg > 20.0f ? 5.0f : (maxDeg > 8.0f ? 2.0f : 0.5f));
   for (float d = 0.0f; d <= maxDeg + 1e-3f; d += tickStep) {
-    draw->AddLine(plot.at(d, 0.0f), plot.at(d, 1.0f), kGridColour);
+    draw->AddLine(plot.at(d, 0.0f), plot.at(d, 1.0f), ink(&ThemeColours::plotGrid));
     char label[16];
     std::snprintf(label, sizeof label, tickStep < 1.0f ? "%.1f°" : "%.0f°", static_cast<double>(d));
     const ImVec2 at = plot.at(d, 0.0f);
-    draw->AddText(ImVec2(at.x - font * 0.6f, at.y + 2.0f), kAxisColour, label);
+    draw->AddText(ImVec2(at.x - font * 0.6f, at.y + 2.0f), ink(&ThemeColours::plotAxis), label);
   }
   for (float v : {0.25f, 0.5f, 0.75f, 1.0f}) {
-    draw->AddLine(plot.at(0.0f, v), plot.at(maxDeg, v), v == 0.5f ? IM_COL32(255, 255, 255, 110) : kGridColour);
+    draw->AddLine(plot.at(0.0f, v), plot.at(maxDeg, v),
+                  v == 0.5f ? ink(&ThemeColours::plotGridHalf) : ink(&ThemeColours::plotGrid));
     char label[16];
     std::snprintf(label, sizeof label, "%.2g", static_cast<double>(v));
     const ImVec2 at = plot.at(0.0f, v);
-    draw->AddText(ImVec2(at.x - font * 2.2f, at.y - font * 0.5f), kAxisColour, label);
+    draw->AddText(ImVec2(at.x - font * 2.2f, at.y - font * 0.5f), ink(&ThemeColours::plotAxis), label);
   }
-  draw->AddLine(plot.at(0.0f, 0.0f), plot.at(maxDeg, 0.0f), kAxisColour);
-  draw->AddLine(plot.at(0.0f, 0.0f), plot.at(0.0f, 1.0f), kAxisColour);
+  draw->AddLine(plot.at(0.0f, 0.0f), plot.at(maxDeg, 0.0f), ink(&ThemeColours::plotAxis));
+  draw->AddLine(plot.at(0.0f, 0.0f), plot.at(0.0f, 1.0f), ink(&ThemeColours::plotAxis));
   draw->PushClipRect(plot.at(0.0f, 1.05f), plot.at(maxDeg, -0.01f), true);
   if (examples) {
     for (float e : kBroadExamples) {
-      curve(draw, plot, phongAt, e, kBroadColour, 1.5f);
+      curve(draw, plot, phongAt, e, ink(&ThemeColours::plotBroad), 1.5f);
     }
     for (float e : kMetalExamples) {
-      curve(draw, plot, phongAt, e, kMetalColour, 1.5f);
+      curve(draw, plot, phongAt, e, ink(&ThemeColours::plotMetals), 1.5f);
     }
   }
-  curve(draw, plot, blinnAt, alpha, kBlinnSameColour, 2.0f);
-  curve(draw, plot, blinnAt, matched, kMatchedColour, 4.0f);
-  curve(draw, plot, phongAt, alpha, kPhongColour, 2.0f);
+  curve(draw, plot, blinnAt, alpha, ink(&ThemeColours::plotBlinnSame), 2.0f);
+  curve(draw, plot, blinnAt, matched, ink(&ThemeColours::plotMatched), 4.0f);
+  curve(draw, plot, phongAt, alpha, ink(&ThemeColours::plotPhong), 2.0f);
   // Half-intensity: where Phong (and the matched Blinn-Phong) fall to 1/2.
   const auto half = static_cast<float>(phi0);
   if (half <= maxDeg) {
-    draw->AddLine(plot.at(half, 0.0f), plot.at(half, 0.5f), IM_COL32(255, 90, 90, 255), 2.0f);
-    draw->AddCircleFilled(plot.at(half, 0.5f), 4.0f, IM_COL32(255, 90, 90, 255));
+    draw->AddLine(plot.at(half, 0.0f), plot.at(half, 0.5f), ink(&ThemeColours::plotHalfWidth), 2.0f);
+    draw->AddCircleFilled(plot.at(half, 0.5f), 4.0f, ink(&ThemeColours::plotHalfWidth));
     char text[64];
     std::snprintf(text, sizeof text, "φ½ = %.2f°  (width %.2f°)", phi0, 2.0 * phi0);
     const ImVec2 at = plot.at(half, 0.5f);
-    draw->AddText(ImVec2(at.x + 6.0f, at.y - font * 1.2f), IM_COL32(255, 120, 120, 255), text);
+    draw->AddText(ImVec2(at.x + 6.0f, at.y - font * 1.2f), ink(&ThemeColours::plotHalfWidth), text);
   }
   draw->PopClipRect();
   ImGui::Dummy(ImVec2(width + font * 2.5f, height + font * 1.8f));
   ImGui::TextDisabled("x: φ, the angle between r and v (coplanar: ψ = angle(n, h) = φ/2)");
   char text[96];
   std::snprintf(text, sizeof text, "Phong (r·v)^α, α = %.4g", static_cast<double>(alpha));
-  legendEntry(kPhongColour, text);
+  legendEntry(ink(&ThemeColours::plotPhong), text);
   std::snprintf(text, sizeof text, "Blinn-Phong (n·h)^α, same exponent: broader");
-  legendEntry(kBlinnSameColour, text);
+  legendEntry(ink(&ThemeColours::plotBlinnSame), text);
   std::snprintf(text, sizeof text, "Blinn-Phong (n·h)^e', matched e' = %.4g", static_cast<double>(matched));
-  legendEntry(kMatchedColour, text);
+  legendEntry(ink(&ThemeColours::plotMatched), text);
   if (examples) {
-    legendEntry(kBroadColour, "α = 5, 20, 50: broad highlights (< 100)");
-    legendEntry(kMetalColour, "α = 100, 250, 500: metals");
+    legendEntry(ink(&ThemeColours::plotBroad), "α = 5, 20, 50: broad highlights (< 100)");
+    legendEntry(ink(&ThemeColours::plotMetals), "α = 100, 250, 500: metals");
   }
 }
 
@@ -168,11 +168,11 @@ void polarPlot(const ProbeReading& reading, std::size_t lightIndex, float expone
     return;
   }
   if (model == LightingModel::Phong) {
-    legendEntry(kPhongColour, "Phong lobe (r·d)^α");
+    legendEntry(ink(&ThemeColours::plotPhong), "Phong lobe (r·d)^α");
     ImGui::SameLine();
-    legendEntry(kMatchedColour, "Blinn-Phong, matched e'");
+    legendEntry(ink(&ThemeColours::plotMatched), "Blinn-Phong, matched e'");
   } else {
-    legendEntry(kBlinnSameColour, "Blinn-Phong lobe (n·h(d))^e");
+    legendEntry(ink(&ThemeColours::plotBlinnSame), "Blinn-Phong lobe (n·h(d))^e");
   }
   const LightContribution& c = reading.lights[lightIndex].c;
   const glm::vec3 n = reading.shading.n;
@@ -186,11 +186,11 @@ void polarPlot(const ProbeReading& reading, std::size_t lightIndex, float expone
   const auto screen = [&](const glm::vec3& d, float length) {
     return ImVec2(centre.x - radius * length * glm::dot(d, e2), centre.y - radius * length * glm::dot(d, n));
   };
-  draw->AddLine(ImVec2(centre.x - radius * 1.05f, centre.y), ImVec2(centre.x + radius * 1.05f, centre.y), kAxisColour,
-                2.0f);
+  draw->AddLine(ImVec2(centre.x - radius * 1.05f, centre.y), ImVec2(centre.x + radius * 1.05f, centre.y),
+                ink(&ThemeColours::plotAxis), 2.0f);
   for (float f : {0.25f, 0.5f, 0.75f, 1.0f}) {
     draw->PathArcTo(centre, radius * f, kPi, 2.0f * kPi, 48);
-    draw->PathStroke(kGridColour, ImDrawFlags_None, 1.0f);
+    draw->PathStroke(ink(&ThemeColours::plotGrid), ImDrawFlags_None, 1.0f);
   }
   const auto lobe = [&](LightingModel m, float e, ImU32 colour, float thickness) {
     std::vector<ImVec2> points;
@@ -209,10 +209,11 @@ void polarPlot(const ProbeReading& reading, std::size_t lightIndex, float expone
     draw->AddPolyline(points.data(), static_cast<int>(points.size()), colour, ImDrawFlags_None, thickness);
   };
   if (model == LightingModel::Phong) {
-    lobe(LightingModel::BlinnPhong, static_cast<float>(matchedBlinnPhongExponent(exponent)), kMatchedColour, 1.5f);
-    lobe(LightingModel::Phong, exponent, kPhongColour, 2.5f);
+    lobe(LightingModel::BlinnPhong, static_cast<float>(matchedBlinnPhongExponent(exponent)),
+         ink(&ThemeColours::plotMatched), 1.5f);
+    lobe(LightingModel::Phong, exponent, ink(&ThemeColours::plotPhong), 2.5f);
   } else {
-    lobe(LightingModel::BlinnPhong, exponent, kBlinnSameColour, 2.5f);
+    lobe(LightingModel::BlinnPhong, exponent, ink(&ThemeColours::plotBlinnSame), 2.5f);
   }
   const auto arrow = [&](const glm::vec3& d, ImU32 colour, const char* name) {
     const ImVec2 tip = screen(d, 1.1f);
@@ -220,14 +221,14 @@ void polarPlot(const ProbeReading& reading, std::size_t lightIndex, float expone
     draw->AddCircleFilled(tip, 4.0f, colour);
     draw->AddText(ImVec2(tip.x + 4.0f, tip.y - font), colour, name);
   };
-  arrow(n, IM_COL32(255, 220, 40, 255), "n");
-  arrow(c.l, IM_COL32(255, 110, 60, 255), "l");
-  arrow(glm::normalize(c.r), IM_COL32(240, 90, 230, 255), "r");
+  arrow(n, ink(&ThemeColours::vectorN), "n");
+  arrow(c.l, ink(&ThemeColours::vectorL), "l");
+  arrow(glm::normalize(c.r), ink(&ThemeColours::vectorR), "r");
   glm::vec3 v = reading.shading.v;
   const glm::vec3 inPlane = glm::dot(v, n) * n + glm::dot(v, e2) * e2;
   const float outOfPlane = glm::degrees(std::asin(std::clamp(glm::length(v - inPlane), 0.0f, 1.0f)));
   if (glm::length(inPlane) > 1e-4f) {
-    arrow(glm::normalize(inPlane), IM_COL32(60, 210, 255, 255), "v");
+    arrow(glm::normalize(inPlane), ink(&ThemeColours::vectorV), "v");
   }
   ImGui::Text("θ(n,l) = %.1f°   φ(r,v) = %.1f°   ψ(n,h) = %.1f°", displayed(c.angleNLDeg(), 1),
               displayed(c.angleRVDeg(), 1), displayed(c.angleNHDeg(), 1));
@@ -252,8 +253,9 @@ bool shininessExplorerWindow(Scene& scene, UiState& ui, TeachState& teach, const
     const std::size_t index =
         static_cast<std::size_t>(std::clamp(ui.selectedObject, 0, static_cast<int>(scene.objects.size()) - 1));
     const widgets::SliderBand bands[] = {
-        {ui_ranges::kShininessSlider.min, parameters::kBroadHighlightBelow, "broad < 100", IM_COL32(90, 160, 255, 200)},
-        {parameters::kMetalsFrom, parameters::kMetalsTo, "metals 100–500", IM_COL32(255, 190, 60, 220)},
+        {ui_ranges::kShininessSlider.min, parameters::kBroadHighlightBelow, "broad < 100",
+         ink(&ThemeColours::bandBroad)},
+        {parameters::kMetalsFrom, parameters::kMetalsTo, "metals 100–500", ink(&ThemeColours::bandMetals)},
     };
     float alpha = phongShininess(scene, ui, index);
     ImGui::PushItemWidth(-font * 7.5f);

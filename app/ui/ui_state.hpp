@@ -4,6 +4,7 @@
 #include "ui/commands.hpp"
 #include "ui/lesson_ui.hpp"
 #include "ui/presentation.hpp"
+#include "ui/theme.hpp"
 
 #include "ui/teach_state.hpp"
 
@@ -67,6 +68,7 @@ struct UiState {
   TeachState teach;  ///< the Teach menu's windows and switches
   LessonUi lesson;   ///< the open lesson's bar and notes
   PresentationSettings presentation;
+  Theme theme = Theme::Dark;  ///< View ▸ Theme, whether presentation mode is on or not
   ModelFileUi model;
   AnimationExportUi animationExport;  ///< File ▸ Export animation…
   bool canUndo = false;               ///< for the Edit menu
@@ -83,6 +85,7 @@ struct UiActions {
   /// Menu items and buttons that ask for a command (ui/commands.hpp), in order.
   std::vector<Command> commands;
   bool presentationChanged = false;         ///< UiState::presentation was edited
+  bool themeChanged = false;                ///< UiState::theme was chosen
   bool modelNormalsChanged = false;         ///< UiState::model's normal choice was edited (applied on release)
   std::optional<std::string> builtinScene;  ///< id to load
   std::optional<std::size_t> goToStep;      ///< a step chosen in the lesson's list

@@ -544,7 +544,7 @@ struct ViewerApp::State {
   }
 
   void applyPresentation() {
-    imgui.setAppearance(presentation::uiScale(ui.presentation), presentation::highContrast(ui.presentation));
+    imgui.setAppearance(presentation::uiScale(ui.presentation), ui.theme);
     framesToDraw = std::max(framesToDraw, kFramesAfterInput);
   }
 
@@ -837,7 +837,6 @@ struct ViewerApp::State {
     helpWindow(ui);
     aboutWindow(ui);
     animationExportWindow(doc.scene, ui.selectedObject, ui.animationExport, actions);
-    publishControls();
     if (auto chosen = platform.files->poll()) {
       if (chosen->purpose == FileChooser::Purpose::Open) {
         openScene(chosen->path.string());
@@ -864,6 +863,7 @@ struct ViewerApp::State {
     changed |= teach.frame(doc.scene, ui, meshes, doc.base(), view, navigation.orbitStartedThisFrame());
     notices.draw(view, now());
     exercise.viewCaptions(view);
+    publishControls();  // every window of the frame is drawn: the lesson's strips, the Teach windows
 
     if (actions.builtinScene) {
       openBuiltin(*actions.builtinScene);
@@ -898,7 +898,7 @@ struct ViewerApp::State {
         run(c);
       }
     }
-    if (actions.presentationChanged) {
+    if (actions.presentationChanged || actions.themeChanged) {
       applyPresentation();
     }
     if (actions.modelNormalsChanged) {

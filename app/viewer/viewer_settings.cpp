@@ -45,6 +45,32 @@ void readKey(const nlohmann::json& j, const char* key, T& out) {
   }
 }
 
+// "theme": "dark" | "projector" | "high-contrast". A file from before themes
+// has "high_contrast" instead, which applied only in presentation mode (and
+// was true unless unticked): one that was presenting in high contrast starts
+// in the high-contrast theme, so the room sees what it saw; any other has no
+// theme saved (Dark, or on the web the browser's prefers-contrast). An
+// unknown word is dropped with a notice, and the rest of the file kept.
+std::optional<Theme> readTheme(const nlohmann::json& j, const fs::path& file, std::vector<std::string>* notices) {
+  if (auto it = j.find("theme"); it != j.end()) {
+    const auto word = it->get<std::string>();
+    if (auto t = theme::fromKey(word)) {
+      return t;
+    }
+    notices->push_back("Ignored the saved theme \"" + word + "\" (" + file.string() +
+                       "): expected \"dark\", \"projector\" or \"high-contrast\"; using Dark");
+    return Theme::Dark;
+  }
+  bool presenting = false;
+  bool highContrast = true;
+  readKey(j, "presentation", presenting);
+  readKey(j, "high_contrast", highContrast);
+  if (presenting && highContrast) {
+    return Theme::HighContrast;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 ViewerSettings ConfigStore::loadSettings(std::vector<std::string>* notices) const {
@@ -73,7 +99,7 @@ ViewerSettings ConfigStore::loadSettings(std::vector<std::string>* notices) cons
     readKey(j, "scene_name", r.sceneName);
     readKey(j, "presentation", r.presentation);
     readKey(j, "presentation_scale", r.presentationScale);
-    readKey(j, "high_contrast", r.highContrast);
+    r.theme = readTheme(j, settingsPath(), notices);
     readKey(j, "gltf_flat_normals", r.gltfFlatNormals);
     readKey(j, "gltf_smoothing_angle_deg", r.gltfSmoothingAngleDeg);
     if (!(r.presentationScale >= 1.0f && r.presentationScale <= 4.0f)) {
@@ -121,7 +147,7 @@ std::optional<std::string> ConfigStore::saveSettings(const ViewerSettings& s) co
       {"scene_name", s.sceneName},
       {"presentation", s.presentation},
       {"presentation_scale", s.presentationScale},
-      {"high_contrast", s.highContrast},
+      {"theme", std::string(theme::key(s.theme.value_or(Theme::Dark)))},
       {"gltf_flat_normals", s.gltfFlatNormals},
       {"gltf_smoothing_angle_deg", s.gltfSmoothingAngleDeg},
   };
@@ -141,7 +167,7 @@ void settingsToUi(const ViewerSettings& settings, UiState& ui) {
   ui.screenshot.height = std::clamp(settings.screenshotHeight, 1, ui_ranges::kMaxScreenshotHeight);
   ui.presentation.on = settings.presentation;
   ui.presentation.scale = presentation::nearestScale(settings.presentationScale);
-  ui.presentation.highContrast = settings.highContrast;
+  ui.theme = settings.theme.value_or(Theme::Dark);
   ui.model.flatNormals = settings.gltfFlatNormals;
   ui.model.smoothingAngleDeg = settings.gltfSmoothingAngleDeg;
 }
@@ -156,7 +182,7 @@ void uiToSettings(const UiState& ui, ViewerSettings& settings) {
   settings.sceneName = ui.sceneName;
   settings.presentation = ui.presentation.on;
   settings.presentationScale = ui.presentation.scale;
-  settings.highContrast = ui.presentation.highContrast;
+  settings.theme = ui.theme;
   settings.gltfFlatNormals = ui.model.flatNormals;
   settings.gltfSmoothingAngleDeg = ui.model.smoothingAngleDeg;
 }

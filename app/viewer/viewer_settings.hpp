@@ -2,6 +2,7 @@
 
 #include "io/atomic_file.hpp"  // writeTextAtomically, for the viewer's File ▸ Save as well
 #include "lightlab/scene.hpp"
+#include "ui/theme.hpp"
 #include "ui/ui_state.hpp"
 
 #include <filesystem>
@@ -27,7 +28,9 @@ struct ViewerSettings {
   std::string sceneName;      ///< the last scene's name, shown in the title
   bool presentation = false;  ///< presentation mode (ui/presentation.hpp)
   float presentationScale = 1.5f;
-  bool highContrast = true;
+  /// View ▸ Theme (ui/theme.hpp); nullopt when none was ever saved (a first
+  /// start: the web page then follows the browser's prefers-contrast).
+  std::optional<Theme> theme;
   bool gltfFlatNormals = false;  ///< generated normals of glTF models: flat, else smooth
   float gltfSmoothingAngleDeg = 60.0f;
 };

@@ -74,3 +74,13 @@ set_tests_properties(exercise_e2e PROPERTIES
   ENVIRONMENT "LIGHTLAB_FAIL_ON_GL_ERRORS=1"
   RESOURCE_LOCK xvfb
   LABELS "e2e")
+# Issue 23: the panels' text at 4.5:1 and control boundaries at 3:1, measured
+# on screenshots of each theme at 1280×720, at 1× and at presentation ×2.
+add_test(NAME theme_contrast_e2e
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/theme_contrast_e2e.py --lightlab $<TARGET_FILE:lightlab>)
+set_tests_properties(theme_contrast_e2e PROPERTIES
+  TIMEOUT 120
+  SKIP_RETURN_CODE 77
+  ENVIRONMENT "LIGHTLAB_FAIL_ON_GL_ERRORS=1"
+  RESOURCE_LOCK xvfb
+  LABELS "e2e")

@@ -58,7 +58,7 @@ std::optional<Theme> readTheme(const nlohmann::json& j, const fs::path& file, st
       return t;
     }
     notices->push_back("Ignored the saved theme \"" + word + "\" (" + file.string() +
-                       "): expected \"dark\", \"projector\" or \"high-contrast\"; using Dark");
+                       R"(): expected "dark", "projector" or "high-contrast"; using Dark)");
     return Theme::Dark;
   }
   bool presenting = false;

@@ -72,6 +72,7 @@ class ThemeContrast : public ::testing::TestWithParam<Case> {
   // `fill` (a frame, a button, a header) drawn on each of `bgs`.
   static std::vector<ImVec4> on(const ImVec4& fill, const std::vector<ImVec4>& bgs) {
     std::vector<ImVec4> out;
+    out.reserve(bgs.size());
     for (const ImVec4& bg : bgs) {
       out.push_back(over(fill, bg));
     }

@@ -36,7 +36,7 @@ void darkColours(ImVec4* c) {
   c[ImGuiCol_FrameBgActive] = ImVec4(0.18f, 0.30f, 0.50f, 1.0f);
   c[ImGuiCol_SliderGrab] = ImVec4(0.35f, 0.62f, 0.98f, 1.0f);
   c[ImGuiCol_SliderGrabActive] = ImVec4(0.55f, 0.75f, 1.0f, 1.0f);
-  c[ImGuiCol_CheckMark] = ImVec4(0.35f, 0.62f, 0.98f, 1.0f);
+  c[ImGuiCol_CheckMark] = ImVec4(0.45f, 0.70f, 1.0f, 1.0f);
   c[ImGuiCol_Header] = ImVec4(0.22f, 0.30f, 0.42f, 1.0f);
   c[ImGuiCol_HeaderHovered] = ImVec4(0.28f, 0.38f, 0.55f, 1.0f);
   c[ImGuiCol_HeaderActive] = ImVec4(0.30f, 0.42f, 0.62f, 1.0f);
@@ -148,7 +148,7 @@ ThemeColours darkThemeColours() {
   ThemeColours t;
   t.errorText = ImVec4(1.0f, 0.45f, 0.4f, 1.0f);
   t.warningText = ImVec4(1.0f, 0.8f, 0.4f, 1.0f);
-  t.successText = ImVec4(0.45f, 0.9f, 0.5f, 1.0f);
+  t.successText = ImVec4(0.35f, 0.9f, 0.4f, 1.0f);  // the challenge caption's Matched! green
   t.markedNumber = ImVec4(1.0f, 0.45f, 0.35f, 1.0f);
   t.correctNormal = bytes(90, 230, 90);  // render/teach_overlays' kCorrectNormalColour
   t.wrongNormal = bytes(255, 140, 60);   // and kWrongNormalColour

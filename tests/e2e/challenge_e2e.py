@@ -28,10 +28,11 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import viewer_e2e as e2e  # noqa: E402
 from viewer_e2e import Viewer, check, read_rgb, wait_for  # noqa: E402
 
-GRAB = (61, 133, 224)       # ImGui 1.86's dark style: SliderGrab (0.24, 0.52, 0.88)
+# The dark theme's colours (app/ui/theme.cpp, darkColours and darkThemeColours):
+GRAB = (89, 158, 250)       # SliderGrab (0.35, 0.62, 0.98)
 BUTTON = (43, 79, 122)      # a Button (0.26, 0.59, 0.98, 0.40) over the window's background
-BAR = (230, 179, 0)         # the score's ProgressBar (PlotHistogram)
-GREEN = (89, 230, 102)      # the panel's Matched! colour (0.35, 0.9, 0.4)
+BAR = (56, 107, 184)        # the score's ProgressBar (PlotHistogram, 0.22, 0.42, 0.72)
+GREEN = (89, 230, 102)      # Matched! in the panel (successText) and the caption, (0.35, 0.9, 0.4)
 
 
 class Shot:

@@ -246,8 +246,8 @@ test('i. idle: no frame is drawn for 5 s without input, and input draws again', 
 
 // ---- d. the α slider, dragged with the mouse -------------------------------------
 
-// ImGui's slider grab colour (the theme's SliderGrab, about (61, 133, 224)).
-const isGrab = (r, g, b) => r >= 40 && r <= 100 && g >= 110 && g <= 170 && b >= 190 && b <= 250;
+// The slider grab's colour (the dark theme's SliderGrab, (89, 158, 250): app/ui/theme.cpp).
+const isGrab = (r, g, b) => r >= 40 && r <= 100 && g >= 110 && g <= 170 && b >= 190 && b <= 255;
 
 // Connected runs of grab-coloured rows in the panel (x < panelWidth): [{y0, y1, x0, x1}].
 function grabBlobs(shot, panelWidth) {

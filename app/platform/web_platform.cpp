@@ -182,9 +182,30 @@ EMSCRIPTEN_KEEPALIVE void lightlab_accessible_input(double key, int kind, double
                                           : lightlab::accessible::Input::Kind::Activate,
                               static_cast<float>(value)});
 }
+// A text field of the mirror now holds `text` (UTF-8): its widget takes it
+// as typed text on the next frame.
+EMSCRIPTEN_KEEPALIVE void lightlab_accessible_text(double key, const char* text) {
+  lightlab::accessible::Input input;
+  input.key = static_cast<std::uint32_t>(key);
+  input.kind = lightlab::accessible::Input::Kind::SetText;
+  input.text = text ? text : "";
+  lightlab::accessible::post(std::move(input));
+}
 }
 
 namespace lightlab {
+
+namespace {
+
+// clang-format off
+// CSS Media Queries 5's prefers-contrast: the system's "increase contrast"
+// (macOS, iOS), Windows' contrast themes, or a user's browser setting.
+EM_JS(int, lightlab_prefers_more_contrast, (), {
+  return window.matchMedia && window.matchMedia("(prefers-contrast: more)").matches ? 1 : 0;
+});
+// clang-format on
+
+}  // namespace
 
 Platform makePlatform() {
   Platform p;
@@ -194,6 +215,7 @@ Platform makePlatform() {
   p.clipboard = std::make_unique<BrowserClipboard>();
   p.mirror = std::make_unique<PageMirror>();
   p.inBrowser = true;
+  p.prefersMoreContrast = lightlab_prefers_more_contrast() != 0;
   char* address = lightlab_page_address();
   p.linkBase = address;
   std::free(address);

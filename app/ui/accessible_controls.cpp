@@ -37,6 +37,11 @@ const char* roleName(Role role) {
     case Role::Radio: return "radio";
     case Role::Slider: return "slider";
     case Role::Number: return "number";
+    case Role::Heading: return "heading";
+    case Role::Text: return "text";
+    case Role::Menu: return "menu";
+    case Role::MenuItem: return "menuitem";
+    case Role::TextField: return "textfield";
   }
   return "button";
 }
@@ -48,9 +53,10 @@ double finite(float value) {
 
 bool sameControl(const Control& a, const Control& b) {
   return a.key == b.key && a.role == b.role && a.name == b.name && a.group == b.group &&
-         a.description == b.description && a.checked == b.checked && a.disabled == b.disabled && a.level == b.level &&
-         a.value == b.value && a.min == b.min && a.max == b.max && a.step == b.step && a.valueText == b.valueText &&
-         a.left == b.left && a.top == b.top && a.right == b.right && a.bottom == b.bottom;
+         a.description == b.description && a.checked == b.checked && a.checkable == b.checkable &&
+         a.multiline == b.multiline && a.disabled == b.disabled && a.level == b.level && a.value == b.value &&
+         a.min == b.min && a.max == b.max && a.step == b.step && a.valueText == b.valueText && a.left == b.left &&
+         a.top == b.top && a.right == b.right && a.bottom == b.bottom;
 }
 
 }  // namespace
@@ -153,6 +159,19 @@ std::optional<float> takeSteps(std::uint32_t key) {
   return total;
 }
 
+std::optional<std::string> takeText(std::uint32_t key) {
+  State& s = state();
+  std::optional<std::string> text;
+  std::erase_if(s.pending, [key, &text](Pending& p) {
+    if (p.input.key != key || p.input.kind != Input::Kind::SetText) {
+      return false;
+    }
+    text = std::move(p.input.text);  // in the order typed: the last is what the field holds
+    return true;
+  });
+  return text;
+}
+
 bool inputWaiting() {
   return !state().pending.empty();
 }
@@ -173,8 +192,17 @@ std::string controlsJson(const std::vector<Control>& controls) {
     if (c.disabled) {
       item["x"] = 1;
     }
-    if (c.role == Role::Section) {
+    if (c.checkable) {
+      item["ck"] = 1;
+    }
+    if (c.role == Role::Section || c.role == Role::Heading) {
       item["l"] = c.level;
+    }
+    if (c.role == Role::TextField) {
+      item["t"] = c.valueText;
+      if (c.multiline) {
+        item["ml"] = 1;
+      }
     }
     if (c.role == Role::Slider || c.role == Role::Number) {
       item["v"] = finite(c.value);

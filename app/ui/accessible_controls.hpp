@@ -23,9 +23,14 @@ enum class Role {
   Section,  ///< a collapsing header or tree node: a heading with a disclosure button
   Button,
   Checkbox,
-  Radio,   ///< one choice of `group`
-  Slider,  ///< a range [min, max]; `valueText` is what the slider shows
-  Number,  ///< a field for an exact number
+  Radio,      ///< one choice of `group`
+  Slider,     ///< a range [min, max]; `valueText` is what the slider shows
+  Number,     ///< a field for an exact number
+  Heading,    ///< a window's title (Shortcuts, Challenge): `level` as for a section
+  Text,       ///< words the panels show that a control does not say: a lesson's notes, a score, a verdict
+  Menu,       ///< a menu of the menu bar (or a submenu): `checked` while it is open
+  MenuItem,   ///< an item of the open menu `group`; `description` its keys; `checkable` for a switch
+  TextField,  ///< text to type in: `valueText` is the text; `multiline` for an editor (the exercise's code)
 };
 
 struct Control {
@@ -34,7 +39,9 @@ struct Control {
   std::string name;         ///< the label as drawn (without ImGui's "##" part)
   std::string group;        ///< Radio: the choice's name ("Lighting model"); Slider: the row's label
   std::string description;  ///< the tooltip's text, when the control has one
-  bool checked = false;     ///< Checkbox, Radio; Section: expanded
+  bool checked = false;     ///< Checkbox, Radio; Section: expanded; Menu: open; MenuItem: on
+  bool checkable = false;   ///< MenuItem: a switch (View ▸ Panels), so `checked` is its state
+  bool multiline = false;   ///< TextField: lines of text (a textarea)
   bool disabled = false;
   int level = 2;  ///< Section: heading level (2 a panel, 3 inside one)
   float value = 0.0f, min = 0.0f, max = 0.0f, step = 0.0f;
@@ -51,10 +58,12 @@ struct Input {
     Activate,  ///< a press: a button pressed, a box toggled, a choice made, a section opened or closed
     SetValue,  ///< a slider moved or a number typed to `value`
     Step,      ///< a slider moved `value` steps (an arrow key ±1, Page Up/Down ±10), the widget's own steps
+    SetText,   ///< a text field's whole text is now `text`
   };
   std::uint32_t key = 0;
   Kind kind = Kind::Activate;
   float value = 0.0f;
+  std::string text;
 };
 
 /// Recording is off until a caller that reads the list turns it on (the web
@@ -84,6 +93,8 @@ bool takeActivate(std::uint32_t key);
 std::optional<float> takeValue(std::uint32_t key);
 /// For widgets: steps waiting for the control `key` (their sum).
 std::optional<float> takeSteps(std::uint32_t key);
+/// For widgets: the text waiting for the field `key` (the last one typed).
+std::optional<std::string> takeText(std::uint32_t key);
 /// True while input waits (the viewer draws a frame to apply it).
 bool inputWaiting();
 

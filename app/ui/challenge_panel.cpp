@@ -1,5 +1,6 @@
 #include "ui/challenge_panel.hpp"
 #include "ui/theme_colours.hpp"
+#include "ui/widgets.hpp"
 
 #include "lightlab/scene_json.hpp"
 
@@ -50,15 +51,13 @@ bool parameterSlider(Scene& scene, const ChallengeParameter& p) {
   const std::optional<ParameterValue> now = readParameter(scene, p.keyPath);
   ImGui::TextUnformatted(p.label.c_str());
   if (!now) {
-    ImGui::TextDisabled("(not in this scene)");
+    widgets::textDisabled(p.label + " (not in this scene)");
     return false;
   }
   glm::vec3 v = now->value;
-  const ImGuiSliderFlags flags =
-      ImGuiSliderFlags_AlwaysClamp | (p.logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
   ImGui::SetNextItemWidth(-1.0f);
-  const bool moved = p.components == 3 ? ImGui::SliderFloat3("##value", &v.x, p.min, p.max, formatFor(p), flags)
-                                       : ImGui::SliderFloat("##value", &v.x, p.min, p.max, formatFor(p), flags);
+  const bool moved =
+      widgets::clampedSlider("##value", p.label.c_str(), &v, p.components, p.min, p.max, formatFor(p), p.logarithmic);
   if (ImGui::IsItemHovered()) {
     ImGui::SetTooltip("%s\nCtrl+click to type a value", p.keyPath.c_str());
   }
@@ -80,9 +79,10 @@ float challengePanel(Scene& scene, const Challenge& challenge, ChallengePanelSta
                                  ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings |
                                  ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoFocusOnAppearing;
   if (ImGui::Begin("Challenge", nullptr, flags)) {
+    widgets::windowHeading("Challenge: match the target");
     ImGui::TextUnformatted("Challenge: match the target");
     ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextDisabled("Move these until your view (right) is the target (left). Nothing else changes the score.");
+    widgets::textDisabled("Move these until your view (right) is the target (left). Nothing else changes the score.");
     ImGui::PopTextWrapPos();
     ImGui::Separator();
     for (std::size_t i = 0; i < challenge.parameters.size(); ++i) {
@@ -97,7 +97,10 @@ float challengePanel(Scene& scene, const Challenge& challenge, ChallengePanelSta
       std::snprintf(text, sizeof text, "%.1f %% within 3/255", 100.0 * s.shareWithin);
       ImGui::TextUnformatted("Score");
       ImGui::ProgressBar(static_cast<float>(s.shareWithin), ImVec2(-1.0f, 0.0f), text);
-      ImGui::Text("Mean difference: %.2f / 255", s.meanDifference);
+      widgets::describeAsText(std::string("Score: ") + text);
+      char mean[64];
+      std::snprintf(mean, sizeof mean, "Mean difference: %.2f / 255", s.meanDifference);
+      widgets::text(mean);
       if (s.bestShare < 1.0) {
         ImGui::PushTextWrapPos(0.0f);
         ImGui::TextDisabled(
@@ -109,25 +112,26 @@ float challengePanel(Scene& scene, const Challenge& challenge, ChallengePanelSta
       if (s.matched()) {
         ImGui::Spacing();
         ImGui::SetWindowFontScale(1.6f);
-        ImGui::TextColored(theme::colours().successText, "Matched!");
+        widgets::textColored(theme::colours().successText, "Matched!");
         ImGui::SetWindowFontScale(1.0f);
       }
     } else if (!state.problem.empty()) {
       ImGui::PushTextWrapPos(0.0f);
-      ImGui::TextUnformatted(state.problem.c_str());
+      widgets::text(state.problem);
       ImGui::PopTextWrapPos();
     } else {
-      ImGui::TextDisabled("Score: measuring...");
+      widgets::textDisabled("Score: measuring...");
     }
     ImGui::Separator();
-    if (ImGui::Button(state.revealed ? "Hide the answer" : "Reveal")) {
+    if (widgets::button(state.revealed ? "Hide the answer###reveal" : "Reveal###reveal")) {
       state.revealed = !state.revealed;
     }
     if (state.revealed) {
       for (const ChallengeParameter& p : challenge.parameters) {
-        ImGui::BulletText("%s = %s", p.label.c_str(), valueText(p, p.hidden).c_str());
+        ImGui::Bullet();
+        widgets::text(p.label + " = " + valueText(p, p.hidden));
       }
-      if (ImGui::Button("Set these values")) {
+      if (widgets::button("Set these values")) {
         for (const ChallengeParameter& p : challenge.parameters) {
           *changed |= setParameter(scene, p, p.hidden);
         }

@@ -4,6 +4,7 @@
 #include "ui/panels.hpp"
 #include "ui/presentation.hpp"
 #include "ui/teach_panels.hpp"
+#include "ui/theme.hpp"
 #include "ui/ui_ranges.hpp"
 #include "ui/widgets.hpp"
 
@@ -16,6 +17,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -40,11 +42,12 @@ constexpr PointerHelp kPointerHelp[] = {
 };
 
 // A menu item for a command, with its keys from the table.
-void commandItem(UiActions& actions, Command c, bool selected = false, bool enabled = true,
+// `checked`: the command is a switch in that state (View ▸ Panels).
+void commandItem(UiActions& actions, Command c, std::optional<bool> checked = std::nullopt, bool enabled = true,
                  const char* label = nullptr) {
   const CommandInfo& info = commandInfo(c);
   const std::string keys = shortcutText(info);
-  if (ImGui::MenuItem(label ? label : info.menuLabel, keys.empty() ? nullptr : keys.c_str(), selected, enabled)) {
+  if (widgets::menuItem(label ? label : info.menuLabel, keys.empty() ? nullptr : keys.c_str(), checked, enabled)) {
     actions.ask(c);
   }
 }
@@ -56,11 +59,13 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
   if (!ImGui::BeginMainMenuBar()) {
     return height;
   }
-  if (ImGui::BeginMenu("File")) {
+  if (widgets::beginMenu("File")) {
     commandItem(actions, Command::OpenScene);
-    commandItem(actions, Command::SaveScene, false, true, ui.platform.browser ? "Save scene (download)" : nullptr);
+    commandItem(actions, Command::SaveScene, std::nullopt, true,
+                ui.platform.browser ? "Save scene (download)" : nullptr);
     if (ui.lesson.open) {
-      commandItem(actions, Command::SaveLesson, false, true, ui.platform.browser ? "Save lesson (download)" : nullptr);
+      commandItem(actions, Command::SaveLesson, std::nullopt, true,
+                  ui.platform.browser ? "Save lesson (download)" : nullptr);
     }
     if (ui.platform.sceneLinks) {
       commandItem(actions, Command::CopyLink);
@@ -78,21 +83,21 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
       ImGui::Separator();
       commandItem(actions, Command::Quit);
     }
-    ImGui::EndMenu();
+    widgets::endMenu();
   }
-  if (ImGui::BeginMenu("Edit")) {
-    commandItem(actions, Command::Undo, false, ui.canUndo);
-    commandItem(actions, Command::Redo, false, ui.canRedo);
-    ImGui::EndMenu();
+  if (widgets::beginMenu("Edit")) {
+    commandItem(actions, Command::Undo, std::nullopt, ui.canUndo);
+    commandItem(actions, Command::Redo, std::nullopt, ui.canRedo);
+    widgets::endMenu();
   }
-  if (ImGui::BeginMenu("Scenes")) {
+  if (widgets::beginMenu("Scenes")) {
     for (const BuiltinScene& b : builtinScenes()) {
       const std::string title(b.title);
       const bool variant = b.id.ends_with("-specular");
       if (variant) {
         ImGui::Indent();
       }
-      if (ImGui::MenuItem(title.c_str())) {
+      if (widgets::menuItem(title.c_str())) {
         actions.builtinScene = std::string(b.id);
       }
       const std::string description(b.description);
@@ -105,7 +110,7 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
     ImGui::TextDisabled("Lessons");
     for (const BuiltinLesson& b : builtinLessons()) {
       const std::string title(b.title);
-      if (ImGui::MenuItem(title.c_str())) {
+      if (widgets::menuItem(title.c_str())) {
         actions.builtinScene = std::string(b.id);
       }
       widgets::tooltip(
@@ -116,7 +121,7 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
     ImGui::TextDisabled("Challenges");
     for (const BuiltinChallenge& b : builtinChallenges()) {
       const std::string title(b.title);
-      if (ImGui::MenuItem(title.c_str())) {
+      if (widgets::menuItem(title.c_str())) {
         actions.builtinScene = std::string(b.id);
       }
       widgets::tooltip("Match the target: move the challenge's parameters until your view is the target");
@@ -124,30 +129,31 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
     ImGui::Separator();
     ImGui::TextDisabled("Exercises");
     for (const BuiltinExercise& b : builtinExercises()) {
-      if (ImGui::MenuItem(b.exercise.title.c_str())) {
+      if (widgets::menuItem(b.exercise.title.c_str())) {
         actions.builtinScene = std::string(b.id);
       }
       widgets::tooltip("Write one function of the shader yourself; Grade compares it with the reference");
     }
-    ImGui::EndMenu();
+    widgets::endMenu();
   }
-  if (ImGui::BeginMenu("View")) {
+  if (widgets::beginMenu("View")) {
     commandItem(actions, Command::TogglePanels, ui.panelsVisible);
     commandItem(actions, Command::FullScreen, fullScreen);
     ImGui::Separator();
     actions.presentationChanged |= presentation::menuItems(ui.presentation);
+    actions.themeChanged |= theme::menu(ui.theme);
     ImGui::Separator();
     commandItem(actions, Command::FrameCamera);
     commandItem(actions, Command::ResetCamera);
-    ImGui::EndMenu();
+    widgets::endMenu();
   }
   teachMenu(ui.teach);
-  if (ImGui::BeginMenu("Help")) {
+  if (widgets::beginMenu("Help")) {
     commandItem(actions, Command::Help, ui.helpOpen);
-    if (ImGui::MenuItem("About LightLab")) {
+    if (widgets::menuItem("About LightLab")) {
       ui.aboutOpen = true;
     }
-    ImGui::EndMenu();
+    widgets::endMenu();
   }
   if (!ui.sceneName.empty()) {
     const float w = ImGui::CalcTextSize(ui.sceneName.c_str()).x;
@@ -234,12 +240,14 @@ float sidebar(Scene& scene, UiState& ui, UiActions& actions, float top, int view
   const float font = ImGui::GetFontSize();
   // Presentation mode is for the room: what the back row must see is the
   // object, and the lecturer reaches for a slider now and then. So there the
-  // sidebar takes at most 30 % of the window, however large the UI scale
-  // makes the font (it scrolls, and Tab still hides it), where the scaled
-  // width alone would take 47 % of a 1280×720 window at ×1.5 and leave the
-  // object and the Teach windows no room. Outside it, up to 60 % if the user
-  // drags it that wide.
-  const float widest = ui.presentation.on ? std::max(font * 12.0f, viewport->Size.x * 0.3f)
+  // sidebar takes at most 30 % of the window, or the 18 fonts its rows are
+  // laid out for if that is more (it scrolls, and Tab still hides it): the
+  // scaled default width alone would take 47 % of a 1280×720 window at ×1.5
+  // and leave the object and the Teach windows no room, and anything
+  // narrower than 18 fonts cuts rows off (at ×2, 200 % text, WCAG 1.4.4, 30 %
+  // is 12 fonts: the colour fields vanished). Outside it, up to 60 % if the
+  // user drags it that wide.
+  const float widest = ui.presentation.on ? std::max(font * 18.0f, viewport->Size.x * 0.3f)
                                           : std::max(font * 18.0f, viewport->Size.x * 0.6f);
   const float narrowest = std::min(font * 18.0f, widest);
   ImGui::SetNextWindowPos(ImVec2(viewport->Pos.x, viewport->Pos.y + top), ImGuiCond_Always);
@@ -257,6 +265,7 @@ float sidebar(Scene& scene, UiState& ui, UiActions& actions, float top, int view
                                  ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoFocusOnAppearing;
   if (ImGui::Begin("Controls", nullptr, flags)) {
     ImGui::PushItemWidth(-font * 7.5f);
+    ImGui::PushTextWrapPos(0.0f);  // at the sidebar's edge: a long line wraps, never runs off it
     if (!ui.model.path.empty() && widgets::section("Model file", true)) {
       modelFilePanel(ui, actions);
     }
@@ -284,6 +293,7 @@ float sidebar(Scene& scene, UiState& ui, UiActions& actions, float top, int view
     // (web/page.js): hiding the panels is View ▸ Panels there.
     ImGui::TextDisabled(ui.platform.browser ? "F1: shortcuts · Tab: to the controls"
                                             : "F1: shortcuts · Tab: hide panels");
+    ImGui::PopTextWrapPos();
   }
   width = ImGui::GetWindowWidth();
   ui.sidebarWidth = width;
@@ -299,21 +309,25 @@ void helpWindow(UiState& ui) {
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(viewport->GetCenter(), ImGuiCond_FirstUseEver, ImVec2(0.5f, 0.5f));
   if (ImGui::Begin("Shortcuts", &ui.helpOpen, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
+    widgets::windowHeading("Keyboard shortcuts", &ui.helpOpen);
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
       ImGui::TableSetupColumn("Key");
       ImGui::TableSetupColumn("Does");
       ImGui::TableHeadersRow();
-      auto row = [](const char* keys, const char* does) {
+      auto row = [](std::string_view keys, std::string_view does) {
         ImGui::TableNextRow();
         ImGui::TableSetColumnIndex(0);
-        ImGui::TextUnformatted(keys);
+        widgets::text(keys);
         ImGui::TableSetColumnIndex(1);
-        ImGui::TextUnformatted(does);
+        widgets::text(does);
       };
       for (const CommandInfo& c : commandTable()) {
-        const std::string keys = shortcutText(c);
+        std::string keys = shortcutText(c);
+        if (ui.platform.browser && keys == "Tab") {
+          keys = "View > Panels";  // a page's Tab moves between its controls
+        }
         if (!keys.empty() && !(ui.platform.browser && c.desktopOnly)) {
-          row(keys.c_str(), c.lessonOnly ? (std::string(c.help) + " (in a lesson)").c_str() : c.help);
+          row(keys, c.lessonOnly ? std::string(c.help) + " (in a lesson)" : std::string(c.help));
         }
       }
       for (const PointerHelp& p : kPointerHelp) {
@@ -324,9 +338,10 @@ void helpWindow(UiState& ui) {
     if (ui.platform.browser) {
       // Browsers keep some keys for themselves (F12 opens the developer
       // tools in several; F11 and F1 in some): the menus do the same.
-      ImGui::TextUnformatted("In a browser: Ctrl+S takes a screenshot where F12 opens the developer tools;");
-      ImGui::TextUnformatted("View > Full screen where F11 is the browser's; Help > Shortcuts where F1 is.");
-      ImGui::TextUnformatted("One finger orbits, two fingers pinch to zoom on a touch screen.");
+      widgets::text("In a browser: Ctrl+S takes a screenshot where F12 opens the developer tools;");
+      widgets::text("View > Full screen where F11 is the browser's; Help > Shortcuts where F1 is.");
+      widgets::text("Tab and Shift+Tab move between the panels' controls; Esc goes back to the view.");
+      widgets::text("One finger orbits, two fingers pinch to zoom on a touch screen.");
     }
     ImGui::TextDisabled("Press F1 or Esc to close.");
   }
@@ -340,8 +355,9 @@ void aboutWindow(UiState& ui) {
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(viewport->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   if (ImGui::Begin("About LightLab", &ui.aboutOpen, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
-    ImGui::TextUnformatted("LightLab: Phong and Blinn-Phong lighting, live.");
-    ImGui::TextUnformatted("colour = Σ [ ka·La + att·( kd·Ld·max(n·l,0) + ks·Ls·s^α ) ]");
+    widgets::windowHeading("About LightLab", &ui.aboutOpen);
+    widgets::text("LightLab: Phong and Blinn-Phong lighting, live.");
+    widgets::text("colour = Σ [ ka·La + att·( kd·Ld·max(n·l,0) + ks·Ls·s^α ) ]");
     ImGui::TextDisabled("Pixels are the equation's numbers: no gamma, no tone mapping.");
     ImGui::Text("Dear ImGui %s", ImGui::GetVersion());
   }

@@ -116,7 +116,8 @@ const CommandInfo& commandInfo(Command command) {
 std::string shortcutText(const CommandInfo& info) {
   std::string text;
   for (const CommandKey& k : info.keys) {
-    if (k.key != Key::Unknown) {
+    // Shift+= is how most layouts type +: bound, but "+" says it.
+    if (k.key != Key::Unknown && !(k.key == Key::Plus && k.shift)) {
       text += (text.empty() ? "" : ", ") + keyText(k);
     }
   }

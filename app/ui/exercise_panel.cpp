@@ -1,4 +1,5 @@
 #include "ui/exercise_panel.hpp"
+#include "ui/theme_colours.hpp"
 
 #include "ui/widgets.hpp"
 
@@ -13,11 +14,16 @@ namespace lightlab {
 
 namespace {
 
-const ImVec4 kErrorColour(1.0f, 0.45f, 0.4f, 1.0f);
-const ImVec4 kPassColour(0.45f, 0.9f, 0.5f, 1.0f);
-const ImVec4 kBusyColour(1.0f, 0.8f, 0.35f, 1.0f);
-constexpr ImU32 kErrorLineBg = IM_COL32(230, 70, 60, 70);
-constexpr ImU32 kErrorNumber = IM_COL32(255, 120, 110, 255);
+// The theme's (ui/theme_colours.hpp): readable on its panels.
+const ImVec4& errorColour() {
+  return theme::colours().errorText;
+}
+const ImVec4& passColour() {
+  return theme::colours().successText;
+}
+const ImVec4& busyColour() {
+  return theme::colours().warningText;
+}
 
 // A monospaced font, when the ImGui layer loaded one (the second font in
 // the atlas); the editor works in the default font too.
@@ -84,10 +90,11 @@ void editor(ExerciseUi& ui, ExerciseActions& actions, float height) {
     const float w = ImGui::CalcTextSize(number.c_str()).x;
     const ExerciseLineError* error = errorAt(ui, line);
     if (error) {
-      draw->AddRectFilled(ImVec2(origin.x, y), ImVec2(right, y + lineHeight), kErrorLineBg);
+      draw->AddRectFilled(ImVec2(origin.x, y), ImVec2(right, y + lineHeight), theme::u32(theme::colours().errorLineBg));
     }
     draw->AddText(ImVec2(origin.x + gutter - style.ItemSpacing.x - w, y),
-                  error ? kErrorNumber : ImGui::GetColorU32(ImGuiCol_TextDisabled), number.c_str());
+                  error ? theme::u32(theme::colours().errorLineNumber) : ImGui::GetColorU32(ImGuiCol_TextDisabled),
+                  number.c_str());
     if (error && ImGui::IsMouseHoveringRect(ImVec2(origin.x, y), ImVec2(origin.x + gutter, y + lineHeight))) {
       ImGui::SetTooltip("%s", error->message.c_str());
     }
@@ -101,8 +108,8 @@ void editor(ExerciseUi& ui, ExerciseActions& actions, float height) {
   CursorWatch cursor;
   ImGui::PushStyleColor(ImGuiCol_FrameBg, IM_COL32(0, 0, 0, 0));  // the child's background and the marks show
   const ImGuiInputTextFlags flags = ImGuiInputTextFlags_AllowTabInput | ImGuiInputTextFlags_CallbackAlways;
-  actions.edited |=
-      ImGui::InputTextMultiline("##code", &ui.text, ImVec2(-FLT_MIN, fieldHeight), flags, watchCursor, &cursor);
+  actions.edited |= widgets::inputTextMultiline("##code", &ui.text, -FLT_MIN, fieldHeight, "Your function", flags,
+                                                watchCursor, &cursor);
   ImGui::PopStyleColor();
   const ImVec2 shownMin = ImGui::GetWindowPos();
   ui.editorX = shownMin.x + ImGui::GetWindowWidth() * 0.5f;
@@ -130,40 +137,40 @@ void editor(ExerciseUi& ui, ExerciseActions& actions, float height) {
 void liveStatus(const ExerciseUi& ui) {
   ImGui::PushTextWrapPos(0.0f);
   if (!ui.liveAvailable) {
-    ImGui::TextDisabled("Nothing can check your code here: the live view and Grade are off.");
+    widgets::textDisabled("Nothing can check your code here: the live view and Grade are off.");
     ImGui::PopTextWrapPos();
     return;
   }
   const char* kept = ui.anyDrawn ? "your last good version stays on screen" : "the view shows the reference only";
   switch (ui.live) {
     case ExerciseLiveStatus::Waiting:
-      ImGui::TextDisabled("Edited: checked when you pause typing (Ctrl+Enter checks now)");
+      widgets::textDisabled("Edited: checked when you pause typing (Ctrl+Enter checks now)");
       break;
-    case ExerciseLiveStatus::Checking: ImGui::TextColored(kBusyColour, "Checking\u2026"); break;
-    case ExerciseLiveStatus::Drawn: ImGui::TextColored(kPassColour, "Compiles; drawn live on the left"); break;
+    case ExerciseLiveStatus::Checking: widgets::textColored(busyColour(), "Checking\u2026"); break;
+    case ExerciseLiveStatus::Drawn: widgets::textColored(passColour(), "Compiles; drawn live on the left"); break;
     case ExerciseLiveStatus::Refused:
-      ImGui::TextColored(kErrorColour, "Refused before compiling (%d problem%s); %s",
-                         static_cast<int>(ui.errors.size()), ui.errors.size() == 1 ? "" : "s", kept);
+      widgets::textColored(errorColour(), "Refused before compiling (" + std::to_string(ui.errors.size()) +
+                                              (ui.errors.size() == 1 ? " problem); " : " problems); ") + kept);
       break;
     case ExerciseLiveStatus::CompileError:
-      ImGui::TextColored(kErrorColour, "Does not compile (%d error%s); %s", static_cast<int>(ui.errors.size()),
-                         ui.errors.size() == 1 ? "" : "s", kept);
+      widgets::textColored(errorColour(), "Does not compile (" + std::to_string(ui.errors.size()) +
+                                              (ui.errors.size() == 1 ? " error); " : " errors); ") + kept);
       break;
-    case ExerciseLiveStatus::TimedOut: ImGui::TextColored(kErrorColour, "%s; %s", ui.liveMessage.c_str(), kept); break;
-    case ExerciseLiveStatus::Failed: ImGui::TextColored(kErrorColour, "Not checked: %s", ui.liveMessage.c_str()); break;
+    case ExerciseLiveStatus::TimedOut: widgets::textColored(errorColour(), ui.liveMessage + "; " + kept); break;
+    case ExerciseLiveStatus::Failed: widgets::textColored(errorColour(), "Not checked: " + ui.liveMessage); break;
   }
   if (ui.live == ExerciseLiveStatus::CompileError || ui.live == ExerciseLiveStatus::Refused) {
     constexpr std::size_t kShown = 4;
     for (std::size_t i = 0; i < std::min(ui.errors.size(), kShown); ++i) {
       const ExerciseLineError& e = ui.errors[i];
       if (e.line > 0) {
-        ImGui::TextColored(kErrorColour, "line %d: %s", e.line, e.message.c_str());
+        widgets::textColored(errorColour(), "line " + std::to_string(e.line) + ": " + e.message);
       } else {
-        ImGui::TextColored(kErrorColour, "%s", e.message.c_str());
+        widgets::textColored(errorColour(), e.message);
       }
     }
     if (ui.errors.size() > kShown) {
-      ImGui::TextDisabled("and %d more", static_cast<int>(ui.errors.size() - kShown));
+      widgets::textDisabled("and " + std::to_string(ui.errors.size() - kShown) + " more");
     }
   }
   ImGui::PopTextWrapPos();
@@ -176,17 +183,16 @@ void resetQuestion(const ExerciseUi& ui, ExerciseActions& actions) {
     return;
   }
   ImGui::PushTextWrapPos(ImGui::GetFontSize() * 24.0f);
-  ImGui::TextUnformatted(("Replace your function in \"" + ui.title +
-                          "\" with the exercise's stub? Your text is kept beside your work as a "
-                          ".before-reset.glsl file in the settings folder.")
-                             .c_str());
+  widgets::text("Replace your function in \"" + ui.title +
+                "\" with the exercise's stub? Your text is kept beside your work as a "
+                ".before-reset.glsl file in the settings folder.");
   ImGui::PopTextWrapPos();
-  if (ImGui::Button("Reset to stub")) {
+  if (widgets::button("Reset to stub")) {
     actions.resetToStub = true;
     ImGui::CloseCurrentPopup();
   }
   ImGui::SameLine();
-  if (ImGui::Button("Keep my function") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+  if (widgets::button("Keep my function") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
     ImGui::CloseCurrentPopup();
   }
   ImGui::EndPopup();
@@ -211,7 +217,7 @@ void viewChoice(ExerciseUi& ui) {
   const float row = ImGui::GetContentRegionAvail().x;
   for (const Choice& c : kChoices) {
     widgets::sameLineIfFits(c.label, row);
-    if (ImGui::RadioButton(c.label, ui.view == c.view)) {
+    if (widgets::radio("View", c.label, ui.view == c.view)) {
       ui.view = c.view;
     }
     widgets::tooltip(c.help);
@@ -242,26 +248,28 @@ void caseChoice(const ExerciseUi& ui, ExerciseActions& actions) {
 
 void verdict(const ExerciseUi& ui, ExerciseActions& actions) {
   if (ui.grading) {
-    ImGui::TextColored(kBusyColour, "Grading\u2026");
+    widgets::textColored(busyColour(), "Grading\u2026");
     return;
   }
   if (!ui.graded) {
     ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextDisabled("Grade renders every test case with your function and compares it with the reference.");
+    widgets::textDisabled("Grade renders every test case with your function and compares it with the reference.");
     ImGui::PopTextWrapPos();
     return;
   }
   ImGui::PushTextWrapPos(0.0f);
-  ImGui::TextColored(ui.allPass ? kPassColour : kErrorColour, "%s", ui.verdict.c_str());
+  widgets::textColored(ui.allPass ? passColour() : errorColour(), ui.verdict);
   if (!ui.gradedIsCurrent) {
-    ImGui::TextDisabled("(of your function before its last edit: Grade again)");
+    widgets::textDisabled("(of your function before its last edit: Grade again)");
   }
   for (std::size_t i = 0; i < ui.cases.size(); ++i) {
     const ExerciseCaseLine& c = ui.cases[i];
     ImGui::PushID(static_cast<int>(i));
-    ImGui::TextColored(c.passed ? kPassColour : kErrorColour, "%s", c.passed ? "pass" : "FAIL");
+    ImGui::TextColored(c.passed ? passColour() : errorColour(), "%s", c.passed ? "pass" : "FAIL");
     ImGui::SameLine();
-    if (ImGui::Selectable(c.name.c_str(), ui.shownCase == i)) {
+    const std::string spoken =
+        std::string(c.passed ? "pass: " : "FAIL: ") + c.name + (c.detail.empty() ? "" : ". " + c.detail);
+    if (widgets::selectable(c.name.c_str(), ui.shownCase == i, spoken.c_str())) {
       actions.showCase = i;
     }
     if (ImGui::IsItemHovered()) {
@@ -311,9 +319,10 @@ float exercisePanel(ExerciseUi& ui, ExerciseActions& actions, float top, bool pr
     const char* closeLabel = "Close exercise";
     const float closeWidth = ImGui::CalcTextSize(closeLabel).x + 2.0f * style.FramePadding.x;
     ImGui::AlignTextToFramePadding();
+    widgets::windowHeading(ui.title.c_str());
     ImGui::TextUnformatted(ui.title.c_str());
     ImGui::SameLine(std::max(ImGui::GetCursorPosX(), ImGui::GetWindowContentRegionMax().x - closeWidth));
-    if (ImGui::Button(closeLabel)) {
+    if (widgets::button(closeLabel)) {
       actions.close = true;
     }
     widgets::tooltip("Back to the scene panels (your function is kept for next time)");
@@ -323,9 +332,7 @@ float exercisePanel(ExerciseUi& ui, ExerciseActions& actions, float top, bool pr
     const float taskHeight =
         std::min(ImGui::CalcTextSize(ui.task.c_str(), nullptr, false, wrap).y + style.WindowPadding.y, height * 0.25f);
     ImGui::BeginChild("##task", ImVec2(-FLT_MIN, taskHeight), false);
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextUnformatted(ui.task.c_str());
-    ImGui::PopTextWrapPos();
+    widgets::text(ui.task, true);
     ImGui::EndChild();
     ImGui::Separator();
 
@@ -339,7 +346,7 @@ float exercisePanel(ExerciseUi& ui, ExerciseActions& actions, float top, bool pr
 
     liveStatus(ui);
     ImGui::BeginDisabled(!ui.liveAvailable || ui.grading);
-    if (ImGui::Button("Grade")) {
+    if (widgets::button("Grade")) {
       actions.grade = true;
     }
     ui.gradeX = (ImGui::GetItemRectMin().x + ImGui::GetItemRectMax().x) * 0.5f;
@@ -350,14 +357,14 @@ float exercisePanel(ExerciseUi& ui, ExerciseActions& actions, float top, bool pr
         "the editor)");
     ImGui::SameLine();
     ImGui::BeginDisabled(ui.grading);
-    if (ImGui::Button("Reset to stub\u2026")) {
+    if (widgets::button("Reset to stub\u2026")) {
       ImGui::OpenPopup("Reset to stub?");
     }
     ImGui::EndDisabled();
     resetQuestion(ui, actions);
     widgets::sameLineIfFits("Download my function",
                             ImGui::GetWindowContentRegionMax().x - ImGui::GetWindowContentRegionMin().x);
-    if (ImGui::Button("Download my function")) {
+    if (widgets::button("Download my function")) {
       actions.download = true;
     }
     widgets::tooltip(

@@ -7,6 +7,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <optional>
 #include <string>
 
 namespace lightlab {
@@ -25,20 +26,20 @@ std::string stepsMenuLabel(const LessonUi& lesson) {
 void commandItem(UiActions& actions, Command c, bool enabled = true) {
   const CommandInfo& info = commandInfo(c);
   const std::string keys = shortcutText(info);
-  if (ImGui::MenuItem(info.menuLabel, keys.empty() ? nullptr : keys.c_str(), false, enabled)) {
+  if (widgets::menuItem(info.menuLabel, keys.empty() ? nullptr : keys.c_str(), std::nullopt, enabled)) {
     actions.ask(c);
   }
 }
 
 void stepsPopup(UiState& ui, UiActions& actions) {
   LessonUi& lesson = ui.lesson;
-  if (!ImGui::BeginPopup("lesson-steps")) {
+  if (!widgets::beginPopupMenu("lesson-steps", "Steps")) {
     return;
   }
   ImGui::TextDisabled("%s", lesson.title.empty() ? "Lesson" : lesson.title.c_str());
   for (std::size_t i = 0; i < lesson.stepTitles.size(); ++i) {
     const std::string label = std::to_string(i + 1) + "  " + lesson.stepTitles[i] + "##step" + std::to_string(i);
-    if (ImGui::Selectable(label.c_str(), i == lesson.current)) {
+    if (widgets::menuItem(label.c_str(), nullptr, i == lesson.current)) {
       actions.goToStep = i;
     }
   }
@@ -50,14 +51,14 @@ void stepsPopup(UiState& ui, UiActions& actions) {
   commandItem(actions, Command::MoveStepUp, lesson.current > 0);
   commandItem(actions, Command::MoveStepDown, lesson.current + 1 < lesson.stepTitles.size());
   commandItem(actions, Command::DeleteStep, lesson.stepTitles.size() > 1);
-  if (ImGui::MenuItem("Edit title and notes", nullptr, lesson.editing)) {
+  if (widgets::menuItem("Edit title and notes", nullptr, lesson.editing)) {
     lesson.editing = !lesson.editing;
     lesson.showNotes = lesson.showNotes || lesson.editing;
   }
   ImGui::Separator();
   commandItem(actions, Command::SaveLesson);
   commandItem(actions, Command::CloseLesson);
-  ImGui::EndPopup();
+  widgets::endPopupMenu();
 }
 
 }  // namespace
@@ -71,19 +72,19 @@ float lessonBar(UiState& ui, UiActions& actions, const ViewRect& area) {
   ImGui::SetNextWindowSize(ImVec2(area.width, 0.0f));  // 0: fit the height to the content
   float height = 0.0f;
   if (ImGui::Begin("##lesson-bar", nullptr, kFixedStrip | ImGuiWindowFlags_NoFocusOnAppearing)) {
-    if (ImGui::ArrowButton("##previous", ImGuiDir_Left)) {
+    if (widgets::arrowButton("##previous", ImGuiDir_Left, "Previous step")) {
       actions.ask(Command::PreviousStep);
     }
     widgets::tooltip("Previous step (Page Up, ←, Backspace)");
     ImGui::SameLine();
     const std::string number = stepsMenuLabel(lesson);
-    if (ImGui::Button((number + "##steps").c_str())) {
+    if (widgets::button((number + "##steps").c_str())) {
       ImGui::OpenPopup("lesson-steps");
     }
     widgets::tooltip("The steps: jump to one, add, update, move, delete; save the lesson");
     stepsPopup(ui, actions);
     ImGui::SameLine();
-    if (ImGui::ArrowButton("##next", ImGuiDir_Right)) {
+    if (widgets::arrowButton("##next", ImGuiDir_Right, "Next step")) {
       actions.ask(Command::NextStep);
     }
     widgets::tooltip("Next step (Page Down, →, Space)");
@@ -106,20 +107,20 @@ float lessonBar(UiState& ui, UiActions& actions, const ViewRect& area) {
                         ImVec2(ImGui::GetWindowPos().x + std::max(titleStart, titleEnd),
                                ImGui::GetCursorScreenPos().y + ImGui::GetFrameHeight()),
                         true);
-    ImGui::TextUnformatted(lesson.stepTitle.c_str());
+    widgets::text(lesson.stepTitle);
     ImGui::PopClipRect();
     if (ImGui::IsItemHovered() && ImGui::CalcTextSize(lesson.stepTitle.c_str()).x > titleEnd - titleStart) {
       ImGui::SetTooltip("%s", lesson.stepTitle.c_str());
     }
     ImGui::SameLine(std::max(titleStart, titleEnd + style.ItemSpacing.x));
     if (lesson.stepChanged) {
-      if (ImGui::Button(revertLabel)) {
+      if (widgets::button(revertLabel)) {
         actions.goToStep = lesson.current;
       }
       widgets::tooltip("Back to this step as the lesson has it (what you changed is undone)");
       ImGui::SameLine();
     }
-    if (ImGui::Button(notesLabel)) {
+    if (widgets::button(notesLabel)) {
       actions.ask(Command::ToggleNotes);
     }
     widgets::tooltip("The lecturer's notes for this step (N)");
@@ -143,16 +144,14 @@ float lessonNotes(UiState& ui, UiActions& actions, const ViewRect& area) {
   if (ImGui::Begin("##lesson-notes", nullptr, flags)) {
     if (lesson.editing) {
       ImGui::SetNextItemWidth(-1.0f);
-      actions.lessonTextEdited |= ImGui::InputTextWithHint("##step-title", "Step title", &lesson.stepTitle);
-      actions.lessonTextEdited |=
-          ImGui::InputTextMultiline("##step-notes", &lesson.notes, ImVec2(-1.0f, ImGui::GetTextLineHeight() * 5.0f));
-      if (ImGui::Button("Done")) {
+      actions.lessonTextEdited |= widgets::inputText("##step-title", "Step title", &lesson.stepTitle, "Step title");
+      actions.lessonTextEdited |= widgets::inputTextMultiline("##step-notes", &lesson.notes, -1.0f,
+                                                              ImGui::GetTextLineHeight() * 5.0f, "Step notes");
+      if (widgets::button("Done")) {
         lesson.editing = false;
       }
     } else {
-      ImGui::PushTextWrapPos(0.0f);
-      ImGui::TextUnformatted(lesson.notes.c_str());
-      ImGui::PopTextWrapPos();
+      widgets::text(lesson.notes, true);
     }
     height = ImGui::GetWindowSize().y;
   }

@@ -1,5 +1,7 @@
 #include "ui/notices.hpp"
+
 #include "ui/theme_colours.hpp"
+#include "ui/widgets.hpp"
 
 #include <imgui.h>
 
@@ -79,15 +81,15 @@ void Notices::draw(const ViewRect& view, double now) {
       if (n.isError) {
         ImGui::TextColored(colours.noticeErrorText, "Error");
         ImGui::SameLine();
-        if (ImGui::SmallButton("Close")) {
+        if (widgets::smallButton("Close", "Close the error")) {
           closeId = n.id;
         }
         ImGui::SameLine();
-        if (ImGui::SmallButton("Copy")) {
+        if (widgets::smallButton("Copy", "Copy the error")) {
           ImGui::SetClipboardText(n.text.c_str());
         }
       }
-      ImGui::TextUnformatted(n.text.c_str());
+      widgets::announcement(n.text, n.isError);
       ImGui::PopTextWrapPos();
       y -= ImGui::GetWindowHeight() + pad * 0.5f;
     }

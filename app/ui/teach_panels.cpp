@@ -2,6 +2,7 @@
 // labels over the 3D view.
 #include "ui/teach_panels.hpp"
 #include "ui/panels.hpp"
+#include "ui/theme_colours.hpp"
 #include "ui/widgets.hpp"
 
 #include "labels/number_text.hpp"
@@ -44,7 +45,7 @@ void matrixTable(const char* id, const glm::mat<C, R, float>& m, int highlightCo
       const float v = m[col][row];
       const bool mark = col == highlightColumn && v != 0.0f;
       if (mark) {
-        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.35f, 1.0f), "%8.3f", displayed(v, 3));
+        ImGui::TextColored(theme::colours().markedNumber, "%8.3f", displayed(v, 3));
       } else {
         ImGui::Text("%8.3f", displayed(v, 3));
       }
@@ -79,9 +80,9 @@ void normalLegend(NormalTransformMode mode) {
     ImGui::SameLine();
   };
   swatch(kCorrectNormalColour);
-  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kCorrectNormalColour), "n' = (M^-1)^T n: correct, perpendicular");
+  ImGui::TextColored(theme::colours().correctNormal, "n' = (M^-1)^T n: correct, perpendicular");
   swatch(kWrongNormalColour);
-  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kWrongNormalColour), "%s",
+  ImGui::TextColored(theme::colours().wrongNormal, "%s",
                      mode == NormalTransformMode::ModelMatrixW1 ? "n' = M·(n, 1): wrong, bent and shifted"
                                                                 : "n' = M n: wrong under non-uniform scale");
   ImGui::TextDisabled("Under a uniform scale the two coincide (green drawn on top).");
@@ -159,17 +160,27 @@ int placeToolWindow(const char* name, const ToolWindowArea& area, float estimate
 }
 
 void teachMenu(TeachState& teach) {
-  if (!ImGui::BeginMenu("Teach")) {
+  if (!widgets::beginMenu("Teach")) {
     return;
   }
-  ImGui::MenuItem("Shininess explorer", nullptr, &teach.explorerOpen);
-  ImGui::MenuItem("Vector probe", nullptr, &teach.probeOpen);
-  ImGui::MenuItem("Normal matrix", nullptr, &teach.normalsOpen);
-  ImGui::MenuItem("Comparisons", nullptr, &teach.compareOpen);
+  if (widgets::menuItem("Shininess explorer", nullptr, teach.explorerOpen)) {
+    teach.explorerOpen = !teach.explorerOpen;
+  }
+  if (widgets::menuItem("Vector probe", nullptr, teach.probeOpen)) {
+    teach.probeOpen = !teach.probeOpen;
+  }
+  if (widgets::menuItem("Normal matrix", nullptr, teach.normalsOpen)) {
+    teach.normalsOpen = !teach.normalsOpen;
+  }
+  if (widgets::menuItem("Comparisons", nullptr, teach.compareOpen)) {
+    teach.compareOpen = !teach.compareOpen;
+  }
   ImGui::Separator();
-  ImGui::MenuItem("Labels on objects", nullptr, &teach.labels);
+  if (widgets::menuItem("Labels on objects", nullptr, teach.labels)) {
+    teach.labels = !teach.labels;
+  }
   widgets::tooltip("α over each object when the scene has more than one (the shininess sweep)");
-  ImGui::EndMenu();
+  widgets::endMenu();
 }
 
 bool normalMatrixWindow(Scene& scene, UiState& ui, TeachState& teach, const ToolWindowArea& area) {
@@ -209,7 +220,7 @@ bool normalMatrixWindow(Scene& scene, UiState& ui, TeachState& teach, const Tool
     matrixTable("M", m, teach.normalMode == NormalTransformMode::ModelMatrixW1 ? 3 : -1);
     const auto normal = normalMatrixOf(m);
     if (!normal) {
-      ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f),
+      ImGui::TextColored(theme::colours().errorText,
                          "M is singular (a zero scale): it has no inverse, so there is no normal matrix. "
                          "The object is not drawn (cuon-matrix's setInverseOf would silently use M itself).");
     }
@@ -230,7 +241,7 @@ bool normalMatrixWindow(Scene& scene, UiState& ui, TeachState& teach, const Tool
         break;
     }
     const bool uniform = isUniform(glm::mat3(m));
-    ImGui::TextColored(uniform ? ImVec4(0.6f, 0.9f, 0.6f, 1.0f) : ImVec4(1.0f, 0.8f, 0.4f, 1.0f), "%s",
+    ImGui::TextColored(uniform ? theme::colours().successText : theme::colours().warningText, "%s",
                        uniform ? "Scale is uniform: M and N give the same directions."
                                : "Scale is non-uniform: M bends the normals off the surface.");
     if (uniform && ImGui::Button("Add a non-uniform scale (2, 0.5, 1)")) {

@@ -5,6 +5,7 @@
 
 #include <imgui.h>
 #include <imgui_internal.h>
+#include <imgui_stdlib.h>
 
 #include <glm/common.hpp>
 
@@ -14,6 +15,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace lightlab::widgets {
 
@@ -147,6 +150,38 @@ void recordComponents(ImGuiID base, const char* label, const glm::vec3& value, c
   }
 }
 
+// The width three fields need to show `format` at both ends of `range`,
+// side by side as SliderFloat3 and ColorEdit3 lay them out.
+float threeFieldsWidth(const char* format, const ParameterRange& range) {
+  char low[32];
+  char high[32];
+  std::snprintf(low, sizeof low, format, static_cast<double>(range.min));
+  std::snprintf(high, sizeof high, format, static_cast<double>(range.max));
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float text = std::max(ImGui::CalcTextSize(low).x, ImGui::CalcTextSize(high).x);
+  return 3.0f * (text + 2.0f * style.FramePadding.x) + 2.0f * style.ItemInnerSpacing.x;
+}
+
+// A row of three fields `needed` wide (and `extra` after them: a colour's
+// swatch) with its label after them, as ImGui draws it when that fits in
+// the item width. Else the label is drawn now, on its own line, and the row
+// is drawn without it at the whole width: returns that width, and the label
+// to draw the row with (its ## part alone, so ImGui draws no text). The
+// mirror's key stays the label's, so a screen reader sees one control.
+struct RowLayout {
+  std::string label;
+  float width;
+};
+RowLayout rowLayout(const char* label, float needed, float extra) {
+  const float width = ImGui::CalcItemWidth();
+  const char* end = ImGui::FindRenderedTextEnd(label);
+  if (width >= needed + extra || end == label) {
+    return {label, width};
+  }
+  ImGui::TextUnformatted(label, end);
+  return {std::string("##") + label, ImGui::GetContentRegionAvail().x};
+}
+
 // The mirror's input for the components of `base`: true when one changed.
 bool takeComponents(ImGuiID base, glm::vec3* value, const ParameterRange& range) {
   const glm::vec3 before = *value;
@@ -240,6 +275,231 @@ bool section(const char* label, bool defaultOpen) {
 
 bool treeSection(const char* label, bool defaultOpen) {
   return sectionOf(label, defaultOpen, 3, true);
+}
+
+namespace {
+
+// The menus open now, innermost last: the group of the items drawn in them.
+std::vector<std::string>& openMenus() {
+  static std::vector<std::string> menus;
+  return menus;
+}
+
+// Where each menu's label was drawn while it was closed: an open menu's
+// BeginMenu leaves ImGui's last item in its popup, not on the label.
+std::vector<std::pair<ImGuiID, ImRect>>& menuLabelRects() {
+  static std::vector<std::pair<ImGuiID, ImRect>> rects;
+  return rects;
+}
+
+}  // namespace
+
+bool beginMenu(const char* label, bool enabled) {
+  const ImGuiID key = ImGui::GetID(label);
+  const bool wasOpen = ImGui::IsPopupOpen(key, ImGuiPopupFlags_None);
+  const bool asked = accessible::takeActivate(key) && enabled;
+  if (asked && !wasOpen) {
+    ImGui::OpenPopup(key);
+  }
+  const bool open = ImGui::BeginMenu(label, enabled);
+  if (open && asked && wasOpen) {
+    ImGui::CloseCurrentPopup();  // the mirror's second press closes it, as a second click does
+  }
+  if (accessible::recording()) {
+    auto& rects = menuLabelRects();
+    auto known = std::find_if(rects.begin(), rects.end(), [key](const auto& r) { return r.first == key; });
+    Control c = lastItem(Role::Menu, key, accessible::visibleName(label));
+    if (!open) {
+      const ImRect rect(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
+      if (known == rects.end()) {
+        rects.emplace_back(key, rect);
+      } else {
+        known->second = rect;
+      }
+    } else if (known != rects.end()) {
+      c.left = known->second.Min.x;
+      c.top = known->second.Min.y;
+      c.right = known->second.Max.x;
+      c.bottom = known->second.Max.y;
+    }
+    c.group = openMenus().empty() ? std::string() : openMenus().back();  // a submenu's menu
+    c.checked = open;
+    c.disabled = !enabled;
+    accessible::record(std::move(c));
+  }
+  if (open) {
+    openMenus().push_back(accessible::visibleName(label));
+  }
+  return open;
+}
+
+void endMenu() {
+  if (!openMenus().empty()) {
+    openMenus().pop_back();
+  }
+  ImGui::EndMenu();
+}
+
+bool beginPopupMenu(const char* id, const char* name) {
+  if (!ImGui::BeginPopup(id)) {
+    return false;
+  }
+  openMenus().emplace_back(name);
+  return true;
+}
+
+void endPopupMenu() {
+  if (!openMenus().empty()) {
+    openMenus().pop_back();
+  }
+  ImGui::EndPopup();
+}
+
+bool menuItem(const char* label, const char* shortcut, std::optional<bool> checked, bool enabled) {
+  const ImGuiID key = ImGui::GetID(label);
+  bool chosen = ImGui::MenuItem(label, shortcut, checked.value_or(false), enabled);
+  if (!chosen && accessible::takeActivate(key) && enabled && !itemsDisabled()) {
+    chosen = true;
+    ImGui::CloseCurrentPopup();  // and the menus it is in, as a click does
+  }
+  if (accessible::recording()) {
+    Control c = lastItem(Role::MenuItem, key, accessible::visibleName(label));
+    c.group = openMenus().empty() ? std::string() : openMenus().back();
+    c.description = shortcut ? shortcut : "";
+    c.checkable = checked.has_value();
+    c.checked = checked.value_or(false);
+    c.disabled = c.disabled || !enabled;
+    accessible::record(std::move(c));
+  }
+  return chosen;
+}
+
+namespace {
+
+void recordTextField(ImGuiID key, const char* label, const char* name, const std::string& text, bool multiline) {
+  if (accessible::recording()) {
+    Control c = lastItem(Role::TextField, key, name ? name : accessible::visibleName(label));
+    c.valueText = text;
+    c.multiline = multiline;
+    accessible::record(std::move(c));
+  }
+}
+
+}  // namespace
+
+bool inputText(const char* label, const char* hint, std::string* text, const char* name) {
+  const ImGuiID key = ImGui::GetID(label);
+  std::optional<std::string> typed = accessible::takeText(key);
+  const bool fromMirror = typed && !itemsDisabled() && *typed != *text;
+  if (fromMirror) {
+    *text = std::move(*typed);
+  }
+  const bool changed = ImGui::InputTextWithHint(label, hint ? hint : "", text) || fromMirror;
+  recordTextField(key, label, name, *text, false);
+  return changed;
+}
+
+bool inputTextMultiline(const char* label, std::string* text, float width, float height, const char* name, int flags,
+                        int (*callback)(ImGuiInputTextCallbackData*), void* user) {
+  const ImGuiID key = ImGui::GetID(label);
+  std::optional<std::string> typed = accessible::takeText(key);
+  const bool fromMirror = typed && !itemsDisabled() && *typed != *text;
+  if (fromMirror) {
+    *text = std::move(*typed);
+  }
+  const bool changed =
+      ImGui::InputTextMultiline(label, text, ImVec2(width, height), flags, callback, user) || fromMirror;
+  recordTextField(key, label, name, *text, true);
+  return changed;
+}
+
+void text(std::string_view words, bool wrapped) {
+  if (wrapped) {
+    ImGui::PushTextWrapPos(0.0f);
+  }
+  ImGui::TextUnformatted(words.data(), words.data() + words.size());
+  if (wrapped) {
+    ImGui::PopTextWrapPos();
+  }
+  if (accessible::recording() && !words.empty()) {
+    // Keyed by the words and the window: the same text in the same place is the same element.
+    const ImGuiID key = ImGui::GetID(words.data(), words.data() + words.size());
+    accessible::record(lastItem(Role::Text, key, std::string(words)));
+  }
+}
+
+void announcement(std::string_view words, bool urgent) {
+  ImGui::TextUnformatted(words.data(), words.data() + words.size());
+  if (accessible::recording() && !words.empty()) {
+    const ImGuiID key = ImGui::GetID(words.data(), words.data() + words.size());
+    Control c = lastItem(Role::Text, key, std::string(words));
+    c.group = urgent ? "alert" : "status";
+    accessible::record(std::move(c));
+  }
+}
+
+void describeAsText(std::string_view words) {
+  if (accessible::recording() && !words.empty()) {
+    accessible::record(lastItem(Role::Text, ImGui::GetItemID() ^ 0x7e47u, std::string(words)));
+  }
+}
+
+void textColored(const ImVec4& colour, std::string_view words) {
+  ImGui::PushStyleColor(ImGuiCol_Text, colour);
+  text(words);
+  ImGui::PopStyleColor();
+}
+
+void textDisabled(std::string_view words) {
+  textColored(ImGui::GetStyle().Colors[ImGuiCol_TextDisabled], words);
+}
+
+bool selectable(const char* label, bool selected, const char* name) {
+  const ImGuiID key = ImGui::GetID(label);
+  const bool pressed = pressedOrAsked(key, ImGui::Selectable(label, selected));
+  if (accessible::recording()) {
+    Control c = lastItem(Role::Button, key, name ? name : accessible::visibleName(label));
+    accessible::record(std::move(c));
+  }
+  return pressed;
+}
+
+void windowHeading(const char* title, bool* open) {
+  if (!accessible::recording() && !open) {
+    return;
+  }
+  ImGuiWindow* window = ImGui::GetCurrentWindow();
+  const ImGuiID closeKey = ImGui::GetID("##mirror-close");
+  if (open && accessible::takeActivate(closeKey)) {
+    *open = false;
+  }
+  if (!accessible::recording()) {
+    return;
+  }
+  const ImRect bar = window->TitleBarRect();
+  const ImRect whole = window->Rect();
+  const bool titled = !(window->Flags & ImGuiWindowFlags_NoTitleBar);
+  Control heading;
+  heading.key = ImGui::GetID("##mirror-heading");
+  heading.role = Role::Heading;
+  heading.name = title;
+  heading.level = 2;
+  const ImRect place = titled ? bar : ImRect(whole.Min, ImVec2(whole.Max.x, whole.Min.y + ImGui::GetFrameHeight()));
+  heading.left = place.Min.x;
+  heading.top = place.Min.y;
+  heading.right = place.Max.x;
+  heading.bottom = place.Max.y;
+  accessible::record(heading);
+  if (open) {
+    // Over the title bar's ×, which Dear ImGui draws at its right end.
+    const float size = ImGui::GetFontSize();
+    Control close = heading;
+    close.key = closeKey;
+    close.role = Role::Button;
+    close.name = std::string("Close ") + title;
+    close.left = place.Max.x - size - ImGui::GetStyle().FramePadding.x * 2.0f;
+    accessible::record(std::move(close));
+  }
 }
 
 bool ctrlClickedNext(const char* id, float width) {
@@ -358,11 +618,15 @@ bool logSlider(const char* label, float* value, const ParameterRange& range, std
   }
   // Row 4: what the bands mean.
   for (const SliderBand& b : bands) {
+    const float box = lineHeight * 0.7f;
     if (&b != bands.data()) {
-      ImGui::SameLine(0.0f, ImGui::GetFontSize());
+      // On this row if it fits, else the next (200 % text in a narrow sidebar).
+      const float next = ImGui::GetFontSize() + box + spacing + ImGui::CalcTextSize(b.label).x;
+      if (ImGui::GetItemRectMax().x + next <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) {
+        ImGui::SameLine(0.0f, ImGui::GetFontSize());
+      }
     }
     const ImVec2 p = ImGui::GetCursorScreenPos();
-    const float box = lineHeight * 0.7f;
     draw->AddRectFilled(ImVec2(p.x, p.y + (lineHeight - box) * 0.5f),
                         ImVec2(p.x + box, p.y + (lineHeight + box) * 0.5f), b.colour, 2.0f);
     ImGui::Dummy(ImVec2(box + spacing, lineHeight));
@@ -406,21 +670,49 @@ bool slider(const char* label, float* value, const ParameterRange& range, const 
   return changed || fromMirror;
 }
 
+bool clampedSlider(const char* label, const char* name, glm::vec3* value, int components, float min, float max,
+                   const char* format, bool logarithmic) {
+  const ImGuiID key = ImGui::GetID(label);
+  const ParameterRange range{"", min, max, min, logarithmic};
+  const glm::vec3 before = *value;
+  if (components == 3) {
+    takeComponents(key, value, range);
+  } else {
+    takeSliderInput(key, &value->x, range);
+  }
+  const bool fromMirror = *value != before;
+  const ImGuiSliderFlags flags =
+      ImGuiSliderFlags_AlwaysClamp | (logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
+  const bool moved = components == 3 ? ImGui::SliderFloat3(label, &value->x, min, max, format, flags)
+                                     : ImGui::SliderFloat(label, &value->x, min, max, format, flags);
+  if (accessible::recording()) {
+    if (components == 3) {
+      recordComponents(key, name, *value, range, format, kAxes, ImGui::GetItemRectSize().x);
+    } else {
+      accessible::record(sliderControl(key, name, value->x, min, max, format));
+    }
+  }
+  return moved || fromMirror;
+}
+
 bool slider3(const char* label, glm::vec3* value, const ParameterRange& range, const char* format,
              std::optional<glm::vec3> resetTo) {
   const ImGuiID key = ImGui::GetID(label);
-  const float fields = ImGui::CalcItemWidth();
-  if (ctrlClickedNext(label, ImGui::CalcItemWidth())) {
+  const RowLayout row = rowLayout(label, threeFieldsWidth(format, range), 0.0f);
+  const float fields = row.width;
+  if (ctrlClickedNext(label, fields)) {
     const glm::vec3 reset = resetTo.value_or(glm::vec3(range.defaultValue));
     const bool changed = *value != reset;
     *value = reset;
-    ImGui::SliderFloat3(label, &value->x, range.min, range.max, format);
+    ImGui::SetNextItemWidth(fields);
+    ImGui::SliderFloat3(row.label.c_str(), &value->x, range.min, range.max, format);
     recordComponents(key, label, *value, range, format, kAxes, fields);
     return changed;
   }
   const bool fromMirror = takeComponents(key, value, range);
   glm::vec3 shown(shownValue(value->x, format), shownValue(value->y, format), shownValue(value->z, format));
-  const bool changed = ImGui::SliderFloat3(label, &shown.x, range.min, range.max, format);
+  ImGui::SetNextItemWidth(fields);
+  const bool changed = ImGui::SliderFloat3(row.label.c_str(), &shown.x, range.min, range.max, format);
   if (changed) {
     // Only the components the slider moved: the others keep their exact value.
     for (int c = 0; c < 3; ++c) {
@@ -439,8 +731,11 @@ bool colourEdit(const char* label, glm::vec3* value, const ParameterRange& range
   const ImGuiID key = ImGui::GetID(label);
   const bool fromMirror = takeComponents(key, value, range);
   // ColorEdit3's fields share its width with the swatch after them.
-  const float fields = ImGui::CalcItemWidth() - ImGui::GetFrameHeight() - ImGui::GetStyle().ItemInnerSpacing.x;
-  const bool changed = ImGui::ColorEdit3(label, &value->x, ImGuiColorEditFlags_Float | flags);
+  const float swatch = ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x;
+  const RowLayout row = rowLayout(label, threeFieldsWidth("%.3f", range), swatch);  // ColorEdit3's "%0.3f"
+  const float fields = row.width - swatch;
+  ImGui::SetNextItemWidth(row.width);
+  const bool changed = ImGui::ColorEdit3(row.label.c_str(), &value->x, ImGuiColorEditFlags_Float | flags);
   if (changed) {
     *value = glm::clamp(*value, range.min, range.max);
   }
@@ -466,6 +761,24 @@ void sameLineIfFits(const char* nextLabel, float rowWidth) {
   if (end <= ImGui::GetCursorStartPos().x + rowWidth) {
     ImGui::SameLine();
   }
+}
+
+void sameLineOrWrap(float nextWidth, float wrapX) {
+  const float end = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + nextWidth;
+  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  if (end <= right) {
+    ImGui::SameLine();
+  } else if (wrapX > 0.0f) {
+    ImGui::SetCursorPosX(wrapX);
+  }
+}
+
+float choiceWidth(const char* label) {
+  return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label, nullptr, true).x;
+}
+
+float buttonWidth(const char* label) {
+  return ImGui::CalcTextSize(label, nullptr, true).x + 2.0f * ImGui::GetStyle().FramePadding.x;
 }
 
 void helpMarker(const char* text) {

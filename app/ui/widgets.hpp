@@ -6,7 +6,11 @@
 
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
+
+struct ImGuiInputTextCallbackData;
+struct ImVec4;
 
 namespace lightlab::widgets {
 
@@ -35,11 +39,23 @@ bool slider(const char* label, float* value, const ParameterRange& range, const 
 bool slider3(const char* label, glm::vec3* value, const ParameterRange& range, const char* format = "%.2f",
              std::optional<glm::vec3> resetTo = std::nullopt);
 
+/// A challenge's slider: ImGui's SliderFloat (`components` 1) or SliderFloat3
+/// over [min, max], always clamped, in log space when `logarithmic`, named
+/// `name` for a screen reader (the row's label is drawn above it). Ctrl+click
+/// types a value, as ImGui's own does.
+bool clampedSlider(const char* label, const char* name, glm::vec3* value, int components, float min, float max,
+                   const char* format, bool logarithmic);
+
 /// Call just before a slider `width` pixels wide (no SetNextItemWidth in
 /// between): true when it was Ctrl+clicked. While Ctrl is held an invisible
 /// button over the slider's frame takes the click, because Dear ImGui 1.86
 /// turns a Ctrl+click on a slider into text input and offers no hook.
 bool ctrlClickedNext(const char* id, float width);
+
+// colour3, intensity3 and slider3 are rows of three fields and a label. Where
+// the fields would be too narrow for their numbers beside the label (a
+// narrow sidebar, 200 % text), the label goes on a line of its own above
+// them and the fields take the whole width.
 
 /// An RGB colour with each component in [range.min, range.max] (reflectances, the background).
 bool colour3(const char* label, glm::vec3* value, const ParameterRange& range);
@@ -51,6 +67,17 @@ bool intensity3(const char* label, glm::vec3* value, const ParameterRange& range
 /// (it starts the next row). For rows of choices in windows sized to their
 /// content, which would otherwise grow as wide as the whole row.
 void sameLineIfFits(const char* nextLabel, float rowWidth);
+
+/// Before the next item of a row, `nextWidth` wide: SameLine() when it
+/// still fits before the window's right content edge, else nothing, so it
+/// starts the next row (at `wrapX` from the window's left when that is
+/// above 0: under a label column). For the sidebar's rows of choices and
+/// buttons, which at 200 % text (presentation mode ×2, WCAG 1.4.4) would
+/// run past its edge and be cut off.
+void sameLineOrWrap(float nextWidth, float wrapX = 0.0f);
+/// The width of a radio button or checkbox with its label, and of a button.
+float choiceWidth(const char* label);
+float buttonWidth(const char* label);
 
 // The panels' buttons, boxes, choices and sections: Dear ImGui's own, each
 // recorded for the accessible mirror as it is drawn (ui/accessible_controls)
@@ -71,6 +98,52 @@ bool radio(const char* group, const char* label, bool active);
 bool section(const char* label, bool defaultOpen);
 /// ImGui::TreeNodeEx inside a panel (a light); TreePop when true.
 bool treeSection(const char* label, bool defaultOpen);
+
+/// ImGui::BeginMenu: a menu of the menu bar, opened and closed from the
+/// mirror too; call endMenu() when true. Its items are menuItem()s.
+bool beginMenu(const char* label, bool enabled = true);
+void endMenu();
+/// ImGui::MenuItem. `checked`: the item is a switch in that state (View ▸
+/// Panels); none for a plain command. A press from the mirror closes the
+/// menu, as a click does.
+bool menuItem(const char* label, const char* shortcut = nullptr, std::optional<bool> checked = std::nullopt,
+              bool enabled = true);
+
+/// ImGui::BeginPopup for a popup of menuItem()s opened by a button (the
+/// lesson's steps): `name` is the menu's name for a screen reader. Call
+/// endPopup() when true.
+bool beginPopupMenu(const char* id, const char* name);
+void endPopupMenu();
+
+/// ImGui::InputTextWithHint / InputTextMultiline on a std::string (imgui_stdlib),
+/// typed in from the mirror too: a text the page's field holds replaces
+/// `text` before the field is drawn, and the call returns true as if it
+/// had been typed here. `name`: what a screen reader calls the field when
+/// its label is hidden ("##code" -> "Your function"). `flags`, `callback`
+/// and `user` are ImGui's (ImGuiInputTextFlags, ImGuiInputTextCallback).
+bool inputText(const char* label, const char* hint, std::string* text, const char* name = nullptr);
+bool inputTextMultiline(const char* label, std::string* text, float width, float height, const char* name,
+                        int flags = 0, int (*callback)(ImGuiInputTextCallbackData*) = nullptr, void* user = nullptr);
+
+/// ImGui::TextUnformatted, and the words for a screen reader too (a
+/// lesson's notes, a score, a verdict). `wrapped`: wrapped at the window's edge.
+void text(std::string_view words, bool wrapped = false);
+/// widgets::text that a screen reader announces when it appears (a notice):
+/// at once when `urgent` (an error: role=alert), else when it is idle (role=status).
+void announcement(std::string_view words, bool urgent);
+/// For a screen reader, the last item (a progress bar: a score) as `words`.
+void describeAsText(std::string_view words);
+/// widgets::text in `colour` (a verdict's green or red) or the theme's
+/// disabled colour: the same words for a screen reader.
+void textColored(const ImVec4& colour, std::string_view words);
+void textDisabled(std::string_view words);
+/// ImGui::Selectable (a row to click: a test case): a button of the mirror,
+/// named `name` when the label alone does not say what it is.
+bool selectable(const char* label, bool selected, const char* name = nullptr);
+
+/// The current window's title as a heading of the mirror (Shortcuts,
+/// Challenge), and, with `open`, a Close button for its title bar's ×.
+void windowHeading(const char* title, bool* open = nullptr);
 
 /// A "(?)" after the previous item with `text` as its tooltip.
 void helpMarker(const char* text);

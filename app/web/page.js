@@ -277,7 +277,7 @@ window.addEventListener("hashchange", function() { window.location.reload(); });
 // canvas. Operating an element sends the input back to the program
 // (_lightlab_accessible_input), whose widget applies it when next drawn,
 // as a click or a drag there would.
-var lightlabMirror = {elements: new Map(), groups: new Map(), order: ""};
+var lightlabMirror = {elements: new Map(), groups: new Map(), order: "", menubar: null, menus: new Map()};
 // A slider's keys, in the program's own steps (sent as steps, kind 2).
 var lightlabSliderSteps = {ArrowRight: 1, ArrowUp: 1, ArrowLeft: -1, ArrowDown: -1, PageUp: 10, PageDown: -10,
                            Home: -1000, End: 1000};
@@ -286,6 +286,17 @@ function lightlabMirrorSend(key, kind, value) {
   if (!Module._lightlab_accessible_input) return;
   Module._lightlab_accessible_input(key, kind, value);
   if (Module._lightlab_wake) Module._lightlab_wake();  // an idle viewer draws the frame that applies it
+}
+
+// A text field's whole text, as the program's widget takes it (UTF-8).
+function lightlabMirrorSendText(key, text) {
+  if (!Module._lightlab_accessible_text) return;
+  var size = Module.lengthBytesUTF8(text) + 1;
+  var at = Module._malloc(size);
+  Module.stringToUTF8(text, at, size);
+  Module._lightlab_accessible_text(key, at);
+  Module._free(at);
+  if (Module._lightlab_wake) Module._lightlab_wake();
 }
 
 function lightlabMirrorElement(c) {
@@ -297,6 +308,26 @@ function lightlabMirrorElement(c) {
     b.addEventListener("click", function() { lightlabMirrorSend(c.k, 0, 0); });
     el.appendChild(b);
     el.lightlabFocusable = b;
+  } else if (c.r === "textfield") {
+    // Typed here, the text goes to the program's field whole; Tab leaves
+    // it (no keyboard trap) and Escape goes back to the view.
+    el = document.createElement(c.ml ? "textarea" : "input");
+    if (!c.ml) el.type = "text";
+    el.spellcheck = false;
+    el.addEventListener("input", function() { lightlabMirrorSendText(c.k, el.value); });
+  } else if (c.r === "heading") {
+    el = document.createElement("h" + Math.min(6, Math.max(2, c.l || 2)));
+  } else if (c.r === "text") {
+    el = document.createElement("p");
+    // A notice: announced as it appears, an error at once.
+    if (c.g === "alert" || c.g === "status") el.setAttribute("role", c.g);
+  } else if (c.r === "menu" || c.r === "menuitem") {
+    // A menu of the bar (or a submenu) opens and closes with a press; an
+    // item is pressed as a click on it would be. The menus' own keys (the
+    // arrows) are not the WAI pattern's yet: Tab moves through them.
+    el = document.createElement("button");
+    el.type = "button";
+    el.addEventListener("click", function() { lightlabMirrorSend(c.k, 0, 0); });
   } else if (c.r === "button") {
     el = document.createElement("button");
     el.type = "button";
@@ -338,11 +369,21 @@ function lightlabMirrorUpdate(el, c, scale) {
   if (c.r === "section") {
     f.textContent = c.n;
     f.setAttribute("aria-expanded", c.c ? "true" : "false");
-  } else if (c.r === "button") {
+  } else if (c.r === "button" || c.r === "heading" || c.r === "text") {
+    if (f.textContent !== c.n) f.textContent = c.n;
+  } else if (c.r === "menu") {
     f.textContent = c.n;
+    f.setAttribute("role", "menuitem");
+    f.setAttribute("aria-haspopup", "menu");
+    f.setAttribute("aria-expanded", c.c ? "true" : "false");
+  } else if (c.r === "menuitem") {
+    f.textContent = c.n;
+    f.setAttribute("role", c.ck ? "menuitemcheckbox" : "menuitem");
+    if (c.ck) f.setAttribute("aria-checked", c.c ? "true" : "false"); else f.removeAttribute("aria-checked");
   } else {
     f.setAttribute("aria-label", c.n);
   }
+  if (c.r === "textfield" && !focused && f.value !== c.t) f.value = c.t;  // typed text stays while typing
   if (c.r === "checkbox" || c.r === "radio") f.checked = !!c.c;
   if (c.r === "slider" || c.r === "number") {
     f.min = String(c.min);
@@ -377,10 +418,17 @@ Module.lightlabControls = function(json) {
   var scale = Module.canvas.clientWidth / Math.max(1, Module.canvas.width);
   var seen = new Map();
   var order = [];
+  var created = [];
+  var focused = document.activeElement;
+  var focusedMenu = focused && focused.closest && focused.closest("[role=menu]");
+  var focusedOpener = focusedMenu && focusedMenu.lightlabOpener;
   controls.forEach(function(c) {
     var id = c.k + ":" + c.r;
     var el = lightlabMirror.elements.get(id);
-    if (!el) el = lightlabMirrorElement(c);
+    if (!el) {
+      el = lightlabMirrorElement(c);
+      created.push(el);
+    }
     seen.set(id, el);
     lightlabMirrorUpdate(el, c, scale);
     order.push(id + (c.r === "radio" ? "@" + c.g : ""));
@@ -396,8 +444,40 @@ Module.lightlabControls = function(json) {
   var nodes = [];
   var groups = new Map();  // name -> {element, radios}, this list's
   var group = null;
+  // The menu bar's menus in a menubar; each open menu's items (and its
+  // submenus) in a menu of their own after it, named after it.
+  var menubar = null, menus = new Map();
   controls.forEach(function(c) {
     var el = seen.get(c.k + ":" + c.r);
+    if (c.r === "menu" && !c.g) {
+      group = null;
+      if (!menubar) {
+        menubar = lightlabMirror.menubar || document.createElement("div");
+        menubar.setAttribute("role", "menubar");
+        menubar.setAttribute("aria-label", "Menus");
+        menubar.lightlabItems = [];
+        lightlabMirror.menubar = menubar;
+        nodes.push(menubar);
+      }
+      menubar.lightlabItems.push(el);
+      el.lightlabMenuName = c.n;
+      return;
+    }
+    if (c.r === "menuitem" || c.r === "menu") {
+      group = null;
+      var name = c.g || "Menu";
+      var menu = menus.get(name);
+      if (!menu) {
+        menu = (lightlabMirror.menus && lightlabMirror.menus.get(name)) || document.createElement("div");
+        menu.setAttribute("role", "menu");
+        menu.setAttribute("aria-label", name);
+        menu.lightlabItems = [];
+        menus.set(name, menu);
+        nodes.push(menu);
+      }
+      menu.lightlabItems.push(el);
+      return;
+    }
     if (c.r !== "radio") {
       group = null;
       nodes.push(el);
@@ -419,7 +499,25 @@ Module.lightlabControls = function(json) {
     lightlabSyncChildren(g.element, g.radios);
     lightlabMirror.groups.set(name, g.element);
   });
+  if (menubar) lightlabSyncChildren(menubar, menubar.lightlabItems);
+  menus.forEach(function(menu, name) {
+    lightlabSyncChildren(menu, menu.lightlabItems);
+    // Escape in a menu closes it: the press that opened it, again.
+    var opener = menubar && menubar.lightlabItems.filter(function(b) { return b.lightlabMenuName === name; })[0];
+    menu.lightlabOpener = opener || null;
+  });
+  lightlabMirror.menus = menus;
   lightlabSyncChildren(root, nodes);
+  // The focused element went with its menu (an item was pressed): focus the
+  // window that item opened (its Close button comes first), or the menu's
+  // opener, so that the keyboard never falls back to the page's start.
+  if (focused && focused !== document.body && root.contains(focused) === false && focused.lightlabControl) {
+    var opened = created.filter(function(el) {
+      return el.lightlabControl.r === "button" && /^Close /.test(el.lightlabControl.n);
+    })[0];
+    var next = opened || (focusedOpener && focusedOpener.isConnected ? focusedOpener : Module.canvas);
+    next.focus();
+  }
 };
 
 // Keys typed in the mirror are the element's (arrows move a range, Space
@@ -433,7 +531,13 @@ Module.lightlabControls = function(json) {
     // The viewer's global shortcuts (Ctrl+S, F1, F12...) still reach it.
     if (e.ctrlKey || e.metaKey || /^F\d+$/.test(e.key)) return;
     e.stopImmediatePropagation();
-    if (type === "keydown" && e.key === "Escape") Module.canvas.focus();
+    var menu = e.target.closest && e.target.closest("[role=menu]");
+    if (type === "keydown" && e.key === "Escape" && menu && menu.lightlabOpener) {
+      menu.lightlabOpener.click();
+      menu.lightlabOpener.focus();
+    } else if (type === "keydown" && e.key === "Escape") {
+      Module.canvas.focus();
+    }
     var steps = e.target.lightlabSteps && e.target.lightlabSteps[e.key];
     if (steps !== undefined) {
       e.preventDefault();  // not the browser's step: the program's

@@ -56,6 +56,14 @@ async function tree(page) {
 
 const find = (nodes, role, name) => nodes.find((n) => n.role === role && n.name === name);
 
+// Text arriving at the focused field in one piece, as a screen reader's or an
+// input method's does (page.keyboard.type would press each key).
+async function cdpInsert(page, text) {
+  const cdp = await page.createCDPSession();
+  await cdp.send('Input.insertText', {text});
+  await cdp.detach();
+}
+
 async function shot(page, name) {
   if (!shots) return;
   fs.mkdirSync(shots, {recursive: true});
@@ -218,20 +226,282 @@ describe('the page to a screen reader and the keyboard', () => {
          }
        });
 
+  async function axeViolations(page) {
+    await page.addScriptTag({path: axeSource});
+    const result = await page.evaluate(
+        () => window.axe.run(document, {runOnly: {type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']}}));
+    return result.violations.map(
+        (v) => `${v.id} (${v.impact}): ${v.help}: ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join('; ')}`);
+  }
+
+  test('the menus are a menu bar; Help ▸ Shortcuts, opened with the keyboard, lists the command table', async () => {
+    const page = await openMirrored();
+    try {
+      let nodes = await tree(page);
+      assert.ok(find(nodes, 'menubar', 'Menus'), 'a menu bar');
+      for (const name of ['File', 'Edit', 'Scenes', 'View', 'Teach', 'Help']) {
+        assert.equal(find(nodes, 'menuitem', name)?.expanded, false, `the ${name} menu, closed`);
+      }
+      // Keyboard alone: focus the Help menu, Enter opens it, Tab to Shortcuts, Enter.
+      await page.focus('#lightlab-controls [role=menubar] button:last-child');
+      await page.keyboard.press('Enter');
+      await page.waitForSelector('#lightlab-controls [role=menu][aria-label="Help"]', {timeout: 10000});
+      nodes = await tree(page);
+      assert.equal(find(nodes, 'menuitem', 'Help')?.expanded, true, 'Help is open');
+      const shortcuts = find(nodes, 'menuitemcheckbox', 'Shortcuts');
+      assert.ok(shortcuts, 'Help ▸ Shortcuts is an item of the open menu');
+      assert.equal(shortcuts.description, 'F1', 'with its key');
+      assert.deepEqual(await axeViolations(page), [], 'with a menu open');
+      await page.keyboard.press('Tab');
+      assert.equal(await page.evaluate(() => document.activeElement.textContent), 'Shortcuts');
+      await page.keyboard.press('Enter');
+      await page.waitForFunction(
+          () => document.activeElement && document.activeElement.textContent === 'Close Keyboard shortcuts',
+          {timeout: 10000});
+      nodes = await tree(page);
+      assert.ok(find(nodes, 'heading', 'Keyboard shortcuts'), 'the window is a heading');
+      const words = nodes.filter((n) => n.role === 'StaticText').map((n) => n.name);
+      // Rows of the command table (ui/commands.cpp), keys and what they do.
+      for (const row of ['F12, Ctrl+S', 'Screenshot (settings in the Screenshot panel)', 'Ctrl+Left',
+                         'Orbit the camera 5° left', 'F6', 'Move the selected light up', 'View > Panels']) {
+        assert.ok(words.includes(row), `the shortcuts list "${row}"`);
+      }
+      assert.ok(!words.includes('Tab'), 'Tab is the page\'s, not listed as hiding the panels');
+      assert.ok(find(nodes, 'menuitem', 'Help')?.expanded === false, 'the menu closed behind the item');
+      assert.deepEqual(await axeViolations(page), [], 'with the shortcuts open');
+      await shot(page, 'shortcuts');
+      await page.keyboard.press('Enter');  // Close
+      await page.waitForFunction(
+          () => ![...document.querySelectorAll('#lightlab-controls h2')].some((h) => h.textContent === 'Keyboard shortcuts'),
+          {timeout: 10000});
+      assert.deepEqual(page.lightlabLog.errors, []);
+    } finally {
+      await page.closeAll();
+    }
+  });
+
+  test('Escape in an open menu closes it and leaves the focus on the menu', async () => {
+    const page = await openMirrored();
+    try {
+      await page.focus('#lightlab-controls [role=menubar] button:first-child');  // File
+      await page.keyboard.press('Enter');
+      await page.waitForSelector('#lightlab-controls [role=menu][aria-label="File"] button', {timeout: 10000});
+      await page.focus('#lightlab-controls [role=menu][aria-label="File"] button');
+      await page.keyboard.press('Escape');
+      await page.waitForFunction(() => !document.querySelector('#lightlab-controls [role=menu][aria-label="File"]'),
+                                 {timeout: 10000});
+      assert.equal(await page.evaluate(() => document.activeElement.textContent), 'File');
+    } finally {
+      await page.closeAll();
+    }
+  });
+
+  test('a lesson: its bar\'s buttons and its notes are in the DOM; Next step changes both', async () => {
+    const page = await openMirrored(`${site.url}#open=builtin:lesson-lighting`);
+    try {
+      const byText = (text) => [...document.querySelectorAll('#lightlab-controls button')].find((b) => b.textContent === text);
+      await page.waitForFunction(`(${byText})("Next step")`, {timeout: 20000});
+      const texts = () => page.$$eval('#lightlab-controls p', (ps) => ps.map((p) => p.textContent));
+      const counter = () => page.$$eval('#lightlab-controls button', (bs) =>
+          (bs.map((b) => b.textContent).find((t) => /^\d+ \/ \d+$/.test(t)) || ''));
+      const before = await texts();
+      assert.equal(await counter(), '1 / ' + (await counter()).split(' / ')[1], 'the step counter is a button');
+      assert.ok(before.some((t) => t.length > 40), `the first step's notes are text in the DOM (${before})`);
+      await page.evaluate(`(${byText})("Next step").focus()`);
+      await page.keyboard.press('Enter');
+      await page.waitForFunction(() => [...document.querySelectorAll('#lightlab-controls button')]
+                                     .some((b) => /^2 \/ \d+$/.test(b.textContent)), {timeout: 10000});
+      const after = await texts();
+      assert.notDeepEqual(after, before, 'the notes (and title) follow the step');
+    } finally {
+      await page.closeAll();
+    }
+  });
+
+  test('keyboard alone from a fresh start: α 32 to 100, Blinn-Phong, light 1 moved, drawn as the CPU reference; ' +
+       'then the lesson opened from the menus and stepped to step 3', {timeout: 120000}, async () => {
+    const page = await openMirrored();
+    const downloads = fs.mkdtempSync(path.join(h.tmp, 'keyboard-downloads-'));
+    try {
+      const cdp = await page.createCDPSession();
+      await cdp.send('Page.setDownloadBehavior', {behavior: 'allow', downloadPath: downloads});
+      const activeName = () => page.evaluate(() => {
+        const el = document.activeElement;
+        return el ? (el.getAttribute('aria-label') || el.textContent || el.id) : '';
+      });
+      const tabTo = async (name, limit = 80) => {
+        for (let i = 0; i < limit; ++i) {
+          await page.keyboard.press('Tab');
+          if (await activeName() === name) return;
+        }
+        throw new Error(`Tab never reached ${name} (at ${await activeName()})`);
+      };
+      const ctrl = async (key) => {
+        await page.keyboard.down('Control');
+        await page.keyboard.press(key);
+        await page.keyboard.up('Control');
+      };
+      // Ctrl+S: the view as a PNG download with its scene chunk.
+      const screenshot = async () => {
+        const before = await page.evaluate(() => (window.lightlabDownloads || []).length);
+        await ctrl('KeyS');
+        await page.waitForFunction((n) => (window.lightlabDownloads || []).length > n, {polling: 200, timeout: 20000},
+                                   before);
+        const listed = (await page.evaluate(() => window.lightlabDownloads))[before];
+        const file = path.join(downloads, listed.name);
+        const deadline = Date.now() + 20000;
+        while (!(fs.existsSync(file) && fs.statSync(file).size === listed.size) && Date.now() < deadline) {
+          await h.sleep(200);
+        }
+        const png = h.decodePng(fs.readFileSync(file));
+        return {png, scene: JSON.parse(png.text['lightlab:scene'])};
+      };
+      await page.focus('#canvas');
+      const start = await screenshot();
+      assert.equal(start.scene.objects[0].material.shininess, 32);
+      // α: its exact field, typed.
+      await tabTo('α shininess, exact value');
+      await ctrl('KeyA');
+      await page.keyboard.type('100');
+      await page.keyboard.press('Enter');
+      await page.waitForFunction(
+          () => document.querySelector('#lightlab-controls [aria-label="α shininess"]')?.getAttribute('aria-valuetext') === '100.0',
+          {timeout: 10000});
+      // Blinn-Phong: the radio group's next choice.
+      await tabTo('Phong');
+      await page.keyboard.press('ArrowRight');
+      await page.waitForFunction(
+          () => document.querySelector('#lightlab-controls [aria-label="Blinn-Phong"]')?.checked, {timeout: 10000});
+      // Light 1: Escape to the view, then its arrow keys (WCAG 2.5.7: no drag).
+      await page.keyboard.press('Escape');
+      assert.equal(await page.evaluate(() => document.activeElement.id), 'canvas');
+      for (const key of ['ArrowLeft', 'ArrowLeft', 'ArrowUp']) await page.keyboard.press(key);
+      await h.settle(page);
+      const after = await screenshot();
+      const material = after.scene.objects[0].material;
+      assert.equal(material.shininess, 100, 'α is 100');
+      assert.equal(after.scene.lighting?.model, 'blinn-phong', 'Blinn-Phong');
+      const [x0, y0, z0] = start.scene.lights[0].position;
+      const [x1, y1, z1] = after.scene.lights[0].position;
+      assert.ok(x1 < x0 - 0.1 && y1 > y0 + 0.1, `light 1 moved left and up: (${x0}, ${y0}, ${z0}) -> (${x1}, ${y1}, ${z1})`);
+      // The picture those steps make is the CPU reference's of that scene.
+      const chunk = JSON.stringify(after.scene);
+      const ref = h.cpuReference('keyboard_only', chunk, after.png.width, after.png.height);
+      const background = (after.scene.background ?? [0, 0, 0]).map((v) => Math.round(v * 255));
+      const c = h.compareImages(after.png, ref.image, ref.mask, background);
+      if (c.worst > h.kTolerance) {
+        assert.fail(`keyboard_only: ${c.failing} of ${c.compared} pixels differ; worst ${c.worst}/255 at (${c.worstAt}); ` +
+                    h.writeDifferenceImage('keyboard_only', after.png, ref.image, ref.mask));
+      }
+      assert.ok(c.covered > c.pixels / 50, 'the sphere is compared');
+      // The lesson: Scenes ▸ Lighting, step by step, from the menu bar; Page Down twice in the view.
+      await tabTo('Scenes');
+      await page.keyboard.press('Enter');
+      await page.waitForSelector('#lightlab-controls [role=menu][aria-label="Scenes"]', {timeout: 10000});
+      await tabTo('Lighting, step by step');
+      await page.keyboard.press('Enter');
+      const counter = () => page.$$eval('#lightlab-controls button', (bs) =>
+          (bs.map((b) => b.textContent).find((t) => /^\d+ \/ \d+$/.test(t)) || ''));
+      await page.waitForFunction(() => [...document.querySelectorAll('#lightlab-controls button')]
+                                     .some((b) => /^1 \/ \d+$/.test(b.textContent)), {timeout: 20000});
+      assert.equal(await activeName(), 'Scenes', 'the focus went back to the menu that opened the lesson');
+      await page.keyboard.press('Escape');
+      await page.keyboard.press('PageDown');
+      await page.keyboard.press('PageDown');
+      await page.waitForFunction(() => [...document.querySelectorAll('#lightlab-controls button')]
+                                     .some((b) => /^3 \/ \d+$/.test(b.textContent)), {timeout: 20000});
+      assert.match(await counter(), /^3 \/ \d+$/);
+      const words = await page.$$eval('#lightlab-controls p', (ps) => ps.map((p) => p.textContent));
+      assert.ok(words.includes('Normals with the normal matrix (M⁻¹)ᵀ'), `step 3's title is text: ${words}`);
+      await shot(page, 'keyboard-lesson-step-3');
+      assert.deepEqual(page.lightlabLog.errors, []);
+    } finally {
+      await page.closeAll();
+    }
+  });
+
+  test('an exercise with the keyboard alone: the editor is a text area, Grade a button, the verdict text; ' +
+       'Escape leaves the editor (no keyboard trap)', {timeout: 120000}, async () => {
+    const page = await openMirrored(`${site.url}#open=builtin:exercise-phong-specular`);
+    try {
+      await page.waitForSelector('#lightlab-controls textarea[aria-label="Your function"]', {timeout: 20000});
+      let nodes = await tree(page);
+      const editor = nodes.find((n) => n.role === 'textbox' && n.name === 'Your function');
+      assert.ok(editor?.multiline, 'the editor is a multi-line text box');
+      assert.match(editor.value, /specularTerm/, 'holding the stub');
+      assert.ok(find(nodes, 'heading', 'Phong specular term') || nodes.some((n) => n.role === 'heading'),
+                'the exercise has a heading');
+      // Escape in the editor goes back to the view: Tab and Escape both leave it.
+      await page.focus('#lightlab-controls textarea[aria-label="Your function"]');
+      await page.keyboard.press('Escape');
+      assert.equal(await page.evaluate(() => document.activeElement.id), 'canvas', 'Escape leaves the editor');
+      // The solution, typed into the text area; Grade pressed with Enter.
+      const solution = fs.readFileSync(path.join(h.root, 'tests/data/exercises/exercise-phong-specular/solution.glsl'),
+                                       'utf8');
+      await page.focus('#lightlab-controls textarea[aria-label="Your function"]');
+      await page.keyboard.down('Control');
+      await page.keyboard.press('KeyA');
+      await page.keyboard.up('Control');
+      await page.keyboard.press('Delete');
+      await cdpInsert(page, solution);
+      await page.waitForFunction(
+          (text) => document.querySelector('#lightlab-controls textarea[aria-label="Your function"]').value === text,
+          {timeout: 10000}, solution);
+      await page.keyboard.press('Tab');
+      const grade = () => [...document.querySelectorAll('#lightlab-controls button')].find((b) => b.textContent === 'Grade');
+      for (let i = 0; i < 10 && !(await page.evaluate(`(${grade})() === document.activeElement`)); ++i) {
+        await page.keyboard.press('Tab');
+      }
+      assert.ok(await page.evaluate(`(${grade})() === document.activeElement`), 'Tab reached Grade');
+      await page.keyboard.press('Enter');
+      await page.waitForFunction(
+          () => [...document.querySelectorAll('#lightlab-controls p')].some((p) => /^All \d+ cases pass$/.test(p.textContent)),
+          {timeout: 90000});
+      nodes = await tree(page);
+      assert.ok(nodes.some((n) => n.role === 'button' && /^pass: /.test(n.name)), 'each case is a button saying pass');
+      await shot(page, 'exercise-graded');
+    } finally {
+      await page.closeAll();
+    }
+  });
+
+  test('a challenge: its sliders and its score are in the DOM', async () => {
+    const page = await openMirrored(`${site.url}#open=builtin:challenge-shininess`);
+    try {
+      await page.waitForFunction(
+          () => [...document.querySelectorAll('#lightlab-controls p')].some((p) => /^Score: /.test(p.textContent)),
+          {timeout: 30000});
+      const nodes = await tree(page);
+      assert.ok(nodes.some((n) => n.role === 'slider'), 'the challenge\'s parameters are sliders');
+      assert.ok(find(nodes, 'button', 'Reveal'), 'Reveal is a button');
+      assert.ok(nodes.some((n) => n.role === 'heading' && /Challenge/.test(n.name)), 'the column has a heading');
+    } finally {
+      await page.closeAll();
+    }
+  });
+
+  test('a notice reaches a screen reader: an error is an alert, with its Close and Copy', async () => {
+    const page = await openMirrored(`${site.url}#open=builtin:no-such-scene`);
+    try {
+      await page.waitForSelector('#lightlab-controls p[role=alert]', {timeout: 20000});
+      const alert = await page.$eval('#lightlab-controls p[role=alert]', (p) => p.textContent);
+      assert.match(alert, /no-such-scene/, 'the error names what could not be opened');
+      const nodes = await tree(page);
+      assert.ok(find(nodes, 'button', 'Close the error') && find(nodes, 'button', 'Copy the error'));
+    } finally {
+      await page.closeAll();
+    }
+  });
+
   for (const [what, address] of [
          ['the default scene', ''], ['a lesson', '#open=builtin:lesson-lighting'],
-         ['a challenge', '#open=builtin:challenge-match-shininess'],
+         ['a challenge', '#open=builtin:challenge-shininess'],
          ['an exercise', '#open=builtin:exercise-phong-specular'], ['?ui=0', '?ui=0'],
        ]) {
     test(`axe-core: no WCAG 2.1 A or AA violation on ${what}`, async () => {
       const page = await h.openPage(browser, `${site.url}${address}`, {width: 1280, height: 720});
       try {
-        await page.addScriptTag({path: axeSource});
-        const result = await page.evaluate(
-            () => window.axe.run(document, {runOnly: {type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']}}));
-        const violations = result.violations.map(
-            (v) => `${v.id} (${v.impact}): ${v.help}: ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join('; ')}`);
-        assert.deepEqual(violations, [], `${what}`);
+        assert.deepEqual(await axeViolations(page), [], `${what}`);
       } finally {
         await page.closeAll();
       }

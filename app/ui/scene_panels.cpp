@@ -1,5 +1,6 @@
 #include "ui/material_presets.hpp"
 #include "ui/panels.hpp"
+#include "ui/theme_colours.hpp"
 #include "ui/ui_ranges.hpp"
 #include "ui/widgets.hpp"
 
@@ -94,7 +95,7 @@ bool editOp(TransformOp& op) {
     auto& s = std::get<Scale>(op);
     changed |= widgets::slider3("Factors", &s.factors, ui_ranges::kScale);
     s.factors = glm::max(s.factors, glm::vec3(ui_ranges::kScale.min));
-    ImGui::SameLine();
+    widgets::sameLineOrWrap(widgets::buttonWidth("1:1:1"));
     if (widgets::smallButton("1:1:1", "Uniform scale")) {
       s.factors = glm::vec3(s.factors.x);
       changed = true;
@@ -167,17 +168,17 @@ bool transformStackEditor(TransformStack& stack) {
     stack.push_back(Translate{});
     changed = true;
   }
-  ImGui::SameLine();
+  widgets::sameLineOrWrap(widgets::buttonWidth("+ Rotate"));
   if (widgets::button("+ Rotate")) {
     stack.push_back(Rotate{});
     changed = true;
   }
-  ImGui::SameLine();
+  widgets::sameLineOrWrap(widgets::buttonWidth("+ Scale"));
   if (widgets::button("+ Scale")) {
     stack.push_back(Scale{});
     changed = true;
   }
-  ImGui::SameLine();
+  widgets::sameLineOrWrap(widgets::buttonWidth("Reset"));
   if (widgets::button("Reset", 0.0f, 0.0f, "Reset the transform stack")) {
     stack.clear();
     changed = true;
@@ -202,7 +203,7 @@ bool objectPanel(Scene& scene, UiState& ui) {
   }
   for (int i = 0; i < 4; ++i) {
     if (i) {
-      ImGui::SameLine();
+      widgets::sameLineOrWrap(widgets::choiceWidth(kMeshLabels[i]));
     }
     if (widgets::radio("Mesh", kMeshLabels[i], current == i)) {
       object.mesh = kMeshes[i];
@@ -235,8 +236,8 @@ bool materialPanel(Scene& scene, UiState& ui) {
 
   const widgets::SliderBand bands[] = {
       {ui_ranges::kShininessSlider.min, parameters::kBroadHighlightBelow, "broad highlights < 100",
-       IM_COL32(90, 160, 255, 200)},
-      {parameters::kMetalsFrom, parameters::kMetalsTo, "metals 100–500", IM_COL32(255, 190, 60, 220)},
+       theme::u32(theme::colours().bandBroad)},
+      {parameters::kMetalsFrom, parameters::kMetalsTo, "metals 100–500", theme::u32(theme::colours().bandMetals)},
   };
   float alpha = phongShininess(scene, ui, index);
   if (widgets::logSlider("α shininess", &alpha, ui_ranges::kShininessSlider, bands)) {
@@ -244,7 +245,7 @@ bool materialPanel(Scene& scene, UiState& ui) {
     changed = true;
   }
   if (ui.matchHighlight && scene.lighting.model == LightingModel::BlinnPhong) {
-    ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1.0f), "Blinn-Phong exponent e' = %.1f (matches α = %.1f)",
+    ImGui::TextColored(theme::colours().warningText, "Blinn-Phong exponent e' = %.1f (matches α = %.1f)",
                        static_cast<double>(m.shininess), static_cast<double>(alpha));
   }
   if (m.ks == glm::vec3(0.0f)) {
@@ -257,10 +258,10 @@ bool materialPanel(Scene& scene, UiState& ui) {
   }
   ImGui::TextUnformatted("Presets");
   for (const MaterialPreset& preset : materialPresets()) {
-    if (&preset != &materialPresets().front()) {
-      ImGui::SameLine();
-    }
     const std::string name(preset.name);
+    if (&preset != &materialPresets().front()) {
+      widgets::sameLineOrWrap(widgets::buttonWidth(name.c_str()));
+    }
     if (widgets::button(name.c_str())) {
       const float presetAlpha = preset.shininess;
       m = applyPreset(m, preset);
@@ -279,7 +280,7 @@ bool modelPanel(Scene& scene, UiState& ui) {
     setLightingModel(scene, ui, LightingModel::Phong);
   }
   widgets::tooltip("s = max(r·v, 0), r = 2(n·l)n − l");
-  ImGui::SameLine();
+  widgets::sameLineOrWrap(widgets::choiceWidth("Blinn-Phong"));
   if (widgets::radio("Lighting model", "Blinn-Phong", before == LightingModel::BlinnPhong)) {
     setLightingModel(scene, ui, LightingModel::BlinnPhong);
   }
@@ -302,7 +303,7 @@ bool modelPanel(Scene& scene, UiState& ui) {
     changed = true;
   }
   widgets::tooltip("Phong shading: the equation at every pixel");
-  ImGui::SameLine();
+  widgets::sameLineOrWrap(widgets::choiceWidth("Per vertex"), widgets::labelColumn());
   if (widgets::radio("Shading", "Per vertex", scene.lighting.shading == ShadingMode::Vertex)) {
     scene.lighting.shading = ShadingMode::Vertex;
     changed = true;
@@ -318,7 +319,7 @@ bool modelPanel(Scene& scene, UiState& ui) {
     changed = true;
   }
   widgets::tooltip("ks·Ls·s^α: the slides' equation");
-  ImGui::SameLine();
+  widgets::sameLineOrWrap(widgets::choiceWidth("Energy"), widgets::labelColumn());
   if (widgets::radio("Specular", "Energy", scene.lighting.normalisation == SpecularNormalisation::Energy)) {
     scene.lighting.normalisation = SpecularNormalisation::Energy;
     changed = true;
@@ -348,9 +349,11 @@ bool lightsPanel(Scene& scene, UiState& ui) {
     // The marker's colour, as a dot before the light's name.
     const ImVec2 at = ImGui::GetCursorScreenPos();
     const float r = ImGui::GetFontSize() * 0.35f;
+    const ImVec2 centre(at.x + r, at.y + ImGui::GetFrameHeight() * 0.5f);
     ImGui::GetWindowDrawList()->AddCircleFilled(
-        ImVec2(at.x + r, at.y + ImGui::GetFrameHeight() * 0.5f), r,
-        ImGui::ColorConvertFloat4ToU32(ImVec4(swatch.x, swatch.y, swatch.z, 1.0f)));
+        centre, r, ImGui::ColorConvertFloat4ToU32(ImVec4(swatch.x, swatch.y, swatch.z, 1.0f)));
+    // Ringed in the theme's border colour: a white light's dot on light panels.
+    ImGui::GetWindowDrawList()->AddCircle(centre, r, ImGui::GetColorU32(ImGuiCol_Border));
     ImGui::Dummy(ImVec2(2.0f * r, ImGui::GetFrameHeight()));
     ImGui::SameLine();
     char title[64];
@@ -367,13 +370,15 @@ bool lightsPanel(Scene& scene, UiState& ui) {
         l.type = LightType::Point;
         changed = true;
       }
-      ImGui::SameLine();
+      widgets::sameLineOrWrap(widgets::choiceWidth("Directional"));
       if (widgets::radio(typeGroup, "Directional", type == 1)) {
         l.type = LightType::Directional;
         changed = true;
       }
-      ImGui::SameLine(ImGui::GetContentRegionMax().x - ImGui::CalcTextSize("Remove").x -
-                      2.0f * ImGui::GetStyle().FramePadding.x);
+      // At the row's right end, or under it where the row is full (200 % text).
+      const float removeWidth = widgets::buttonWidth("Remove");
+      widgets::sameLineOrWrap(removeWidth);
+      ImGui::SetCursorPosX(std::max(ImGui::GetCursorPosX(), ImGui::GetContentRegionMax().x - removeWidth));
       ImGui::BeginDisabled(scene.lights.size() <= 1);
       if (widgets::button("Remove", 0.0f, 0.0f, removeName)) {
         removeAt = i;
@@ -450,7 +455,7 @@ bool cameraPanel(Scene& scene, UiState&, UiActions& actions) {
   if (widgets::button("Frame object (F)")) {
     actions.ask(Command::FrameCamera);
   }
-  ImGui::SameLine();
+  widgets::sameLineOrWrap(widgets::buttonWidth("Reset camera (R)"));
   if (widgets::button("Reset camera (R)")) {
     actions.ask(Command::ResetCamera);
   }

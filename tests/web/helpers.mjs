@@ -86,10 +86,15 @@ export async function launchBrowser() {
 // `e2e`: window.lightlabE2E set before the page loads (the page then prints
 // what LIGHTLAB_E2E_LOG prints on the desktop: where the exercise's editor
 // and Grade button are).
-export async function openPage(browser, url, {width = 400, height = 300, waitFrames = true, e2e = false} = {}) {
+// `media`: CSS media features the browser reports from the start, e.g.
+// [{name: 'prefers-contrast', value: 'more'}] (set through the DevTools
+// protocol: puppeteer's emulateMediaFeatures knows no prefers-contrast).
+export async function openPage(browser, url, {width = 400, height = 300, waitFrames = true, e2e = false,
+                                             media = null} = {}) {
   const context = await browser.createBrowserContext();
   const page = await context.newPage();
   if (e2e) await page.evaluateOnNewDocument(() => { window.lightlabE2E = true; });
+  if (media) await (await page.createCDPSession()).send('Emulation.setEmulatedMedia', {features: media});
   await page.setViewport({width, height, deviceScaleFactor: 1});
   const log = {errors: [], messages: []};
   page.on('console', (m) => {

@@ -596,3 +596,41 @@ test('c. a site with a broken shader (Phong and Blinn-Phong swapped) fails the c
     await variant.close();
   }
 });
+
+// ---- k. prefers-contrast: more on a first start ------------------------------------
+
+// The most common colour of the sidebar (x < 300 below the menu bar): its panel.
+function panelColour(shot) {
+  const counts = new Map();
+  for (let y = 60; y < shot.height - 20; y += 3) {
+    for (let x = 0; x < 300; x += 3) {
+      const i = (y * shot.width + x) * 4;
+      const key = (shot.rgba[i] << 16) | (shot.rgba[i + 1] << 8) | shot.rgba[i + 2];
+      counts.set(key, (counts.get(key) || 0) + 1);
+    }
+  }
+  const [key] = [...counts.entries()].sort((a, b) => b[1] - a[1])[0];
+  return [key >> 16, (key >> 8) & 255, key & 255];
+}
+
+test('k. a first start in a browser that prefers more contrast opens in the high-contrast theme', {timeout: 60000},
+     async () => {
+  // Each page has its own browser context: nothing is saved, a first start each.
+  const more = await h.openPage(browser, site.url, {width: 1280, height: 720,
+                                                    media: [{name: 'prefers-contrast', value: 'more'}]});
+  try {
+    assert.deepEqual(panelColour(await h.screenshot(more)), [0, 0, 0], 'the panels are the high-contrast black');
+    noErrors(more);
+  } finally {
+    await more.closeAll();
+  }
+  const plain = await h.openPage(browser, site.url, {width: 1280, height: 720,
+                                                     media: [{name: 'prefers-contrast', value: 'no-preference'}]});
+  try {
+    const [r, g, b] = panelColour(await h.screenshot(plain));
+    assert.ok(r > 15 && r < 45 && b > r, `the panels are the dark theme's grey-blue, not (${r}, ${g}, ${b})`);
+    noErrors(plain);
+  } finally {
+    await plain.closeAll();
+  }
+});

@@ -1,6 +1,5 @@
 #include "ui/presentation.hpp"
-
-#include <imgui.h>
+#include "ui/widgets.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -23,18 +22,16 @@ float nearestScale(float scale) {
 
 bool menuItems(PresentationSettings& p) {
   const PresentationSettings before = p;
-  if (ImGui::MenuItem("Presentation mode", "F9", p.on)) {
+  if (widgets::menuItem("Presentation mode", "F9", p.on)) {
     p.on = !p.on;
   }
-  ImGui::BeginDisabled(!p.on);
   for (float s : kScales) {
     char label[32];
     std::snprintf(label, sizeof label, "    UI scale ×%g", static_cast<double>(s));
-    if (ImGui::MenuItem(label, nullptr, nearestScale(p.scale) == s)) {
+    if (widgets::menuItem(label, nullptr, nearestScale(p.scale) == s, p.on)) {
       p.scale = s;
     }
   }
-  ImGui::EndDisabled();
   return p != before;
 }
 

@@ -338,15 +338,15 @@ const ThemeColours& colours() {
 
 bool menu(Theme& t) {
   const Theme before = t;
-  if (ImGui::BeginMenu("Theme")) {
+  if (widgets::beginMenu("Theme")) {  // the page's mirror lists it, as the other menus
     for (Theme option : kThemes) {
       const std::string label(name(option));
-      if (ImGui::MenuItem(label.c_str(), nullptr, t == option)) {
+      if (widgets::menuItem(label.c_str(), nullptr, t == option)) {
         t = option;
       }
       widgets::tooltip(description(option));
     }
-    ImGui::EndMenu();
+    widgets::endMenu();
   }
   return t != before;
 }

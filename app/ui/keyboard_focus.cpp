@@ -9,21 +9,47 @@ bool inPanels() {
   return ImGui::GetIO().NavActive;
 }
 
+namespace {
+
+// Dear ImGui 1.86 names the main menu bar's window so (BeginMainMenuBar).
+constexpr const char* kMenuBarWindow = "##MainMenuBar";
+
+bool shown(const ImGuiWindow* window) {
+  return window && window->WasActive && !window->Hidden;
+}
+
+void focus(ImGuiWindow* window, ImGuiNavLayer layer) {
+  ImGuiContext& g = *ImGui::GetCurrentContext();
+  ImGui::FocusWindow(window);
+  g.NavLayer = layer;
+  ImGui::NavInitWindow(window, true);
+  g.NavDisableHighlight = false;  // show the ring now, not after the first arrow press
+}
+
+}  // namespace
+
 void toggle(const char* const* windows, int count) {
   ImGuiContext& g = *ImGui::GetCurrentContext();
-  if (inPanels()) {
-    ImGui::FocusWindow(nullptr);  // as a click in the view does
-    return;
-  }
-  for (int i = 0; i < count; ++i) {
+  ImGuiWindow* menuBar = ImGui::FindWindowByName(kMenuBarWindow);
+  ImGuiWindow* column = nullptr;
+  for (int i = 0; i < count && !column; ++i) {
     ImGuiWindow* window = ImGui::FindWindowByName(windows[i]);
-    if (window && window->WasActive && !window->Hidden) {
-      ImGui::FocusWindow(window);
-      ImGui::NavInitWindow(window, true);
-      g.NavDisableHighlight = false;  // show the ring now, not after the first arrow press
+    column = shown(window) ? window : nullptr;
+  }
+  // The view, then the column, then the menu bar, then the view again.
+  const bool inMenuBar = g.NavWindow && g.NavWindow->RootWindow == menuBar;
+  const bool inColumn = g.NavWindow && column && g.NavWindow->RootWindow == column;
+  if (!inPanels() || (!inColumn && !inMenuBar)) {
+    if (column) {
+      focus(column, ImGuiNavLayer_Main);
       return;
     }
   }
+  if (!inMenuBar && shown(menuBar)) {
+    focus(menuBar, ImGuiNavLayer_Menu);
+    return;
+  }
+  ImGui::FocusWindow(nullptr);  // as a click in the view does
 }
 
 }  // namespace lightlab::keyboard_focus

@@ -11,10 +11,11 @@ namespace lightlab::keyboard_focus {
 /// A panel has the keyboard (a Dear ImGui window is focused and navigable).
 bool inPanels();
 
-/// F6: the keyboard to the first of `windows` that is shown (by title:
-/// the sidebar, a challenge's or an exercise's column), with the focus ring
-/// on its first control; or, when a panel has it, back to the view.
-/// Between frames or in one.
+/// F6, as in a browser or an office program: the keyboard from the view to
+/// the first of `windows` that is shown (by title: the sidebar, a
+/// challenge's or an exercise's column), with the focus ring on its first
+/// control; from there to the menu bar (Enter or ↓ opens a menu, the arrows
+/// move, Enter chooses); from there back to the view. Between frames or in one.
 void toggle(const char* const* windows, int count);
 
 }  // namespace lightlab::keyboard_focus

@@ -84,3 +84,12 @@ set_tests_properties(theme_contrast_e2e PROPERTIES
   ENVIRONMENT "LIGHTLAB_FAIL_ON_GL_ERRORS=1"
   RESOURCE_LOCK xvfb
   LABELS "e2e")
+add_test(NAME keyboard_e2e
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/keyboard_e2e.py --lightlab $<TARGET_FILE:lightlab>
+          --reference $<TARGET_FILE:lightlab_cpu_reference_render>)
+set_tests_properties(keyboard_e2e PROPERTIES
+  TIMEOUT 120
+  SKIP_RETURN_CODE 77
+  ENVIRONMENT "LIGHTLAB_FAIL_ON_GL_ERRORS=1"
+  RESOURCE_LOCK xvfb
+  LABELS "e2e")

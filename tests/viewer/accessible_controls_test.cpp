@@ -98,13 +98,13 @@ TEST_F(AccessibleControlsTest, InputFromTheMirrorChangesTheSceneThroughTheSameWi
   Scene scene = defaultScene();
   UiState ui;
   frame(scene, ui);
-  accessible::post({named("α shininess, exact value")->key, accessible::Input::Kind::SetValue, 100.0f});
+  accessible::post({named("α shininess, exact value")->key, accessible::Input::Kind::SetValue, 100.0f, {}});
   EXPECT_TRUE(frame(scene, ui));
   EXPECT_FLOAT_EQ(scene.objects[0].material.shininess, 100.0f);
   EXPECT_EQ(named("α shininess")->valueText, "100.0") << "the list says what the slider now shows";
 
   // Past the slider's end the widget clamps, as for a typed value.
-  accessible::post({named("α shininess, exact value")->key, accessible::Input::Kind::SetValue, 1e9f});
+  accessible::post({named("α shininess, exact value")->key, accessible::Input::Kind::SetValue, 1e9f, {}});
   frame(scene, ui);
   EXPECT_LE(scene.objects[0].material.shininess, 10000.0f);
 
@@ -112,31 +112,31 @@ TEST_F(AccessibleControlsTest, InputFromTheMirrorChangesTheSceneThroughTheSameWi
   scene.objects[0].material.shininess = 32.0f;
   frame(scene, ui);
   const float before = scene.objects[0].material.shininess;
-  accessible::post({named("α shininess")->key, accessible::Input::Kind::Step, 10.0f});
+  accessible::post({named("α shininess")->key, accessible::Input::Kind::Step, 10.0f, {}});
   EXPECT_TRUE(frame(scene, ui));
   const float up = scene.objects[0].material.shininess;
   EXPECT_GT(up, before * 2.0f) << "ten steps of a hundredth of the log scale each";
-  accessible::post({named("α shininess")->key, accessible::Input::Kind::Step, -10.0f});
+  accessible::post({named("α shininess")->key, accessible::Input::Kind::Step, -10.0f, {}});
   frame(scene, ui);
   EXPECT_NEAR(scene.objects[0].material.shininess, before, before * 1e-3f);
 
   // A choice: the lighting model.
-  accessible::post({named("Blinn-Phong")->key, accessible::Input::Kind::Activate, 0.0f});
+  accessible::post({named("Blinn-Phong")->key, accessible::Input::Kind::Activate, 0.0f, {}});
   EXPECT_TRUE(frame(scene, ui));
   EXPECT_EQ(scene.lighting.model, LightingModel::BlinnPhong);
   frame(scene, ui);
   EXPECT_TRUE(named("Blinn-Phong")->checked);
 
   // A component of a colour.
-  accessible::post({named("k_d diffuse red")->key, accessible::Input::Kind::SetValue, 0.25f});
+  accessible::post({named("k_d diffuse red")->key, accessible::Input::Kind::SetValue, 0.25f, {}});
   frame(scene, ui);
   EXPECT_FLOAT_EQ(scene.objects[0].material.kd.x, 0.25f);
-  accessible::post({named("k_d diffuse green")->key, accessible::Input::Kind::SetValue, 7.0f});
+  accessible::post({named("k_d diffuse green")->key, accessible::Input::Kind::SetValue, 7.0f, {}});
   frame(scene, ui);
   EXPECT_FLOAT_EQ(scene.objects[0].material.kd.y, 1.0f) << "a reflectance stays within [0, 1]";
 
   // A box.
-  accessible::post({named("Match highlight size")->key, accessible::Input::Kind::Activate, 0.0f});
+  accessible::post({named("Match highlight size")->key, accessible::Input::Kind::Activate, 0.0f, {}});
   frame(scene, ui);
   EXPECT_TRUE(ui.matchHighlight);
 }
@@ -145,7 +145,7 @@ TEST_F(AccessibleControlsTest, InputForAControlNoLongerDrawnIsDropped) {
   Scene scene = defaultScene();
   UiState ui;
   frame(scene, ui);
-  accessible::post({12345u, accessible::Input::Kind::Activate, 0.0f});
+  accessible::post({12345u, accessible::Input::Kind::Activate, 0.0f, {}});
   EXPECT_TRUE(accessible::inputWaiting());
   for (int i = 0; i < 4; ++i) {
     frame(scene, ui);

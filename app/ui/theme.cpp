@@ -46,6 +46,9 @@ void darkColours(ImVec4* c) {
   c[ImGuiCol_ScrollbarGrab] = ImVec4(0.45f, 0.47f, 0.52f, 1.0f);
   c[ImGuiCol_ScrollbarGrabHovered] = ImVec4(0.55f, 0.57f, 0.62f, 1.0f);
   c[ImGuiCol_ScrollbarGrabActive] = ImVec4(0.65f, 0.67f, 0.72f, 1.0f);
+  // The keyboard's focus ring (F6, then the arrows): the page's amber, plain
+  // against the blue frames and headers where ImGui's own blue was not.
+  c[ImGuiCol_NavHighlight] = ImVec4(1.0f, 0.75f, 0.28f, 1.0f);
 }
 
 // Dark text on light grey panels, white fields with a dark border, a dark

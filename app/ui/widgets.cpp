@@ -465,12 +465,12 @@ bool selectable(const char* label, bool selected, const char* name) {
 }
 
 void windowHeading(const char* title, bool* open) {
-  if (!accessible::recording() && !open) {
+  if (!accessible::recording() && open == nullptr) {
     return;
   }
   ImGuiWindow* window = ImGui::GetCurrentWindow();
   const ImGuiID closeKey = ImGui::GetID("##mirror-close");
-  if (open && accessible::takeActivate(closeKey)) {
+  if (open != nullptr && accessible::takeActivate(closeKey)) {
     *open = false;
   }
   if (!accessible::recording()) {
@@ -490,7 +490,7 @@ void windowHeading(const char* title, bool* open) {
   heading.right = place.Max.x;
   heading.bottom = place.Max.y;
   accessible::record(heading);
-  if (open) {
+  if (open != nullptr) {
     // Over the title bar's ×, which Dear ImGui draws at its right end.
     const float size = ImGui::GetFontSize();
     Control close = heading;

@@ -42,6 +42,7 @@ const char* roleName(Role role) {
     case Role::Menu: return "menu";
     case Role::MenuItem: return "menuitem";
     case Role::TextField: return "textfield";
+    case Role::Combo: return "combo";
   }
   return "button";
 }
@@ -197,6 +198,10 @@ std::string controlsJson(const std::vector<Control>& controls) {
     }
     if (c.role == Role::Section || c.role == Role::Heading) {
       item["l"] = c.level;
+    }
+    if (c.role == Role::Combo) {
+      item["v"] = finite(c.value);
+      item["t"] = c.valueText;
     }
     if (c.role == Role::TextField) {
       item["t"] = c.valueText;

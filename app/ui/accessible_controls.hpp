@@ -31,6 +31,7 @@ enum class Role {
   Menu,       ///< a menu of the menu bar (or a submenu): `checked` while it is open
   MenuItem,   ///< an item of the open menu `group`; `description` its keys; `checkable` for a switch
   TextField,  ///< text to type in: `valueText` is the text; `multiline` for an editor (the exercise's code)
+  Combo,      ///< one of the lines of `valueText`; `value` the chosen one's index
 };
 
 struct Control {

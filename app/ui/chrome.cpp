@@ -171,30 +171,31 @@ void screenshotPanel(UiState& ui, UiActions& actions, int viewWidth, int viewHei
     ImGui::TextUnformatted("Folder");
     const float defaultWidth = ImGui::CalcTextSize("Default").x + 2.0f * ImGui::GetStyle().FramePadding.x;
     ImGui::SetNextItemWidth(-(defaultWidth + ImGui::GetStyle().ItemSpacing.x));
-    ImGui::InputTextWithHint("##folder", "~/Pictures/LightLab", &s.folder);
+    widgets::inputText("##folder", "~/Pictures/LightLab", &s.folder, "Screenshot folder");
     widgets::tooltip("Screenshots are saved here as lightlab-DATE-TIME.png, never over an existing file");
     ImGui::SameLine();
-    if (ImGui::Button("Default")) {
+    if (widgets::button("Default", 0.0f, 0.0f, "Default screenshot folder")) {
       s.folder.clear();
     }
     widgets::tooltip("~/Pictures/LightLab (or the current folder)");
   } else {
-    ImGui::TextWrapped("Screenshots are downloads, named lightlab-DATE-TIME.png, each carrying its scene.");
+    widgets::text("Screenshots are downloads, named lightlab-DATE-TIME.png, each carrying its scene.", true);
   }
 
   char viewLabel[64];
-  std::snprintf(viewLabel, sizeof viewLabel, "View size (%d × %d)", viewWidth, viewHeight);
-  if (ImGui::RadioButton(viewLabel, !s.customSize)) {
+  // ###: one control whatever the size it names.
+  std::snprintf(viewLabel, sizeof viewLabel, "View size (%d × %d)###view-size", viewWidth, viewHeight);
+  if (widgets::radio("Screenshot size", viewLabel, !s.customSize)) {
     s.customSize = false;
   }
-  if (ImGui::RadioButton("Chosen size, rendered offscreen", s.customSize)) {
+  if (widgets::radio("Screenshot size", "Chosen size, rendered offscreen", s.customSize)) {
     s.customSize = true;
   }
   if (s.customSize) {
     ImGui::Indent();
     int size[2] = {s.width, s.height};
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9.0f);
-    if (ImGui::InputInt2("Pixels", size)) {
+    if (widgets::intFields2("Pixels", size, "Width in pixels", "Height in pixels")) {
       s.width = std::clamp(size[0], 1, ui_ranges::kMaxScreenshotWidth);
       s.height = std::clamp(size[1], 1, ui_ranges::kMaxScreenshotHeight);
     }
@@ -207,7 +208,7 @@ void screenshotPanel(UiState& ui, UiActions& actions, int viewWidth, int viewHei
       if (&p != presets) {
         ImGui::SameLine();
       }
-      if (ImGui::SmallButton(p.name)) {
+      if (widgets::smallButton(p.name)) {
         s.width = p.w;
         s.height = p.h;
       }
@@ -216,19 +217,19 @@ void screenshotPanel(UiState& ui, UiActions& actions, int viewWidth, int viewHei
   }
   ImGui::BeginDisabled(s.customSize);
   bool withPanels = s.withPanels && !s.customSize;
-  if (ImGui::Checkbox("Include the panels", &withPanels)) {
+  if (widgets::checkbox("Include the panels", &withPanels)) {
     s.withPanels = withPanels;
   }
   ImGui::EndDisabled();
   widgets::tooltip("The whole window as it looks (at the view's size only)");
-  if (ImGui::Button("Take screenshot  (F12)", ImVec2(-1.0f, 0.0f))) {
+  if (widgets::button("Take screenshot  (F12)", -1.0f, 0.0f)) {
     actions.ask(Command::Screenshot);
   }
   if (!ui.lastScreenshot.empty()) {
     ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextDisabled("Last: %s", ui.lastScreenshot.c_str());
+    widgets::textDisabled("Last: " + ui.lastScreenshot);
     ImGui::PopTextWrapPos();
-    if (ImGui::SmallButton("Copy path")) {
+    if (widgets::smallButton("Copy path", "Copy the screenshot's path")) {
       ImGui::SetClipboardText(ui.lastScreenshot.c_str());
     }
   }

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <string>
+#include <vector>
 
 namespace lightlab {
 
@@ -235,13 +236,14 @@ void caseChoice(const ExerciseUi& ui, ExerciseActions& actions) {
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-FLT_MIN);
   const std::size_t shown = std::min(ui.shownCase, ui.caseNames.size() - 1);
-  if (ImGui::BeginCombo("##case", label(shown).c_str())) {
-    for (std::size_t i = 0; i < ui.caseNames.size(); ++i) {
-      if (ImGui::Selectable(label(i).c_str(), i == shown)) {
-        actions.showCase = i;
-      }
-    }
-    ImGui::EndCombo();
+  std::vector<std::string> labels;
+  labels.reserve(ui.caseNames.size());
+  for (std::size_t i = 0; i < ui.caseNames.size(); ++i) {
+    labels.push_back(label(i));
+  }
+  int chosen = static_cast<int>(shown);
+  if (widgets::combo("##case", &chosen, labels, nullptr, "Test case's scene")) {
+    actions.showCase = static_cast<std::size_t>(chosen);
   }
   widgets::tooltip("The test cases' scenes: try your function on each");
 }

@@ -27,19 +27,19 @@ bool modelFilePanel(UiState& ui, UiActions& actions) {
 
   ImGui::BeginDisabled(!generated);
   bool edited = false;
-  if (ImGui::RadioButton("Flat", m.flatNormals)) {
+  if (widgets::radio("Normals", "Flat", m.flatNormals)) {
     m.flatNormals = true;
     edited = true;
   }
   widgets::tooltip("Each triangle its own normal: facets show");
   ImGui::SameLine();
-  if (ImGui::RadioButton("Smooth", !m.flatNormals)) {
+  if (widgets::radio("Normals", "Smooth", !m.flatNormals)) {
     m.flatNormals = false;
     edited = true;
   }
   widgets::tooltip("Averaged over the triangles around a vertex whose normals are within the crease angle");
   ImGui::BeginDisabled(m.flatNormals);
-  ImGui::SliderFloat("Crease angle", &m.smoothingAngleDeg, 0.0f, 180.0f, "%.0f°", ImGuiSliderFlags_AlwaysClamp);
+  widgets::rangeSlider("Crease angle", &m.smoothingAngleDeg, 0.0f, 180.0f, "%.0f°");
   // The model is generated again when the slider is let go, not at every step.
   edited |= ImGui::IsItemDeactivatedAfterEdit();
   widgets::tooltip("Faces meeting at a sharper angle keep a hard edge; 180° smooths everything");

@@ -136,6 +136,7 @@ void probeWindow(const Scene& scene, TeachState& teach, const ToolWindowArea& ar
   const float font = ImGui::GetFontSize();
   const int flags = placeToolWindow("Vector probe", area, font * 30.0f, font * (teach.probeReading ? 30.0f : 8.0f));
   if (ImGui::Begin("Vector probe", &teach.probeOpen, flags)) {
+    widgets::windowHeading("Vector probe", &teach.probeOpen);
     // Every line wraps at a width of its own (a window sized to its content
     // has no width to wrap at until the text gives it one), narrow enough
     // for the window to open beside the object.
@@ -144,17 +145,17 @@ void probeWindow(const Scene& scene, TeachState& teach, const ToolWindowArea& ar
         "Click a point on an object: its vectors are drawn there and the equation is written out "
         "with the current numbers. It follows the surface point as the object moves.");
     legend();
-    ImGui::Checkbox("Read-out under the mouse", &teach.hoverReadout);
+    widgets::checkbox("Read-out under the mouse", &teach.hoverReadout);
     if (scene.lights.size() > 1) {
       ImGui::SameLine();
       ImGui::SetNextItemWidth(font * 6.0f);
       int light = teach.probeLight + 1;
-      if (ImGui::SliderInt("Arrows for light", &light, 1, static_cast<int>(scene.lights.size()))) {
+      if (widgets::intSlider("Arrows for light", &light, 1, static_cast<int>(scene.lights.size()))) {
         teach.probeLight = light - 1;
       }
     }
     teach.probeLight = std::clamp(teach.probeLight, 0, static_cast<int>(scene.lights.size()) - 1);
-    if (teach.probe && ImGui::Button("Remove the probe")) {
+    if (teach.probe && widgets::button("Remove the probe")) {
       teach.probe.reset();
       teach.probeReading.reset();
     }

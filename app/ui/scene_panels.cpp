@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace lightlab {
 
@@ -37,15 +38,14 @@ void objectChooser(const Scene& scene, UiState& ui) {
   const std::size_t selected = selectedIndex(scene, ui);
   char preview[48];
   std::snprintf(preview, sizeof preview, "Object %zu of %zu", selected + 1, scene.objects.size());
-  if (ImGui::BeginCombo("Editing", preview)) {
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-      char item[32];
-      std::snprintf(item, sizeof item, "Object %zu", i + 1);
-      if (ImGui::Selectable(item, i == selected)) {
-        ui.selectedObject = static_cast<int>(i);
-      }
-    }
-    ImGui::EndCombo();
+  std::vector<std::string> names;
+  names.reserve(scene.objects.size());
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    names.push_back("Object " + std::to_string(i + 1));
+  }
+  int chosen = static_cast<int>(selected);
+  if (widgets::combo("Editing", &chosen, names, preview, "Editing object")) {
+    ui.selectedObject = chosen;
   }
 }
 

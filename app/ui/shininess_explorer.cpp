@@ -249,6 +249,7 @@ bool shininessExplorerWindow(Scene& scene, UiState& ui, TeachState& teach, const
   // legend fits in it) and only the height follows the content.
   ImGui::SetNextWindowContentSize(ImVec2(font * 25.0f, 0.0f));
   if (ImGui::Begin("Shininess explorer", &teach.explorerOpen, flags)) {
+    widgets::windowHeading("Shininess explorer", &teach.explorerOpen);
     ImGui::PushTextWrapPos(0.0f);  // at the fixed content width: long captions wrap, never cut
     const std::size_t index =
         static_cast<std::size_t>(std::clamp(ui.selectedObject, 0, static_cast<int>(scene.objects.size()) - 1));
@@ -264,9 +265,9 @@ bool shininessExplorerWindow(Scene& scene, UiState& ui, TeachState& teach, const
       changed = true;
     }
     ImGui::PopItemWidth();
-    ImGui::Checkbox("Example α", &teach.explorerExamples);
+    widgets::checkbox("Example α", &teach.explorerExamples);
     ImGui::SameLine();
-    ImGui::Checkbox("Zoom to the lobe", &teach.explorerZoom);
+    widgets::checkbox("Zoom to the lobe", &teach.explorerZoom);
     anglePlot(alpha, teach.explorerExamples, teach.explorerZoom);
     ImGui::Separator();
     ImGui::TextUnformatted("The lobe around r, for the light and view at");

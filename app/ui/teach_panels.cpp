@@ -191,6 +191,7 @@ bool normalMatrixWindow(Scene& scene, UiState& ui, TeachState& teach, const Tool
   const float font = ImGui::GetFontSize();
   const int flags = placeToolWindow("Normal matrix", area, font * 27.0f, font * 24.0f);
   if (ImGui::Begin("Normal matrix", &teach.normalsOpen, flags)) {
+    widgets::windowHeading("Normal matrix", &teach.normalsOpen);
     // Long lines wrap rather than widen the window past the object's side.
     ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + font * 22.0f);
     const std::size_t index = selected(scene, ui);
@@ -211,7 +212,7 @@ bool normalMatrixWindow(Scene& scene, UiState& ui, TeachState& teach, const Tool
       if (&mode != modes) {
         ImGui::SameLine();
       }
-      if (ImGui::RadioButton(mode.label, teach.normalMode == mode.mode)) {
+      if (widgets::radio("Normals transformed with", mode.label, teach.normalMode == mode.mode)) {
         teach.normalMode = mode.mode;
       }
       widgets::tooltip(mode.tip);
@@ -244,13 +245,13 @@ bool normalMatrixWindow(Scene& scene, UiState& ui, TeachState& teach, const Tool
     ImGui::TextColored(uniform ? theme::colours().successText : theme::colours().warningText, "%s",
                        uniform ? "Scale is uniform: M and N give the same directions."
                                : "Scale is non-uniform: M bends the normals off the surface.");
-    if (uniform && ImGui::Button("Add a non-uniform scale (2, 0.5, 1)")) {
+    if (uniform && widgets::button("Add a non-uniform scale (2, 0.5, 1)")) {
       object.transforms.push_back(Scale{{2.0f, 0.5f, 1.0f}});
       changed = true;
     }
-    ImGui::Checkbox("Show vertex normals", &teach.vertexNormals);
+    widgets::checkbox("Show vertex normals", &teach.vertexNormals);
     ImGui::SameLine();
-    ImGui::Checkbox("Face normals", &teach.faceNormals);
+    widgets::checkbox("Face normals", &teach.faceNormals);
     widgets::tooltip(
         "Short lines along the normal at an even sample of the vertices (face centres), a few hundred at most, "
         "on the side facing the camera");
@@ -270,55 +271,59 @@ bool comparisonWindow(Scene& scene, UiState& ui, TeachState& teach, const ToolWi
   const float font = ImGui::GetFontSize();
   const int flags = placeToolWindow("Comparisons", area, font * 22.0f, font * 20.0f);
   if (ImGui::Begin("Comparisons", &teach.compareOpen, flags)) {
+    widgets::windowHeading("Comparisons", &teach.compareOpen);
     // Rows of choices wrap at this width, so the window stays narrow enough
     // to open beside the object.
     const float row = font * 20.0f;
     ImGui::TextUnformatted("Split view");
-    if (ImGui::RadioButton("Off", teach.split == SplitMode::Off && !teach.difference)) {
+    if (widgets::radio("Split view", "Off", teach.split == SplitMode::Off && !teach.difference)) {
       teach.split = SplitMode::Off;
       teach.difference = false;
     }
     widgets::sameLineIfFits("Phong | Blinn-Phong", row);
-    if (ImGui::RadioButton("Phong | Blinn-Phong", teach.split == SplitMode::Models)) {
+    if (widgets::radio("Split view", "Phong | Blinn-Phong", teach.split == SplitMode::Models)) {
       teach.split = SplitMode::Models;
       teach.difference = false;
     }
     widgets::sameLineIfFits("Vertex | Fragment", row);
-    if (ImGui::RadioButton("Vertex | Fragment", teach.split == SplitMode::Shading)) {
+    if (widgets::radio("Split view", "Vertex | Fragment", teach.split == SplitMode::Shading)) {
       teach.split = SplitMode::Shading;
       teach.difference = false;
     }
-    if (ImGui::RadioButton("Difference |Phong − Blinn-Phong|", teach.difference)) {
+    if (widgets::radio("Split view", "Difference |Phong − Blinn-Phong|", teach.difference)) {
       teach.difference = true;
       teach.split = SplitMode::Off;
       teach.differenceStale = true;
     }
-    ImGui::Checkbox("Blinn-Phong with the matched e'", &teach.splitMatched);
+    widgets::checkbox("Blinn-Phong with the matched e'", &teach.splitMatched);
     const std::size_t index = selected(scene, ui);
     const float alpha = phongShininess(scene, ui, index);
     ImGui::Indent();
-    ImGui::TextDisabled("α = %.4g → e' = %.4g", static_cast<double>(alpha), matchedBlinnPhongExponent(alpha));
+    char matched[64];
+    std::snprintf(matched, sizeof matched, "α = %.4g → e' = %.4g", static_cast<double>(alpha),
+                  matchedBlinnPhongExponent(alpha));
+    widgets::textDisabled(matched);
     ImGui::Unindent();
     if (teach.split != SplitMode::Off) {
-      ImGui::SliderFloat("Divider", &teach.divider, 0.0f, 1.0f, "%.2f");
+      widgets::rangeSlider("Divider", &teach.divider, 0.0f, 1.0f, "%.2f");
       widgets::tooltip("Or drag the line in the view");
     }
     if (teach.difference) {
-      ImGui::SliderFloat("Gain", &teach.differenceGain, 1.0f, 32.0f, "×%.1f", ImGuiSliderFlags_Logarithmic);
+      widgets::rangeSlider("Gain", &teach.differenceGain, 1.0f, 32.0f, "×%.1f", true);
       widgets::tooltip("The heat map's white is a difference of 255/gain");
-      if (ImGui::Button("Measure")) {
+      if (widgets::button("Measure")) {
         teach.measureRequested = true;
       }
       ImGui::SameLine();
       if (teach.differenceMax >= 0) {
-        ImGui::Text("max |Phong − Blinn-Phong| = %d/255%s", teach.differenceMax,
-                    teach.differenceStale ? " (changed since)" : "");
+        widgets::text("max |Phong − Blinn-Phong| = " + std::to_string(teach.differenceMax) + "/255" +
+                      (teach.differenceStale ? " (changed since)" : ""));
       } else {
-        ImGui::TextDisabled("not measured yet");
+        widgets::textDisabled("not measured yet");
       }
     }
     ImGui::SetNextItemWidth(font * 10.0f);
-    if (ImGui::SliderInt("Sphere / torus segments", &teach.sphereSegments, 4, 128)) {
+    if (widgets::intSlider("Sphere / torus segments", &teach.sphereSegments, 4, 128)) {
       teach.sphereSegments = std::max(4, teach.sphereSegments);
     }
     widgets::tooltip(
@@ -338,7 +343,7 @@ bool comparisonWindow(Scene& scene, UiState& ui, TeachState& teach, const ToolWi
       if (&t != terms) {
         widgets::sameLineIfFits(t.label, row);
       }
-      if (ImGui::RadioButton(t.label, teach.terms == t.view)) {
+      if (widgets::radio("Term isolation", t.label, teach.terms == t.view)) {
         teach.terms = t.view;
       }
     }
@@ -346,7 +351,7 @@ bool comparisonWindow(Scene& scene, UiState& ui, TeachState& teach, const ToolWi
       teach.termLight = std::clamp(teach.termLight, 0, static_cast<int>(scene.lights.size()) - 1);
       if (scene.lights.size() > 1) {
         int light = teach.termLight + 1;
-        if (ImGui::SliderInt("Light", &light, 1, static_cast<int>(scene.lights.size()))) {
+        if (widgets::intSlider("Light", &light, 1, static_cast<int>(scene.lights.size()), "Attenuation of light")) {
           teach.termLight = light - 1;
         }
       }

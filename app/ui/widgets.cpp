@@ -285,8 +285,8 @@ std::vector<std::string>& openMenus() {
   return menus;
 }
 
-// Where each menu's label was drawn while it was closed: an open menu's
-// BeginMenu leaves ImGui's last item in its popup, not on the label.
+// Where each menu's label (or combo's box) was drawn while it was closed: an
+// open one leaves ImGui's last item in its popup, not on the label.
 std::vector<std::pair<ImGuiID, ImRect>>& menuLabelRects() {
   static std::vector<std::pair<ImGuiID, ImRect>> rects;
   return rects;
@@ -693,6 +693,117 @@ bool clampedSlider(const char* label, const char* name, glm::vec3* value, int co
     }
   }
   return moved || fromMirror;
+}
+
+bool rangeSlider(const char* label, float* value, float min, float max, const char* format, bool logarithmic,
+                 const char* name) {
+  glm::vec3 v(*value, 0.0f, 0.0f);
+  const std::string spoken = name ? std::string(name) : accessible::visibleName(label);
+  const bool changed = clampedSlider(label, spoken.c_str(), &v, 1, min, max, format, logarithmic);
+  *value = v.x;
+  return changed;
+}
+
+bool intSlider(const char* label, int* value, int min, int max, const char* name) {
+  const ImGuiID key = ImGui::GetID(label);
+  const int before = *value;
+  const ParameterRange range{"", static_cast<float>(min), static_cast<float>(max), static_cast<float>(min), false};
+  float asked = static_cast<float>(*value);
+  if (const auto v = accessible::takeValue(key)) {
+    asked = *v;
+  }
+  if (const auto steps = accessible::takeSteps(key)) {
+    // A whole step at least: a hundredth of 1 – 8 lights is no step at all.
+    asked += *steps * std::max(1.0f, stepOf(range.min, range.max));
+  }
+  *value = std::clamp(static_cast<int>(std::lround(asked)), min, max);
+  const bool fromMirror = *value != before;
+  const bool moved = ImGui::SliderInt(label, value, min, max, "%d", ImGuiSliderFlags_AlwaysClamp);
+  if (accessible::recording()) {
+    Control c = sliderControl(key, name ? name : accessible::visibleName(label), static_cast<float>(*value), range.min,
+                              range.max, "%.0f");
+    c.step = std::max(1.0f, c.step);
+    accessible::record(std::move(c));
+  }
+  return moved || fromMirror;
+}
+
+bool intFields2(const char* label, int value[2], const char* first, const char* second) {
+  const ImGuiID key = ImGui::GetID(label);
+  bool fromMirror = false;
+  for (int i = 0; i < 2; ++i) {
+    if (const auto v = accessible::takeValue(componentKey(key, i)); v && std::isfinite(*v)) {
+      const int asked = static_cast<int>(std::lround(std::clamp(*v, -1e9f, 1e9f)));
+      fromMirror |= asked != value[i];
+      value[i] = asked;
+    }
+  }
+  const bool typed = ImGui::InputInt2(label, value);
+  if (accessible::recording()) {
+    const ImVec2 min = ImGui::GetItemRectMin();
+    const float width = (ImGui::CalcItemWidth() - ImGui::GetStyle().ItemInnerSpacing.x) * 0.5f;
+    for (int i = 0; i < 2; ++i) {
+      Control c = lastItem(Role::Number, componentKey(key, i), i == 0 ? first : second);
+      c.value = static_cast<float>(value[i]);
+      c.min = 1.0f;
+      c.max = 1e9f;
+      c.step = 1.0f;
+      c.left = min.x + (width + ImGui::GetStyle().ItemInnerSpacing.x) * static_cast<float>(i);
+      c.right = c.left + width;
+      accessible::record(std::move(c));
+    }
+  }
+  return typed || fromMirror;
+}
+
+bool combo(const char* label, int* index, std::span<const std::string> options, const char* preview, const char* name) {
+  const ImGuiID key = ImGui::GetID(label);
+  const int count = static_cast<int>(options.size());
+  bool changed = false;
+  if (const auto v = accessible::takeValue(key); v && count > 0 && !itemsDisabled()) {
+    const int asked = std::clamp(static_cast<int>(std::lround(*v)), 0, count - 1);
+    changed = asked != *index;
+    *index = asked;
+  }
+  const int shown = count > 0 ? std::clamp(*index, 0, count - 1) : 0;
+  const char* closed = preview ? preview : (count > 0 ? options[static_cast<std::size_t>(shown)].c_str() : "");
+  const bool open = ImGui::BeginCombo(label, closed);
+  // The closed box's frame: an open combo's BeginCombo leaves ImGui's last
+  // item in its popup, so its frame is the one kept from when it was closed.
+  auto& rects = menuLabelRects();
+  auto known = std::find_if(rects.begin(), rects.end(), [key](const auto& r) { return r.first == key; });
+  ImRect frame(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
+  if (!open) {
+    if (known == rects.end()) {
+      rects.emplace_back(key, frame);
+    } else {
+      known->second = frame;
+    }
+  } else if (known != rects.end()) {
+    frame = known->second;
+  }
+  if (open) {
+    for (int i = 0; i < count; ++i) {
+      if (ImGui::Selectable(options[static_cast<std::size_t>(i)].c_str(), i == shown)) {
+        changed |= i != *index;
+        *index = i;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  if (accessible::recording()) {
+    Control c = lastItem(Role::Combo, key, name ? name : accessible::visibleName(label));
+    c.left = frame.Min.x;
+    c.top = frame.Min.y;
+    c.right = frame.Max.x;
+    c.bottom = frame.Max.y;
+    c.value = static_cast<float>(shown);
+    for (int i = 0; i < count; ++i) {
+      c.valueText += (i ? "\n" : "") + options[static_cast<std::size_t>(i)];
+    }
+    accessible::record(std::move(c));
+  }
+  return changed;
 }
 
 bool slider3(const char* label, glm::vec3* value, const ParameterRange& range, const char* format,

@@ -46,6 +46,22 @@ bool slider3(const char* label, glm::vec3* value, const ParameterRange& range, c
 bool clampedSlider(const char* label, const char* name, glm::vec3* value, int components, float min, float max,
                    const char* format, bool logarithmic);
 
+/// ImGui::SliderFloat over [min, max] for a setting that is not a scene
+/// parameter (a divider, a gain, an angle), always clamped, recorded for
+/// the mirror; `name` when the label is hidden or too short to say it.
+bool rangeSlider(const char* label, float* value, float min, float max, const char* format, bool logarithmic = false,
+                 const char* name = nullptr);
+/// ImGui::SliderInt over [min, max] (segments, which light), the same way.
+bool intSlider(const char* label, int* value, int min, int max, const char* name = nullptr);
+/// ImGui::InputInt2 (a width and a height): two number fields of the mirror,
+/// named `first` and `second`.
+bool intFields2(const char* label, int value[2], const char* first, const char* second);
+/// A combo box of `options` (BeginCombo and a Selectable each): a <select>
+/// of the mirror. `preview`: what the closed box shows, else the option.
+/// Returns true when `*index` changed.
+bool combo(const char* label, int* index, std::span<const std::string> options, const char* preview = nullptr,
+           const char* name = nullptr);
+
 /// Call just before a slider `width` pixels wide (no SetNextItemWidth in
 /// between): true when it was Ctrl+clicked. While Ctrl is held an invisible
 /// button over the slider's frame takes the click, because Dear ImGui 1.86

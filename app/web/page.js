@@ -308,6 +308,9 @@ function lightlabMirrorElement(c) {
     b.addEventListener("click", function() { lightlabMirrorSend(c.k, 0, 0); });
     el.appendChild(b);
     el.lightlabFocusable = b;
+  } else if (c.r === "combo") {
+    el = document.createElement("select");
+    el.addEventListener("change", function() { lightlabMirrorSend(c.k, 1, el.selectedIndex); });
   } else if (c.r === "textfield") {
     // Typed here, the text goes to the program's field whole; Tab leaves
     // it (no keyboard trap) and Escape goes back to the view.
@@ -384,6 +387,15 @@ function lightlabMirrorUpdate(el, c, scale) {
     f.setAttribute("aria-label", c.n);
   }
   if (c.r === "textfield" && !focused && f.value !== c.t) f.value = c.t;  // typed text stays while typing
+  if (c.r === "combo") {
+    var names = c.t.split("\n");
+    if (f.lightlabOptions !== c.t) {
+      f.lightlabOptions = c.t;
+      while (f.options.length) f.remove(0);
+      names.forEach(function(n) { f.add(new Option(n)); });
+    }
+    if (f.selectedIndex !== c.v) f.selectedIndex = c.v;
+  }
   if (c.r === "checkbox" || c.r === "radio") f.checked = !!c.c;
   if (c.r === "slider" || c.r === "number") {
     f.min = String(c.min);

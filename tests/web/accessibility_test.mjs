@@ -480,6 +480,47 @@ describe('the page to a screen reader and the keyboard', () => {
     }
   });
 
+  test('a combo box is a select; a Teach window opened from its menu has a heading, its choices and a Close button',
+       async () => {
+    const page = await openMirrored(`${site.url}#open=builtin:shininess-sweep`);
+    try {
+      const alphaOf = () => page.$eval('#lightlab-controls [aria-label="α shininess"]', (el) => Number(el.value));
+      await page.waitForSelector('#lightlab-controls select[aria-label="Editing object"]', {timeout: 20000});
+      const first = await alphaOf();
+      // Choose the last object with the keyboard, as a screen reader user does.
+      await page.focus('#lightlab-controls select[aria-label="Editing object"]');
+      await page.keyboard.press('End');
+      await page.waitForFunction((a) => Number(document.querySelector(
+          '#lightlab-controls [aria-label="α shininess"]').value) !== a, {timeout: 10000}, first);
+      assert.notEqual(await alphaOf(), first, 'the panels now edit another object (another α)');
+      let nodes = await tree(page);
+      const editing = nodes.find((n) => n.role === 'combobox' && n.name === 'Editing object');
+      assert.ok(editing, 'the object chooser is a combo box');
+      // Teach ▸ Comparisons, from the menu bar.
+      await page.evaluate(() => [...document.querySelectorAll('#lightlab-controls [role=menubar] button')]
+                                    .find((b) => b.textContent === 'Teach').click());
+      await page.waitForSelector('#lightlab-controls [role=menu][aria-label="Teach"]', {timeout: 10000});
+      await page.evaluate(() => [...document.querySelectorAll('#lightlab-controls [role=menu] button')]
+                                    .find((b) => b.textContent === 'Comparisons').click());
+      await page.waitForFunction(
+          () => [...document.querySelectorAll('#lightlab-controls h2')].some((h) => h.textContent === 'Comparisons'),
+          {timeout: 10000});
+      nodes = await tree(page);
+      const split = await page.$$eval('#lightlab-controls [role=radiogroup][aria-label="Split view"] input',
+                                      (rs) => rs.map((r) => r.getAttribute('aria-label')));
+      assert.deepEqual(split.slice(0, 3), ['Off', 'Phong | Blinn-Phong', 'Vertex | Fragment'], 'the split choices');
+      assert.ok(find(nodes, 'button', 'Close Comparisons'), 'a Close button for the window');
+      await page.evaluate(() => [...document.querySelectorAll('#lightlab-controls button')]
+                                    .find((b) => b.textContent === 'Close Comparisons').click());
+      await page.waitForFunction(
+          () => ![...document.querySelectorAll('#lightlab-controls h2')].some((h) => h.textContent === 'Comparisons'),
+          {timeout: 10000});
+      assert.deepEqual(page.lightlabLog.errors, []);
+    } finally {
+      await page.closeAll();
+    }
+  });
+
   test('a notice reaches a screen reader: an error is an alert, with its Close and Copy', async () => {
     const page = await openMirrored(`${site.url}#open=builtin:no-such-scene`);
     try {

@@ -112,7 +112,9 @@ float challengePanel(Scene& scene, const Challenge& challenge, ChallengePanelSta
       if (s.matched()) {
         ImGui::Spacing();
         ImGui::SetWindowFontScale(1.6f);
-        widgets::textColored(theme::colours().successText, "Matched!");
+        ImGui::PushStyleColor(ImGuiCol_Text, theme::colours().successText);
+        widgets::announcement("Matched!", false);  // said when it appears
+        ImGui::PopStyleColor();
         ImGui::SetWindowFontScale(1.0f);
       }
     } else if (!state.problem.empty()) {

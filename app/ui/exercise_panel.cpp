@@ -260,7 +260,10 @@ void verdict(const ExerciseUi& ui, ExerciseActions& actions) {
     return;
   }
   ImGui::PushTextWrapPos(0.0f);
-  widgets::textColored(ui.allPass ? passColour() : errorColour(), ui.verdict);
+  // A status: a screen reader says the verdict when it comes.
+  ImGui::PushStyleColor(ImGuiCol_Text, ui.allPass ? passColour() : errorColour());
+  widgets::announcement(ui.verdict, false);
+  ImGui::PopStyleColor();
   if (!ui.gradedIsCurrent) {
     widgets::textDisabled("(of your function before its last edit: Grade again)");
   }

@@ -9,6 +9,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdarg>
 #include <cstdio>
 
 namespace lightlab {
@@ -19,7 +20,22 @@ namespace {
 // the window to open beside the object.
 constexpr float kWrapFonts = 24.0f;
 
-void vec3Text(const char* label, const glm::vec3& v) {
+// One line of the read-out: drawn, and when `spoken` (in the window, not
+// the hover tooltip) text for a screen reader too.
+[[gnu::format(printf, 2, 3)]] void line(bool spoken, const char* format, ...) {
+  char text[256];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(text, sizeof text, format, args);
+  va_end(args);
+  if (spoken) {
+    widgets::text(text);
+  } else {
+    ImGui::TextUnformatted(text);
+  }
+}
+
+void vec3Text(const char* label, const glm::vec3& v, bool spoken) {
   char value[96];
   std::snprintf(value, sizeof value, "(%.3f, %.3f, %.3f)", displayed(v.x, 3), displayed(v.y, 3), displayed(v.z, 3));
   // A line too long for the window's wrap width breaks before the vector,
@@ -27,12 +43,12 @@ void vec3Text(const char* label, const glm::vec3& v) {
   const float wrapAt = ImGui::GetWindowPos().x + ImGui::GetCursorStartPos().x + kWrapFonts * ImGui::GetFontSize();
   const float width = ImGui::CalcTextSize(label).x + ImGui::CalcTextSize(" = ").x + ImGui::CalcTextSize(value).x;
   if (ImGui::GetCursorScreenPos().x + width <= wrapAt) {
-    ImGui::Text("%s = %s", label, value);
+    line(spoken, "%s = %s", label, value);
     return;
   }
-  ImGui::Text("%s =", label);
+  line(spoken, "%s =", label);
   ImGui::Indent();
-  ImGui::TextUnformatted(value);
+  line(spoken, "%s", value);
   ImGui::Unindent();
 }
 
@@ -61,36 +77,37 @@ void legend() {
 
 // The whole read-out; `compact` leaves out the vectors (for the tooltip).
 void readout(const Scene& scene, const ProbeReading& r, bool compact) {
+  const bool spoken = !compact;
   const bool phong = r.model == LightingModel::Phong;
-  ImGui::Text("Object %zu, world point (%.3f, %.3f, %.3f)", r.anchor.object + 1, displayed(r.position.x, 3),
-              displayed(r.position.y, 3), displayed(r.position.z, 3));
+  line(spoken, "Object %zu, world point (%.3f, %.3f, %.3f)", r.anchor.object + 1, displayed(r.position.x, 3),
+       displayed(r.position.y, 3), displayed(r.position.z, 3));
   if (!compact) {
-    vec3Text("n", r.shading.n);
-    vec3Text("v", r.shading.v);
+    vec3Text("n", r.shading.n, spoken);
+    vec3Text("v", r.shading.v, spoken);
   }
   for (std::size_t i = 0; i < r.lights.size(); ++i) {
     const ProbeLightTerms& t = r.lights[i];
     const LightContribution& c = t.c;
     const Light& light = scene.lights[i];
     ImGui::Separator();
-    ImGui::Text("Light %zu (%s)", i + 1, light.type == LightType::Point ? "point" : "directional");
+    line(spoken, "Light %zu (%s)", i + 1, light.type == LightType::Point ? "point" : "directional");
     ImGui::Indent();
     if (light.type == LightType::Point) {
-      ImGui::Text("d = %.3f   att = 1/(%.3g + %.3g·d + %.3g·d²) = %.4f", static_cast<double>(c.distance),
-                  static_cast<double>(light.attenuation.x), static_cast<double>(light.attenuation.y),
-                  static_cast<double>(light.attenuation.z), static_cast<double>(c.attenuation));
+      line(spoken, "d = %.3f   att = 1/(%.3g + %.3g·d + %.3g·d²) = %.4f", static_cast<double>(c.distance),
+           static_cast<double>(light.attenuation.x), static_cast<double>(light.attenuation.y),
+           static_cast<double>(light.attenuation.z), static_cast<double>(c.attenuation));
     } else {
-      ImGui::TextUnformatted("directional: att = 1");
+      line(spoken, "directional: att = 1");
     }
     if (!compact) {
-      vec3Text("l", c.l);
-      vec3Text(phong ? "r" : "h", phong ? c.r : c.h);
+      vec3Text("l", c.l, spoken);
+      vec3Text(phong ? "r" : "h", phong ? c.r : c.h, spoken);
     }
-    ImGui::Text("n·l = %.4f (θ = %.1f°)   r·v = %.4f (φ = %.1f°)   n·h = %.4f (ψ = %.1f°)", displayed(c.nDotL, 4),
-                displayed(c.angleNLDeg(), 1), displayed(c.rDotV, 4), displayed(c.angleRVDeg(), 1),
-                displayed(c.nDotH, 4), displayed(c.angleNHDeg(), 1));
-    vec3Text("ka·La", t.kaLa);
-    vec3Text("kd·Ld·max(n·l,0)", t.kdLdDiffuse);
+    line(spoken, "n·l = %.4f (θ = %.1f°)   r·v = %.4f (φ = %.1f°)   n·h = %.4f (ψ = %.1f°)", displayed(c.nDotL, 4),
+         displayed(c.angleNLDeg(), 1), displayed(c.rDotV, 4), displayed(c.angleRVDeg(), 1), displayed(c.nDotH, 4),
+         displayed(c.angleNHDeg(), 1));
+    vec3Text("ka·La", t.kaLa, spoken);
+    vec3Text("kd·Ld·max(n·l,0)", t.kdLdDiffuse, spoken);
     char spec[128];
     if (c.nDotL > 0.0f) {
       std::snprintf(spec, sizeof spec, "ks·Ls·max(%s,0)^%s  [%.4f^%.4g = %.4f%s]", phong ? "r·v" : "n·h",
@@ -99,32 +116,32 @@ void readout(const Scene& scene, const ProbeReading& r, bool compact) {
     } else {
       std::snprintf(spec, sizeof spec, "ks·Ls·spec  [n·l ≤ 0: no highlight]");
     }
-    vec3Text(spec, t.ksLsSpecular);
+    vec3Text(spec, t.ksLsSpecular, spoken);
     if (r.specularScale != 1.0f) {
-      ImGui::Text("energy normalisation × %.4f", static_cast<double>(r.specularScale));
+      line(spoken, "energy normalisation × %.4f", static_cast<double>(r.specularScale));
     }
-    vec3Text("ka·La + att·(diffuse + specular)", t.total);
+    vec3Text("ka·La + att·(diffuse + specular)", t.total, spoken);
     ImGui::Unindent();
   }
   ImGui::Separator();
-  vec3Text("Σ", r.shading.unclamped);
+  vec3Text("Σ", r.shading.unclamped, spoken);
   if (r.perVertex) {
     ImGui::TextColored(theme::colours().warningText, "Per-vertex shading: the pixel is not Σ at this point but");
-    ImGui::Text("b0·c0 + b1·c1 + b2·c2, b = (%.3f, %.3f, %.3f), the equation at the triangle's corners:",
-                displayed(r.anchor.barycentric.x, 3), displayed(r.anchor.barycentric.y, 3),
-                displayed(r.anchor.barycentric.z, 3));
+    line(spoken, "b0·c0 + b1·c1 + b2·c2, b = (%.3f, %.3f, %.3f), the equation at the triangle's corners:",
+         displayed(r.anchor.barycentric.x, 3), displayed(r.anchor.barycentric.y, 3),
+         displayed(r.anchor.barycentric.z, 3));
     for (std::size_t k = 0; k < 3; ++k) {
       char label[8];
       std::snprintf(label, sizeof label, "c%zu", k);
-      vec3Text(label, r.vertexColours[k]);
+      vec3Text(label, r.vertexColours[k], spoken);
     }
   }
-  ImGui::Text("clamp → (%.4f, %.4f, %.4f)", displayed(r.pixelColour.x, 4), displayed(r.pixelColour.y, 4),
-              displayed(r.pixelColour.z, 4));
+  line(spoken, "clamp → (%.4f, %.4f, %.4f)", displayed(r.pixelColour.x, 4), displayed(r.pixelColour.y, 4),
+       displayed(r.pixelColour.z, 4));
   const ImVec4 swatch(r.pixelColour.x, r.pixelColour.y, r.pixelColour.z, 1.0f);
   ImGui::ColorButton("##pixel", swatch, ImGuiColorEditFlags_NoTooltip);
   ImGui::SameLine();
-  ImGui::Text("pixel = round(255·c) = (%d, %d, %d)", r.pixel[0], r.pixel[1], r.pixel[2]);
+  line(spoken, "pixel = round(255·c) = (%d, %d, %d)", r.pixel[0], r.pixel[1], r.pixel[2]);
 }
 
 }  // namespace

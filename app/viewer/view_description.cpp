@@ -6,12 +6,13 @@
 
 namespace lightlab {
 
-void ViewDescription::observe(const Scene& scene, float aspect, double now) {
-  if (m_seen && *m_seen == scene && m_aspect == aspect) {
+void ViewDescription::observe(const Scene& scene, float aspect, double now, std::string_view viewNote) {
+  if (m_seen && *m_seen == scene && m_aspect == aspect && m_note == viewNote) {
     return;
   }
   m_seen = scene;
   m_aspect = aspect;
+  m_note = viewNote;
   m_changedAt = now;
   m_due = true;
 }
@@ -27,6 +28,9 @@ std::optional<std::string> ViewDescription::take(double now) {
   m_due = false;
   // A few milliseconds (core/src/scene_description.cpp): once a change settles, never a frame.
   std::string text = describeScene(*m_seen, m_aspect).text;
+  if (!m_note.empty()) {
+    text += ". " + m_note;
+  }
   if (text == m_text) {
     return std::nullopt;
   }

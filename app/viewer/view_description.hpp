@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace lightlab {
 
@@ -19,7 +20,9 @@ class ViewDescription {
 
   /// The scene as the view draws it (its camera the drawn one, framed),
   /// once a loop turn; `aspect` the view's width / height.
-  void observe(const Scene& scene, float aspect, double now);
+  /// `viewNote`: what the view adds to the scene, in words (a split or a
+  /// difference view), said after the scene's description.
+  void observe(const Scene& scene, float aspect, double now, std::string_view viewNote = {});
   /// Seconds until take() has a description to give (0: now); negative
   /// when nothing waits.
   double secondsToDue(double now) const;
@@ -32,6 +35,7 @@ class ViewDescription {
  private:
   std::optional<Scene> m_seen;
   float m_aspect = 0.0f;
+  std::string m_note;
   double m_changedAt = 0.0;
   bool m_due = false;
   std::string m_text;

@@ -25,11 +25,13 @@
 #include "ui/panels.hpp"
 #include "ui/ui_state.hpp"
 #include "viewer/animation_export.hpp"
+#include "viewer/camera_control.hpp"
 #include "viewer/challenge_view.hpp"
 #include "viewer/detail_choice.hpp"
 #include "viewer/exercise_session.hpp"
 #include "viewer/frame_log.hpp"
 #include "viewer/lesson_session.hpp"
+#include "viewer/light_nudge.hpp"
 #include "viewer/model_open.hpp"
 #include "viewer/scene_document.hpp"
 #include "viewer/scene_view.hpp"
@@ -40,8 +42,6 @@
 #include "viewer/teach_tools.hpp"
 #include "viewer/undo_history.hpp"
 #include "viewer/view_description.hpp"
-#include "viewer/camera_control.hpp"
-#include "viewer/light_nudge.hpp"
 #include "viewer/view_navigation.hpp"
 #include "viewer/viewer_settings.hpp"
 #include "window/window.hpp"
@@ -780,8 +780,28 @@ struct ViewerApp::State {
       Scene drawn = doc.scene;
       drawn.camera = drawnCamera();
       drawn.camera.frame = false;
-      description.observe(drawn, viewViewport().aspect(), now());
+      description.observe(drawn, viewViewport().aspect(), now(), viewNote());
     }
+  }
+
+  // What the Teach tools make of the view, in words: a split, a difference.
+  std::string viewNote() const {
+    const TeachState& t = ui.teach;
+    const char* matched = t.splitMatched ? " with the matched exponent e'" : "";
+    if (t.difference) {
+      std::string note = "Difference view: |Phong − Blinn-Phong|" + std::string(matched) + ", black where equal";
+      if (t.differenceMax >= 0) {
+        note += "; the largest difference is " + std::to_string(t.differenceMax) + "/255";
+      }
+      return note;
+    }
+    switch (t.split) {
+      case SplitMode::Models:
+        return "Split view: Phong on the left, Blinn-Phong" + std::string(matched) + " on the right";
+      case SplitMode::Shading: return "Split view: per vertex on the left, per fragment on the right";
+      case SplitMode::Off: break;
+    }
+    return {};
   }
 
   // The view in words to the page, once the scene as drawn has settled.

@@ -415,11 +415,17 @@ function lightlabMirrorUpdate(el, c, scale) {
 
 // Makes `parent`'s children `nodes`, in that order, moving those already
 // there rather than making them again (a screen reader keeps its place).
+// Those that go are removed first, so that the ones that stay keep their
+// order and are never moved: moving an element takes the focus from it
+// (a student typing in the editor while its status line changes).
 function lightlabSyncChildren(parent, nodes) {
+  var keep = new Set(nodes);
+  Array.prototype.slice.call(parent.children).forEach(function(c) {
+    if (!keep.has(c)) parent.removeChild(c);
+  });
   nodes.forEach(function(n, i) {
     if (parent.children[i] !== n) parent.insertBefore(n, parent.children[i] || null);
   });
-  while (parent.children.length > nodes.length) parent.removeChild(parent.lastChild);
 }
 
 Module.lightlabControls = function(json) {

@@ -39,5 +39,19 @@ TEST(ViewDescription, DescribesTheSceneOnceItHasSettledAndOnlyWhenItsWordsChange
   EXPECT_EQ(d.text(), *settled);
 }
 
+TEST(ViewDescriptionTest, WhatTheViewAddsIsSaidAfterTheSceneAndAChangeOfItAloneIsSaidAgain) {
+  ViewDescription d;
+  const Scene scene = defaultScene();
+  d.observe(scene, 1.5f, 0.0);
+  const auto plain = d.take(1.0);
+  ASSERT_TRUE(plain.has_value());
+  d.observe(scene, 1.5f, 2.0, "Split view: Phong on the left, Blinn-Phong on the right");
+  const auto split = d.take(3.0);
+  ASSERT_TRUE(split.has_value()) << "the split alone changed the words";
+  EXPECT_EQ(*split, *plain + ". Split view: Phong on the left, Blinn-Phong on the right");
+  d.observe(scene, 1.5f, 4.0);
+  EXPECT_EQ(d.take(5.0), plain) << "the split closed: the scene's words again";
+}
+
 }  // namespace
 }  // namespace lightlab

@@ -447,6 +447,9 @@ describe('the page to a screen reader and the keyboard', () => {
       await page.waitForFunction(
           (text) => document.querySelector('#lightlab-controls textarea[aria-label="Your function"]').value === text,
           {timeout: 10000}, solution);
+      await h.settle(page);
+      assert.equal(await page.evaluate(() => document.activeElement.getAttribute('aria-label')), 'Your function',
+                   'the editor keeps the focus while its status line changes');
       await page.keyboard.press('Tab');
       const grade = () => [...document.querySelectorAll('#lightlab-controls button')].find((b) => b.textContent === 'Grade');
       for (let i = 0; i < 10 && !(await page.evaluate(`(${grade})() === document.activeElement`)); ++i) {
@@ -509,6 +512,12 @@ describe('the page to a screen reader and the keyboard', () => {
       const split = await page.$$eval('#lightlab-controls [role=radiogroup][aria-label="Split view"] input',
                                       (rs) => rs.map((r) => r.getAttribute('aria-label')));
       assert.deepEqual(split.slice(0, 3), ['Off', 'Phong | Blinn-Phong', 'Vertex | Fragment'], 'the split choices');
+      // The split chosen from the page: the view's description says it.
+      await page.click('#lightlab-controls [role=radiogroup][aria-label="Split view"] input[aria-label="Phong | Blinn-Phong"]');
+      await page.waitForFunction(
+          () => /Split view: Phong on the left, Blinn-Phong/.test(
+              document.getElementById('lightlab-view-description').textContent),
+          {timeout: 15000});
       assert.ok(find(nodes, 'button', 'Close Comparisons'), 'a Close button for the window');
       await page.evaluate(() => [...document.querySelectorAll('#lightlab-controls button')]
                                     .find((b) => b.textContent === 'Close Comparisons').click());

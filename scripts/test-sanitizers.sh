@@ -35,11 +35,12 @@ ctest --test-dir build-asan --output-on-failure --no-tests=error -j"$(nproc)" -L
 # allocations have no symbols left to suppress them by. Leak checking is off
 # for these tests only; every other ASan and UBSan check stays fatal, and the
 # code they share with the headless tests is leak-checked above.
-# Three of the eight, for CI's 30 minutes: the viewer's own paths (views,
+# Four of the ten, for CI's time: the viewer's own paths (views,
 # screenshots, the probe, split view, glTF drop, undo, presentation mode,
-# hot reload) and the large model's worker thread. The lesson, challenge,
+# hot reload), the large model's worker thread and the keyboard's paths
+# (F6 through ImGui's navigation, the view's keys; 25 s). The lesson, challenge,
 # exercise, Teach and animation-export e2e tests (about 2½ minutes under
 # ASan) run in the plain build only; the code behind them is in the unit and
 # GL tests above, which run here in full.
 ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" ctest --test-dir build-asan --output-on-failure --no-tests=error -L e2e \
-  -R '^(viewer_e2e|viewer_tools_e2e|large_model_e2e)$' "$@"
+  -R '^(viewer_e2e|viewer_tools_e2e|large_model_e2e|keyboard_e2e)$' "$@"

@@ -220,6 +220,11 @@ struct ViewerApp::State {
 
   bool openLesson(const std::string& input, LessonParseResult read, bool fromFile) {
     const bool opened = lesson.open(lessonHands(), input, std::move(read), fromFile);
+    if (opened && exercise.active() && !lessonExerciseStep) {
+      // An exercise opened on its own ends with the lesson that replaces it
+      // (a step of the lesson that is an exercise opens its own next frame).
+      exercise.close(exerciseHands());
+    }
     framesToDraw = std::max(framesToDraw, kFramesAfterInput);
     return opened;
   }

@@ -463,6 +463,13 @@ describe('the page to a screen reader and the keyboard', () => {
       nodes = await tree(page);
       assert.ok(nodes.some((n) => n.role === 'button' && /^pass: /.test(n.name)), 'each case is a button saying pass');
       await shot(page, 'exercise-graded');
+      // A lesson opened from the menus replaces the exercise, its column too.
+      const press = (container, text) => page.evaluate((c, t) => [...document.querySelectorAll(`#lightlab-controls ${c} button`)]
+                                                          .find((b) => b.textContent === t).click(), container, text);
+      await press('[role=menubar]', 'Scenes');
+      await page.waitForSelector('#lightlab-controls [role=menu][aria-label="Scenes"]', {timeout: 10000});
+      await press('[role=menu]', 'Lighting, step by step');
+      await page.waitForFunction(() => !document.querySelector('#lightlab-controls textarea'), {timeout: 20000});
     } finally {
       await page.closeAll();
     }

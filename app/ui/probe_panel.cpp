@@ -172,6 +172,13 @@ void probeWindow(const Scene& scene, TeachState& teach, const ToolWindowArea& ar
       }
     }
     teach.probeLight = std::clamp(teach.probeLight, 0, static_cast<int>(scene.lights.size()) - 1);
+    if (widgets::button("Place nearest the view's centre")) {
+      teach.probeAtCentreRequested = true;
+    }
+    widgets::tooltip("Without the mouse: Ctrl+arrows turn the camera to bring another point to the centre");
+    if (teach.probe) {
+      ImGui::SameLine();
+    }
     if (teach.probe && widgets::button("Remove the probe")) {
       teach.probe.reset();
       teach.probeReading.reset();

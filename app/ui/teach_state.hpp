@@ -51,6 +51,9 @@ struct TeachState {
   bool difference = false;   ///< heat map of |Phong − Blinn-Phong|
   float differenceGain = 4.0f;
   bool measureRequested = false;
+  /// The probe's button: place it on the surface point nearest the view's centre (the keyboard's way:
+  /// Ctrl+arrows turn the camera to bring another point there).
+  bool probeAtCentreRequested = false;
   int differenceMax = -1;  ///< last measured, 8-bit steps; -1 none yet
   bool differenceStale = true;
   TermView terms = TermView::All;

@@ -17,7 +17,9 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <optional>
 #include <sstream>
+#include <utility>
 
 namespace lightlab {
 
@@ -177,6 +179,41 @@ void TeachTools::adjust(RenderOptions& options, const UiState& ui) const {
   options.termLight = ui.teach.termLight;
 }
 
+namespace {
+
+// The surface point a click nearest the view's centre would pick: the centre
+// itself, else the first hit on rings around it (8 directions, 24 rings out
+// to the view's edge). The probe's keyboard way: between the spheres of a
+// sweep the centre itself is background.
+std::optional<SurfaceAnchor> pickNearestCentre(const Scene& scene, MeshLibrary& meshes, const fs::path& baseFolder,
+                                               const Camera& camera, Viewport vp) {
+  const glm::vec2 centre(std::floor(static_cast<float>(vp.width) * 0.5f) + 0.5f,
+                         std::floor(static_cast<float>(vp.height) * 0.5f) + 0.5f);
+  if (auto hit = pickSurface(scene, meshes, baseFolder, camera, vp, centre)) {
+    return hit;
+  }
+  constexpr int kRings = 24;
+  constexpr int kDirections = 8;
+  const float reach = 0.5f * static_cast<float>(std::max(vp.width, vp.height));
+  for (int ring = 1; ring <= kRings; ++ring) {
+    const float radius = reach * static_cast<float>(ring) / kRings;
+    for (int k = 0; k < kDirections; ++k) {
+      const float angle = 6.2831853f * static_cast<float>(k) / kDirections;
+      const glm::vec2 at = centre + radius * glm::vec2(std::cos(angle), std::sin(angle));
+      if (at.x < 0.0f || at.y < 0.0f || at.x >= static_cast<float>(vp.width) || at.y >= static_cast<float>(vp.height)) {
+        continue;
+      }
+      if (auto hit = pickSurface(scene, meshes, baseFolder, camera, vp,
+                                 glm::vec2(std::floor(at.x) + 0.5f, std::floor(at.y) + 0.5f))) {
+        return hit;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 bool TeachTools::frame(Scene& scene, UiState& ui, MeshLibrary& meshes, const fs::path& baseFolder, const ViewRect& view,
                        bool orbitClick) {
   TeachState& t = ui.teach;
@@ -208,6 +245,11 @@ bool TeachTools::frame(Scene& scene, UiState& ui, MeshLibrary& meshes, const fs:
                     << int(r->pixel[2]) << std::endl;
         }
       }
+    }
+  }
+  if (std::exchange(t.probeAtCentreRequested, false)) {
+    if (auto picked = pickNearestCentre(scene, meshes, baseFolder, camera, vp)) {
+      t.probe = picked;
     }
   }
   t.probeReading.reset();

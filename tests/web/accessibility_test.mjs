@@ -526,6 +526,21 @@ describe('the page to a screen reader and the keyboard', () => {
               document.getElementById('lightlab-view-description').textContent),
           {timeout: 15000});
       assert.ok(find(nodes, 'button', 'Close Comparisons'), 'a Close button for the window');
+      // The probe without the mouse: placed at the view's centre, its read-out is text.
+      await page.evaluate(() => [...document.querySelectorAll('#lightlab-controls [role=menubar] button')]
+                                    .find((b) => b.textContent === 'Teach').click());
+      await page.waitForSelector('#lightlab-controls [role=menu][aria-label="Teach"]', {timeout: 10000});
+      await page.evaluate(() => [...document.querySelectorAll('#lightlab-controls [role=menu] button')]
+                                    .find((b) => b.textContent === 'Vector probe').click());
+      await page.waitForFunction(() => [...document.querySelectorAll('#lightlab-controls button')]
+                                     .some((b) => b.textContent === "Place nearest the view's centre"), {timeout: 10000});
+      await page.evaluate(() => [...document.querySelectorAll('#lightlab-controls button')]
+                                    .find((b) => b.textContent === "Place nearest the view's centre").click());
+      await page.waitForFunction(() => [...document.querySelectorAll('#lightlab-controls p')]
+                                     .some((p) => /^Object \d+, world point \(/.test(p.textContent)), {timeout: 15000});
+      const readout = await page.$$eval('#lightlab-controls p', (ps) => ps.map((p) => p.textContent));
+      assert.ok(readout.some((t) => /^pixel = round\(255·c\) = \(\d+, \d+, \d+\)$/.test(t)),
+                `the probe's read-out ends with the pixel: ${readout.filter((t) => /pixel/.test(t))}`);
       await page.evaluate(() => [...document.querySelectorAll('#lightlab-controls button')]
                                     .find((b) => b.textContent === 'Close Comparisons').click());
       await page.waitForFunction(

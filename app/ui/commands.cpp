@@ -34,7 +34,7 @@ constexpr CommandInfo kCommands[] = {
      {{Key::Z, true}, kNone}, false, true, false, false},
     {Command::Redo, "Redo", "Redo",
      {{Key::Y, true}, {Key::Z, true, true}}, false, true, false, false},
-    {Command::Presentation, "Presentation mode", "Presentation mode: larger UI (View menu: ×1.5 / ×2, high contrast)",
+    {Command::Presentation, "Presentation mode", "Presentation mode: larger UI (View menu: ×1.5 / ×2; View > Theme for the colours)",
      {{Key::F9}, kNone}, true, false, false, false},
     {Command::FrameCamera, "Frame object", "Frame the object",
      {{Key::F}, kNone}, false, true, false, false},
@@ -61,7 +61,7 @@ constexpr CommandInfo kCommands[] = {
      {{Key::Down, false, true}, kNone}, false, true, false, false},
     {Command::KeyboardToPanels, "Keyboard to the panels",
      "The keyboard to the panels, then the menu bar, then back to the view (arrows move, Space or Enter press)",
-     {{Key::F6}, kNone}, true, false, false, false},
+     {{Key::F6}, kNone}, true, false, true, false},  // the page's Tab does this, and a browser keeps F6
     {Command::ReloadShaders, "Reload shaders", "Reload shaders (errors are shown; the last good ones stay)",
      {{Key::F5}, kNone}, true, true, true, false},
     {Command::Help, "Shortcuts", "This help",

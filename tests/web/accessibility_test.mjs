@@ -263,10 +263,11 @@ describe('the page to a screen reader and the keyboard', () => {
       const words = nodes.filter((n) => n.role === 'StaticText').map((n) => n.name);
       // Rows of the command table (ui/commands.cpp), keys and what they do.
       for (const row of ['F12, Ctrl+S', 'Screenshot (settings in the Screenshot panel)', 'Ctrl+Left',
-                         'Orbit the camera 5° left', 'F6', 'Move the selected light up', 'View > Panels']) {
+                         'Orbit the camera 5° left', 'Move the selected light up', 'View > Panels']) {
         assert.ok(words.includes(row), `the shortcuts list "${row}"`);
       }
       assert.ok(!words.includes('Tab'), 'Tab is the page\'s, not listed as hiding the panels');
+      assert.ok(!words.includes('F6'), 'nor F6, the desktop\'s way into the panels (a browser keeps F6)');
       assert.ok(find(nodes, 'menuitem', 'Help')?.expanded === false, 'the menu closed behind the item');
       assert.deepEqual(await axeViolations(page), [], 'with the shortcuts open');
       await shot(page, 'shortcuts');

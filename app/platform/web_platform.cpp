@@ -180,7 +180,8 @@ EMSCRIPTEN_KEEPALIVE void lightlab_accessible_input(double key, int kind, double
                               kind == 2   ? lightlab::accessible::Input::Kind::Step
                               : kind == 1 ? lightlab::accessible::Input::Kind::SetValue
                                           : lightlab::accessible::Input::Kind::Activate,
-                              static_cast<float>(value), {}});
+                              static_cast<float>(value),
+                              {}});
 }
 // A text field of the mirror now holds `text` (UTF-8): its widget takes it
 // as typed text on the next frame.

@@ -1,8 +1,8 @@
 // The arrow keys' light moves, checked where the light's marker lands on
 // screen: a press to the right moves it right, up moves it up, nearer brings
 // it towards the eye, for point and directional lights alike.
-#include "viewer/camera_control.hpp"
 #include "viewer/light_nudge.hpp"
+#include "viewer/camera_control.hpp"
 
 #include <gtest/gtest.h>
 
@@ -57,8 +57,7 @@ TEST(LightNudgeTest, ADirectionalLightTurnsTowardsTheKeysDirectionAndKeepsItsLen
   EXPECT_GT(nudgeLight(light, camera, LightNudge::Up).direction.y, 0.1f);
   EXPECT_LT(nudgeLight(light, camera, LightNudge::Down).direction.y, -0.1f);
   EXPECT_LT(nudgeLight(light, camera, LightNudge::Left).direction.x, -0.1f);
-  EXPECT_EQ(nudgeLight(light, camera, LightNudge::Nearer).direction, light.direction)
-      << "a direction has no distance";
+  EXPECT_EQ(nudgeLight(light, camera, LightNudge::Nearer).direction, light.direction) << "a direction has no distance";
 }
 
 TEST(LightNudgeTest, ACameraWithNoViewAxesLeavesTheLightAlone) {

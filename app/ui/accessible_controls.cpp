@@ -119,7 +119,7 @@ bool endFrame() {
 }
 
 void post(Input input) {
-  state().pending.push_back({input, 0});
+  state().pending.push_back({std::move(input), 0});
 }
 
 bool takeActivate(std::uint32_t key) {

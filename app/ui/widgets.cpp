@@ -708,7 +708,7 @@ bool intSlider(const char* label, int* value, int min, int max, const char* name
   const ImGuiID key = ImGui::GetID(label);
   const int before = *value;
   const ParameterRange range{"", static_cast<float>(min), static_cast<float>(max), static_cast<float>(min), false};
-  float asked = static_cast<float>(*value);
+  auto asked = static_cast<float>(*value);
   if (const auto v = accessible::takeValue(key)) {
     asked = *v;
   }

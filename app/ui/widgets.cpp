@@ -285,11 +285,33 @@ std::vector<std::string>& openMenus() {
   return menus;
 }
 
-// Where each menu's label (or combo's box) was drawn while it was closed: an
-// open one leaves ImGui's last item in its popup, not on the label.
-std::vector<std::pair<ImGuiID, ImRect>>& menuLabelRects() {
-  static std::vector<std::pair<ImGuiID, ImRect>> rects;
-  return rects;
+// Where a menu's label (or a combo's box) `key` is drawn, just after its
+// BeginMenu / BeginCombo: ImGui's last item while it is closed, kept for
+// when it is open, since an open one leaves ImGui's last item in its popup.
+ImRect openerRect(ImGuiID key, bool open) {
+  static std::vector<std::pair<ImGuiID, ImRect>> closedRects;
+  auto known = std::find_if(closedRects.begin(), closedRects.end(), [key](const auto& r) { return r.first == key; });
+  const ImRect last(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
+  if (open) {
+    return known != closedRects.end() ? known->second : last;
+  }
+  if (known == closedRects.end()) {
+    closedRects.emplace_back(key, last);
+  } else {
+    known->second = last;
+  }
+  return last;
+}
+
+// A text the mirror typed into the field `key`, put into `text` (not while
+// the field is disabled); true when it changed it.
+bool takeTypedText(ImGuiID key, std::string* text) {
+  std::optional<std::string> typed = accessible::takeText(key);
+  if (!typed || itemsDisabled() || *typed == *text) {
+    return false;
+  }
+  *text = std::move(*typed);
+  return true;
 }
 
 }  // namespace
@@ -306,22 +328,12 @@ bool beginMenu(const char* label, bool enabled) {
     ImGui::CloseCurrentPopup();  // the mirror's second press closes it, as a second click does
   }
   if (accessible::recording()) {
-    auto& rects = menuLabelRects();
-    auto known = std::find_if(rects.begin(), rects.end(), [key](const auto& r) { return r.first == key; });
     Control c = lastItem(Role::Menu, key, accessible::visibleName(label));
-    if (!open) {
-      const ImRect rect(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
-      if (known == rects.end()) {
-        rects.emplace_back(key, rect);
-      } else {
-        known->second = rect;
-      }
-    } else if (known != rects.end()) {
-      c.left = known->second.Min.x;
-      c.top = known->second.Min.y;
-      c.right = known->second.Max.x;
-      c.bottom = known->second.Max.y;
-    }
+    const ImRect rect = openerRect(key, open);
+    c.left = rect.Min.x;
+    c.top = rect.Min.y;
+    c.right = rect.Max.x;
+    c.bottom = rect.Max.y;
     c.group = openMenus().empty() ? std::string() : openMenus().back();  // a submenu's menu
     c.checked = open;
     c.disabled = !enabled;
@@ -389,11 +401,7 @@ void recordTextField(ImGuiID key, const char* label, const char* name, const std
 
 bool inputText(const char* label, const char* hint, std::string* text, const char* name) {
   const ImGuiID key = ImGui::GetID(label);
-  std::optional<std::string> typed = accessible::takeText(key);
-  const bool fromMirror = typed && !itemsDisabled() && *typed != *text;
-  if (fromMirror) {
-    *text = std::move(*typed);
-  }
+  const bool fromMirror = takeTypedText(key, text);
   const bool changed = ImGui::InputTextWithHint(label, hint ? hint : "", text) || fromMirror;
   recordTextField(key, label, name, *text, false);
   return changed;
@@ -402,11 +410,7 @@ bool inputText(const char* label, const char* hint, std::string* text, const cha
 bool inputTextMultiline(const char* label, std::string* text, float width, float height, const char* name, int flags,
                         int (*callback)(ImGuiInputTextCallbackData*), void* user) {
   const ImGuiID key = ImGui::GetID(label);
-  std::optional<std::string> typed = accessible::takeText(key);
-  const bool fromMirror = typed && !itemsDisabled() && *typed != *text;
-  if (fromMirror) {
-    *text = std::move(*typed);
-  }
+  const bool fromMirror = takeTypedText(key, text);
   const bool changed =
       ImGui::InputTextMultiline(label, text, ImVec2(width, height), flags, callback, user) || fromMirror;
   recordTextField(key, label, name, *text, true);
@@ -768,20 +772,7 @@ bool combo(const char* label, int* index, std::span<const std::string> options, 
   const int shown = count > 0 ? std::clamp(*index, 0, count - 1) : 0;
   const char* closed = preview ? preview : (count > 0 ? options[static_cast<std::size_t>(shown)].c_str() : "");
   const bool open = ImGui::BeginCombo(label, closed);
-  // The closed box's frame: an open combo's BeginCombo leaves ImGui's last
-  // item in its popup, so its frame is the one kept from when it was closed.
-  auto& rects = menuLabelRects();
-  auto known = std::find_if(rects.begin(), rects.end(), [key](const auto& r) { return r.first == key; });
-  ImRect frame(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
-  if (!open) {
-    if (known == rects.end()) {
-      rects.emplace_back(key, frame);
-    } else {
-      known->second = frame;
-    }
-  } else if (known != rects.end()) {
-    frame = known->second;
-  }
+  const ImRect frame = openerRect(key, open);
   if (open) {
     for (int i = 0; i < count; ++i) {
       if (ImGui::Selectable(options[static_cast<std::size_t>(i)].c_str(), i == shown)) {

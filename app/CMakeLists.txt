@@ -80,6 +80,7 @@ set(LIGHTLAB_UI_SOURCES
   ui/exercise_panel.cpp
   ui/imgui_layer.cpp
   ui/keyboard_focus.cpp
+  ui/legible_slider.cpp
   ui/challenge_panel.cpp
   ui/lesson_panel.cpp
   ui/lighting_model.cpp

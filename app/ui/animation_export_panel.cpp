@@ -1,4 +1,5 @@
 #include "ui/animation_export_panel.hpp"
+#include "ui/legible_slider.hpp"
 #include "ui/theme_colours.hpp"
 
 #include "ui/ui_state.hpp"
@@ -128,7 +129,7 @@ void animationExportWindow(const Scene& scene, int selectedObject, AnimationExpo
   }
   if (usesLight(ui.parameter)) {
     const int lights = static_cast<int>(scene.lights.size());
-    if (ImGui::SliderInt("Light", &ui.light, 0, std::max(0, lights - 1))) {
+    if (widgets::legibleSliderInt("Light", &ui.light, 0, std::max(0, lights - 1))) {
       setAnimationDefaults(ui, scene, selectedObject);
     }
   }

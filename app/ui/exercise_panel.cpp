@@ -1,4 +1,5 @@
 #include "ui/exercise_panel.hpp"
+#include "ui/legible_slider.hpp"
 #include "ui/theme_colours.hpp"
 
 #include "ui/widgets.hpp"
@@ -378,7 +379,7 @@ float exercisePanel(ExerciseUi& ui, ExerciseActions& actions, float top, bool pr
     caseChoice(ui, actions);
     if (ui.view == ExerciseView::Split) {
       ImGui::SetNextItemWidth(-FLT_MIN);
-      ImGui::SliderFloat("##divider", &ui.divider, 0.05f, 0.95f, "divider %.2f");
+      widgets::legibleSliderFloat("##divider", &ui.divider, 0.05f, 0.95f, "divider %.2f");
       widgets::tooltip("Where yours ends and the reference begins");
     }
     ImGui::Separator();

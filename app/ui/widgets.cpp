@@ -2,6 +2,7 @@
 
 #include "labels/number_text.hpp"
 #include "ui/accessible_controls.hpp"
+#include "ui/legible_slider.hpp"
 
 #include <imgui.h>
 #include <imgui_internal.h>
@@ -578,7 +579,7 @@ bool logSlider(const char* label, float* value, const ParameterRange& range, std
     changed = true;
   }
   ImGui::SetNextItemWidth(-1.0f);
-  if (ImGui::SliderFloat("##log", &u, 0.0f, 1.0f, shown, ImGuiSliderFlags_NoInput)) {
+  if (legibleSliderFloat("##log", &u, 0.0f, 1.0f, shown, ImGuiSliderFlags_NoInput)) {
     *value = logSliderToValue(range, u);
     changed = true;
   }
@@ -658,14 +659,14 @@ bool slider(const char* label, float* value, const ParameterRange& range, const 
     const float reset = resetTo.value_or(range.defaultValue);
     const bool changed = *value != reset;
     *value = reset;
-    ImGui::SliderFloat(label, value, range.min, range.max, format);  // drawn, not hovered
+    legibleSliderFloat(label, value, range.min, range.max, format);  // drawn, not hovered
     recordSlider(key, label, *value, range, format);
     return changed;
   }
   const float before = *value;
   const bool fromMirror = takeSliderInput(key, value, range) && *value != before;
   float shown = shownValue(*value, format);
-  const bool changed = ImGui::SliderFloat(label, &shown, range.min, range.max, format,
+  const bool changed = legibleSliderFloat(label, &shown, range.min, range.max, format,
                                           range.logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
   if (changed) {
     *value = keepInFileLimits(shown, range);
@@ -687,8 +688,8 @@ bool clampedSlider(const char* label, const char* name, glm::vec3* value, int co
   const bool fromMirror = *value != before;
   const ImGuiSliderFlags flags =
       ImGuiSliderFlags_AlwaysClamp | (logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
-  const bool moved = components == 3 ? ImGui::SliderFloat3(label, &value->x, min, max, format, flags)
-                                     : ImGui::SliderFloat(label, &value->x, min, max, format, flags);
+  const bool moved = components == 3 ? legibleSliderFloat3(label, &value->x, min, max, format, flags)
+                                     : legibleSliderFloat(label, &value->x, min, max, format, flags);
   if (accessible::recording()) {
     if (components == 3) {
       recordComponents(key, name, *value, range, format, kAxes, ImGui::GetItemRectSize().x);
@@ -722,7 +723,7 @@ bool intSlider(const char* label, int* value, int min, int max, const char* name
   }
   *value = std::clamp(static_cast<int>(std::lround(asked)), min, max);
   const bool fromMirror = *value != before;
-  const bool moved = ImGui::SliderInt(label, value, min, max, "%d", ImGuiSliderFlags_AlwaysClamp);
+  const bool moved = legibleSliderInt(label, value, min, max, "%d", ImGuiSliderFlags_AlwaysClamp);
   if (accessible::recording()) {
     Control c = sliderControl(key, name ? name : accessible::visibleName(label), static_cast<float>(*value), range.min,
                               range.max, "%.0f");
@@ -807,14 +808,14 @@ bool slider3(const char* label, glm::vec3* value, const ParameterRange& range, c
     const bool changed = *value != reset;
     *value = reset;
     ImGui::SetNextItemWidth(fields);
-    ImGui::SliderFloat3(row.label.c_str(), &value->x, range.min, range.max, format);
+    legibleSliderFloat3(row.label.c_str(), &value->x, range.min, range.max, format);
     recordComponents(key, label, *value, range, format, kAxes, fields);
     return changed;
   }
   const bool fromMirror = takeComponents(key, value, range);
   glm::vec3 shown(shownValue(value->x, format), shownValue(value->y, format), shownValue(value->z, format));
   ImGui::SetNextItemWidth(fields);
-  const bool changed = ImGui::SliderFloat3(row.label.c_str(), &shown.x, range.min, range.max, format);
+  const bool changed = legibleSliderFloat3(row.label.c_str(), &shown.x, range.min, range.max, format);
   if (changed) {
     // Only the components the slider moved: the others keep their exact value.
     for (int c = 0; c < 3; ++c) {

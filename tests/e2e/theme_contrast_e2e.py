@@ -15,12 +15,15 @@ high-contrast) at 1280x720, at 1x and at presentation mode's x2 (200 % text,
    (its left edge, away from rounded corners), the border or the fill
    against the panel, at 3:1 or more (1.4.11).
 
-Not measured: the digits of a slider's value where its grab passes under
-them (Dear ImGui 1.86 draws the value over the grab in the text colour; a
-patch on the grab is a filled shape here, and the grab's colour is held at
-3:1 against its field by tests/viewer/theme_test.cpp instead), and a
-disabled control's faded text (exempt from 1.4.3; the scene has two lights
-so that Remove is enabled).
+ - text on a filled shape: the digits of a slider's value where its grab
+   passes under them (the α slider stands at 100, its grab under its value).
+   A filled shape is measured as text when it holds a glyph's worth of
+   pixels of the text's colour: those against the shape's own fill.
+   widgets::legibleSlider* rings the digits with the field's colour, so
+   they stand apart from the grab and are measured against the field.
+
+Not measured: a disabled control's faded text (exempt from 1.4.3; the
+scene has two lights so that Remove is enabled).
 
 The measurement must be able to fail: each screenshot is also measured as a
 washed-out projector shows it (every colour of the panels 75 % of the way to
@@ -169,12 +172,13 @@ def surfaces(img, region, font):
     return [c for c, _ in counts.most_common() if c in long_runs]
 
 
-def glyphs(img, region, font, solid):
+def glyphs(img, region, font, solid, shapes=None):
     """(colour furthest from the surface around it, that surface, where) for
     each patch of pixels on none of the surfaces `solid` that has a glyph's
     size and shape. Patches are joined from each row's runs of such pixels
     (8-connected: a run touches the runs of the row above that overlap it or
-    its two ends' diagonals)."""
+    its two ends' diagonals). Patches that may be filled shapes (a grab and
+    the digits joined to it, a swatch) go to `shapes`, as pixel rows."""
     w = img.w
     pixels = img.p
     on_surface = solid.__contains__
@@ -219,10 +223,13 @@ def glyphs(img, region, font, solid):
         by1 = members[-1][3] + 1
         bw, bh = bx1 - bx0, by1 - by0
         area = sum(m[2] - m[1] for m in members)
+        if shapes is not None and bh <= 1.5 * font and bw <= 4 * font and area >= 0.25 * font * font:
+            # Perhaps a filled shape with text over it: a grab joined to the digits on it.
+            shapes.append(([(pixels[row + x0:row + x1], x0, y) for row, x0, x1, y in members], bx0, by0, bw, bh))
         if not (0.35 * font <= bh <= 1.25 * font and 0.25 * font <= bw <= 1.6 * font and area >= 0.04 * font * font):
             continue  # a border, a band, a dot, a tick mark
         if bw >= 0.45 * font and bh >= 0.45 * font and area >= 0.7 * bw * bh:
-            continue  # a filled shape: a grab (with any text over it), a swatch, a radio's dot
+            continue  # a filled shape: a grab (text over it: text_on_shapes), a swatch, a radio's dot
         if bx0 <= region.x0 or by0 <= region.y0 or bx1 >= region.x1 or by1 >= region.y1:
             continue  # cut by the region's edge
         # What the patch is drawn on: the surface at its runs' ends.
@@ -238,6 +245,30 @@ def glyphs(img, region, font, solid):
         lightest = max((max(part, key=luminance) for part in patch), key=luminance)
         colour = max(darkest, lightest, key=lambda p: ratio(p, around))
         out.append((colour, around, bx0, by0, bw, bh))
+    return out
+
+
+def text_on_shapes(texts, shapes, font):
+    """Text drawn on a filled shape, as glyphs() reports it: a shape holding
+    a glyph's worth of pixels of the text's colour (the commonest colour of
+    the glyphs found) against the shape's fill, its commonest colour, which
+    covers a quarter of a font's square or more (a grab does; no glyph's
+    anti-aliased shades do). A
+    glyph's fully covered pixels alone are counted, inside the shape's rim:
+    a fifth of the smallest patch glyphs() takes for one."""
+    if not texts:
+        return []
+    ink = Counter(t[0] for t in texts).most_common(1)[0][0]
+    out = []
+    for rows, x, y, w, h in shapes:
+        fill, filled = Counter(p for part, _, _ in rows for p in part).most_common(1)[0]
+        if filled < 0.25 * font * font:
+            continue  # no fill: glyphs (a bold "B", a word), all anti-aliased edges
+        # Inside the shape's rim: a swatch's border is drawn in the text's colour in the high-contrast theme.
+        inked = sum(1 for part, x0, py in rows if y + 2 <= py < y + h - 2
+                    for i, p in enumerate(part) if p == ink and x + 2 <= x0 + i < x + w - 2)
+        if fill != ink and inked >= 0.008 * font * font:
+            out.append((ink, fill, x, y, w, h))
     return out
 
 
@@ -295,7 +326,9 @@ def measure(img, font):
     menu = Region(0, 0, img.w, menu_h)
     side = Region(0, menu_h + 1, sidebar_right - scrollbar, img.h - scrollbar)
     side_fills = surfaces(img, side, font)
-    texts = glyphs(img, menu, font, set(surfaces(img, menu, font))) + glyphs(img, side, font, set(side_fills))
+    shapes = []
+    texts = glyphs(img, menu, font, set(surfaces(img, menu, font))) + glyphs(img, side, font, set(side_fills), shapes)
+    texts += text_on_shapes(texts, shapes, font)
     edges = boundaries(img, side, side_fills[0], side_fills[1:], font)
     if len(texts) < 50 or len(edges) < 20:
         fail(f"found {len(texts)} glyphs and {len(edges)} control edges: too few to measure")
@@ -338,7 +371,7 @@ def main():
         "background": [0.35, 0.2, 0.3],
         "camera": {"eye": [0, 0, 7], "target": [0, 0, 0], "fovy_deg": 40, "near": 1, "far": 50},
         "lights": [{"type": "point", "position": [2.0, 1.5, 1.5]}, {"type": "point", "position": [-3, 2, 2]}],
-        "objects": [{"mesh": "sphere", "material": {"kd": [0.1, 0.2, 0.6], "shininess": 40}}],
+        "objects": [{"mesh": "sphere", "material": {"kd": [0.1, 0.2, 0.6], "shininess": 100}}],
     }
     scene_path = os.path.join(tmp, "scene.json")
     json.dump(scene, open(scene_path, "w"))

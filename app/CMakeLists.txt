@@ -2,7 +2,8 @@
 # from the source tree instead when LIGHTLAB_SHADERS_FROM_SOURCE is on (hot reload).
 option(LIGHTLAB_SHADERS_FROM_SOURCE "Read shaders from the source tree at run time (development)" OFF)
 set(LIGHTLAB_SHADER_FILES lighting.glsl phong.vert phong.frag flat_color.vert flat_color.frag
-  passthrough.vert passthrough.frag heat_map.glsl fullscreen.vert difference.frag)
+  passthrough.vert passthrough.frag heat_map.glsl fullscreen.vert difference.frag
+  webgl_export/page.html webgl_export/lit.vert webgl_export/lit.frag webgl_export/lighting.glsl)
 set(embed_args "")
 set(shader_paths "")
 foreach(f IN LISTS LIGHTLAB_SHADER_FILES)
@@ -54,6 +55,10 @@ set(LIGHTLAB_RENDER_SOURCES
 )
 set(LIGHTLAB_LABELS_SOURCES labels/label_painter.cpp labels/view_labels.cpp)
 set(LIGHTLAB_INPUT_SOURCES scene_input.cpp)
+# `lightlab export-webgl`: the scene as one plain WebGL page (no GL calls; the
+# templates are shaders/webgl_export/).
+set(LIGHTLAB_EXPORT_SOURCES export/export_meshes.cpp export/export_webgl_command.cpp export/page_template.cpp
+  export/webgl_page.cpp)
 # Animated exports (MP4, WebM, GIF, PNG frames) through FFmpeg's libraries
 # (desktop only: the browser build has no FFmpeg and does not compile these).
 set(LIGHTLAB_VIDEO_SOURCES
@@ -171,6 +176,7 @@ endif()
 
 lightlab_layer(labels SOURCES ${LIGHTLAB_LABELS_SOURCES} PUBLIC lightlab_render lightlab_image PRIVATE PkgConfig::STB)
 lightlab_layer(input SOURCES ${LIGHTLAB_INPUT_SOURCES} PUBLIC lightlab_image)
+lightlab_layer(export SOURCES ${LIGHTLAB_EXPORT_SOURCES} PUBLIC lightlab_render lightlab_input lightlab_io)
 lightlab_layer(video SOURCES ${LIGHTLAB_VIDEO_SOURCES} PUBLIC lightlab_image lightlab_io PRIVATE PkgConfig::LIBAV)
 lightlab_layer(headless SOURCES ${LIGHTLAB_HEADLESS_SOURCES}
   PUBLIC lightlab_grading lightlab_render lightlab_labels lightlab_input lightlab_video
@@ -189,7 +195,7 @@ lightlab_layer(viewer SOURCES ${LIGHTLAB_VIEWER_SOURCES} ${LIGHTLAB_DESKTOP_VIEW
 # What the tests and tools link: everything below the viewer, and the viewer.
 add_library(lightlab_app_lib INTERFACE)
 target_link_libraries(lightlab_app_lib INTERFACE lightlab_headless lightlab_grading lightlab_labels lightlab_render
-  lightlab_input lightlab_video)
+  lightlab_input lightlab_video lightlab_export)
 add_library(lightlab_viewer_lib INTERFACE)
 target_link_libraries(lightlab_viewer_lib INTERFACE lightlab_viewer lightlab_app_lib)
 

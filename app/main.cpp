@@ -4,6 +4,7 @@
 // autograders install) it is `lightlab grade` alone.
 #include "headless/grade_command.hpp"
 #ifdef LIGHTLAB_WITH_VIEWER
+#include "export/export_webgl_command.hpp"
 #include "headless/render_command.hpp"
 #include "viewer/viewer_app.hpp"
 #endif
@@ -75,6 +76,14 @@ int main(int argc, char** argv) {
   renderApp->add_option("--frames", render.frames, "Frames in an animation (default 60)");
   renderApp->add_option("--fps", render.fps, "Frames per second of an animation (default 30)");
   renderApp->add_flag("-v,--verbose", render.verbose, "Print the GL renderer in use");
+
+  lightlab::ExportWebglCommand exportWebgl;
+  CLI::App* exportWebglApp = app.add_subcommand(
+      "export-webgl", "Write the scene as one self-contained WebGL page (shaders, matrices and meshes inside)");
+  exportWebglApp->add_option("scene", exportWebgl.input, "Scene file (.json), a LightLab PNG or builtin:ID")
+      ->required()
+      ->check(sceneInput);
+  exportWebglApp->add_option("-o,--output", exportWebgl.output, "Output .html file")->required();
 #endif
 
   lightlab::GradeCommand grade;
@@ -115,6 +124,9 @@ int main(int argc, char** argv) {
 #ifdef LIGHTLAB_WITH_VIEWER
   if (renderApp->parsed()) {
     return lightlab::runRenderCommand(render);
+  }
+  if (exportWebglApp->parsed()) {
+    return lightlab::runExportWebglCommand(exportWebgl);
   }
   return lightlab::runViewer(viewer);
 #else

@@ -20,13 +20,14 @@ set(layers
   "labels:render,image"
   "input:image"
   "video:image,io"
+  "export:render,assets,io,input"
   "headless:grading,render,labels,image,gl,io,input,video"
   "window:"
   "ui:window,labels,render,io"
   "platform:ui"
   "viewer:gl,image,io,labels,render,assets,ui,window,platform,input,video,grading,headless"
   "web:viewer,window,platform"
-  "main:grading,headless,viewer")
+  "main:grading,headless,viewer,export")
 include("${APP_DIR}/grading.cmake")
 set(grading_stems "")
 foreach(source IN LISTS LIGHTLAB_GRADING_SOURCES)

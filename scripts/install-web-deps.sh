@@ -3,6 +3,8 @@
 # the desktop's (scripts/install-deps.sh):
 #   emscripten          emcc/emcmake 3.1.6 with Debian's prebuilt, frozen cache
 #   chromium            headless Chromium with software WebGL2 for the page tests
+#   tidy                HTML Tidy: validates the page `lightlab export-webgl` writes
+#                       (tests/web/export_webgl_test.mjs)
 #   curl xz-utils bzip2 patch   scripts/fetch-web-sources.sh: download, unpack
 #                       (.tar.xz, .tar.bz2) and apply Debian's libpng patches
 #   cmake ninja-build   the build itself (emcmake cmake -G Ninja)
@@ -17,7 +19,7 @@ set -euo pipefail
 # With recommends, as the prototype that proved them here installed them
 # (web-notes.md); the desktop list stays without.
 packages=(
-  emscripten chromium
+  emscripten chromium tidy
   curl xz-utils bzip2 patch
   cmake ninja-build
   libglm-dev nlohmann-json3-dev libstb-dev libtinygltf-dev libcli11-dev

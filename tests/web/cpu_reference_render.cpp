@@ -8,7 +8,8 @@
 // (white: compared; black: within 2 pixels of a silhouette, a face edge or a
 // depth step, or where the viewer draws a light marker, which the reference
 // does not have).
-// Built-in meshes only: a scene link cannot carry a glTF file.
+// glTF models (for the pages `lightlab export-webgl` writes) are loaded as the
+// viewer loads them, their nodes' matrices applied to the vertices here.
 
 #include "cpu_reference.hpp"
 #include "image/png_file.hpp"
@@ -19,6 +20,7 @@
 #include "lightlab/scene_json.hpp"
 
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
 
 #include <algorithm>
@@ -119,6 +121,24 @@ void maskOutLightMarkers(const Scene& scene, const Camera& camera, int width, in
   }
 }
 
+// A glTF model's parts as one mesh: each vertex through its node's matrix L,
+// each normal through transpose(inverse(L)), made unit.
+TriangleMesh modelInObjectSpace(const ResolvedMesh& model) {
+  TriangleMesh out;
+  for (const MeshPart& part : model.parts) {
+    const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(part.local)));
+    const auto first = static_cast<std::uint32_t>(out.positions.size());
+    for (std::size_t v = 0; v < part.mesh->positions.size(); ++v) {
+      out.positions.emplace_back(part.local * glm::vec4(part.mesh->positions[v], 1.0f));
+      out.normals.push_back(glm::normalize(normalMatrix * part.mesh->normals[v]));
+    }
+    for (const std::uint32_t i : part.mesh->indices) {
+      out.indices.push_back(first + i);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -143,16 +163,21 @@ int main(int argc, char** argv) {
   MeshLibrary library;
   std::vector<TriangleMesh> meshes;
   std::vector<bool> flatFaces;
+  const std::filesystem::path base = std::filesystem::path(argv[1]).parent_path();
   for (const SceneObject& o : scene.objects) {
-    const auto* builtin = std::get_if<BuiltinMesh>(&o.mesh);
-    if (!builtin) {
-      std::cerr << argv[1] << ": only built-in meshes have a CPU reference here\n";
+    if (const auto* builtin = std::get_if<BuiltinMesh>(&o.mesh)) {
+      meshes.push_back(makeBuiltinMesh(*builtin, library.tessellation()));
+      flatFaces.push_back(*builtin == BuiltinMesh::Cube || *builtin == BuiltinMesh::Plane);
+      continue;
+    }
+    const ResolvedMesh& model = library.resolve(o.mesh, base);
+    if (!model.error.empty()) {
+      std::cerr << argv[1] << ": " << model.error << "\n";
       return 1;
     }
-    meshes.push_back(makeBuiltinMesh(*builtin, library.tessellation()));
-    flatFaces.push_back(*builtin == BuiltinMesh::Cube || *builtin == BuiltinMesh::Plane);
+    meshes.push_back(modelInObjectSpace(model));
+    flatFaces.push_back(true);  // the samples are boxes: each face two triangles
   }
-  const std::filesystem::path base = std::filesystem::path(argv[1]).parent_path();
   const Camera camera = effectiveCamera(scene, library, base, static_cast<float>(width) / static_cast<float>(height));
 
   const testing::ReferenceImage reference = testing::renderReference(scene, camera, meshes, flatFaces, width, height);

@@ -55,7 +55,7 @@ vec3 shade(vec3 p, vec3 normal) {
   vec3 v = safeNormalize(u_EyePosition - p);  // v = (e − p)/|e − p|
   vec3 colour = vec3(0.0);
 @if POINT
-  for (int i = 0; i < ${POINT_LIGHTS}; ++i) {
+  for (int i = 0; i < ${POINT_LIGHTS}; i++) {  // i++: the form of loop WebGL 1 allows
     vec3 toLight = u_LightPosition[i] - p;
 @if ATTENUATION
     float d = length(toLight);  // d = |P_light − p|
@@ -69,7 +69,7 @@ vec3 shade(vec3 p, vec3 normal) {
   }
 @endif
 @if DIRECTIONAL
-  for (int i = 0; i < ${DIRECTIONAL_LIGHTS}; ++i) {
+  for (int i = 0; i < ${DIRECTIONAL_LIGHTS}; i++) {
     // Its colours come after the point lights': index ${POINT_LIGHTS} + i (WebGL 1 indexes
     // a fragment shader's uniform arrays only by the loop index and constants).
     colour += lightShare(n, safeNormalize(u_LightDirection[i]), v, 1.0, u_AmbientLight[${POINT_LIGHTS} + i],

@@ -234,10 +234,13 @@ WebglPage makeWebglPage(const WebglPageInput& input, const WebglPageTemplates& t
   for (const ExportMesh& m : input.meshes) {
     meshes += meshData(m);
   }
-  const std::string summary =
-      std::string(phong ? "Phong" : "Blinn-Phong") + (perVertex ? ", lit per vertex" : ", lit per fragment") + "; " +
-      countOf(variant.pointLights, "point light") + ", " + countOf(variant.directionalLights, "directional light") +
-      "; " + countOf(static_cast<int>(scene.objects.size()), "object") + ".";
+  std::string lightCounts = variant.pointLights > 0 ? countOf(variant.pointLights, "point light") : "";
+  if (variant.directionalLights > 0) {
+    lightCounts += (lightCounts.empty() ? "" : ", ") + countOf(variant.directionalLights, "directional light");
+  }
+  const std::string summary = std::string(phong ? "Phong" : "Blinn-Phong") +
+                              (perVertex ? ", lit per vertex" : ", lit per fragment") + "; " + lightCounts + "; " +
+                              countOf(static_cast<int>(scene.objects.size()), "object") + ".";
   values.text = {{"TITLE", plainText(input.title)},
                  {"SUMMARY", summary},
                  {"VERTEX_SHADER", page.vertexShader},

@@ -107,21 +107,7 @@ function assertAgrees(c, name) {
 
 // ---- the scenes -----------------------------------------------------------------
 
-const point = (position, colour = [1, 1, 1], attenuation = [1, 0, 0]) =>
-    ({type: 'point', position, ambient: 0.1, diffuse: colour, specular: colour, attenuation});
-const directional = (direction, colour = [1, 1, 1]) =>
-    ({type: 'directional', direction, ambient: 0.1, diffuse: colour, specular: colour});
-const object = (mesh, transforms = [], shininess = 32) =>
-    ({mesh, transforms, material: {ka: [0.3, 0.2, 0.1], kd: [0.7, 0.4, 0.3], ks: 0.9, shininess}});
-const scene = (objects, lights, {eye = [3, 2.5, 5], model = 'phong', shading = 'fragment', ...rest} = {}) =>
-    JSON.stringify({
-      version: 1,
-      background: [0.05, 0.1, 0.15],
-      camera: {eye, target: [0, 0, 0], fovy_deg: 40, near: 0.5, far: 50, ...(rest.camera ?? {})},
-      lighting: {model, shading, ...(rest.lighting ?? {})},
-      lights,
-      objects,
-    });
+const {point, directional, object, scene} = h;
 const box = path.join(h.root, 'tests/data/gltf-samples/Box.gltf');
 
 function exportScenes() {

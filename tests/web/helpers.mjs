@@ -230,6 +230,25 @@ export function decodePng(buf) {
 
 // ---- scenes and the CPU reference -------------------------------------------
 
+// Parts of the test scenes (web_test.mjs, export_webgl_test.mjs): a point or
+// directional light, an object with a fixed material, and the scene's JSON
+// (`camera` and `lighting` in the options are merged over the defaults).
+export const point = (position, colour = [1, 1, 1], attenuation = [1, 0, 0]) =>
+    ({type: 'point', position, ambient: 0.1, diffuse: colour, specular: colour, attenuation});
+export const directional = (direction, colour = [1, 1, 1]) =>
+    ({type: 'directional', direction, ambient: 0.1, diffuse: colour, specular: colour});
+export const object = (mesh, transforms = [], shininess = 32) =>
+    ({mesh, transforms, material: {ka: [0.3, 0.2, 0.1], kd: [0.7, 0.4, 0.3], ks: 0.9, shininess}});
+export const scene = (objects, lights, {eye = [3, 2.5, 5], model = 'phong', shading = 'fragment', camera = {},
+                                        lighting = {}} = {}) => JSON.stringify({
+  version: 1,
+  background: [0.05, 0.1, 0.15],
+  camera: {eye, target: [0, 0, 0], fovy_deg: 40, near: 0.5, far: 50, ...camera},
+  lighting: {model, shading, ...lighting},
+  lights,
+  objects,
+});
+
 export const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'lightlab-web-test-'));
 export const failureDir = process.env.LIGHTLAB_WEB_FAILURES || path.join(root, 'build/web-test-failures');
 

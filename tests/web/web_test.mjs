@@ -61,20 +61,7 @@ async function agreement(page, name, sceneJson, {expectAgree = true, exclude = n
 
 // ---- the scenes the links carry ---------------------------------------------
 
-const point = (position, colour = [1, 1, 1], attenuation = [1, 0, 0]) =>
-    ({type: 'point', position, ambient: 0.1, diffuse: colour, specular: colour, attenuation});
-const directional = (direction, colour = [1, 1, 1]) =>
-    ({type: 'directional', direction, ambient: 0.1, diffuse: colour, specular: colour});
-const object = (mesh, transforms = [], shininess = 32) =>
-    ({mesh, transforms, material: {ka: [0.3, 0.2, 0.1], kd: [0.7, 0.4, 0.3], ks: 0.9, shininess}});
-const scene = (objects, lights, {eye = [3, 2.5, 5], model = 'phong', shading = 'fragment'} = {}) => JSON.stringify({
-  version: 1,
-  background: [0.05, 0.1, 0.15],
-  camera: {eye, target: [0, 0, 0], fovy_deg: 40, near: 0.5, far: 50},
-  lighting: {model, shading},
-  lights,
-  objects,
-});
+const {point, directional, object, scene} = h;  // the test scenes' parts (helpers.mjs)
 const withLighting = (json, lighting) => {
   const s = JSON.parse(json);
   s.lighting = {...s.lighting, ...lighting};

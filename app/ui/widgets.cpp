@@ -326,7 +326,10 @@ bool beginMenu(const char* label, bool enabled) {
   }
   const bool open = ImGui::BeginMenu(label, enabled);
   if (open && asked && wasOpen) {
-    ImGui::CloseCurrentPopup();  // the mirror's second press closes it, as a second click does
+    // The mirror's second press closes it, as a second click does: this menu
+    // alone (CloseCurrentPopup would close a submenu's parents too, and the
+    // page's ← out of View ▸ Theme must leave View open).
+    ImGui::ClosePopupToLevel(ImGui::GetCurrentContext()->BeginPopupStack.Size - 1, true);
   }
   if (accessible::recording()) {
     Control c = lastItem(Role::Menu, key, accessible::visibleName(label));

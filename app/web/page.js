@@ -157,6 +157,7 @@ window.addEventListener("keydown", function(e) {
       e.preventDefault();
     } else {
       e.stopImmediatePropagation();
+      lightlabMenuKey(e);  // Tab out of a menu closes it
     }
     return;
   }
@@ -324,10 +325,23 @@ function lightlabMirrorElement(c) {
     el = document.createElement("p");
     // A notice: announced as it appears, an error at once.
     if (c.g === "alert" || c.g === "status") el.setAttribute("role", c.g);
-  } else if (c.r === "menu" || c.r === "menuitem") {
-    // A menu of the bar (or a submenu) opens and closes with a press; an
-    // item is pressed as a click on it would be. The menus' own keys (the
-    // arrows) are not the WAI pattern's yet: Tab moves through them.
+  } else if (c.r === "menu") {
+    // A menu of the bar (or a submenu) opens and closes with a press; opened,
+    // its first item takes the focus (WAI-ARIA's menu pattern: lightlabMenuKey).
+    el = document.createElement("button");
+    el.type = "button";
+    el.addEventListener("click", function() {
+      if (!el.lightlabControl.c) lightlabMirror.pendingMenu = {name: el.lightlabControl.n, last: false};
+      lightlabMirrorSend(c.k, 0, 0);
+    });
+    el.addEventListener("focus", function() {
+      if (lightlabMirror.menubar && lightlabMirror.menubar.contains(el)) {
+        lightlabMirror.menubarCurrent = el;
+        lightlabRoveMenubar();
+      }
+    });
+  } else if (c.r === "menuitem") {
+    // Pressed as a click on it would be.
     el = document.createElement("button");
     el.type = "button";
     el.addEventListener("click", function() { lightlabMirrorSend(c.k, 0, 0); });
@@ -418,6 +432,97 @@ function lightlabMirrorUpdate(el, c, scale) {
 // Those that go are removed first, so that the ones that stay keep their
 // order and are never moved: moving an element takes the focus from it
 // (a student typing in the editor while its status line changes).
+// The menu bar is one stop of Tab, the menu last focused in it (a roving
+// tabindex, as WAI-ARIA's menubar pattern has it); the arrows move along it.
+function lightlabRoveMenubar() {
+  var bar = lightlabMirror.menubar;
+  if (!bar) return;
+  var items = bar.lightlabItems;
+  var current = items.indexOf(lightlabMirror.menubarCurrent);
+  items.forEach(function(b, i) { b.tabIndex = i === Math.max(0, current) ? 0 : -1; });
+}
+
+// A menu asked to open (Enter, Space, the arrows) takes the focus to its
+// first or last item once its items are there: the frame after the press.
+function lightlabFocusPendingMenu() {
+  var p = lightlabMirror.pendingMenu;
+  var menu = p && lightlabMirror.menus.get(p.name);
+  if (!menu || !menu.lightlabItems.length) return;
+  lightlabMirror.pendingMenu = null;
+  var items = menu.lightlabItems;
+  items[p.last ? items.length - 1 : 0].focus();
+}
+
+function lightlabOpenMenu(opener, last) {
+  lightlabMirror.pendingMenu = {name: opener.lightlabControl.n, last: last};
+  if (opener.lightlabControl.c) {
+    lightlabFocusPendingMenu();  // open already
+  } else {
+    lightlabMirrorSend(opener.lightlabControl.k, 0, 0);
+  }
+}
+
+// The menu bar's and the menus' keys (WAI-ARIA's menu and menubar pattern):
+// ← → along the bar, ↓ ↑ Home End through a menu, ← → from a menu to the
+// next one of the bar (or out of a submenu, → into one), Escape closes a
+// menu back to its opener, Tab leaves the menus and closes them. Returns
+// whether the key was the menus'; Tab is left to the browser.
+function lightlabMenuKey(e) {
+  var bar = lightlabMirror.menubar;
+  var t = e.target;
+  var k = e.key;
+  var step = function(items, from, by) {
+    var n = items.length;
+    items[((from + by) % n + n) % n].focus();
+  };
+  if (bar && bar.contains(t)) {
+    var along = bar.lightlabItems;
+    var at = along.indexOf(t);
+    if (k === "ArrowRight" || k === "ArrowLeft") {
+      // With a menu open (or opening: the keys come faster than frames), the next one opens too.
+      var opening = lightlabMirror.pendingMenu || along.some(function(b) { return b.lightlabControl.c; });
+      step(along, at, k === "ArrowRight" ? 1 : -1);
+      if (opening) lightlabOpenMenu(document.activeElement, false);
+    } else if (k === "Home" || k === "End") along[k === "Home" ? 0 : along.length - 1].focus();
+    else if (k === "ArrowDown" || k === "ArrowUp") lightlabOpenMenu(t, k === "ArrowUp");
+    else if (k === "Escape" && t.lightlabControl.c) t.click();  // its menu closes, the focus stays
+    else return false;
+    return true;
+  }
+  var menu = t.closest && t.closest("[role=menu]");
+  if (!menu) return false;
+  var items = menu.lightlabItems;
+  var i = items.indexOf(t);
+  var opener = menu.lightlabOpener;
+  var top = opener;  // the bar's menu this one is in
+  while (top && bar && !bar.contains(top)) {
+    var outer = top.closest("[role=menu]");
+    top = outer && outer.lightlabOpener;
+  }
+  if (k === "ArrowDown" || k === "ArrowUp") {
+    step(items, i, k === "ArrowDown" ? 1 : -1);
+  } else if (k === "Home" || k === "End") {
+    items[k === "Home" ? 0 : items.length - 1].focus();
+  } else if (k === "ArrowRight" && t.lightlabControl && t.lightlabControl.r === "menu") {
+    lightlabOpenMenu(t, false);  // into a submenu
+  } else if ((k === "ArrowLeft" && opener && opener !== top) || k === "Escape") {
+    if (!opener) return false;
+    opener.click();  // the press that opened it, again, closes it
+    opener.focus();
+  } else if ((k === "ArrowRight" || k === "ArrowLeft") && top) {
+    var menus = bar.lightlabItems;
+    var next = menus[(menus.indexOf(top) + (k === "ArrowRight" ? 1 : menus.length - 1)) % menus.length];
+    next.focus();
+    lightlabOpenMenu(next, false);  // opening it closes this one, as ImGui's menu bar does
+  } else if (k === "Tab" && top) {
+    if (top.lightlabControl.c) lightlabMirrorSend(top.lightlabControl.k, 0, 0);
+    return false;  // the browser moves the focus on
+  } else {
+    return false;
+  }
+  return true;
+}
+
 function lightlabSyncChildren(parent, nodes) {
   var keep = new Set(nodes);
   Array.prototype.slice.call(parent.children).forEach(function(c) {
@@ -454,7 +559,10 @@ Module.lightlabControls = function(json) {
   });
   lightlabMirror.elements = seen;
   var shape = order.join(",");
-  if (shape === lightlabMirror.order) return;
+  if (shape === lightlabMirror.order) {
+    lightlabFocusPendingMenu();
+    return;
+  }
   // The set or order of controls changed (a section opened, a light added):
   // lay the elements out again in the panels' order, radios of one group
   // in a radio group.
@@ -517,12 +625,19 @@ Module.lightlabControls = function(json) {
     lightlabSyncChildren(g.element, g.radios);
     lightlabMirror.groups.set(name, g.element);
   });
-  if (menubar) lightlabSyncChildren(menubar, menubar.lightlabItems);
+  if (menubar) {
+    lightlabSyncChildren(menubar, menubar.lightlabItems);
+    lightlabRoveMenubar();
+  }
+  // Each menu's opener: a menu of the bar, or a submenu's item in another menu.
+  var openers = new Map();
+  controls.forEach(function(c) {
+    if (c.r === "menu") openers.set(c.n, seen.get(c.k + ":" + c.r));
+  });
   menus.forEach(function(menu, name) {
     lightlabSyncChildren(menu, menu.lightlabItems);
-    // Escape in a menu closes it: the press that opened it, again.
-    var opener = menubar && menubar.lightlabItems.filter(function(b) { return b.lightlabMenuName === name; })[0];
-    menu.lightlabOpener = opener || null;
+    menu.lightlabItems.forEach(function(item) { item.tabIndex = -1; });  // the arrows move through a menu
+    menu.lightlabOpener = openers.get(name) || null;
   });
   lightlabMirror.menus = menus;
   lightlabSyncChildren(root, nodes);
@@ -536,6 +651,7 @@ Module.lightlabControls = function(json) {
     var next = opened || (focusedOpener && focusedOpener.isConnected ? focusedOpener : Module.canvas);
     next.focus();
   }
+  lightlabFocusPendingMenu();
 };
 
 // Keys typed in the mirror are the element's (arrows move a range, Space
@@ -549,13 +665,11 @@ Module.lightlabControls = function(json) {
     // The viewer's global shortcuts (Ctrl+S, F1, F12...) still reach it.
     if (e.ctrlKey || e.metaKey || /^F\d+$/.test(e.key)) return;
     e.stopImmediatePropagation();
-    var menu = e.target.closest && e.target.closest("[role=menu]");
-    if (type === "keydown" && e.key === "Escape" && menu && menu.lightlabOpener) {
-      menu.lightlabOpener.click();
-      menu.lightlabOpener.focus();
-    } else if (type === "keydown" && e.key === "Escape") {
-      Module.canvas.focus();
+    if (type === "keydown" && lightlabMenuKey(e)) {
+      e.preventDefault();  // not the page's scrolling
+      return;
     }
+    if (type === "keydown" && e.key === "Escape") Module.canvas.focus();
     var steps = e.target.lightlabSteps && e.target.lightlabSteps[e.key];
     if (steps !== undefined) {
       e.preventDefault();  // not the browser's step: the program's

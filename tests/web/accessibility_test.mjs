@@ -242,18 +242,17 @@ describe('the page to a screen reader and the keyboard', () => {
       for (const name of ['File', 'Edit', 'Scenes', 'View', 'Teach', 'Help']) {
         assert.equal(find(nodes, 'menuitem', name)?.expanded, false, `the ${name} menu, closed`);
       }
-      // Keyboard alone: focus the Help menu, Enter opens it, Tab to Shortcuts, Enter.
+      // Keyboard alone: focus the Help menu, Enter opens it and focuses its first item, Shortcuts; Enter.
       await page.focus('#lightlab-controls [role=menubar] button:last-child');
       await page.keyboard.press('Enter');
       await page.waitForSelector('#lightlab-controls [role=menu][aria-label="Help"]', {timeout: 10000});
+      await page.waitForFunction(() => document.activeElement.textContent === 'Shortcuts', {timeout: 10000});
       nodes = await tree(page);
       assert.equal(find(nodes, 'menuitem', 'Help')?.expanded, true, 'Help is open');
       const shortcuts = find(nodes, 'menuitemcheckbox', 'Shortcuts');
       assert.ok(shortcuts, 'Help ▸ Shortcuts is an item of the open menu');
       assert.equal(shortcuts.description, 'F1', 'with its key');
       assert.deepEqual(await axeViolations(page), [], 'with a menu open');
-      await page.keyboard.press('Tab');
-      assert.equal(await page.evaluate(() => document.activeElement.textContent), 'Shortcuts');
       await page.keyboard.press('Enter');
       await page.waitForFunction(
           () => document.activeElement && document.activeElement.textContent === 'Close Keyboard shortcuts',
@@ -275,6 +274,96 @@ describe('the page to a screen reader and the keyboard', () => {
       await page.waitForFunction(
           () => ![...document.querySelectorAll('#lightlab-controls h2')].some((h) => h.textContent === 'Keyboard shortcuts'),
           {timeout: 10000});
+      assert.deepEqual(page.lightlabLog.errors, []);
+    } finally {
+      await page.closeAll();
+    }
+  });
+
+  test('the menus follow WAI-ARIA\'s menubar pattern: one Tab stop, the arrows along the bar and through a menu, ' +
+       'into and out of a submenu; Escape and Tab close', async () => {
+    const page = await openMirrored();
+    try {
+      const active = () => page.evaluate(() => document.activeElement.textContent);
+      const waitActive = (name) => page.waitForFunction((n) => document.activeElement.textContent === n,
+                                                        {timeout: 10000}, name).catch(async () => {
+        throw new Error(`the focus never reached ${name} (at ${await active()})`);
+      });
+      const expanded = async (name) => find(await tree(page), 'menuitem', name)?.expanded;
+      const menuItems = (name) => page.$$eval(`#lightlab-controls [role=menu][aria-label="${name}"] > button`,
+                                              (bs) => bs.map((b) => b.textContent));
+      // From the view, Tab reaches the menu bar once, at File.
+      await page.focus('#canvas');
+      for (let i = 0; i < 10 && !(await page.evaluate(() => !!document.activeElement.closest('[role=menubar]'))); ++i) {
+        await page.keyboard.press('Tab');
+      }
+      assert.equal(await active(), 'File', 'Tab reaches the menu bar at its first menu');
+      assert.deepEqual(await page.$$eval('#lightlab-controls [role=menubar] button', (bs) => bs.map((b) => b.tabIndex)),
+                       [0, -1, -1, -1, -1, -1], 'the bar is one stop of Tab');
+      for (const [key, name] of [['ArrowRight', 'Edit'], ['ArrowLeft', 'File'], ['ArrowLeft', 'Help'],
+                                 ['ArrowRight', 'File'], ['End', 'Help'], ['Home', 'File']]) {
+        await page.keyboard.press(key);
+        assert.equal(await active(), name, `${key} along the bar`);
+      }
+      // ↓ opens File at its first item; ↑ wraps to its last; Home, End.
+      await page.keyboard.press('ArrowDown');
+      await page.waitForSelector('#lightlab-controls [role=menu][aria-label="File"]', {timeout: 10000});
+      const file = await menuItems('File');
+      assert.ok(file.length >= 3, `File's items: ${file}`);
+      await waitActive(file[0]);
+      await page.keyboard.press('ArrowUp');
+      assert.equal(await active(), file[file.length - 1], '↑ from the first item wraps to the last');
+      await page.keyboard.press('Home');
+      assert.equal(await active(), file[0]);
+      await page.keyboard.press('ArrowDown');
+      assert.equal(await active(), file[1], '↓ the next item');
+      await shot(page, 'menu-arrows');
+      assert.deepEqual(await page.$$eval('#lightlab-controls [role=menu] button', (bs) => bs.map((b) => b.tabIndex))
+                           .then((t) => [...new Set(t)]), [-1], 'a menu\'s items are no stops of Tab');
+      // → from a menu: the next menu of the bar opens at its first item, this one closes.
+      await page.keyboard.press('ArrowRight');
+      await page.waitForSelector('#lightlab-controls [role=menu][aria-label="Edit"]', {timeout: 10000});
+      await waitActive((await menuItems('Edit'))[0]);
+      assert.equal(await expanded('File'), false, 'File closed');
+      assert.equal(await expanded('Edit'), true, 'Edit open');
+      // Escape: back to Edit on the bar, closed; ↑ opens it at its last item.
+      await page.keyboard.press('Escape');
+      await page.waitForFunction(() => !document.querySelector('#lightlab-controls [role=menu]'), {timeout: 10000});
+      assert.equal(await active(), 'Edit');
+      await page.keyboard.press('ArrowUp');
+      await page.waitForSelector('#lightlab-controls [role=menu][aria-label="Edit"]', {timeout: 10000});
+      const edit = await menuItems('Edit');
+      await waitActive(edit[edit.length - 1]);
+      // View ▸ Theme: → opens the submenu at its first item, ← closes it alone.
+      await page.keyboard.press('ArrowRight');
+      await page.keyboard.press('ArrowRight');
+      await page.waitForSelector('#lightlab-controls [role=menu][aria-label="View"]', {timeout: 10000});
+      const view = await menuItems('View');
+      assert.ok(view.includes('Theme'), `View's items: ${view}`);
+      await waitActive(view[0]);
+      for (let i = 0; i < view.length && (await active()) !== 'Theme'; ++i) await page.keyboard.press('ArrowDown');
+      assert.equal(await active(), 'Theme');
+      await page.keyboard.press('ArrowRight');
+      await page.waitForSelector('#lightlab-controls [role=menu][aria-label="Theme"]', {timeout: 10000});
+      const themes = await menuItems('Theme');
+      await waitActive(themes[0]);
+      assert.equal(find(await tree(page), 'menuitem', 'Theme')?.expanded, true, 'the submenu is open');
+      await page.keyboard.press('ArrowLeft');
+      await page.waitForFunction(() => !document.querySelector('#lightlab-controls [role=menu][aria-label="Theme"]'),
+                                 {timeout: 10000});
+      assert.equal(await active(), 'Theme', '← closes the submenu, back on its item');
+      assert.equal(await expanded('View'), true, 'View stays open');
+      // Tab leaves the menus and closes them.
+      await page.keyboard.press('Tab');
+      await page.waitForFunction(() => !document.querySelector('#lightlab-controls [role=menu]'), {timeout: 10000});
+      assert.ok(await page.evaluate(() => !document.activeElement.closest('[role=menubar], [role=menu]')),
+                `Tab left the menus (at ${await active()})`);
+      assert.equal(await expanded('View'), false);
+      // Shift+Tab comes back to the bar at the menu last used.
+      await page.keyboard.down('Shift');
+      await page.keyboard.press('Tab');
+      await page.keyboard.up('Shift');
+      assert.equal(await active(), 'View', 'the bar\'s stop is the menu last used');
       assert.deepEqual(page.lightlabLog.errors, []);
     } finally {
       await page.closeAll();
@@ -396,10 +485,17 @@ describe('the page to a screen reader and the keyboard', () => {
       }
       assert.ok(c.covered > c.pixels / 50, 'the sphere is compared');
       // The lesson: Scenes ▸ Lighting, step by step, from the menu bar; Page Down twice in the view.
-      await tabTo('Scenes');
+      // The menu bar is one stop of Tab (at File); → to Scenes, Enter opens it, ↓ to the lesson.
+      await tabTo('File');
+      await page.keyboard.press('ArrowRight');
+      await page.keyboard.press('ArrowRight');
+      assert.equal(await activeName(), 'Scenes');
       await page.keyboard.press('Enter');
       await page.waitForSelector('#lightlab-controls [role=menu][aria-label="Scenes"]', {timeout: 10000});
-      await tabTo('Lighting, step by step');
+      for (let i = 0; i < 30 && (await activeName()) !== 'Lighting, step by step'; ++i) {
+        await page.keyboard.press('ArrowDown');
+      }
+      assert.equal(await activeName(), 'Lighting, step by step');
       await page.keyboard.press('Enter');
       const counter = () => page.$$eval('#lightlab-controls button', (bs) =>
           (bs.map((b) => b.textContent).find((t) => /^\d+ \/ \d+$/.test(t)) || ''));

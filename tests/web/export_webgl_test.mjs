@@ -174,7 +174,7 @@ test('b. every exported page passes HTML Tidy with no warning', {timeout: 120000
   }
 });
 
-test('c. the canvas fills the window with no scroll bar and follows its size at its aspect', {timeout: 60000},
+test('c. the canvas fills the window with no scroll bar and follows its size at its aspect and pixel ratio', {timeout: 60000},
      async () => {
        const json = h.builtinSceneJson('default');
        const page = await openExported(exported('resized', json), {width: 1280, height: 720});
@@ -190,6 +190,11 @@ test('c. the canvas fills the window with no scroll bar and follows its size at 
          await drawn(page);
          assert.deepEqual(await fills(), [240, 360, 0, 0, 240, 360]);
          assertAgrees(await agreement(page, 'resized_240x360', json, {width: 240, height: 360}), 'resized to 240×360');
+         // At two device pixels per CSS pixel the canvas has the screen's pixels, and still agrees.
+         await page.setViewport({width: 320, height: 240, deviceScaleFactor: 2});
+         await drawn(page);
+         assert.deepEqual(await fills(), [640, 480, 0, 0, 320, 240]);
+         assertAgrees(await agreement(page, 'dpr2_640x480', json, {width: 640, height: 480}), 'at 640×480, dpr 2');
          assert.deepEqual(page.errors, []);
        } finally {
          await page.closeAll();

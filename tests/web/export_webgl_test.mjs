@@ -55,7 +55,7 @@ function exported(name, json, env = {}) {
 
 // Opens `file` at W×H in a fresh context, recording console errors and every
 // request but the page's own; `webgl1` hides WebGL 2 before the page runs.
-async function openExported(file, {webgl1 = false, width = W, height = H} = {}) {
+async function openExported(file, {webgl1 = false, noWebgl = false, width = W, height = H} = {}) {
   const context = await browser.createBrowserContext();
   const page = await context.newPage();
   const url = pathToFileURL(file).href;
@@ -64,13 +64,13 @@ async function openExported(file, {webgl1 = false, width = W, height = H} = {}) 
   page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') page.errors.push(m.text()); });
   page.on('pageerror', (e) => page.errors.push(`pageerror: ${e.message}`));
   page.on('request', (r) => { if (r.url() !== url) page.requests.push(r.url()); });
-  if (webgl1) {
-    await page.evaluateOnNewDocument(() => {
+  if (webgl1 || noWebgl) {
+    await page.evaluateOnNewDocument((hidden) => {
       const getContext = HTMLCanvasElement.prototype.getContext;
       HTMLCanvasElement.prototype.getContext = function(type, ...rest) {
-        return type === 'webgl2' ? null : getContext.call(this, type, ...rest);
+        return hidden.includes(type) ? null : getContext.call(this, type, ...rest);
       };
-    });
+    }, noWebgl ? ['webgl2', 'webgl'] : ['webgl2']);
   }
   await page.setViewport({width, height, deviceScaleFactor: 1});
   await page.goto(url, {waitUntil: 'load'});
@@ -214,6 +214,16 @@ test('d. dragging orbits the camera', {timeout: 60000}, async () => {
     let changed = 0;
     for (let i = 0; i < before.rgba.length; i += 4) if (before.rgba[i] !== afterDrag.rgba[i]) ++changed;
     assert.ok(changed > (W * H) / 20, `only ${changed} pixels changed after a drag`);
+    assert.deepEqual(page.errors, []);
+  } finally {
+    await page.closeAll();
+  }
+});
+
+test('d2. without any WebGL the page says so, with no error', {timeout: 60000}, async () => {
+  const page = await openExported(exported('no_webgl', h.builtinSceneJson('default')), {noWebgl: true});
+  try {
+    assert.match(await page.evaluate(() => document.body.textContent), /This browser has no WebGL/);
     assert.deepEqual(page.errors, []);
   } finally {
     await page.closeAll();

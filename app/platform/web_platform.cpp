@@ -5,6 +5,7 @@
 // mirrored into localStorage, and the clipboard is the browser's.
 #include "platform/platform.hpp"
 #include "ui/accessible_controls.hpp"
+#include "ui/keyboard_focus.hpp"
 
 #include <emscripten.h>
 
@@ -182,6 +183,11 @@ EMSCRIPTEN_KEEPALIVE void lightlab_accessible_input(double key, int kind, double
                                           : lightlab::accessible::Input::Kind::Activate,
                               static_cast<float>(value),
                               {}});
+}
+// The browser's focus came to the canvas by the keyboard: the view takes the
+// keyboard from a panel at once, before the next key arrives (web/page.js).
+EMSCRIPTEN_KEEPALIVE void lightlab_keyboard_to_view() {
+  lightlab::keyboard_focus::toView();
 }
 // A text field of the mirror now holds `text` (UTF-8): its widget takes it
 // as typed text on the next frame.

@@ -6,7 +6,12 @@
 namespace lightlab::keyboard_focus {
 
 bool inPanels() {
-  return ImGui::GetIO().NavActive;
+  // NavActive is what the last NewFrame found; NavWindow is now (toView()).
+  return ImGui::GetIO().NavActive && ImGui::GetCurrentContext()->NavWindow != nullptr;
+}
+
+void toView() {
+  ImGui::FocusWindow(nullptr);
 }
 
 namespace {

@@ -9,7 +9,15 @@
 namespace lightlab::keyboard_focus {
 
 /// A panel has the keyboard (a Dear ImGui window is focused and navigable).
+/// Read at once, between frames too: after toView() it is false before the
+/// next frame begins.
 bool inPanels();
+
+/// The keyboard back to the view, as a click in it does: the page calls it
+/// when the browser's focus comes to the canvas by the keyboard (Escape or
+/// Tab out of the panels' elements), so the arrows then move the light
+/// rather than the ring in a window that opened meanwhile.
+void toView();
 
 /// F6, as in a browser or an office program: the keyboard from the view to
 /// the first of `windows` that is shown (by title: the sidebar, a

@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -421,6 +422,31 @@ bool inputTextMultiline(const char* label, std::string* text, float width, float
   return changed;
 }
 
+namespace {
+
+// A line of text's key: its place among the lines of its ID scope (window,
+// tree node, PushID) in this frame, not its words, so that a line whose
+// numbers change (the probe's read-out, a score, a live status) stays the
+// same element on the page: a screen reader keeps its place on it, and a
+// live region's change is announced as a change, not as a new element.
+ImGuiID textPlaceKey(const char* kind) {
+  static const ImGuiContext* context = nullptr;
+  static int frame = -1;
+  static std::unordered_map<ImGuiID, int> lines;
+  if (ImGui::GetCurrentContext() != context || ImGui::GetFrameCount() != frame) {
+    context = ImGui::GetCurrentContext();
+    frame = ImGui::GetFrameCount();
+    lines.clear();
+  }
+  const int place = lines[ImGui::GetID(kind)]++;
+  ImGui::PushID(place);
+  const ImGuiID key = ImGui::GetID(kind);
+  ImGui::PopID();
+  return key;
+}
+
+}  // namespace
+
 void text(std::string_view words, bool wrapped) {
   if (wrapped) {
     ImGui::PushTextWrapPos(0.0f);
@@ -430,17 +456,15 @@ void text(std::string_view words, bool wrapped) {
     ImGui::PopTextWrapPos();
   }
   if (accessible::recording() && !words.empty()) {
-    // Keyed by the words and the window: the same text in the same place is the same element.
-    const ImGuiID key = ImGui::GetID(words.data(), words.data() + words.size());
-    accessible::record(lastItem(Role::Text, key, std::string(words)));
+    accessible::record(lastItem(Role::Text, textPlaceKey("##text"), std::string(words)));
   }
 }
 
 void announcement(std::string_view words, bool urgent) {
   ImGui::TextUnformatted(words.data(), words.data() + words.size());
   if (accessible::recording() && !words.empty()) {
-    const ImGuiID key = ImGui::GetID(words.data(), words.data() + words.size());
-    Control c = lastItem(Role::Text, key, std::string(words));
+    // An alert and a status are told apart by their keys: the page makes an element's role once.
+    Control c = lastItem(Role::Text, textPlaceKey(urgent ? "##alert" : "##status"), std::string(words));
     c.group = urgent ? "alert" : "status";
     accessible::record(std::move(c));
   }

@@ -147,7 +147,21 @@ document.getElementById("lightlab-open").addEventListener("change", function(e) 
 // (WCAG 2.1.1, 2.1.2), except while the program edits text (the exercise
 // editor), where it is the editor's; the viewer's Tab (hide the panels)
 // is View ▸ Panels here.
-window.addEventListener("mousedown", function() { document.body.classList.remove("lightlab-keyboard"); }, true);
+var lightlabPointerDownAt = -1e9;
+window.addEventListener("mousedown", function() {
+  document.body.classList.remove("lightlab-keyboard");
+  lightlabPointerDownAt = performance.now();
+}, true);
+// The focus come to the view by the keyboard (Escape or Tab out of the
+// panels' elements, a screen reader's move) gives it the keyboard: the
+// arrows then move the light, not the ring of a window that opened
+// meanwhile. A click's focus is the click's: ImGui decides where it went.
+window.addEventListener("focus", function(e) {
+  if (e.target === Module.canvas && performance.now() - lightlabPointerDownAt > 500 &&
+      Module._lightlab_keyboard_to_view) {
+    Module._lightlab_keyboard_to_view();
+  }
+}, true);
 window.addEventListener("keydown", function(e) {
   var k = e.key;
   var ctrl = e.ctrlKey || e.metaKey;

@@ -33,7 +33,7 @@ set(web_link_options
   -sMAX_WEBGL_VERSION=2
   -sALLOW_MEMORY_GROWTH=1
   -sMAXIMUM_MEMORY=2GB                  # an 8K screenshot is 133 MB of pixels, and its PNG more
-  -sEXPORTED_FUNCTIONS=_main,_malloc,_free,_lightlab_save_state,_lightlab_wake,_lightlab_accessible_input,_lightlab_accessible_text
+  -sEXPORTED_FUNCTIONS=_main,_malloc,_free,_lightlab_save_state,_lightlab_wake,_lightlab_accessible_input,_lightlab_accessible_text,_lightlab_keyboard_to_view
   -sEXPORTED_RUNTIME_METHODS=FS,UTF8ToString,stringToUTF8,lengthBytesUTF8
   -sMINIFY_HTML=0                       # Debian's patched HTML minifier crashes (web-notes)
   --shell-file "${CMAKE_CURRENT_SOURCE_DIR}/web/shell.html"

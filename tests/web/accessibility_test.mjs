@@ -638,6 +638,19 @@ describe('the page to a screen reader and the keyboard', () => {
       const readout = await page.$$eval('#lightlab-controls p', (ps) => ps.map((p) => p.textContent));
       assert.ok(readout.some((t) => /^pixel = round\(255·c\) = \(\d+, \d+, \d+\)$/.test(t)),
                 `the probe's read-out ends with the pixel: ${readout.filter((t) => /pixel/.test(t))}`);
+      // Its lines are keyed by their place, not their words: with the light moved (↑ in the view) the
+      // pixel's line is the same element with new numbers (a screen reader keeps its place on it).
+      const pixelLine = await page.evaluateHandle(() => [...document.querySelectorAll('#lightlab-controls p')]
+                                                        .find((p) => /^pixel = /.test(p.textContent)));
+      const pixelBefore = await pixelLine.evaluate((p) => p.textContent);
+      await page.focus('#canvas');
+      await page.keyboard.press('ArrowUp');
+      await page.keyboard.press('ArrowUp');
+      await page.waitForFunction((was) => [...document.querySelectorAll('#lightlab-controls p')]
+                                     .some((p) => /^pixel = /.test(p.textContent) && p.textContent !== was),
+                                 {timeout: 15000}, pixelBefore);
+      assert.ok(await pixelLine.evaluate((p) => p.isConnected && /^pixel = /.test(p.textContent)),
+                `the pixel's line changed in place (${pixelBefore} to ${await pixelLine.evaluate((p) => p.textContent)})`);
       await page.evaluate(() => [...document.querySelectorAll('#lightlab-controls button')]
                                     .find((b) => b.textContent === 'Close Comparisons').click());
       await page.waitForFunction(

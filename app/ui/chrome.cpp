@@ -308,7 +308,12 @@ void helpWindow(UiState& ui) {
     return;
   }
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(viewport->GetCenter(), ImGuiCond_FirstUseEver, ImVec2(0.5f, 0.5f));
+  // Centred each time it opens, and no taller than the window: at 1280×720
+  // (or presentation ×2) the list is longer than the screen and scrolls
+  // inside its window rather than running off the bottom.
+  ImGui::SetNextWindowPos(viewport->GetWorkCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(0.0f, 0.0f),
+                                      ImVec2(viewport->WorkSize.x * 0.96f, viewport->WorkSize.y * 0.94f));
   if (ImGui::Begin("Shortcuts", &ui.helpOpen, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
     widgets::windowHeading("Keyboard shortcuts", &ui.helpOpen);
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {

@@ -31,6 +31,7 @@ add_library(lightlab_core STATIC
   src/student_code_tokens.cpp
   src/student_loop_bounds.cpp
   src/transform.cpp
+  src/translation.cpp
 )
 add_library(LightLab::Core ALIAS lightlab_core)
 target_include_directories(lightlab_core PUBLIC include)

@@ -12,6 +12,7 @@ add_executable(lightlab_core_tests
   shading_test.cpp
   student_loop_bounds_test.cpp
   transform_test.cpp
+  translation_test.cpp
   scene_description_test.cpp
   scene_json_test.cpp
   scene_link_test.cpp

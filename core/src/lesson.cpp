@@ -39,7 +39,7 @@ constexpr Named<LessonTerms> kTerms[] = {{"all", LessonTerms::All},
                                          {"diffuse", LessonTerms::Diffuse},
                                          {"specular", LessonTerms::Specular},
                                          {"attenuation", LessonTerms::Attenuation}};
-constexpr const char* kWindows[] = {"explorer", "probe", "normals", "compare"};
+constexpr const char* kWindows[] = {"explorer", "probe", "normals", "compare", "code"};
 
 template <typename E, std::size_t N>
 const char* nameOf(const Named<E> (&names)[N], E value) {
@@ -362,8 +362,9 @@ class LessonReader : public json_reader::SceneSourceReader<json> {
 
   void readWindows(const json& j, const std::string& path, LessonTools& t) {
     if (!j.is_array()) {
-      error(path, std::string(R"(expected an array of windows ("explorer", "probe", "normals", "compare"), got )") +
-                      typeName(j));
+      error(path,
+            std::string(R"(expected an array of windows ("explorer", "probe", "normals", "compare", "code"), got )") +
+                typeName(j));
       return;
     }
     for (std::size_t i = 0; i < j.size(); ++i) {
@@ -372,10 +373,11 @@ class LessonReader : public json_reader::SceneSourceReader<json> {
                    : name == "probe"   ? &t.probe
                    : name == "normals" ? &t.normals
                    : name == "compare" ? &t.compare
+                   : name == "code"    ? &t.code
                                        : nullptr;
       if (!open) {
         error(path + "[" + std::to_string(i) + "]",
-              R"(expected one of "explorer", "probe", "normals", "compare", got )" +
+              R"(expected one of "explorer", "probe", "normals", "compare", "code", got )" +
                   (j[i].is_string() ? "\"" + name + "\"" : std::string(typeName(j[i]))));
         continue;
       }
@@ -413,7 +415,7 @@ json toolsToJson(const LessonTools& t) {
   const LessonTools fresh;
   json j = json::object();
   json open = json::array();
-  const bool windows[] = {t.explorer, t.probe, t.normals, t.compare};
+  const bool windows[] = {t.explorer, t.probe, t.normals, t.compare, t.code};
   for (std::size_t i = 0; i < std::size(kWindows); ++i) {
     if (windows[i]) {
       open.push_back(kWindows[i]);

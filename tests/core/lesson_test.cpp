@@ -111,12 +111,12 @@ TEST(Lesson, SceneFilesAreReadBesideTheLessonAndTheirErrorsNameTheFile) {
 
 TEST(Lesson, ToolsReadAsWritten) {
   const auto r = parse(R"({"steps": [{"title": "A", "scene": "builtin:default", "tools": {
-      "open": ["explorer", "compare"], "split": "shading", "matched": false, "divider": 0.3,
+      "open": ["explorer", "compare", "code"], "split": "shading", "matched": false, "divider": 0.3,
       "probe": {"object": 0, "point": [0.1, 0.2, 0.9]}, "probe_light": 0, "normal_matrix": "model",
       "vertex_normals": true, "face_normals": true, "terms": "attenuation", "term_light": 0}}]})");
   ASSERT_TRUE(r.ok()) << r.describe();
   const LessonTools& t = r.lesson->steps[0].tools;
-  EXPECT_TRUE(t.explorer && t.compare && !t.probe && !t.normals);
+  EXPECT_TRUE(t.explorer && t.compare && t.code && !t.probe && !t.normals);
   EXPECT_EQ(t.split, LessonSplit::Shading);
   EXPECT_FALSE(t.matched);
   EXPECT_FLOAT_EQ(t.divider, 0.3f);
@@ -134,6 +134,7 @@ TEST(Lesson, WritesAndReadsBackTheSame) {
   added.title = "Added";
   added.scene = findBuiltinScene("two-lights-torus").value();
   added.tools.probe = true;
+  added.tools.code = true;
   added.tools.probePoint = LessonTools::ProbePoint{0, {0.3f, 0.7f, 0.1f}};
   added.tools.divider = 0.2f;
   lesson.steps.push_back(added);

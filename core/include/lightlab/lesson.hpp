@@ -37,6 +37,7 @@ struct LessonTools {
   bool probe = false;
   bool normals = false;
   bool compare = false;
+  bool code = false;  ///< Show code: the shaders File ▸ Export as WebGL page… writes
 
   LessonSplit split = LessonSplit::Off;
   bool matched = true;      ///< the split's Blinn-Phong side uses the matched exponent e'(α)

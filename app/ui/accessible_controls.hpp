@@ -43,6 +43,7 @@ struct Control {
   bool checked = false;     ///< Checkbox, Radio; Section: expanded; Menu: open; MenuItem: on
   bool checkable = false;   ///< MenuItem: a switch (View ▸ Panels), so `checked` is its state
   bool multiline = false;   ///< TextField: lines of text (a textarea)
+  bool readOnly = false;    ///< TextField: to read and select, not to type in (Show code's shaders)
   bool disabled = false;
   int level = 2;  ///< Section: heading level (2 a panel, 3 inside one)
   float value = 0.0f, min = 0.0f, max = 0.0f, step = 0.0f;

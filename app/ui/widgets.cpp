@@ -393,11 +393,13 @@ bool menuItem(const char* label, const char* shortcut, std::optional<bool> check
 
 namespace {
 
-void recordTextField(ImGuiID key, const char* label, const char* name, const std::string& text, bool multiline) {
+void recordTextField(ImGuiID key, const char* label, const char* name, const std::string& text, bool multiline,
+                     bool readOnly = false) {
   if (accessible::recording()) {
     Control c = lastItem(Role::TextField, key, name ? name : accessible::visibleName(label));
     c.valueText = text;
     c.multiline = multiline;
+    c.readOnly = readOnly;
     accessible::record(std::move(c));
   }
 }
@@ -415,10 +417,12 @@ bool inputText(const char* label, const char* hint, std::string* text, const cha
 bool inputTextMultiline(const char* label, std::string* text, float width, float height, const char* name, int flags,
                         int (*callback)(ImGuiInputTextCallbackData*), void* user) {
   const ImGuiID key = ImGui::GetID(label);
-  const bool fromMirror = takeTypedText(key, text);
+  // A read-only field's text is the program's: nothing typed on the page replaces it.
+  const bool readOnly = (flags & ImGuiInputTextFlags_ReadOnly) != 0;
+  const bool fromMirror = !readOnly && takeTypedText(key, text);
   const bool changed =
       ImGui::InputTextMultiline(label, text, ImVec2(width, height), flags, callback, user) || fromMirror;
-  recordTextField(key, label, name, *text, true);
+  recordTextField(key, label, name, *text, true, readOnly);
   return changed;
 }
 

@@ -137,6 +137,8 @@ void endPopupMenu();
 /// had been typed here. `name`: what a screen reader calls the field when
 /// its label is hidden ("##code" -> "Your function"). `flags`, `callback`
 /// and `user` are ImGui's (ImGuiInputTextFlags, ImGuiInputTextCallback).
+/// With ImGuiInputTextFlags_ReadOnly the page's field is read-only too and
+/// text from it is not taken (Show code's shaders).
 bool inputText(const char* label, const char* hint, std::string* text, const char* name = nullptr);
 bool inputTextMultiline(const char* label, std::string* text, float width, float height, const char* name,
                         int flags = 0, int (*callback)(ImGuiInputTextCallbackData*) = nullptr, void* user = nullptr);

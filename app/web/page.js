@@ -414,7 +414,8 @@ function lightlabMirrorUpdate(el, c, scale) {
   } else {
     f.setAttribute("aria-label", c.n);
   }
-  if (c.r === "textfield" && !focused && f.value !== c.t) f.value = c.t;  // typed text stays while typing
+  if (c.r === "textfield") f.readOnly = !!c.ro;  // Show code's shaders: read, selected, copied
+  if (c.r === "textfield" && (!focused || c.ro) && f.value !== c.t) f.value = c.t;  // typed text stays while typing
   if (c.r === "combo") {
     var names = c.t.split("\n");
     if (f.lightlabOptions !== c.t) {

@@ -85,6 +85,7 @@ set(LIGHTLAB_UI_SOURCES
   ui/exercise_panel.cpp
   ui/imgui_layer.cpp
   ui/keyboard_focus.cpp
+  ui/language_menu.cpp
   ui/legible_slider.cpp
   ui/challenge_panel.cpp
   ui/lesson_panel.cpp
@@ -99,6 +100,7 @@ set(LIGHTLAB_UI_SOURCES
   ui/shininess_explorer.cpp
   ui/teach_panels.cpp
   ui/theme.cpp
+  ui/translated_label.cpp
   ui/widgets.cpp
 )
 set(LIGHTLAB_VIEWER_SOURCES

@@ -1,6 +1,26 @@
 # The lighting core: pure C++20 over GLM. No GL, GLFW, EGL or ImGui here;
 # cmake/CheckCorePurity.cmake (CTest core.IncludesNoGraphicsHeaders, in
 # tests/core/CMakeLists.txt) enforces that in CI.
+# The translations (po/*.po, issue 24), embedded at build time so that the
+# desktop, the headless renderer and the web page read the same catalogs
+# with no file to find at run time. English needs none; the list names the
+# shipped languages (scripts/update-translations.sh merges the template into each).
+set(LIGHTLAB_CATALOGS es de zh_CN)
+set(catalog_args "")
+set(catalog_paths "")
+foreach(code IN LISTS LIGHTLAB_CATALOGS)
+  list(APPEND catalog_args "${code}.po=${PROJECT_SOURCE_DIR}/po/${code}.po")
+  list(APPEND catalog_paths "${PROJECT_SOURCE_DIR}/po/${code}.po")
+endforeach()
+string(REPLACE ";" "\\;" catalog_list "${catalog_args}")
+add_custom_command(
+  OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/shipped_catalogs.cpp"
+  COMMAND ${CMAKE_COMMAND} "-DFILES=${catalog_list}" "-DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/shipped_catalogs.cpp"
+    -DNAMESPACE=lightlab::i18n -DFUNCTION=shippedCatalogFiles -DHEADER=lightlab/translation.hpp
+    -P "${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake"
+  DEPENDS ${catalog_paths} "${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake"
+  COMMENT "Embedding po/")
+
 add_library(lightlab_core STATIC
   src/animation.cpp
   src/builtin_challenges.cpp
@@ -32,6 +52,8 @@ add_library(lightlab_core STATIC
   src/student_loop_bounds.cpp
   src/transform.cpp
   src/translation.cpp
+  src/shipped_languages.cpp
+  "${CMAKE_CURRENT_BINARY_DIR}/shipped_catalogs.cpp"
 )
 add_library(LightLab::Core ALIAS lightlab_core)
 target_include_directories(lightlab_core PUBLIC include)

@@ -14,6 +14,7 @@ add_compile_options("$<$<AND:$<CXX_COMPILER_ID:GNU,Clang>,$<CONFIG:RelWithDebInf
 set(CMAKE_UNITY_BUILD ${LIGHTLAB_UNITY_TESTS})
 add_subdirectory(core)
 add_subdirectory(docs)
+add_subdirectory(translations)
 if(LIGHTLAB_GRADER_ONLY)
   # The grader alone: its autograders (the tests of the rest link the viewer's layers).
   add_subdirectory(autograder)

@@ -8,6 +8,8 @@
 #include <imgui.h>
 
 #include <cstdlib>
+#include <string>
+#include <string_view>
 
 namespace lightlab {
 
@@ -92,6 +94,20 @@ Platform makePlatform() {
   p.exports = std::make_unique<FolderExports>();
   p.settings = std::make_unique<XdgSettings>();
   p.clipboard = std::make_unique<SystemClipboard>();
+  // As gettext reads them: LANGUAGE (a list, "es:de") first, then the locale's.
+  if (const char* list = std::getenv("LANGUAGE"); list && *list) {
+    for (std::string_view rest(list); !rest.empty();) {
+      const std::size_t colon = rest.find(':');
+      p.preferredLanguages.emplace_back(rest.substr(0, colon));
+      rest = colon == std::string_view::npos ? std::string_view() : rest.substr(colon + 1);
+    }
+  }
+  for (const char* name : {"LC_ALL", "LC_MESSAGES", "LANG"}) {
+    if (const char* value = std::getenv(name); value && *value) {
+      p.preferredLanguages.emplace_back(value);
+      break;
+    }
+  }
   return p;
 }
 

@@ -90,6 +90,9 @@ class AccessibleMirror {
   virtual void textInputChanged(bool wanted) = 0;
   /// What the view shows, in words (viewer/view_description), once a change settled.
   virtual void viewDescribed(const std::string& text) = 0;
+  /// The language the page now speaks ("es", "zh_CN"): `<html lang>`, so a
+  /// screen reader reads the names in it.
+  virtual void languageChanged(const std::string& code) = 0;
 };
 
 /// The set for this build.
@@ -104,6 +107,11 @@ struct Platform {
   /// The browser asks for more contrast (CSS `prefers-contrast: more`): a
   /// first start, with no theme saved, opens in the high-contrast theme.
   bool prefersMoreContrast = false;
+  /// The languages the user asked for, most wanted first, as the system or
+  /// the browser says them ("es_ES.UTF-8", "de-AT"): LANGUAGE, LC_ALL,
+  /// LC_MESSAGES, LANG on the desktop; `?lang=` then navigator.languages in
+  /// a page. View ▸ Language overrides them (i18n::chooseLanguage picks).
+  std::vector<std::string> preferredLanguages;
   /// The address a scene link starts with (the web page's, up to its `#`);
   /// empty where scenes are not handed on as links (the desktop).
   std::string linkBase;

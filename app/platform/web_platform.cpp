@@ -11,6 +11,8 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <string>
+#include <string_view>
 
 namespace lightlab {
 
@@ -166,6 +168,7 @@ class PageMirror final : public AccessibleMirror {
   void controlsChanged(const std::string& json) override { lightlab_controls_changed(json.c_str()); }
   void textInputChanged(bool wanted) override { lightlab_text_input_changed(wanted ? 1 : 0); }
   void viewDescribed(const std::string& text) override { lightlab_view_described(text.c_str()); }
+  void languageChanged(const std::string& code) override { lightlab_language_changed(code.c_str()); }
 };
 
 }  // namespace lightlab
@@ -210,6 +213,22 @@ namespace {
 EM_JS(int, lightlab_prefers_more_contrast, (), {
   return window.matchMedia && window.matchMedia("(prefers-contrast: more)").matches ? 1 : 0;
 });
+// The languages asked for, one a line: the link's ?lang= first, then the
+// browser's (navigator.languages, most wanted first). Freed by the caller.
+EM_JS(char*, lightlab_preferred_languages, (), {
+  var asked = [];
+  var lang = new URLSearchParams(window.location.search).get("lang");
+  if (lang) asked.push(lang);
+  (navigator.languages || [navigator.language || ""]).forEach(function(l) { asked.push(l); });
+  var text = asked.join("\n");
+  var size = lengthBytesUTF8(text) + 1;
+  var out = _malloc(size);
+  stringToUTF8(text, out, size);
+  return out;
+});
+EM_JS(void, lightlab_language_changed, (const char* code), {
+  document.documentElement.lang = UTF8ToString(code).replace("_", "-");
+});
 // clang-format on
 
 }  // namespace
@@ -223,6 +242,13 @@ Platform makePlatform() {
   p.mirror = std::make_unique<PageMirror>();
   p.inBrowser = true;
   p.prefersMoreContrast = lightlab_prefers_more_contrast() != 0;
+  char* languages = lightlab_preferred_languages();
+  for (std::string_view rest(languages); !rest.empty();) {
+    const std::size_t end = rest.find('\n');
+    p.preferredLanguages.emplace_back(rest.substr(0, end));
+    rest = end == std::string_view::npos ? std::string_view() : rest.substr(end + 1);
+  }
+  std::free(languages);
   char* address = lightlab_page_address();
   p.linkBase = address;
   std::free(address);

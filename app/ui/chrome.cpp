@@ -1,5 +1,6 @@
 // The window's frame around the panels: menu bar, sidebar, screenshot
 // panel, help and about.
+#include "ui/language_menu.hpp"
 #include "ui/model_file_panel.hpp"
 #include "ui/panels.hpp"
 #include "ui/presentation.hpp"
@@ -142,6 +143,7 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
     ImGui::Separator();
     actions.presentationChanged |= presentation::menuItems(ui.presentation);
     actions.themeChanged |= theme::menu(ui.theme);
+    actions.languageChanged |= languageMenu(&ui.language, ui.platform.browser);
     ImGui::Separator();
     commandItem(actions, Command::FrameCamera);
     commandItem(actions, Command::ResetCamera);

@@ -1,5 +1,7 @@
 #include "ui/material_presets.hpp"
 
+#include "lightlab/translation.hpp"
+
 #include <glm/common.hpp>
 
 #include <algorithm>
@@ -8,12 +10,16 @@
 namespace lightlab {
 
 namespace {
+// Names and descriptions in English, marked for the catalogs; shown through tr().
+using i18n::trNoop;
 constexpr std::array<MaterialPreset, 4> kPresets{{
-    {"Plastic", "Coloured diffuse, white highlight of medium size (alpha 32)", 1.0f, 1.0f, 0.6f, false, 32.0f},
-    {"Metal", "Dark diffuse, highlight tinted by the colour, tight (alpha 200: the 100 to 500 range)", 0.35f, 0.35f,
-     0.9f, true, 200.0f},
-    {"Chalk", "Matte: diffuse only, no highlight", 1.0f, 1.0f, 0.0f, false, 1.0f},
-    {"Mirror-like", "Almost no diffuse, a very sharp white highlight (alpha 3000)", 0.08f, 0.08f, 1.0f, false, 3000.0f},
+    {trNoop("Plastic"), trNoop("Coloured diffuse, white highlight of medium size (alpha 32)"), 1.0f, 1.0f, 0.6f, false,
+     32.0f},
+    {trNoop("Metal"), trNoop("Dark diffuse, highlight tinted by the colour, tight (alpha 200: the 100 to 500 range)"),
+     0.35f, 0.35f, 0.9f, true, 200.0f},
+    {trNoop("Chalk"), trNoop("Matte: diffuse only, no highlight"), 1.0f, 1.0f, 0.0f, false, 1.0f},
+    {trNoop("Mirror-like"), trNoop("Almost no diffuse, a very sharp white highlight (alpha 3000)"), 0.08f, 0.08f, 1.0f,
+     false, 3000.0f},
 }};
 }  // namespace
 

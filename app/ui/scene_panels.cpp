@@ -1,6 +1,7 @@
 #include "ui/material_presets.hpp"
 #include "ui/panels.hpp"
 #include "ui/theme_colours.hpp"
+#include "ui/translated_label.hpp"
 #include "ui/ui_ranges.hpp"
 #include "ui/widgets.hpp"
 
@@ -8,6 +9,7 @@
 #include "lightlab/builtin_scenes.hpp"
 #include "lightlab/exponent_match.hpp"
 #include "lightlab/parameters.hpp"
+#include "lightlab/translation.hpp"
 
 #include <imgui.h>
 
@@ -20,10 +22,13 @@
 
 namespace lightlab {
 
+using i18n::tr;
+
 namespace {
 
 constexpr BuiltinMesh kMeshes[] = {BuiltinMesh::Cube, BuiltinMesh::Sphere, BuiltinMesh::Torus, BuiltinMesh::Plane};
-constexpr const char* kMeshLabels[] = {"Cube", "Sphere", "Torus", "Plane"};
+constexpr const char* kMeshLabels[] = {i18n::trNoop("Cube"), i18n::trNoop("Sphere"), i18n::trNoop("Torus"),
+                                       i18n::trNoop("Plane")};
 
 std::size_t selectedIndex(const Scene& scene, UiState& ui) {
   ui.selectedObject = std::clamp(ui.selectedObject, 0, static_cast<int>(scene.objects.size()) - 1);
@@ -37,14 +42,16 @@ void objectChooser(const Scene& scene, UiState& ui) {
   }
   const std::size_t selected = selectedIndex(scene, ui);
   char preview[48];
-  std::snprintf(preview, sizeof preview, "Object %zu of %zu", selected + 1, scene.objects.size());
+  std::snprintf(preview, sizeof preview, tr("Object %zu of %zu"), selected + 1, scene.objects.size());
   std::vector<std::string> names;
   names.reserve(scene.objects.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    names.push_back("Object " + std::to_string(i + 1));
+    char name[48];
+    std::snprintf(name, sizeof name, tr("Object %zu"), i + 1);
+    names.emplace_back(name);
   }
   int chosen = static_cast<int>(selected);
-  if (widgets::combo("Editing", &chosen, names, preview, "Editing object")) {
+  if (widgets::combo(trLabel("Editing"), &chosen, names, preview, tr("Editing object"))) {
     ui.selectedObject = chosen;
   }
 }
@@ -69,11 +76,11 @@ std::string describeOp(const TransformOp& op) {
 bool editOp(TransformOp& op) {
   bool changed = false;
   if (auto* t = std::get_if<Translate>(&op)) {
-    changed |= widgets::slider3("Offset", &t->offset, ui_ranges::kTranslate);
+    changed |= widgets::slider3(trLabel("Offset"), &t->offset, ui_ranges::kTranslate);
   } else if (auto* r = std::get_if<Rotate>(&op)) {
-    changed |= widgets::slider("Angle°", &r->angleDeg, parameters::kAngleDeg, "%.1f°");
+    changed |= widgets::slider(trLabel("Angle°"), &r->angleDeg, parameters::kAngleDeg, "%.1f°");
     glm::vec3 axis = r->axis;
-    if (widgets::slider3("Axis", &axis, ui_ranges::kAxis, "%.2f", Rotate{}.axis)) {
+    if (widgets::slider3(trLabel("Axis"), &axis, ui_ranges::kAxis, "%.2f", Rotate{}.axis)) {
       if (glm::length(axis) > 1e-4f) {  // a zero axis is not a rotation
         r->axis = axis;
         changed = true;
@@ -82,8 +89,8 @@ bool editOp(TransformOp& op) {
     const float buttonWidth = ImGui::GetFontSize() * 2.2f;
     const glm::vec3 units[] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     const char* names[] = {"x", "y", "z"};
-    const char* axisNames[] = {"Rotate about x", "Rotate about y", "Rotate about z"};
-    ImGui::TextDisabled("about");
+    const char* axisNames[] = {tr("Rotate about x"), tr("Rotate about y"), tr("Rotate about z")};
+    ImGui::TextDisabled("%s", tr("about"));
     for (int i = 0; i < 3; ++i) {
       ImGui::SameLine();
       if (widgets::button(names[i], buttonWidth, 0.0f, axisNames[i])) {
@@ -93,14 +100,14 @@ bool editOp(TransformOp& op) {
     }
   } else {
     auto& s = std::get<Scale>(op);
-    changed |= widgets::slider3("Factors", &s.factors, ui_ranges::kScale);
+    changed |= widgets::slider3(trLabel("Factors"), &s.factors, ui_ranges::kScale);
     s.factors = glm::max(s.factors, glm::vec3(ui_ranges::kScale.min));
     widgets::sameLineOrWrap(widgets::buttonWidth("1:1:1"));
-    if (widgets::smallButton("1:1:1", "Uniform scale")) {
+    if (widgets::smallButton("1:1:1", tr("Uniform scale"))) {
       s.factors = glm::vec3(s.factors.x);
       changed = true;
     }
-    widgets::tooltip("Make the scale uniform (all factors = x)");
+    widgets::tooltip(tr("Make the scale uniform (all factors = x)"));
   }
   return changed;
 }
@@ -118,36 +125,36 @@ bool transformStackEditor(TransformStack& stack) {
   ImGui::PushTextWrapPos(0.0f);
   ImGui::TextUnformatted(product.c_str());
   ImGui::PopTextWrapPos();
-  ImGui::TextDisabled("The last operation listed acts on the vertices first.");
+  ImGui::TextDisabled("%s", tr("The last operation listed acts on the vertices first."));
 
   std::optional<std::size_t> removeAt, moveUp, moveDown;
   for (std::size_t i = 0; i < stack.size(); ++i) {
     ImGui::PushID(static_cast<int>(i));
     const char* kind = std::holds_alternative<Translate>(stack[i])
-                           ? "Translate"
-                           : (std::holds_alternative<Rotate>(stack[i]) ? "Rotate" : "Scale");
+                           ? tr("Translate")
+                           : (std::holds_alternative<Rotate>(stack[i]) ? tr("Rotate") : tr("Scale"));
     ImGui::Separator();
     ImGui::Text("%zu. %s", i + 1, kind);
     const float w = ImGui::GetFrameHeight();
     ImGui::SameLine(ImGui::GetContentRegionMax().x - 3.0f * w - 2.0f * ImGui::GetStyle().ItemSpacing.x);
     ImGui::BeginDisabled(i == 0);
-    if (widgets::arrowButton("up", ImGuiDir_Up, "Move up")) {
+    if (widgets::arrowButton("up", ImGuiDir_Up, tr("Move up"))) {
       moveUp = i;
     }
-    widgets::tooltip("Move up: earlier in the product, acts later");
+    widgets::tooltip(tr("Move up: earlier in the product, acts later"));
     ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::BeginDisabled(i + 1 == stack.size());
-    if (widgets::arrowButton("down", ImGuiDir_Down, "Move down")) {
+    if (widgets::arrowButton("down", ImGuiDir_Down, tr("Move down"))) {
       moveDown = i;
     }
-    widgets::tooltip("Move down: later in the product, acts earlier");
+    widgets::tooltip(tr("Move down: later in the product, acts earlier"));
     ImGui::EndDisabled();
     ImGui::SameLine();
-    if (widgets::button("x", w, w, "Remove this operation")) {
+    if (widgets::button("x", w, w, tr("Remove this operation"))) {
       removeAt = i;
     }
-    widgets::tooltip("Remove this operation");
+    widgets::tooltip(tr("Remove this operation"));
     changed |= editOp(stack[i]);
     ImGui::PopID();
   }
@@ -164,26 +171,26 @@ bool transformStackEditor(TransformStack& stack) {
     changed = true;
   }
   ImGui::Separator();
-  if (widgets::button("+ Translate")) {
+  if (widgets::button(trLabel("+ Translate"))) {
     stack.push_back(Translate{});
     changed = true;
   }
-  widgets::sameLineOrWrap(widgets::buttonWidth("+ Rotate"));
-  if (widgets::button("+ Rotate")) {
+  widgets::sameLineOrWrap(widgets::buttonWidth(trLabel("+ Rotate")));
+  if (widgets::button(trLabel("+ Rotate"))) {
     stack.push_back(Rotate{});
     changed = true;
   }
-  widgets::sameLineOrWrap(widgets::buttonWidth("+ Scale"));
-  if (widgets::button("+ Scale")) {
+  widgets::sameLineOrWrap(widgets::buttonWidth(trLabel("+ Scale")));
+  if (widgets::button(trLabel("+ Scale"))) {
     stack.push_back(Scale{});
     changed = true;
   }
-  widgets::sameLineOrWrap(widgets::buttonWidth("Reset"));
-  if (widgets::button("Reset", 0.0f, 0.0f, "Reset the transform stack")) {
+  widgets::sameLineOrWrap(widgets::buttonWidth(trLabel("Reset")));
+  if (widgets::button(trLabel("Reset"), 0.0f, 0.0f, tr("Reset the transform stack"))) {
     stack.clear();
     changed = true;
   }
-  widgets::tooltip("Remove all operations: M = I");
+  widgets::tooltip(tr("Remove all operations: M = I"));
   return changed;
 }
 
@@ -194,8 +201,8 @@ bool objectPanel(Scene& scene, UiState& ui) {
   objectChooser(scene, ui);
   SceneObject& object = scene.objects[selectedIndex(scene, ui)];
   if (const auto* gltf = std::get_if<GltfMeshRef>(&object.mesh)) {
-    ImGui::Text("Mesh: glTF %s", gltf->path.c_str());
-    ImGui::TextDisabled("Pick a built-in mesh to replace it:");
+    ImGui::Text(tr("Mesh: glTF %s"), gltf->path.c_str());
+    ImGui::TextDisabled("%s", tr("Pick a built-in mesh to replace it:"));
   }
   int current = -1;
   if (const auto* builtin = std::get_if<BuiltinMesh>(&object.mesh)) {
@@ -203,15 +210,15 @@ bool objectPanel(Scene& scene, UiState& ui) {
   }
   for (int i = 0; i < 4; ++i) {
     if (i) {
-      widgets::sameLineOrWrap(widgets::choiceWidth(kMeshLabels[i]));
+      widgets::sameLineOrWrap(widgets::choiceWidth(trLabel(kMeshLabels[i])));
     }
-    if (widgets::radio("Mesh", kMeshLabels[i], current == i)) {
+    if (widgets::radio(tr("Mesh"), trLabel(kMeshLabels[i]), current == i)) {
       object.mesh = kMeshes[i];
       changed = true;
     }
   }
   ImGui::Spacing();
-  ImGui::TextUnformatted("Transform stack");
+  ImGui::TextUnformatted(tr("Transform stack"));
   changed |= transformStackEditor(object.transforms);
   return changed;
 }
@@ -221,9 +228,9 @@ bool materialPanel(Scene& scene, UiState& ui) {
   objectChooser(scene, ui);
   const std::size_t index = selectedIndex(scene, ui);
   Material& m = scene.objects[index].material;
-  changed |= widgets::colour3("k_a ambient", &m.ka, parameters::kReflectance);
-  changed |= widgets::colour3("k_d diffuse", &m.kd, parameters::kReflectance);
-  changed |= widgets::colour3("k_s specular", &m.ks, parameters::kReflectance);
+  changed |= widgets::colour3(trLabel("k_a ambient"), &m.ka, parameters::kReflectance);
+  changed |= widgets::colour3(trLabel("k_d diffuse"), &m.kd, parameters::kReflectance);
+  changed |= widgets::colour3(trLabel("k_s specular"), &m.ks, parameters::kReflectance);
   // The lecture's scalar k_s: scales the specular colour, keeping its hue.
   const float peak = std::max({m.ks.x, m.ks.y, m.ks.z});
   float ks = peak;
@@ -232,43 +239,43 @@ bool materialPanel(Scene& scene, UiState& ui) {
     m.ks = glm::clamp(m.ks, parameters::kReflectance.min, parameters::kReflectance.max);
     changed = true;
   }
-  widgets::helpMarker("The lecture's single specular coefficient. It scales the k_s colour above.");
+  widgets::helpMarker(tr("The lecture's single specular coefficient. It scales the k_s colour above."));
 
   const widgets::SliderBand bands[] = {
-      {ui_ranges::kShininessSlider.min, parameters::kBroadHighlightBelow, "broad highlights < 100",
+      {ui_ranges::kShininessSlider.min, parameters::kBroadHighlightBelow, tr("broad highlights < 100"),
        theme::u32(theme::colours().bandBroad)},
-      {parameters::kMetalsFrom, parameters::kMetalsTo, "metals 100–500", theme::u32(theme::colours().bandMetals)},
+      {parameters::kMetalsFrom, parameters::kMetalsTo, tr("metals 100–500"), theme::u32(theme::colours().bandMetals)},
   };
   float alpha = phongShininess(scene, ui, index);
-  if (widgets::logSlider("α shininess", &alpha, ui_ranges::kShininessSlider, bands)) {
+  if (widgets::logSlider(trLabel("α shininess"), &alpha, ui_ranges::kShininessSlider, bands)) {
     setPhongShininess(scene, ui, index, alpha);
     changed = true;
   }
   if (ui.matchHighlight && scene.lighting.model == LightingModel::BlinnPhong) {
-    ImGui::TextColored(theme::colours().warningText, "Blinn-Phong exponent e' = %.1f (matches α = %.1f)",
+    ImGui::TextColored(theme::colours().warningText, tr("Blinn-Phong exponent e' = %.1f (matches α = %.1f)"),
                        static_cast<double>(m.shininess), static_cast<double>(alpha));
   }
   if (m.ks == glm::vec3(0.0f)) {
-    if (widgets::button("Add the specular term")) {
+    if (widgets::button(trLabel("Add the specular term"))) {
       m.ks = glm::vec3(1.0f);
       setPhongShininess(scene, ui, index, 32.0f);
       changed = true;
     }
-    widgets::tooltip("k_s = 1, α = 32: the slides' examples have no specular term");
+    widgets::tooltip(tr("k_s = 1, α = 32: the slides' examples have no specular term"));
   }
-  ImGui::TextUnformatted("Presets");
+  ImGui::TextUnformatted(tr("Presets"));
   for (const MaterialPreset& preset : materialPresets()) {
-    const std::string name(preset.name);
+    const char* name = trLabel(preset.name.data());  // a literal: the table's
     if (&preset != &materialPresets().front()) {
-      widgets::sameLineOrWrap(widgets::buttonWidth(name.c_str()));
+      widgets::sameLineOrWrap(widgets::buttonWidth(name));
     }
-    if (widgets::button(name.c_str())) {
+    if (widgets::button(name)) {
       const float presetAlpha = preset.shininess;
       m = applyPreset(m, preset);
       setPhongShininess(scene, ui, index, presetAlpha);
       changed = true;
     }
-    widgets::tooltip(preset.description);
+    widgets::tooltip(tr(preset.description.data()));
   }
   return changed;
 }
@@ -276,63 +283,65 @@ bool materialPanel(Scene& scene, UiState& ui) {
 bool modelPanel(Scene& scene, UiState& ui) {
   bool changed = false;
   const LightingModel before = scene.lighting.model;
-  if (widgets::radio("Lighting model", "Phong", before == LightingModel::Phong)) {
+  if (widgets::radio(tr("Lighting model"), trLabel("Phong"), before == LightingModel::Phong)) {
     setLightingModel(scene, ui, LightingModel::Phong);
   }
   widgets::tooltip("s = max(r·v, 0), r = 2(n·l)n − l");
-  widgets::sameLineOrWrap(widgets::choiceWidth("Blinn-Phong"));
-  if (widgets::radio("Lighting model", "Blinn-Phong", before == LightingModel::BlinnPhong)) {
+  widgets::sameLineOrWrap(widgets::choiceWidth(trLabel("Blinn-Phong")));
+  if (widgets::radio(tr("Lighting model"), trLabel("Blinn-Phong"), before == LightingModel::BlinnPhong)) {
     setLightingModel(scene, ui, LightingModel::BlinnPhong);
   }
   widgets::tooltip("s = max(n·h, 0), h = normalize(l + v)");
   changed |= scene.lighting.model != before;
 
   bool match = ui.matchHighlight;
-  if (widgets::checkbox("Match highlight size", &match)) {
+  if (widgets::checkbox(trLabel("Match highlight size"), &match)) {
     setMatchHighlight(scene, ui, match);
     changed = true;
   }
   widgets::helpMarker(
-      "In Blinn-Phong, use the exponent e' whose highlight has Phong's half-intensity width for the α you set "
-      "(e' is about 4α). Switching models then keeps the highlight's size.");
+      tr("In Blinn-Phong, use the exponent e' whose highlight has Phong's half-intensity width for the α you set "
+         "(e' is about 4α). Switching models then keeps the highlight's size."));
 
-  ImGui::TextUnformatted("Shading");
+  ImGui::TextUnformatted(tr("Shading"));
   ImGui::SameLine(widgets::labelColumn());
-  if (widgets::radio("Shading", "Per fragment", scene.lighting.shading == ShadingMode::Fragment)) {
+  if (widgets::radio(tr("Shading"), trLabel("Per fragment"), scene.lighting.shading == ShadingMode::Fragment)) {
     scene.lighting.shading = ShadingMode::Fragment;
     changed = true;
   }
-  widgets::tooltip("Phong shading: the equation at every pixel");
-  widgets::sameLineOrWrap(widgets::choiceWidth("Per vertex"), widgets::labelColumn());
-  if (widgets::radio("Shading", "Per vertex", scene.lighting.shading == ShadingMode::Vertex)) {
+  widgets::tooltip(tr("Phong shading: the equation at every pixel"));
+  widgets::sameLineOrWrap(widgets::choiceWidth(trLabel("Per vertex")), widgets::labelColumn());
+  if (widgets::radio(tr("Shading"), trLabel("Per vertex"), scene.lighting.shading == ShadingMode::Vertex)) {
     scene.lighting.shading = ShadingMode::Vertex;
     changed = true;
   }
   widgets::tooltip(
-      "Gouraud shading: the equation at each vertex, colours interpolated (as the slides' vertex shaders)");
+      tr("Gouraud shading: the equation at each vertex, colours interpolated (as the slides' vertex shaders)"));
 
   // Energy normalisation of the specular term; the slides' equation has none.
-  ImGui::TextUnformatted("Specular");
+  ImGui::TextUnformatted(tr("Specular"));
   ImGui::SameLine(widgets::labelColumn());
-  if (widgets::radio("Specular", "Not normalised", scene.lighting.normalisation == SpecularNormalisation::None)) {
+  if (widgets::radio(tr("Specular"), trLabel("Not normalised"),
+                     scene.lighting.normalisation == SpecularNormalisation::None)) {
     scene.lighting.normalisation = SpecularNormalisation::None;
     changed = true;
   }
-  widgets::tooltip("ks·Ls·s^α: the slides' equation");
-  widgets::sameLineOrWrap(widgets::choiceWidth("Energy"), widgets::labelColumn());
-  if (widgets::radio("Specular", "Energy", scene.lighting.normalisation == SpecularNormalisation::Energy)) {
+  widgets::tooltip(tr("ks·Ls·s^α: the slides' equation"));
+  widgets::sameLineOrWrap(widgets::choiceWidth(trLabel("Energy")), widgets::labelColumn());
+  if (widgets::radio(tr("Specular"), trLabel("Energy"),
+                     scene.lighting.normalisation == SpecularNormalisation::Energy)) {
     scene.lighting.normalisation = SpecularNormalisation::Energy;
     changed = true;
   }
   widgets::tooltip(
-      "× (α+2)/2π for Phong, × (α+8)/8π for Blinn-Phong: the lobe keeps its energy, so a sharper highlight gets "
-      "brighter");
+      tr("× (α+2)/2π for Phong, × (α+8)/8π for Blinn-Phong: the lobe keeps its energy, so a sharper highlight gets "
+         "brighter"));
   if (scene.lighting.normalisation == SpecularNormalisation::Energy) {
     const float e = scene
                         .objects[std::clamp<std::size_t>(static_cast<std::size_t>(std::max(0, ui.selectedObject)), 0,
                                                          scene.objects.size() - 1)]
                         .material.shininess;
-    ImGui::TextDisabled("specular × %.3f for exponent %.4g",
+    ImGui::TextDisabled(tr("specular × %.3f for exponent %.4g"),
                         static_cast<double>(specularScaleFor(scene.lighting.model, scene.lighting.normalisation, e)),
                         static_cast<double>(e));
   }
@@ -356,58 +365,60 @@ bool lightsPanel(Scene& scene, UiState& ui) {
     ImGui::GetWindowDrawList()->AddCircle(centre, r, ImGui::GetColorU32(ImGuiCol_Border));
     ImGui::Dummy(ImVec2(2.0f * r, ImGui::GetFrameHeight()));
     ImGui::SameLine();
-    char title[64];
-    std::snprintf(title, sizeof title, "Light %zu: %s%s###light", i + 1,
-                  l.type == LightType::Point ? "point" : "directional",
-                  ui.activeLight && *ui.activeLight == static_cast<int>(i) ? " (dragging)" : "");
-    char typeGroup[48];
-    std::snprintf(typeGroup, sizeof typeGroup, "Light %zu type", i + 1);
-    char removeName[48];
-    std::snprintf(removeName, sizeof removeName, "Remove light %zu", i + 1);
-    if (widgets::treeSection(title, true)) {
+    char shown[96];
+    const bool dragging = ui.activeLight && *ui.activeLight == static_cast<int>(i);
+    std::snprintf(shown, sizeof shown, dragging ? tr("Light %zu: %s (dragging)") : tr("Light %zu: %s"), i + 1,
+                  l.type == LightType::Point ? tr("point") : tr("directional"));
+    const std::string title = std::string(shown) + "###light";
+    char typeGroup[64];
+    std::snprintf(typeGroup, sizeof typeGroup, tr("Light %zu type"), i + 1);
+    char removeName[64];
+    std::snprintf(removeName, sizeof removeName, tr("Remove light %zu"), i + 1);
+    if (widgets::treeSection(title.c_str(), true)) {
       int type = l.type == LightType::Point ? 0 : 1;
-      if (widgets::radio(typeGroup, "Point", type == 0)) {
+      if (widgets::radio(typeGroup, trLabel("Point"), type == 0)) {
         l.type = LightType::Point;
         changed = true;
       }
-      widgets::sameLineOrWrap(widgets::choiceWidth("Directional"));
-      if (widgets::radio(typeGroup, "Directional", type == 1)) {
+      widgets::sameLineOrWrap(widgets::choiceWidth(trLabel("Directional")));
+      if (widgets::radio(typeGroup, trLabel("Directional"), type == 1)) {
         l.type = LightType::Directional;
         changed = true;
       }
       // At the row's right end, or under it where the row is full (200 % text).
-      const float removeWidth = widgets::buttonWidth("Remove");
+      const float removeWidth = widgets::buttonWidth(trLabel("Remove"));
       widgets::sameLineOrWrap(removeWidth);
       ImGui::SetCursorPosX(std::max(ImGui::GetCursorPosX(), ImGui::GetContentRegionMax().x - removeWidth));
       ImGui::BeginDisabled(scene.lights.size() <= 1);
-      if (widgets::button("Remove", 0.0f, 0.0f, removeName)) {
+      if (widgets::button(trLabel("Remove"), 0.0f, 0.0f, removeName)) {
         removeAt = i;
       }
       ImGui::EndDisabled();
       if (l.type == LightType::Point) {
-        changed |= widgets::slider3("Position", &l.position, ui_ranges::kLightPosition, "%.2f", Light{}.position);
-        widgets::tooltip("World space. Or drag the light's marker in the view.");
+        changed |=
+            widgets::slider3(trLabel("Position"), &l.position, ui_ranges::kLightPosition, "%.2f", Light{}.position);
+        widgets::tooltip(tr("World space. Or drag the light's marker in the view."));
       } else {
         glm::vec3 d = l.direction;
-        if (widgets::slider3("Direction", &d, ui_ranges::kLightDirection, "%.2f", Light{}.direction) &&
+        if (widgets::slider3(trLabel("Direction"), &d, ui_ranges::kLightDirection, "%.2f", Light{}.direction) &&
             glm::length(d) > 1e-4f) {
           l.direction = d;
           changed = true;
         }
-        widgets::tooltip("Towards the light, from the surface (u_LightDirection). Or drag its marker.");
+        widgets::tooltip(tr("Towards the light, from the surface (u_LightDirection). Or drag its marker."));
       }
-      changed |= widgets::intensity3("L_a ambient", &l.ambient, parameters::kLightIntensity);
-      changed |= widgets::intensity3("L_d diffuse", &l.diffuse, parameters::kLightIntensity);
-      changed |= widgets::intensity3("L_s specular", &l.specular, parameters::kLightIntensity);
+      changed |= widgets::intensity3(trLabel("L_a ambient"), &l.ambient, parameters::kLightIntensity);
+      changed |= widgets::intensity3(trLabel("L_d diffuse"), &l.diffuse, parameters::kLightIntensity);
+      changed |= widgets::intensity3(trLabel("L_s specular"), &l.specular, parameters::kLightIntensity);
       if (l.type == LightType::Point) {
         glm::vec3 att = l.attenuation;
-        if (widgets::slider3("Attenuation", &att, parameters::kAttenuation, "%.3f", Light{}.attenuation)) {
+        if (widgets::slider3(trLabel("Attenuation"), &att, parameters::kAttenuation, "%.3f", Light{}.attenuation)) {
           if (att.x + att.y + att.z > 1e-6f) {  // 1/(a + b·d + c·d²) needs one non-zero
             l.attenuation = att;
             changed = true;
           }
         }
-        widgets::tooltip("a, b, c of 1/(a + b·d + c·d²); not all zero");
+        widgets::tooltip(tr("a, b, c of 1/(a + b·d + c·d²); not all zero"));
       }
       ImGui::TreePop();
     }
@@ -418,7 +429,7 @@ bool lightsPanel(Scene& scene, UiState& ui) {
     changed = true;
   }
   ImGui::BeginDisabled(scene.lights.size() >= kMaxLights);
-  if (widgets::button("+ Add light")) {
+  if (widgets::button(trLabel("+ Add light"))) {
     Light l;
     l.ambient = glm::vec3(0.0f);
     l.position = {-3.0f, 3.0f, 3.0f};
@@ -427,22 +438,23 @@ bool lightsPanel(Scene& scene, UiState& ui) {
   }
   ImGui::EndDisabled();
   ImGui::SameLine();
-  ImGui::TextDisabled("%zu of %zu lights", scene.lights.size(), kMaxLights);
+  ImGui::TextDisabled(i18n::trn("%zu of %zu light", "%zu of %zu lights", static_cast<long>(kMaxLights)),
+                      scene.lights.size(), kMaxLights);
   return changed;
 }
 
 bool cameraPanel(Scene& scene, UiState&, UiActions& actions) {
   bool changed = false;
   Camera& c = scene.camera;
-  changed |= widgets::slider3("Eye", &c.eye, ui_ranges::kCameraPosition, "%.2f", Camera{}.eye);
-  changed |= widgets::slider3("Target", &c.target, ui_ranges::kCameraPosition, "%.2f", Camera{}.target);
-  changed |= widgets::slider("fovy°", &c.fovyDeg, parameters::kFovyDeg, "%.1f°");
+  changed |= widgets::slider3(trLabel("Eye"), &c.eye, ui_ranges::kCameraPosition, "%.2f", Camera{}.eye);
+  changed |= widgets::slider3(trLabel("Target"), &c.target, ui_ranges::kCameraPosition, "%.2f", Camera{}.target);
+  changed |= widgets::slider(trLabel("fovy°"), &c.fovyDeg, parameters::kFovyDeg, "%.1f°");
   float nearPlane = c.nearPlane, farPlane = c.farPlane;
-  if (widgets::slider("Near", &nearPlane, ui_ranges::kNearPlane, "%.3f") && nearPlane < c.farPlane) {
+  if (widgets::slider(trLabel("Near"), &nearPlane, ui_ranges::kNearPlane, "%.3f") && nearPlane < c.farPlane) {
     c.nearPlane = nearPlane;
     changed = true;
   }
-  if (widgets::slider("Far", &farPlane, ui_ranges::kFarPlane, "%.1f") && farPlane > c.nearPlane) {
+  if (widgets::slider(trLabel("Far"), &farPlane, ui_ranges::kFarPlane, "%.1f") && farPlane > c.nearPlane) {
     c.farPlane = farPlane;
     changed = true;
   }
@@ -452,15 +464,15 @@ bool cameraPanel(Scene& scene, UiState&, UiActions& actions) {
   if (changed) {
     c.frame = false;
   }
-  if (widgets::button("Frame object (F)")) {
+  if (widgets::button(trLabel("Frame object (F)"))) {
     actions.ask(Command::FrameCamera);
   }
-  widgets::sameLineOrWrap(widgets::buttonWidth("Reset camera (R)"));
-  if (widgets::button("Reset camera (R)")) {
+  widgets::sameLineOrWrap(widgets::buttonWidth(trLabel("Reset camera (R)")));
+  if (widgets::button(trLabel("Reset camera (R)"))) {
     actions.ask(Command::ResetCamera);
   }
-  changed |= widgets::colour3("Background", &scene.background, parameters::kBackground);
-  ImGui::TextDisabled("Drag: orbit · Shift+drag or middle: pan · wheel: zoom");
+  changed |= widgets::colour3(trLabel("Background"), &scene.background, parameters::kBackground);
+  ImGui::TextDisabled("%s", tr("Drag: orbit · Shift+drag or middle: pan · wheel: zoom"));
   return changed;
 }
 

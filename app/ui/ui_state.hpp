@@ -69,6 +69,9 @@ struct UiState {
   LessonUi lesson;   ///< the open lesson's bar and notes
   PresentationSettings presentation;
   Theme theme = Theme::Dark;  ///< View ▸ Theme, whether presentation mode is on or not
+  /// View ▸ Language: a shipped language's code, or empty to follow the
+  /// system's or the browser's (Platform::preferredLanguages).
+  std::string language;
   ModelFileUi model;
   AnimationExportUi animationExport;  ///< File ▸ Export animation…
   bool canUndo = false;               ///< for the Edit menu
@@ -86,6 +89,7 @@ struct UiActions {
   std::vector<Command> commands;
   bool presentationChanged = false;         ///< UiState::presentation was edited
   bool themeChanged = false;                ///< UiState::theme was chosen
+  bool languageChanged = false;             ///< UiState::language was chosen
   bool modelNormalsChanged = false;         ///< UiState::model's normal choice was edited (applied on release)
   std::optional<std::string> builtinScene;  ///< id to load
   std::optional<std::size_t> goToStep;      ///< a step chosen in the lesson's list

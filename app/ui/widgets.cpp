@@ -562,7 +562,7 @@ bool logSlider(const char* label, float* value, const ParameterRange& range, std
   const float fieldWidth = ImGui::GetFontSize() * 5.0f;
   // Row 1: the name, and a field for an exact value at the right.
   ImGui::AlignTextToFramePadding();
-  ImGui::TextUnformatted(label);
+  ImGui::TextUnformatted(label, ImGui::FindRenderedTextEnd(label));  // not its "##id"
   ImGui::SameLine(ImGui::GetContentRegionMax().x - fieldWidth);
   ImGui::SetNextItemWidth(fieldWidth);
   bool changed = false;

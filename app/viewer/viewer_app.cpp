@@ -50,6 +50,7 @@
 #include "lightlab/builtin_lessons.hpp"
 #include "lightlab/scene_json.hpp"
 #include "lightlab/scene_link.hpp"
+#include "lightlab/translation.hpp"
 
 #include <imgui.h>
 
@@ -555,6 +556,19 @@ struct ViewerApp::State {
 
   void applyModelNormals() { applyNormalChoice(ui.model, meshes); }
 
+  // The language of everything drawn from the next frame on: View ▸
+  // Language's, or the system's (the browser's) best shipped match.
+  void applyLanguage() {
+    if (ui.language.empty() || !i18n::useLanguage(ui.language)) {
+      ui.language.clear();  // an unknown saved code: follow the system
+      i18n::useLanguage(i18n::chooseLanguage(platform.preferredLanguages));
+    }
+    if (platform.mirror) {
+      platform.mirror->languageChanged(i18n::currentLanguage());
+    }
+    framesToDraw = std::max(framesToDraw, kFramesAfterInput);
+  }
+
   // --- rendering --------------------------------------------------------
 
   void reloadShaders(const std::string& why = {}) {
@@ -929,6 +943,9 @@ struct ViewerApp::State {
     if (actions.modelNormalsChanged) {
       applyModelNormals();
     }
+    if (actions.languageChanged) {
+      applyLanguage();
+    }
     if (actions.startAnimationExport && animationExport) {
       exportStarted(renderer ? animationExport->start(ui.animationExport, exportContext())
                              : std::optional<std::string>("the shaders did not build"));
@@ -961,6 +978,9 @@ bool ViewerApp::init() {
   gl::keepHeapForDrawing();
   std::vector<std::string> startNotices;
   s.settings = s.config.loadSettings(&startNotices);
+  for (const std::string& problem : i18n::useShippedLanguages()) {
+    startNotices.push_back("A translation is left out: " + problem);
+  }
   s.ui.platform.browser = s.platform.inBrowser;
   s.ui.platform.quit = !s.platform.inBrowser;
   s.ui.platform.sceneLinks = !s.platform.linkBase.empty();
@@ -975,6 +995,7 @@ bool ViewerApp::init() {
   settingsToUi(s.settings, s.ui);
   s.ui.panelsVisible = s.ui.panelsVisible && !s.options.embed;
   s.applyModelNormals();
+  s.applyLanguage();
   s.meshes.enableSimplifiedCopies();
   if (!s.settings.theme && s.platform.prefersMoreContrast) {
     s.ui.theme = Theme::HighContrast;  // a first start in a browser asked for more contrast

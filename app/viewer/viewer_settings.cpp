@@ -98,6 +98,7 @@ ViewerSettings ConfigStore::loadSettings(std::vector<std::string>* notices) cons
     readKey(j, "last_file", r.lastFile);
     readKey(j, "scene_name", r.sceneName);
     readKey(j, "presentation", r.presentation);
+    readKey(j, "language", r.language);
     readKey(j, "presentation_scale", r.presentationScale);
     r.theme = readTheme(j, settingsPath(), notices);
     readKey(j, "gltf_flat_normals", r.gltfFlatNormals);
@@ -148,6 +149,7 @@ std::optional<std::string> ConfigStore::saveSettings(const ViewerSettings& s) co
       {"presentation", s.presentation},
       {"presentation_scale", s.presentationScale},
       {"theme", std::string(theme::key(s.theme.value_or(Theme::Dark)))},
+      {"language", s.language},
       {"gltf_flat_normals", s.gltfFlatNormals},
       {"gltf_smoothing_angle_deg", s.gltfSmoothingAngleDeg},
   };
@@ -168,6 +170,7 @@ void settingsToUi(const ViewerSettings& settings, UiState& ui) {
   ui.presentation.on = settings.presentation;
   ui.presentation.scale = presentation::nearestScale(settings.presentationScale);
   ui.theme = settings.theme.value_or(Theme::Dark);
+  ui.language = settings.language;
   ui.model.flatNormals = settings.gltfFlatNormals;
   ui.model.smoothingAngleDeg = settings.gltfSmoothingAngleDeg;
 }
@@ -183,6 +186,7 @@ void uiToSettings(const UiState& ui, ViewerSettings& settings) {
   settings.presentation = ui.presentation.on;
   settings.presentationScale = ui.presentation.scale;
   settings.theme = ui.theme;
+  settings.language = ui.language;
   settings.gltfFlatNormals = ui.model.flatNormals;
   settings.gltfSmoothingAngleDeg = ui.model.smoothingAngleDeg;
 }

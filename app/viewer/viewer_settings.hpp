@@ -31,6 +31,8 @@ struct ViewerSettings {
   /// View ▸ Theme (ui/theme.hpp); nullopt when none was ever saved (a first
   /// start: the web page then follows the browser's prefers-contrast).
   std::optional<Theme> theme;
+  /// View ▸ Language: a language's code ("es"), or empty to follow the system.
+  std::string language;
   bool gltfFlatNormals = false;  ///< generated normals of glTF models: flat, else smooth
   float gltfSmoothingAngleDeg = 60.0f;
 };

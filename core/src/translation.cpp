@@ -257,9 +257,11 @@ std::string pseudoTranslate(std::string_view english) {
   const std::size_t idAt = english.find("##");
   const std::string_view shown = english.substr(0, idAt);
   const std::string_view id = idAt == std::string_view::npos ? std::string_view() : english.substr(idAt);
-  static constexpr std::string_view kPlain = "aceinosuyACEINOSUY";
-  static constexpr const char* kAccented[] = {"á", "ç", "é", "í", "ñ", "ó", "š", "ú", "ý",
-                                              "Á", "Ç", "É", "Í", "Ñ", "Ó", "Š", "Ú", "Ý"};
+  // Latin-1's accented letters: the glyphs every font LightLab draws with has
+  // (Dear ImGui's default ranges), so a "?" on screen is a real missing glyph.
+  static constexpr std::string_view kPlain = "aceinouyACEINOUY";
+  static constexpr const char* kAccented[] = {"á", "ç", "é", "í", "ñ", "ó", "ú", "ý",
+                                              "Á", "Ç", "É", "Í", "Ñ", "Ó", "Ú", "Ý"};
   std::string out = "[";
   std::size_t letters = 0;
   for (std::size_t i = 0; i < shown.size(); ++i) {

@@ -101,9 +101,22 @@ struct Language {
   Catalog catalog;
 };
 
-/// Registers the languages the program ships (English needs none) and the
-/// pseudo-locale ("pseudo"). Called once at start, before any tr().
+/// Registers `languages` beside English (which needs no catalog). Called
+/// once at start, before any tr(); the program calls useShippedLanguages().
 void setLanguages(std::vector<Language> languages);
+
+/// A shipped catalog's text (po/CODE.po), embedded at build time.
+struct EmbeddedFile {
+  std::string_view name;  ///< "es.po"
+  std::string_view contents;
+};
+std::span<const EmbeddedFile> shippedCatalogFiles();
+
+/// Registers the shipped catalogs (each named by its header's
+/// X-Language-Name) and the pseudo-locale ("pseudo"). Returns what went
+/// wrong, one line each ("po/de.po:12: ..."): a catalog that does not parse
+/// is left out, the others are used.
+std::vector<std::string> useShippedLanguages();
 /// The registered languages, English first (its catalog empty).
 std::span<const Language> languages();
 

@@ -136,7 +136,8 @@ set(LIGHTLAB_VIEWER_SOURCES
 )
 # The desktop's side of the platform seams: its window, file dialog, loop.
 set(LIGHTLAB_DESKTOP_WINDOW_SOURCES window/desktop_window.cpp)
-set(LIGHTLAB_DESKTOP_UI_SOURCES ui/file_dialog.cpp)
+set(LIGHTLAB_DESKTOP_UI_SOURCES ui/file_dialog.cpp ui/font_lookup.cpp)
+set(LIGHTLAB_WEB_UI_SOURCES ui/font_lookup_web.cpp)
 set(LIGHTLAB_DESKTOP_VIEWER_SOURCES platform/desktop_platform.cpp viewer/animation_export.cpp viewer/exercise_grading.cpp
   viewer/crash_report.cpp viewer/signal_watcher.cpp viewer/run_viewer.cpp)
 
@@ -188,7 +189,7 @@ lightlab_layer(window SOURCES ${LIGHTLAB_WINDOW_SOURCES} ${LIGHTLAB_DESKTOP_WIND
   PUBLIC LightLab::ImGui glfw)
 lightlab_layer(ui SOURCES ${LIGHTLAB_UI_SOURCES} ${LIGHTLAB_DESKTOP_UI_SOURCES}
   PUBLIC lightlab_window lightlab_labels lightlab_render lightlab_io LightLab::ImGui
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json PkgConfig::FONTCONFIG)
 find_package(Threads REQUIRED)
 lightlab_layer(viewer SOURCES ${LIGHTLAB_VIEWER_SOURCES} ${LIGHTLAB_DESKTOP_VIEWER_SOURCES}
   PUBLIC lightlab_ui lightlab_window lightlab_input lightlab_labels lightlab_render

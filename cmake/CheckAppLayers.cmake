@@ -25,7 +25,7 @@ set(layers
   "window:"
   "ui:window,labels,render,io"
   "platform:ui"
-  "viewer:gl,image,io,labels,render,assets,ui,window,platform,input,video,grading,headless"
+  "viewer:gl,image,io,labels,render,assets,ui,window,platform,input,video,grading,headless,export"
   "web:viewer,window,platform"
   "main:grading,headless,viewer,export")
 include("${APP_DIR}/grading.cmake")

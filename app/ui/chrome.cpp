@@ -77,6 +77,9 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
     if (ui.platform.animationExport) {
       commandItem(actions, Command::ExportAnimation);
     }
+    commandItem(actions, Command::ExportWebglPage, std::nullopt, true,
+                ui.platform.browser ? "Export as WebGL page (download)" : nullptr);
+    widgets::tooltip(commandInfo(Command::ExportWebglPage).help);
     if (!ui.platform.browser) {
       commandItem(actions, Command::ReloadShaders);
     }

@@ -22,6 +22,10 @@ constexpr CommandInfo kCommands[] = {
     {Command::ExportAnimation, "Export animation...",
      "An animation of one parameter (α, k_s, a light's orbit, the camera's) as MP4, WebM, GIF or PNG frames",
      {kNone, kNone}, true, false, true, false},
+    {Command::ExportWebglPage, "Export as WebGL page...",
+     "The scene as one HTML file of plain WebGL (its shaders, numbers and meshes) for a student's own program; "
+     "Teach > Show code shows its shaders",
+     {{Key::E, true}, kNone}, true, false, false, false},
     {Command::OpenScene, "Open scene or model...",
      "Open a scene (.json, or a PNG that LightLab saved) or a glTF model (.gltf, .glb)",
      {{Key::O, true}, {Key::O, true, true}}, true, true, false, false},

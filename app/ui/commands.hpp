@@ -19,6 +19,7 @@ enum class Command {
   CopyLink,
   Screenshot,
   ExportAnimation,
+  ExportWebglPage,
   ReloadShaders,
   Quit,
   Undo,

@@ -5,6 +5,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <utility>
 
 namespace lightlab {
 
@@ -67,6 +68,7 @@ std::optional<fs::path> FileDialog::draw() {
   if (!m_open) {
     return std::nullopt;
   }
+  const bool appearing = m_justOpened;
   if (m_justOpened) {
     ImGui::OpenPopup(kPopup);
     m_justOpened = false;
@@ -111,11 +113,14 @@ std::optional<fs::path> FileDialog::draw() {
     }
     ImGui::EndChild();
     ImGui::SetNextItemWidth(-1.0f);
+    if ((appearing && m_mode == Mode::Save) || std::exchange(m_refocus, false)) {
+      ImGui::SetKeyboardFocusHere();  // saving, the name is what is typed first (Enter saves)
+    }
     const bool entered = ImGui::InputText("##path", &m_pathText, ImGuiInputTextFlags_EnterReturnsTrue);
     if (!m_error.empty()) {
       ImGui::TextColored(theme::colours().errorText, "%s", m_error.c_str());
     } else if (m_confirmReplace) {
-      ImGui::TextColored(theme::colours().warningText, "The file exists. Press Replace to overwrite it.");
+      ImGui::TextColored(theme::colours().warningText, "The file exists. Press Replace (or Enter) to overwrite it.");
     } else {
       ImGui::NewLine();
     }
@@ -135,11 +140,12 @@ std::optional<fs::path> FileDialog::draw() {
         }
       } else {
         if (p.extension().empty()) {
-          p += ".json";
+          p += m_extensions.empty() ? std::string(".json") : m_extensions.front();  // page -> page.html
           m_pathText = p.string();
         }
         if (fs::exists(p, ec) && !m_confirmReplace) {
           m_confirmReplace = true;
+          m_refocus = entered;  // Enter again replaces it
         } else {
           chosen = p;
         }

@@ -32,6 +32,7 @@ class FileDialog {
   bool m_open = false;
   bool m_justOpened = false;
   bool m_confirmReplace = false;
+  bool m_refocus = false;  // the path field takes the keyboard again (after Enter asked to replace)
   std::filesystem::path m_folder;
   std::string m_pathText;
   std::string m_error;

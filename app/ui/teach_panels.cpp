@@ -88,7 +88,8 @@ void normalLegend(NormalTransformMode mode) {
   ImGui::TextDisabled("Under a uniform scale the two coincide (green drawn on top).");
 }
 
-constexpr const char* kToolWindows[] = {"Shininess explorer", "Vector probe", "Normal matrix", "Comparisons"};
+constexpr const char* kToolWindows[] = {"Shininess explorer", "Vector probe", "Normal matrix", "Comparisons",
+                                        "Show code"};
 
 ScreenRect screenRect(const ViewRect& r) {
   return {r.x, r.y, r.x + r.width, r.y + r.height};
@@ -96,7 +97,8 @@ ScreenRect screenRect(const ViewRect& r) {
 
 }  // namespace
 
-int placeToolWindow(const char* name, const ToolWindowArea& area, float estimateWidth, float estimateHeight) {
+int placeToolWindow(const char* name, const ToolWindowArea& area, float estimateWidth, float estimateHeight,
+                    bool overSidebar) {
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
   const float margin = ImGui::GetStyle().ItemSpacing.x;
   // At most the view's height (and the whole window's width); the content
@@ -136,6 +138,9 @@ int placeToolWindow(const char* name, const ToolWindowArea& area, float estimate
   in.screen = ScreenRect{viewport->Pos.x, viewport->Pos.y, viewport->Pos.x + viewport->Size.x,
                          viewport->Pos.y + viewport->Size.y};
   in.view = screenRect(area.view);
+  if (!overSidebar) {
+    in.screen.x0 = std::max(in.screen.x0, in.view.x0);  // the places it may take are the view's
+  }
   in.objects = area.objects.width > 0.0f ? screenRect(area.objects) : ScreenRect{};
   in.reservedTop = area.reservedTop;
   in.margin = margin;
@@ -175,6 +180,10 @@ void teachMenu(TeachState& teach) {
   if (widgets::menuItem("Comparisons", nullptr, teach.compareOpen)) {
     teach.compareOpen = !teach.compareOpen;
   }
+  if (widgets::menuItem("Show code", nullptr, teach.codeOpen)) {
+    teach.codeOpen = !teach.codeOpen;
+  }
+  widgets::tooltip("The vertex and fragment shaders File > Export as WebGL page... writes for this scene, with Copy");
   ImGui::Separator();
   if (widgets::menuItem("Labels on objects", nullptr, teach.labels)) {
     teach.labels = !teach.labels;

@@ -52,7 +52,10 @@ bool comparisonWindow(Scene& scene, UiState& ui, TeachState& teach, const ToolWi
 /// its place as ToolWindowArea says (`estimate`: its size in pixels the
 /// first time it opens, before ImGui has measured it); every frame, its
 /// size limits. Returns the flags to open it with (sized to its content).
-int placeToolWindow(const char* name, const ToolWindowArea& area, float estimateWidth, float estimateHeight);
+/// `overSidebar` false: inside the view only (covering the objects least
+/// where it cannot avoid them), for a window that follows the sidebar's edits.
+int placeToolWindow(const char* name, const ToolWindowArea& area, float estimateWidth, float estimateHeight,
+                    bool overSidebar = true);
 
 /// Where the 3D view is and how it is drawn, for text over it.
 struct ViewOverlay {

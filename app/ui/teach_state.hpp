@@ -25,6 +25,7 @@ struct TeachState {
   bool probeOpen = false;  ///< also: clicks in the view place the probe
   bool normalsOpen = false;
   bool compareOpen = false;
+  bool codeOpen = false;  ///< Show code: the shaders File ▸ Export as WebGL page… writes for this scene
 
   // Shininess explorer.
   bool explorerExamples = true;  ///< overlay the lecture's example α

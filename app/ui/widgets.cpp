@@ -426,6 +426,22 @@ bool inputTextMultiline(const char* label, std::string* text, float width, float
   return changed;
 }
 
+void codeText(const char* id, const std::string& text, float width, float height, const char* name) {
+  const ImGuiID key = ImGui::GetID(id);
+  // A field's look, the text soft-wrapped at its edge as an editor's: long
+  // lines of code stay whole without a scroll bar across.
+  ImGui::PushStyleColor(ImGuiCol_ChildBg, ImGui::GetStyleColorVec4(ImGuiCol_FrameBg));
+  ImGui::PushStyleVar(ImGuiStyleVar_ChildRounding, ImGui::GetStyle().FrameRounding);
+  ImGui::BeginChild(id, ImVec2(width, height), true);
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::TextUnformatted(text.data(), text.data() + text.size());
+  ImGui::PopTextWrapPos();
+  ImGui::EndChild();
+  ImGui::PopStyleVar();
+  ImGui::PopStyleColor();
+  recordTextField(key, id, name, text, true, true);  // the child's rectangle: EndChild's item
+}
+
 namespace {
 
 // A line of text's key: its place among the lines of its ID scope (window,

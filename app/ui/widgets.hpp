@@ -143,6 +143,11 @@ bool inputText(const char* label, const char* hint, std::string* text, const cha
 bool inputTextMultiline(const char* label, std::string* text, float width, float height, const char* name,
                         int flags = 0, int (*callback)(ImGuiInputTextCallbackData*) = nullptr, void* user = nullptr);
 
+/// Text to read, not to type: `text` (code, lines of it) in a box of a
+/// field's colours, `width` × `height`, soft-wrapped at its edge and
+/// scrolling down; a read-only text area of the page's mirror named `name`.
+void codeText(const char* id, const std::string& text, float width, float height, const char* name);
+
 /// ImGui::TextUnformatted, and the words for a screen reader too (a
 /// lesson's notes, a score, a verdict). `wrapped`: wrapped at the window's edge.
 void text(std::string_view words, bool wrapped = false);

@@ -51,6 +51,7 @@ void applyLessonTools(const LessonTools& tools, TeachState& teach) {
   teach.probeOpen = tools.probe;
   teach.normalsOpen = tools.normals;
   teach.compareOpen = tools.compare;
+  teach.codeOpen = tools.code;
   teach.split = splitMode(tools.split);
   teach.splitMatched = tools.matched;
   teach.difference = tools.difference;
@@ -83,6 +84,7 @@ LessonTools lessonToolsOf(const TeachState& teach) {
   t.probe = teach.probeOpen;
   t.normals = teach.normalsOpen;
   t.compare = teach.compareOpen;
+  t.code = teach.codeOpen;
   t.split = lessonSplit(teach.split);
   t.matched = teach.splitMatched;
   t.difference = teach.difference;

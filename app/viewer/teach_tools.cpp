@@ -5,7 +5,9 @@
 #include "render/surface_probe.hpp"
 #include "render/teach_overlays.hpp"
 #include "ui/panels.hpp"
+#include "ui/show_code_window.hpp"
 #include "ui/teach_panels.hpp"
+#include "viewer/webgl_export.hpp"
 
 #include "lightlab/exponent_match.hpp"
 
@@ -76,6 +78,8 @@ struct TeachTools::Impl {
     return *drawnOverlays;
   }
   std::unique_ptr<DifferenceRenderer> difference;
+  ExportedShaders exportedShaders;  // Show code's text
+  std::optional<Copy> copy;         // Show code's Copy, this frame
   bool glFailed = false;
   bool clickCandidate = false;
   // What the last difference measurement was of.
@@ -283,7 +287,7 @@ bool TeachTools::frame(Scene& scene, UiState& ui, MeshLibrary& meshes, const fs:
   bool changed = false;
   ToolWindowArea area;
   area.view = view;
-  if (t.explorerOpen || t.probeOpen || t.normalsOpen || t.compareOpen) {
+  if (t.explorerOpen || t.probeOpen || t.normalsOpen || t.compareOpen || t.codeOpen) {
     area.objects = d.objectsOnScreen(scene, meshes, baseFolder, camera, view);
     area.labels = viewLabelBoxes(scene, ui, t, ViewOverlay{view, camera});
   }
@@ -294,6 +298,15 @@ bool TeachTools::frame(Scene& scene, UiState& ui, MeshLibrary& meshes, const fs:
   probeWindow(scene, t, area);
   changed |= normalMatrixWindow(scene, ui, t, area);
   changed |= comparisonWindow(scene, ui, t, area);
+  if (t.codeOpen) {
+    d.exportedShaders.update(scene);  // made again only when the lighting or the lights changed
+    const ShaderCode code{&d.exportedShaders.vertex(), &d.exportedShaders.fragment(), d.exportedShaders.error()};
+    switch (showCodeWindow(code, t, area)) {
+      case ShaderCopy::Vertex: d.copy = Copy{"the vertex shader", d.exportedShaders.vertex()}; break;
+      case ShaderCopy::Fragment: d.copy = Copy{"the fragment shader", d.exportedShaders.fragment()}; break;
+      case ShaderCopy::None: break;
+    }
+  }
   viewLabels(scene, ui, t, ViewOverlay{view, camera});
   if (!io.WantCaptureMouse) {
     hoverTooltip(scene, t);
@@ -356,6 +369,14 @@ RenderReport TeachTools::draw(SceneRenderer& renderer, const Scene& scene, UiSta
   return report;
 }
 
+std::optional<TeachTools::Copy> TeachTools::takeCopy() {
+  return std::exchange(m_impl->copy, std::nullopt);
+}
+
+void TeachTools::reloadShaders() {
+  m_impl->exportedShaders.reload();
+}
+
 std::optional<std::string> TeachTools::command(const std::string& argument, UiState& ui) {
   TeachState& t = ui.teach;
   std::istringstream in(argument);
@@ -370,6 +391,8 @@ std::optional<std::string> TeachTools::command(const std::string& argument, UiSt
     t.normalsOpen = *flag;
   } else if (what == "compare" && flag) {
     t.compareOpen = *flag;
+  } else if (what == "code" && flag) {
+    t.codeOpen = *flag;
   } else if (what == "vertex-normals" && flag) {
     t.normalsOpen = t.normalsOpen || *flag;
     t.vertexNormals = *flag;
@@ -410,7 +433,8 @@ std::optional<std::string> TeachTools::command(const std::string& argument, UiSt
     }
   } else {
     return "teach: unknown '" + argument +
-           "' (explorer|probe|normals|compare|vertex-normals on|off, normal-matrix MODE, split off|models|shading, "
+           "' (explorer|probe|normals|compare|code|vertex-normals on|off, normal-matrix MODE, split "
+           "off|models|shading, "
            "divider F, difference on|off, terms NAME, segments N)";
   }
   return std::nullopt;

@@ -41,6 +41,16 @@ class TeachTools {
   RenderReport draw(SceneRenderer& renderer, const Scene& scene, UiState& ui, const Camera& camera, MeshLibrary& meshes,
                     const std::filesystem::path& baseFolder, Viewport viewport, const RenderOptions& options);
 
+  /// What Show code's Copy asked to put on the clipboard this frame
+  /// ("the vertex shader" and its text); the viewer copies it (platform/).
+  struct Copy {
+    std::string what;
+    std::string text;
+  };
+  std::optional<Copy> takeCopy();
+  /// Show code reads the page's templates again (a shader file changed, F5).
+  void reloadShaders();
+
   /// A `teach ...` line of a --script (see viewer/script.hpp). Returns an
   /// error message, or nullopt when done.
   std::optional<std::string> command(const std::string& argument, UiState& ui);

@@ -23,6 +23,7 @@
 #include "ui/lesson_panel.hpp"
 #include "ui/notices.hpp"
 #include "ui/panels.hpp"
+#include "ui/show_code_window.hpp"
 #include "ui/ui_state.hpp"
 #include "viewer/animation_export.hpp"
 #include "viewer/camera_control.hpp"
@@ -44,6 +45,7 @@
 #include "viewer/view_description.hpp"
 #include "viewer/view_navigation.hpp"
 #include "viewer/viewer_settings.hpp"
+#include "viewer/webgl_export.hpp"
 #include "window/window.hpp"
 
 #include "lightlab/builtin_exercises.hpp"
@@ -96,9 +98,10 @@ struct ViewerApp::State {
   // The lesson step whose exercise is open (or was closed by the student):
   // a step of kind "exercise" opens its exercise once, as it is shown.
   std::optional<std::size_t> lessonExerciseStep;
-  ViewDescription description;       // the view in words, for the page's screen reader
-  bool mirroredTextInput = false;    // what the page's mirror was last told (platform.mirror)
-  bool exerciseSavePending = false;  // the file chooser's next save is the student's function
+  ViewDescription description;        // the view in words, for the page's screen reader
+  bool mirroredTextInput = false;     // what the page's mirror was last told (platform.mirror)
+  bool exerciseSavePending = false;   // the file chooser's next save is the student's function
+  bool webglPageSavePending = false;  // ... or File ▸ Export as WebGL page…'s
 
   std::vector<KeyEvent> keys;
   std::vector<Command> sceneKeys;  // key presses that edit the scene, for the next frame
@@ -314,9 +317,40 @@ struct ViewerApp::State {
     if (exercise.takeDownloadAsked()) {
       // The desktop's dialog asks where; the browser's "choice" is a download of this name.
       exerciseSavePending = true;
+      webglPageSavePending = false;
       platform.files->beginSave(exercise.functionFileName(), {".glsl"}, "Save your function (the file you hand in)");
     }
     return width;
+  }
+
+  // --- File ▸ Export as WebGL page… (viewer/webgl_export.hpp) -------------
+
+  void beginWebglPageExport() {
+    lesson.forgetSave();
+    exerciseSavePending = false;
+    webglPageSavePending = true;  // the desktop's dialog asks where; the browser's "choice" is a download
+    platform.files->beginSave(suggestedWebglPagePath(webglPageTitle(ui.sceneName), settings.lastFile), {".html"},
+                              "Export the scene as a WebGL page (one .html file)");
+  }
+
+  // The whole page or nothing: a refused mesh or a failed write leaves
+  // what was at `path` as it was, and the viewer goes on.
+  void exportWebglPage(const fs::path& path) {
+    const WebglPage page = viewerWebglPage(doc.scene, doc.base(), webglPageTitle(ui.sceneName), meshes,
+                                           ShaderFileSource::fromEnvironment());
+    if (!page.ok()) {
+      std::string why;
+      for (const std::string& e : page.errors) {
+        why += "\n" + e;
+      }
+      notices.error("Not exported to " + path.string() + " (nothing was written):" + why, now());
+      return;
+    }
+    if (const auto problem = writeWebglPage(path, page)) {
+      notices.error("Not exported (nothing was written): " + *problem, now());
+      return;
+    }
+    notices.info("WebGL page exported: " + platform.exports->deliver(path), now());
   }
 
   void saveExerciseFunction(const fs::path& path) {
@@ -412,6 +446,7 @@ struct ViewerApp::State {
           setAnimationDefaults(ui.animationExport, doc.scene, ui.selectedObject);
         }
         break;
+      case Command::ExportWebglPage: beginWebglPageExport(); break;
       case Command::ReloadShaders: reloadShaders(); break;
       case Command::Quit:
         if (!platform.inBrowser) {
@@ -459,6 +494,7 @@ struct ViewerApp::State {
 
   void openDialog(FileChooser::Purpose purpose) {
     lesson.forgetSave();
+    webglPageSavePending = false;
     fs::path start = settings.lastFile.empty() ? fs::path() : fs::path(settings.lastFile);
     if (purpose == FileChooser::Purpose::Open) {
       // .bin and images: a .gltf's buffers, chosen together with it in a browser.
@@ -573,6 +609,7 @@ struct ViewerApp::State {
 
   void reloadShaders(const std::string& why = {}) {
     std::string error;
+    teach.reloadShaders();  // Show code's templates too
     if (!renderer) {
       renderer = SceneRenderer::create(ShaderFileSource::fromEnvironment(), &error);
       if (!renderer) {
@@ -880,6 +917,8 @@ struct ViewerApp::State {
       if (chosen->purpose == FileChooser::Purpose::Open) {
         openScene(chosen->path.string());
       } else if (std::exchange(exerciseSavePending, false)) {
+      } else if (std::exchange(webglPageSavePending, false)) {
+        exportWebglPage(chosen->path);
         saveExerciseFunction(chosen->path);
       } else if (lesson.savePending()) {
         lesson.save(lessonHands(), chosen->path);
@@ -901,6 +940,10 @@ struct ViewerApp::State {
                                       [this] { return drawnCamera(); });
     changed |= teach.frame(doc.scene, ui, meshes, doc.base(), view, navigation.orbitStartedThisFrame());
     notices.draw(view, now());
+    if (const auto copy = teach.takeCopy()) {
+      platform.clipboard->copy(copy->text);
+      notices.info("Copied " + copy->what + " (" + std::to_string(lineCount(copy->text)) + " lines)", now());
+    }
     exercise.viewCaptions(view);
     publishControls();  // every window of the frame is drawn: the lesson's strips, the Teach windows
 

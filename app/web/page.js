@@ -175,7 +175,8 @@ window.addEventListener("keydown", function(e) {
     }
     return;
   }
-  if ((ctrl && (k === "s" || k === "S" || k === "o" || k === "O" || k === "z" || k === "Z" || k === "y")) ||
+  if ((ctrl && (k === "s" || k === "S" || k === "o" || k === "O" || k === "z" || k === "Z" || k === "y" ||
+               k === "e" || k === "E")) ||
       k === "F1" || k === "F5" || k === "F9" || k === "F11" || k === "F12") {
     e.preventDefault();
   }

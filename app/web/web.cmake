@@ -12,6 +12,7 @@ add_library(lightlab_web_app STATIC
   ${LIGHTLAB_INPUT_SOURCES}
   ${LIGHTLAB_WINDOW_SOURCES}
   ${LIGHTLAB_UI_SOURCES}
+  ${LIGHTLAB_WEB_UI_SOURCES}
   ${LIGHTLAB_VIEWER_SOURCES}
   platform/web_platform.cpp
   window/web_window.cpp)

@@ -11,17 +11,17 @@ namespace {
 
 // "+" and "-" rather than words: Help reads "Ctrl+-" less well than "-",
 // and no chord here joins them to a modifier.
-constexpr std::array<std::pair<Key, const char*>, 29> kKeyNames{{
+constexpr std::array<std::pair<Key, const char*>, 30> kKeyNames{{
     {Key::Tab, "Tab"},   {Key::Escape, "Esc"},    {Key::Home, "Home"},
     {Key::End, "End"},   {Key::PageUp, "PageUp"}, {Key::PageDown, "PageDown"},
     {Key::Left, "Left"}, {Key::Right, "Right"},   {Key::Up, "Up"},
     {Key::Down, "Down"}, {Key::Space, "Space"},   {Key::Backspace, "Backspace"},
     {Key::Plus, "+"},    {Key::Minus, "-"},       {Key::F1, "F1"},
     {Key::F5, "F5"},     {Key::F6, "F6"},         {Key::F9, "F9"},
-    {Key::F11, "F11"},   {Key::F12, "F12"},       {Key::F, "F"},
-    {Key::L, "L"},       {Key::N, "N"},           {Key::O, "O"},
-    {Key::Q, "Q"},       {Key::R, "R"},           {Key::S, "S"},
-    {Key::Y, "Y"},       {Key::Z, "Z"},
+    {Key::F11, "F11"},   {Key::F12, "F12"},       {Key::E, "E"},
+    {Key::F, "F"},       {Key::L, "L"},           {Key::N, "N"},
+    {Key::O, "O"},       {Key::Q, "Q"},           {Key::R, "R"},
+    {Key::S, "S"},       {Key::Y, "Y"},           {Key::Z, "Z"},
 }};
 
 std::string lower(std::string s) {

@@ -27,6 +27,7 @@ enum class Key {
   F9,
   F11,
   F12,
+  E,
   F,
   L,
   N,

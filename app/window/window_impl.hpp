@@ -44,6 +44,7 @@ inline Key translateKey(int key) {
     case GLFW_KEY_F9: return Key::F9;
     case GLFW_KEY_F11: return Key::F11;
     case GLFW_KEY_F12: return Key::F12;
+    case GLFW_KEY_E: return Key::E;
     case GLFW_KEY_F: return Key::F;
     case GLFW_KEY_N: return Key::N;
     case GLFW_KEY_O: return Key::O;

@@ -93,3 +93,13 @@ set_tests_properties(keyboard_e2e PROPERTIES
   ENVIRONMENT "LIGHTLAB_FAIL_ON_GL_ERRORS=1"
   RESOURCE_LOCK xvfb
   LABELS "e2e")
+# File ▸ Export as WebGL page… from the menus and Ctrl+E: the page `lightlab
+# export-webgl` writes; a missing folder and a mesh over the limit write nothing.
+add_test(NAME webgl_export_e2e
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/webgl_export_e2e.py --lightlab $<TARGET_FILE:lightlab>)
+set_tests_properties(webgl_export_e2e PROPERTIES
+  TIMEOUT 120
+  SKIP_RETURN_CODE 77
+  ENVIRONMENT "LIGHTLAB_FAIL_ON_GL_ERRORS=1"
+  RESOURCE_LOCK xvfb
+  LABELS "e2e")

@@ -1,0 +1,113 @@
+#include "ui/show_code_window.hpp"
+
+#include "ui/theme_colours.hpp"
+#include "ui/widgets.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <string_view>
+
+namespace lightlab {
+
+namespace {
+
+// The widest line of `text` as the UI font draws it.
+float widestLine(const std::string& text) {
+  float widest = 0.0f;
+  std::string_view rest = text;
+  while (!rest.empty()) {
+    const std::size_t end = std::min(rest.find('\n'), rest.size());
+    const std::string_view line = rest.substr(0, end);
+    widest = std::max(widest, ImGui::CalcTextSize(line.data(), line.data() + line.size()).x);
+    rest.remove_prefix(std::min(end + 1, rest.size()));
+  }
+  return widest;
+}
+
+// A shader's row: its name and length, Copy; then the text itself.
+bool shaderField(const char* id, const char* title, const char* copyName, const std::string& text, float width,
+                 float height) {
+  ImGui::AlignTextToFramePadding();
+  widgets::text(std::string(title) + ": " + std::to_string(lineCount(text)) + " lines");
+  ImGui::SameLine();
+  const bool copy = widgets::button((std::string("Copy##") + id).c_str(), 0.0f, 0.0f, copyName);
+  widgets::tooltip("Copy it to the clipboard, to paste into your own page");
+  widgets::codeText((std::string("##") + id).c_str(), text, width, height, title);
+  return copy;
+}
+
+constexpr const char* kIntro =
+    "The shaders File > Export as WebGL page... writes for this scene (GLSL ES 1.00, for WebGL 1 and 2). "
+    "They follow the scene's lighting and lights as you change them.";
+
+}  // namespace
+
+int lineCount(const std::string& text) {
+  if (text.empty()) {
+    return 0;
+  }
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n')) + (text.back() == '\n' ? 0 : 1);
+}
+
+ShaderCopy showCodeWindow(const ShaderCode& code, TeachState& teach, const ToolWindowArea& area) {
+  if (!teach.codeOpen) {
+    return ShaderCopy::None;
+  }
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float font = ImGui::GetFontSize();
+  const float line = ImGui::GetTextLineHeight();
+  const bool haveCode = code.vertex && code.fragment && code.error.empty();
+
+  // As wide as the longest line up to half the view (a wide view shows
+  // whole lines, a narrow one wraps the longer ones), the rest of the view
+  // for the scene the code draws.
+  const float field = [&] {
+    const float widest = haveCode ? std::max(widestLine(*code.vertex), widestLine(*code.fragment)) : font * 24.0f;
+    // Room for the window's own scroll bar, should the boxes not fit its height.
+    const float room = area.view.width - 2.0f * (style.ItemSpacing.x + style.WindowPadding.x) - style.ScrollbarSize;
+    const float most = std::min(room, std::max(font * 24.0f, area.view.width * 0.5f));
+    return std::min(widest + 2.0f * style.WindowPadding.x + style.ScrollbarSize + 2.0f, most);
+  }();
+  // Both boxes within the view's height (placeToolWindow's limit), the
+  // vertex shader's at most a third of the lines: the fragment shader is
+  // where the equation is. Wrapped or longer code scrolls inside its box.
+  const float most = area.view.height - area.reservedTop - 2.0f * style.ItemSpacing.x;
+  const float intro = ImGui::CalcTextSize(kIntro, nullptr, false, field).y;
+  const float chrome = ImGui::GetFrameHeight() + 2.0f * style.WindowPadding.y + intro +
+                       2.0f * ImGui::GetFrameHeightWithSpacing() + 4.0f * style.WindowPadding.y +
+                       6.0f * style.ItemSpacing.y;
+  const int budget = std::max(8, static_cast<int>((most - chrome) / line));
+  const int vertexLines = haveCode ? std::clamp(lineCount(*code.vertex), 3, std::max(3, budget / 3)) : 0;
+  const int fragmentLines = haveCode ? std::clamp(lineCount(*code.fragment), 3, std::max(3, budget - vertexLines)) : 0;
+  const auto height = [&](int lines) { return static_cast<float>(lines) * line + 2.0f * style.WindowPadding.y; };
+
+  ShaderCopy copy = ShaderCopy::None;
+  // In the view, never over the sidebar: its Lighting model and Lights
+  // panels are what the code follows.
+  const int flags = placeToolWindow("Show code", area, field + 2.0f * style.WindowPadding.x,
+                                    chrome + height(vertexLines) + height(fragmentLines), false);
+  if (ImGui::Begin("Show code", &teach.codeOpen, flags)) {
+    widgets::windowHeading("Show code", &teach.codeOpen);
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + field);
+    widgets::text(kIntro);
+    if (!haveCode) {
+      widgets::textColored(theme::colours().errorText,
+                           "No shaders: " + (code.error.empty() ? std::string("not made yet") : code.error));
+    }
+    ImGui::PopTextWrapPos();
+    if (haveCode) {
+      if (shaderField("vertex", "Vertex shader", "Copy the vertex shader", *code.vertex, field, height(vertexLines))) {
+        copy = ShaderCopy::Vertex;
+      }
+      if (shaderField("fragment", "Fragment shader", "Copy the fragment shader", *code.fragment, field,
+                      height(fragmentLines))) {
+        copy = ShaderCopy::Fragment;
+      }
+    }
+  }
+  ImGui::End();
+  return copy;
+}
+
+}  // namespace lightlab

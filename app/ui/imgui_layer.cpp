@@ -3,15 +3,21 @@
 #include "io/atomic_file.hpp"
 #include "labels/label_painter.hpp"
 #include "ui/accessible_controls.hpp"
+#include "ui/font_lookup.hpp"
 #include "ui/theme.hpp"
 #include "window/window.hpp"
 
+#include "lightlab/translation.hpp"
+
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
+#include <imgui_internal.h>  // ImTextCharFromUtf8
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <iterator>
+#include <utility>
 
 namespace lightlab {
 
@@ -120,7 +126,55 @@ void ImGuiLayer::buildFonts(float scale) {
     fallback.SizePixels = 13.0f * scale;
     io.Fonts->AddFontDefault(&fallback);
   }
+  mergeLanguageGlyphs(kFontPixels * scale);
   applyStyle(scale, m_theme);
+}
+
+// The current language's characters that DejaVu Sans lacks (Chinese), from
+// the font the system has for them, merged into the one font: only the
+// characters the catalog uses, not the whole face (Noto Sans CJK has 65 000
+// glyphs; a catalog a few hundred).
+void ImGuiLayer::mergeLanguageGlyphs(float pixels) {
+  const std::string text = i18n::currentLanguageText();
+  ImFontGlyphRangesBuilder builder;
+  for (std::size_t i = 0; i < text.size();) {
+    unsigned int c = 0;
+    const int length = ImTextCharFromUtf8(&c, text.c_str() + i, text.c_str() + text.size());
+    if (length <= 0) {
+      break;
+    }
+    if (c > 0x24F && c <= 0xFFFF) {  // beyond Latin (ImWchar is 16 bits in Debian's build)
+      builder.AddChar(static_cast<ImWchar>(c));
+    }
+    i += static_cast<std::size_t>(length);
+  }
+  m_languageGlyphs.clear();
+  builder.BuildRanges(&m_languageGlyphs);
+  if (m_languageGlyphs.size() <= 1) {
+    return;  // nothing beyond Latin: DejaVu's ranges have it
+  }
+  const auto face = fontFor(text, i18n::currentLanguage());
+  if (!face) {
+    if (!std::exchange(m_missingGlyphsSaid, true)) {
+      std::cerr << "lightlab: no font has the characters of " << i18n::currentLanguage()
+                << " (Chinese needs fonts-noto-cjk); they show as ?\n";
+    }
+    return;
+  }
+  ImFontConfig merge;
+  merge.MergeMode = true;
+  merge.FontNo = face->index;
+  merge.OversampleH = 1;  // CJK glyphs are dense: oversampling only makes the atlas bigger
+  merge.OversampleV = 1;
+  // Dear ImGui sizes a face by its ascent to descent, which in Noto Sans CJK
+  // (1.44 em) is taller than in DejaVu Sans (1.16 em): at the same size the
+  // ideographs came out a fifth smaller than the Latin beside them.
+  constexpr float kEmMatch = 1.44f / 1.16f;
+  ImGui::GetIO().Fonts->AddFontFromFileTTF(face->file.c_str(), pixels * kEmMatch, &merge, m_languageGlyphs.Data);
+}
+
+void ImGuiLayer::languageChanged() {
+  m_pendingRebuild = m_active;
 }
 
 void ImGuiLayer::setContentScale(float contentScale) {

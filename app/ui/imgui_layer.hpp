@@ -2,6 +2,8 @@
 
 #include "ui/theme.hpp"
 
+#include <imgui.h>  // ImVector, ImWchar: the glyph ranges the atlas keeps
+
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -37,6 +39,8 @@ class ImGuiLayer {
   /// atlas is rebuilt at the scaled size, so text stays sharp) and the
   /// colour theme. Applied between frames.
   void setAppearance(float uiScale, Theme theme);
+  /// The language changed: the atlas gets its glyphs (Chinese) before the next frame.
+  void languageChanged();
 
   void beginFrame();
   /// Ends the frame and draws it into the bound framebuffer.
@@ -49,11 +53,14 @@ class ImGuiLayer {
 
  private:
   void buildFonts(float scale);
+  void mergeLanguageGlyphs(float pixels);
   Window* m_window = nullptr;
   std::string m_iniPath;  // ImGui keeps the pointer: it must outlive the context
   bool m_active = false;
   bool m_pendingRebuild = false;
   float m_scale = 1.0f;
+  ImVector<ImWchar> m_languageGlyphs;  // the atlas keeps the pointer until it is built again
+  bool m_missingGlyphsSaid = false;
   float m_uiScale = 1.0f;
   Theme m_theme = Theme::Dark;
 };

@@ -602,6 +602,7 @@ struct ViewerApp::State {
     if (platform.mirror) {
       platform.mirror->languageChanged(i18n::currentLanguage());
     }
+    imgui.languageChanged();
     framesToDraw = std::max(framesToDraw, kFramesAfterInput);
   }
 

@@ -341,6 +341,16 @@ Catalog Catalog::fromPo(const PoFile& file, int* rejected) {
   return c;
 }
 
+std::string Catalog::text() const {
+  std::string all;
+  for (const auto& [key, message] : m_messages) {
+    for (const std::string& form : message.forms) {
+      all += form;
+    }
+  }
+  return all;
+}
+
 Catalog Catalog::pseudo() {
   Catalog c;
   c.m_pseudo = true;
@@ -444,6 +454,11 @@ bool useLanguage(std::string_view code) {
 const std::string& currentLanguage() {
   const Registry& r = registry();
   return r.languages[r.current].code;
+}
+
+std::string currentLanguageText() {
+  const Registry& r = registry();
+  return r.languages[r.current].catalog.text();
 }
 
 int languageGeneration() {

@@ -80,6 +80,8 @@ class Catalog {
   /// The form for `n` of a message with a plural (`singular` as its msgid), or nullptr.
   const std::string* findPlural(std::string_view singular, std::string_view plural, long n) const;
   std::size_t size() const { return m_messages.size(); }
+  /// Every translation, one after another.
+  std::string text() const;
 
  private:
   struct Message {
@@ -125,6 +127,9 @@ std::span<const Language> languages();
 /// safe: called between frames, on the thread that draws.
 bool useLanguage(std::string_view code);
 const std::string& currentLanguage();
+/// Every translation of the current language, one after another: the
+/// characters a font must have for it (empty for English).
+std::string currentLanguageText();
 /// A counter that changes whenever the language does (for caches of translated text).
 int languageGeneration();
 

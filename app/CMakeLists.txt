@@ -100,6 +100,7 @@ set(LIGHTLAB_UI_SOURCES
   ui/shininess_explorer.cpp
   ui/teach_panels.cpp
   ui/theme.cpp
+  ui/show_code_window.cpp
   ui/translated_label.cpp
   ui/widgets.cpp
 )
@@ -135,6 +136,7 @@ set(LIGHTLAB_VIEWER_SOURCES
   viewer/viewer_settings.cpp
 )
 # The desktop's side of the platform seams: its window, file dialog, loop.
+  viewer/webgl_export.cpp
 set(LIGHTLAB_DESKTOP_WINDOW_SOURCES window/desktop_window.cpp)
 set(LIGHTLAB_DESKTOP_UI_SOURCES ui/file_dialog.cpp ui/font_lookup.cpp)
 set(LIGHTLAB_WEB_UI_SOURCES ui/font_lookup_web.cpp)
@@ -192,7 +194,7 @@ lightlab_layer(ui SOURCES ${LIGHTLAB_UI_SOURCES} ${LIGHTLAB_DESKTOP_UI_SOURCES}
   PRIVATE nlohmann_json::nlohmann_json PkgConfig::FONTCONFIG)
 find_package(Threads REQUIRED)
 lightlab_layer(viewer SOURCES ${LIGHTLAB_VIEWER_SOURCES} ${LIGHTLAB_DESKTOP_VIEWER_SOURCES}
-  PUBLIC lightlab_ui lightlab_window lightlab_input lightlab_labels lightlab_render
+  PUBLIC lightlab_ui lightlab_window lightlab_input lightlab_labels lightlab_render lightlab_export
   PRIVATE nlohmann_json::nlohmann_json Threads::Threads lightlab_video lightlab_headless)
 
 # What the tests and tools link: everything below the viewer, and the viewer.

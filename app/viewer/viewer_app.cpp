@@ -609,8 +609,8 @@ struct ViewerApp::State {
   // --- rendering --------------------------------------------------------
 
   void reloadShaders(const std::string& why = {}) {
-    std::string error;
     teach.reloadShaders();  // Show code's templates too
+    std::string error;
     if (!renderer) {
       renderer = SceneRenderer::create(ShaderFileSource::fromEnvironment(), &error);
       if (!renderer) {
@@ -917,9 +917,9 @@ struct ViewerApp::State {
     if (auto chosen = platform.files->poll()) {
       if (chosen->purpose == FileChooser::Purpose::Open) {
         openScene(chosen->path.string());
-      } else if (std::exchange(exerciseSavePending, false)) {
       } else if (std::exchange(webglPageSavePending, false)) {
         exportWebglPage(chosen->path);
+      } else if (std::exchange(exerciseSavePending, false)) {
         saveExerciseFunction(chosen->path);
       } else if (lesson.savePending()) {
         lesson.save(lessonHands(), chosen->path);
@@ -940,11 +940,11 @@ struct ViewerApp::State {
     changed |= navigation.handleMouse(doc.scene, ui, view, showLightMarkers && !challenge, imgui.wantsMouse(),
                                       [this] { return drawnCamera(); });
     changed |= teach.frame(doc.scene, ui, meshes, doc.base(), view, navigation.orbitStartedThisFrame());
-    notices.draw(view, now());
     if (const auto copy = teach.takeCopy()) {
       platform.clipboard->copy(copy->text);
       notices.info("Copied " + copy->what + " (" + std::to_string(lineCount(copy->text)) + " lines)", now());
     }
+    notices.draw(view, now());
     exercise.viewCaptions(view);
     publishControls();  // every window of the frame is drawn: the lesson's strips, the Teach windows
 

@@ -98,9 +98,9 @@ set(LIGHTLAB_UI_SOURCES
   ui/presentation.cpp
   ui/scene_panels.cpp
   ui/shininess_explorer.cpp
+  ui/show_code_window.cpp
   ui/teach_panels.cpp
   ui/theme.cpp
-  ui/show_code_window.cpp
   ui/translated_label.cpp
   ui/widgets.cpp
 )
@@ -134,9 +134,9 @@ set(LIGHTLAB_VIEWER_SOURCES
   viewer/view_navigation.cpp
   viewer/viewer_app.cpp
   viewer/viewer_settings.cpp
+  viewer/webgl_export.cpp
 )
 # The desktop's side of the platform seams: its window, file dialog, loop.
-  viewer/webgl_export.cpp
 set(LIGHTLAB_DESKTOP_WINDOW_SOURCES window/desktop_window.cpp)
 set(LIGHTLAB_DESKTOP_UI_SOURCES ui/file_dialog.cpp ui/font_lookup.cpp)
 set(LIGHTLAB_WEB_UI_SOURCES ui/font_lookup_web.cpp)

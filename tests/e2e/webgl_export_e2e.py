@@ -36,6 +36,17 @@ from viewer_e2e import check, wait_for  # noqa: E402
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
+def goes_on(viewer, shots):
+    """After a refusal the viewer goes on: F12 takes a screenshot (the kept
+    ones show the notice), and Ctrl+Q closes it cleanly."""
+    before = set(e2e.pngs(shots))
+    viewer.key("F12")
+    wait_for(lambda: set(e2e.pngs(shots)) - before, "a screenshot after the refusal")
+    print("ok: the viewer went on (F12 took a screenshot)")
+    viewer.close()
+    check(viewer.proc.returncode == 0, f"the viewer exited cleanly ({viewer.proc.returncode})")
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--lightlab", required=True)
@@ -98,12 +109,7 @@ def main():
         viewer.xdo("type", "--delay", "20", missing, pause=0.3)
         viewer.key("Return", pause=1.0)
         check(not os.path.exists(os.path.dirname(missing)), "a page for a folder that does not exist: nothing made")
-        before = set(e2e.pngs(shots))
-        viewer.key("F12")
-        wait_for(lambda: set(e2e.pngs(shots)) - before, "a screenshot after the refusal: the viewer goes on")
-        print("ok: the viewer went on (F12 took a screenshot)")
-        viewer.close()
-        check(viewer.proc.returncode == 0, f"the viewer exited cleanly ({viewer.proc.returncode})")
+        goes_on(viewer, shots)
 
         # 3. A model over the page's limit, over a page already there.
         large_model_e2e.SEGMENTS, large_model_e2e.RINGS = 300, 250  # 301 × 251 = 75 551 vertices
@@ -119,12 +125,7 @@ def main():
         check(open(old).read() == "the page that was there\n", "a mesh over the limit: the old page is untouched")
         left = sorted(n for n in os.listdir(tmp) if n.startswith("big-sphere"))
         check(left == ["big-sphere.glb", "big-sphere.html"], f"and nothing else written ({left})")
-        before = set(e2e.pngs(shots))
-        viewer.key("F12")
-        wait_for(lambda: set(e2e.pngs(shots)) - before, "a screenshot after the refusal")
-        print("ok: the viewer went on")
-        viewer.close()
-        check(viewer.proc.returncode == 0, f"the viewer exited cleanly ({viewer.proc.returncode})")
+        goes_on(viewer, shots)
         return 0
     finally:
         if viewer:

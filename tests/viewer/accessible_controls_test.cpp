@@ -3,6 +3,7 @@
 // the Material and Lighting model panels record, and input from the mirror
 // changing the scene through the same widgets as a click or a drag.
 #include "ui/accessible_controls.hpp"
+#include "headless_imgui.hpp"
 #include "ui/panels.hpp"
 
 #include "lightlab/builtin_scenes.hpp"
@@ -18,21 +19,8 @@ namespace {
 
 class AccessibleControlsTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;
-    io.DisplaySize = ImVec2(1280.0f, 720.0f);
-    io.DeltaTime = 1.0f / 60.0f;
-    unsigned char* pixels = nullptr;
-    int width = 0, height = 0;
-    io.Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);  // a font atlas, as the GL backend would build
-    accessible::setRecording(true);
-  }
-  void TearDown() override {
-    accessible::setRecording(false);
-    ImGui::DestroyContext();
-  }
+  void SetUp() override { test::startHeadlessImGui(); }
+  void TearDown() override { test::stopHeadlessImGui(); }
 
   // One frame of the Material and Lighting model panels; true when the scene changed.
   bool frame(Scene& scene, UiState& ui) {

@@ -6,6 +6,7 @@
 // atlas, no window and no GL).
 #include "viewer/webgl_export.hpp"
 #include "export/export_webgl_command.hpp"
+#include "headless_imgui.hpp"
 #include "ui/accessible_controls.hpp"
 #include "ui/show_code_window.hpp"
 #include "viewer/model_open.hpp"
@@ -217,21 +218,10 @@ TEST(LineCount, CountsALastLineWithoutABreak) {
 class ShowCodeWindowTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;
-    io.DisplaySize = ImVec2(1280.0f, 720.0f);
-    io.DeltaTime = 1.0f / 60.0f;
-    unsigned char* pixels = nullptr;
-    int width = 0, height = 0;
-    io.Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);
-    accessible::setRecording(true);
+    test::startHeadlessImGui();
     ASSERT_TRUE(shaders.update(defaultScene()));
   }
-  void TearDown() override {
-    accessible::setRecording(false);
-    ImGui::DestroyContext();
-  }
+  void TearDown() override { test::stopHeadlessImGui(); }
 
   ShaderCopy frame() {
     ImGui::NewFrame();

@@ -6,6 +6,7 @@
 #include "ui/presentation.hpp"
 #include "ui/teach_panels.hpp"
 #include "ui/theme.hpp"
+#include "ui/translated_label.hpp"
 #include "ui/ui_ranges.hpp"
 #include "ui/widgets.hpp"
 
@@ -13,6 +14,7 @@
 #include "lightlab/builtin_exercises.hpp"
 #include "lightlab/builtin_lessons.hpp"
 #include "lightlab/builtin_scenes.hpp"
+#include "lightlab/translation.hpp"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -24,6 +26,8 @@
 
 namespace lightlab {
 
+using i18n::tr;
+
 namespace {
 
 // What the mouse and the window do; the keys come from the command table.
@@ -33,13 +37,13 @@ struct PointerHelp {
 };
 
 constexpr PointerHelp kPointerHelp[] = {
-    {"Left drag", "Orbit the camera about its target"},
-    {"Shift+left / middle drag", "Pan"},
-    {"Wheel", "Zoom"},
-    {"Drag a light's marker", "Move the light (directional: turn it)"},
-    {"Drop a file", "Open a .json scene, a LightLab PNG or a .gltf / .glb model"},
-    {"Ctrl+click a slider", "Reset it to its default (undo with Ctrl+Z)"},
-    {"Keyboard focus + Enter on a slider", "Type a value (α also has its own field)"},
+    {i18n::trNoop("Left drag"), i18n::trNoop("Orbit the camera about its target")},
+    {i18n::trNoop("Shift+left / middle drag"), i18n::trNoop("Pan")},
+    {i18n::trNoop("Wheel"), i18n::trNoop("Zoom")},
+    {i18n::trNoop("Drag a light's marker"), i18n::trNoop("Move the light (directional: turn it)")},
+    {i18n::trNoop("Drop a file"), i18n::trNoop("Open a .json scene, a LightLab PNG or a .gltf / .glb model")},
+    {i18n::trNoop("Ctrl+click a slider"), i18n::trNoop("Reset it to its default (undo with Ctrl+Z)")},
+    {i18n::trNoop("Keyboard focus + Enter on a slider"), i18n::trNoop("Type a value (α also has its own field)")},
 };
 
 // A menu item for a command, with its keys from the table.
@@ -48,7 +52,8 @@ void commandItem(UiActions& actions, Command c, std::optional<bool> checked = st
                  const char* label = nullptr) {
   const CommandInfo& info = commandInfo(c);
   const std::string keys = shortcutText(info);
-  if (widgets::menuItem(label ? label : info.menuLabel, keys.empty() ? nullptr : keys.c_str(), checked, enabled)) {
+  if (widgets::menuItem(label ? label : trLabel(info.menuLabel), keys.empty() ? nullptr : keys.c_str(), checked,
+                        enabled)) {
     actions.ask(c);
   }
 }
@@ -60,17 +65,17 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
   if (!ImGui::BeginMainMenuBar()) {
     return height;
   }
-  if (widgets::beginMenu("File")) {
+  if (widgets::beginMenu(trLabel("File"))) {
     commandItem(actions, Command::OpenScene);
     commandItem(actions, Command::SaveScene, std::nullopt, true,
-                ui.platform.browser ? "Save scene (download)" : nullptr);
+                ui.platform.browser ? trLabel("Save scene (download)") : nullptr);
     if (ui.lesson.open) {
       commandItem(actions, Command::SaveLesson, std::nullopt, true,
-                  ui.platform.browser ? "Save lesson (download)" : nullptr);
+                  ui.platform.browser ? trLabel("Save lesson (download)") : nullptr);
     }
     if (ui.platform.sceneLinks) {
       commandItem(actions, Command::CopyLink);
-      widgets::tooltip(commandInfo(Command::CopyLink).help);
+      widgets::tooltip(tr(commandInfo(Command::CopyLink).help));
     }
     ImGui::Separator();
     commandItem(actions, Command::Screenshot);
@@ -78,8 +83,8 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
       commandItem(actions, Command::ExportAnimation);
     }
     commandItem(actions, Command::ExportWebglPage, std::nullopt, true,
-                ui.platform.browser ? "Export as WebGL page (download)" : nullptr);
-    widgets::tooltip(commandInfo(Command::ExportWebglPage).help);
+                ui.platform.browser ? trLabel("Export as WebGL page (download)") : nullptr);
+    widgets::tooltip(tr(commandInfo(Command::ExportWebglPage).help));
     if (!ui.platform.browser) {
       commandItem(actions, Command::ReloadShaders);
     }
@@ -89,12 +94,12 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
     }
     widgets::endMenu();
   }
-  if (widgets::beginMenu("Edit")) {
+  if (widgets::beginMenu(trLabel("Edit"))) {
     commandItem(actions, Command::Undo, std::nullopt, ui.canUndo);
     commandItem(actions, Command::Redo, std::nullopt, ui.canRedo);
     widgets::endMenu();
   }
-  if (widgets::beginMenu("Scenes")) {
+  if (widgets::beginMenu(trLabel("Scenes"))) {
     for (const BuiltinScene& b : builtinScenes()) {
       const std::string title(b.title);
       const bool variant = b.id.ends_with("-specular");
@@ -140,7 +145,7 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
     }
     widgets::endMenu();
   }
-  if (widgets::beginMenu("View")) {
+  if (widgets::beginMenu(trLabel("View"))) {
     commandItem(actions, Command::TogglePanels, ui.panelsVisible);
     commandItem(actions, Command::FullScreen, fullScreen);
     ImGui::Separator();
@@ -153,9 +158,9 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
     widgets::endMenu();
   }
   teachMenu(ui.teach);
-  if (widgets::beginMenu("Help")) {
+  if (widgets::beginMenu(trLabel("Help"))) {
     commandItem(actions, Command::Help, ui.helpOpen);
-    if (widgets::menuItem("About LightLab")) {
+    if (widgets::menuItem(trLabel("About LightLab"))) {
       ui.aboutOpen = true;
     }
     widgets::endMenu();
@@ -272,25 +277,25 @@ float sidebar(Scene& scene, UiState& ui, UiActions& actions, float top, int view
   if (ImGui::Begin("Controls", nullptr, flags)) {
     ImGui::PushItemWidth(-font * 7.5f);
     ImGui::PushTextWrapPos(0.0f);  // at the sidebar's edge: a long line wraps, never runs off it
-    if (!ui.model.path.empty() && widgets::section("Model file", true)) {
+    if (!ui.model.path.empty() && widgets::section(trLabel("Model file"), true)) {
       modelFilePanel(ui, actions);
     }
-    if (widgets::section("Material", true)) {
+    if (widgets::section(trLabel("Material"), true)) {
       *changed |= materialPanel(scene, ui);
     }
-    if (widgets::section("Lighting model", true)) {
+    if (widgets::section(trLabel("Lighting model"), true)) {
       *changed |= modelPanel(scene, ui);
     }
-    if (widgets::section("Lights", true)) {
+    if (widgets::section(trLabel("Lights"), true)) {
       *changed |= lightsPanel(scene, ui);
     }
-    if (widgets::section("Object", false)) {
+    if (widgets::section(trLabel("Object"), false)) {
       *changed |= objectPanel(scene, ui);
     }
-    if (widgets::section("Camera", false)) {
+    if (widgets::section(trLabel("Camera"), false)) {
       *changed |= cameraPanel(scene, ui, actions);
     }
-    if (widgets::section("Screenshot", false)) {
+    if (widgets::section(trLabel("Screenshot"), false)) {
       screenshotPanel(ui, actions, viewWidth, viewHeight);
     }
     ImGui::PopItemWidth();
@@ -319,30 +324,36 @@ void helpWindow(UiState& ui) {
   ImGui::SetNextWindowPos(viewport->GetWorkCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   ImGui::SetNextWindowSizeConstraints(ImVec2(0.0f, 0.0f),
                                       ImVec2(viewport->WorkSize.x * 0.96f, viewport->WorkSize.y * 0.94f));
-  if (ImGui::Begin("Shortcuts", &ui.helpOpen, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
-    widgets::windowHeading("Keyboard shortcuts", &ui.helpOpen);
+  if (ImGui::Begin(trLabel("Shortcuts"), &ui.helpOpen,
+                   ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
+    widgets::windowHeading(tr("Keyboard shortcuts"), &ui.helpOpen);
+    // What a key does wraps at a reading width (a German line is longer than the screen).
+    const float doesWidth =
+        std::min(ImGui::GetFontSize() * 46.0f, viewport->WorkSize.x * 0.96f - ImGui::GetFontSize() * 14.0f);
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
-      ImGui::TableSetupColumn("Key");
-      ImGui::TableSetupColumn("Does");
+      ImGui::TableSetupColumn(tr("Key"));
+      ImGui::TableSetupColumn(tr("Does"));
       ImGui::TableHeadersRow();
-      auto row = [](std::string_view keys, std::string_view does) {
+      auto row = [doesWidth](std::string_view keys, std::string_view does) {
         ImGui::TableNextRow();
         ImGui::TableSetColumnIndex(0);
         widgets::text(keys);
         ImGui::TableSetColumnIndex(1);
+        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + doesWidth);
         widgets::text(does);
+        ImGui::PopTextWrapPos();
       };
       for (const CommandInfo& c : commandTable()) {
         std::string keys = shortcutText(c);
         if (ui.platform.browser && keys == "Tab") {
-          keys = "View > Panels";  // a page's Tab moves between its controls
+          keys = tr("View > Panels");  // a page's Tab moves between its controls
         }
         if (!keys.empty() && !(ui.platform.browser && c.desktopOnly)) {
-          row(keys, c.lessonOnly ? std::string(c.help) + " (in a lesson)" : std::string(c.help));
+          row(keys, c.lessonOnly ? std::string(tr(c.help)) + tr(" (in a lesson)") : std::string(tr(c.help)));
         }
       }
       for (const PointerHelp& p : kPointerHelp) {
-        row(p.what, p.does);
+        row(tr(p.what), tr(p.does));
       }
       ImGui::EndTable();
     }

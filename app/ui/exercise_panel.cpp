@@ -1,4 +1,7 @@
 #include "ui/exercise_panel.hpp"
+#include "ui/translated_label.hpp"
+
+#include "lightlab/translation.hpp"
 #include "ui/legible_slider.hpp"
 #include "ui/theme_colours.hpp"
 
@@ -222,7 +225,7 @@ void viewChoice(ExerciseUi& ui) {
     if (widgets::radio("View", c.label, ui.view == c.view)) {
       ui.view = c.view;
     }
-    widgets::tooltip(c.help);
+    widgets::tooltip(i18n::tr(c.help));
   }
 }
 

@@ -1,6 +1,7 @@
 #include "ui/lesson_panel.hpp"
 
 #include "ui/commands.hpp"
+#include "ui/translated_label.hpp"
 #include "ui/widgets.hpp"
 
 #include <imgui.h>
@@ -26,7 +27,7 @@ std::string stepsMenuLabel(const LessonUi& lesson) {
 void commandItem(UiActions& actions, Command c, bool enabled = true) {
   const CommandInfo& info = commandInfo(c);
   const std::string keys = shortcutText(info);
-  if (widgets::menuItem(info.menuLabel, keys.empty() ? nullptr : keys.c_str(), std::nullopt, enabled)) {
+  if (widgets::menuItem(trLabel(info.menuLabel), keys.empty() ? nullptr : keys.c_str(), std::nullopt, enabled)) {
     actions.ask(c);
   }
 }

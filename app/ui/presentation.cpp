@@ -1,4 +1,5 @@
 #include "ui/presentation.hpp"
+#include "ui/translated_label.hpp"
 #include "ui/widgets.hpp"
 
 #include <cmath>
@@ -22,7 +23,7 @@ float nearestScale(float scale) {
 
 bool menuItems(PresentationSettings& p) {
   const PresentationSettings before = p;
-  if (widgets::menuItem("Presentation mode", "F9", p.on)) {
+  if (widgets::menuItem(trLabel("Presentation mode"), "F9", p.on)) {
     p.on = !p.on;
   }
   for (float s : kScales) {

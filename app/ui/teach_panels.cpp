@@ -3,6 +3,7 @@
 #include "ui/teach_panels.hpp"
 #include "ui/panels.hpp"
 #include "ui/theme_colours.hpp"
+#include "ui/translated_label.hpp"
 #include "ui/widgets.hpp"
 
 #include "labels/number_text.hpp"
@@ -165,27 +166,27 @@ int placeToolWindow(const char* name, const ToolWindowArea& area, float estimate
 }
 
 void teachMenu(TeachState& teach) {
-  if (!widgets::beginMenu("Teach")) {
+  if (!widgets::beginMenu(trLabel("Teach"))) {
     return;
   }
-  if (widgets::menuItem("Shininess explorer", nullptr, teach.explorerOpen)) {
+  if (widgets::menuItem(trLabel("Shininess explorer"), nullptr, teach.explorerOpen)) {
     teach.explorerOpen = !teach.explorerOpen;
   }
-  if (widgets::menuItem("Vector probe", nullptr, teach.probeOpen)) {
+  if (widgets::menuItem(trLabel("Vector probe"), nullptr, teach.probeOpen)) {
     teach.probeOpen = !teach.probeOpen;
   }
-  if (widgets::menuItem("Normal matrix", nullptr, teach.normalsOpen)) {
+  if (widgets::menuItem(trLabel("Normal matrix"), nullptr, teach.normalsOpen)) {
     teach.normalsOpen = !teach.normalsOpen;
   }
-  if (widgets::menuItem("Comparisons", nullptr, teach.compareOpen)) {
+  if (widgets::menuItem(trLabel("Comparisons"), nullptr, teach.compareOpen)) {
     teach.compareOpen = !teach.compareOpen;
   }
-  if (widgets::menuItem("Show code", nullptr, teach.codeOpen)) {
+  if (widgets::menuItem(trLabel("Show code"), nullptr, teach.codeOpen)) {
     teach.codeOpen = !teach.codeOpen;
   }
   widgets::tooltip("The vertex and fragment shaders File > Export as WebGL page... writes for this scene, with Copy");
   ImGui::Separator();
-  if (widgets::menuItem("Labels on objects", nullptr, teach.labels)) {
+  if (widgets::menuItem(trLabel("Labels on objects"), nullptr, teach.labels)) {
     teach.labels = !teach.labels;
   }
   widgets::tooltip("α over each object when the scene has more than one (the shininess sweep)");

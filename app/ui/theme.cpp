@@ -1,5 +1,6 @@
 #include "ui/theme.hpp"
 #include "ui/theme_colours.hpp"
+#include "ui/translated_label.hpp"
 #include "ui/widgets.hpp"
 
 #include <imgui.h>
@@ -341,7 +342,7 @@ const ThemeColours& colours() {
 
 bool menu(Theme& t) {
   const Theme before = t;
-  if (widgets::beginMenu("Theme")) {  // the page's mirror lists it, as the other menus
+  if (widgets::beginMenu(trLabel("Theme"))) {  // the page's mirror lists it, as the other menus
     for (Theme option : kThemes) {
       const std::string label(name(option));
       if (widgets::menuItem(label.c_str(), nullptr, t == option)) {

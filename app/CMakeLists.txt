@@ -3,7 +3,8 @@
 option(LIGHTLAB_SHADERS_FROM_SOURCE "Read shaders from the source tree at run time (development)" OFF)
 set(LIGHTLAB_SHADER_FILES lighting.glsl phong.vert phong.frag flat_color.vert flat_color.frag
   passthrough.vert passthrough.frag heat_map.glsl fullscreen.vert difference.frag
-  webgl_export/page.html webgl_export/lit.vert webgl_export/lit.frag webgl_export/lighting.glsl)
+  webgl_export/page.html webgl_export/lit.vert webgl_export/lit.frag webgl_export/lighting.glsl
+  webgl_export/check.js)
 set(embed_args "")
 set(shader_paths "")
 foreach(f IN LISTS LIGHTLAB_SHADER_FILES)
@@ -58,6 +59,7 @@ set(LIGHTLAB_INPUT_SOURCES scene_input.cpp)
 # `lightlab export-webgl`: the scene as one plain WebGL page (no GL calls; the
 # templates are shaders/webgl_export/).
 set(LIGHTLAB_EXPORT_SOURCES export/export_meshes.cpp export/export_webgl_command.cpp export/page_template.cpp
+  export/starter_cases.cpp
   export/webgl_page.cpp)
 # Animated exports (MP4, WebM, GIF, PNG frames) through FFmpeg's libraries
 # (desktop only: the browser build has no FFmpeg and does not compile these).

@@ -5,6 +5,7 @@
 #include "headless/grade_command.hpp"
 #ifdef LIGHTLAB_WITH_VIEWER
 #include "export/export_webgl_command.hpp"
+#include "headless/egl_context.hpp"
 #include "headless/render_command.hpp"
 #include "viewer/viewer_app.hpp"
 #endif
@@ -84,6 +85,9 @@ int main(int argc, char** argv) {
       ->required()
       ->check(sceneInput);
   exportWebglApp->add_option("-o,--output", exportWebgl.output, "Output .html file")->required();
+  exportWebglApp->add_option("--starter", exportWebgl.starter,
+                             "builtin:exercise-ID or an exercise file (.json): the page leaves the exercise's function "
+                             "to write (its stub and a TODO) and checks it against the exercise's test scenes");
 #endif
 
   lightlab::GradeCommand grade;
@@ -126,7 +130,9 @@ int main(int argc, char** argv) {
     return lightlab::runRenderCommand(render);
   }
   if (exportWebglApp->parsed()) {
-    return lightlab::runExportWebglCommand(exportWebgl);
+    return lightlab::runExportWebglCommand(exportWebgl, [](std::string* error) -> std::shared_ptr<void> {
+      return lightlab::HeadlessContext::create(error);
+    });
   }
   return lightlab::runViewer(viewer);
 #else

@@ -1,11 +1,14 @@
 #include "export/export_webgl_command.hpp"
 
 #include "export/export_meshes.hpp"
+#include "export/starter_cases.hpp"
 #include "export/webgl_page.hpp"
 #include "io/atomic_file.hpp"
 #include "render/mesh_library.hpp"
 #include "render/shader_source.hpp"
 #include "scene_input.hpp"
+
+#include "lightlab/exercise.hpp"
 
 #include <filesystem>
 #include <iostream>
@@ -14,7 +17,7 @@ namespace lightlab {
 
 namespace fs = std::filesystem;
 
-int runExportWebglCommand(const ExportWebglCommand& command) {
+int runExportWebglCommand(const ExportWebglCommand& command, const GlContextMaker& makeContext) {
   const fs::path out(command.output);
   if (out.extension() != ".html" && out.extension() != ".htm") {
     std::cerr << "lightlab export-webgl: -o " << command.output << ": expected a .html file\n";
@@ -49,6 +52,32 @@ int runExportWebglCommand(const ExportWebglCommand& command) {
   }
   WebglPageInput input{*parsed.scene, std::move(meshes.meshes), std::move(meshes.objectMeshes), meshes.sceneBounds,
                        builtin ? command.input.substr(kBuiltinPrefix.size()) : fs::path(command.input).stem().string()};
+  if (!command.starter.empty()) {
+    const ExerciseParseResult exercise = loadExercise(command.starter);
+    if (!exercise.ok()) {
+      std::cerr << exercise.describe() << "\n";
+      std::cerr << "lightlab export-webgl: nothing written to " << command.output << "\n";
+      return 2;
+    }
+    std::string contextError = "no GL context to draw the exercise's cases with";
+    const std::shared_ptr<void> context = makeContext ? makeContext(&contextError) : nullptr;
+    if (!context) {
+      return report({contextError});
+    }
+    const bool builtinExercise = command.starter.starts_with(kBuiltinPrefix);
+    const fs::path exerciseFolder = builtinExercise ? fs::current_path(ec) : fs::path(command.starter).parent_path();
+    StarterCases cases = renderStarterCases(*exercise.exercise, exerciseFolder, library, input.meshes);
+    if (!cases.ok()) {
+      for (const std::string& p : cases.errors) {
+        std::cerr << command.starter << ": " << p << "\n";
+      }
+      std::cerr << "lightlab export-webgl: nothing written to " << command.output << "\n";
+      return 1;
+    }
+    input.starter = StarterInput{*exercise.exercise,
+                                 builtinExercise ? command.starter : fs::path(command.starter).filename().string(),
+                                 std::move(cases.cases), kStarterImageSize};
+  }
   const WebglPage page = makeWebglPage(input, *templates);
   if (!page.ok()) {
     return report(page.errors);

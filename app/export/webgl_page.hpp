@@ -10,10 +10,12 @@
 #include "render/shader_source.hpp"
 
 #include "lightlab/camera.hpp"
+#include "lightlab/exercise.hpp"
 #include "lightlab/mesh.hpp"
 #include "lightlab/scene.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +35,7 @@ struct WebglPageTemplates {
   std::string vertex;    ///< lit.vert
   std::string fragment;  ///< lit.frag
   std::string lighting;  ///< lighting.glsl: the equation, in whichever stage lights
+  std::string check;     ///< check.js: a starter page's check (StarterInput)
 };
 
 /// The templates read through `source` (embedded, or the folder
@@ -46,6 +49,33 @@ struct ExportMesh {
   TriangleMesh mesh;
 };
 
+/// A starter page's cases are drawn and compared at this size, square: half
+/// the grader's, so that the reference pixels keep the page small.
+inline constexpr int kStarterImageSize = 128;
+
+/// One test case of a starter page: what its check draws, and the pixels
+/// `lightlab grade` would compare the student's picture with.
+struct StarterCase {
+  std::string name;  ///< the exercise's case name
+  std::string hint;
+  Scene scene;  ///< the case's scene, its camera as drawn (a framed camera framed at aspect 1)
+  std::vector<std::size_t> objectMeshes;  ///< for each of scene.objects, an index into WebglPageInput::meshes
+  /// The shipped shaders' picture, size×size RGBA, top row first.
+  std::vector<std::uint8_t> reference;
+  /// The pixels compared, 1 or 0 (top row first): each object's interior, as grading's.
+  std::vector<std::uint8_t> mask;
+};
+
+/// `lightlab export-webgl --starter EXERCISE`: the page with the exercise's
+/// function as its stub, and a check of the student's function against the
+/// cases' reference pixels.
+struct StarterInput {
+  Exercise exercise;
+  std::string exerciseInput;       ///< "builtin:exercise-ID" or the exercise file's name, as the page quotes it
+  std::vector<StarterCase> cases;  ///< one per exercise case, in its order
+  int size = kStarterImageSize;
+};
+
 struct WebglPageInput {
   Scene scene;
   std::vector<ExportMesh> meshes;
@@ -55,6 +85,8 @@ struct WebglPageInput {
   /// used when scene.camera.frame is set.
   Aabb sceneBounds;
   std::string title = "LightLab scene";
+  /// Set for an assignment starter (--starter).
+  std::optional<StarterInput> starter{};
 };
 
 struct WebglPage {
@@ -69,9 +101,15 @@ struct WebglPage {
   bool ok() const { return errors.empty(); }
 };
 
+/// The line of a starter page's shaders that the student's function takes the place of.
+inline constexpr std::string_view kYourFunctionLine =
+    "// ---- your function (the script \"your-function\") goes here ----";
+
 /// The page for `input`. Refuses (errors set, no html) a mesh over
 /// kMaxExportMeshVertices, meshes over kMaxExportVertices in all, an object
-/// whose model matrix has no normal matrix, and templates that do not expand.
+/// whose model matrix has no normal matrix, templates that do not expand,
+/// and a starter whose function the scene's shaders would never call (the
+/// Phong term in a Blinn-Phong scene, a point light's in one with none).
 WebglPage makeWebglPage(const WebglPageInput& input, const WebglPageTemplates& templates);
 
 }  // namespace lightlab

@@ -17,9 +17,8 @@ std::string caseLabel(std::size_t index, const std::string& name) {
   return "case " + std::to_string(index + 1) + ", \"" + name + "\"";
 }
 
-// The scene drawn so that each object is one flat grey level of its own
-// (ambient only, k_a = level) on black: the objects' coverage, object by
-// object, in the same pixels the lit renders cover.
+}  // namespace
+
 Scene coverageScene(Scene scene) {
   scene.background = glm::vec3(0.0f);
   Light light;
@@ -43,8 +42,6 @@ Scene coverageScene(Scene scene) {
   return scene;
 }
 
-// Interior pixels: covered by an object, and every pixel within `margin`
-// (in x and y) covered by the same object.
 std::vector<std::uint8_t> interiorMask(const RgbaImage& coverage, int margin) {
   const int w = coverage.width;
   const int h = coverage.height;
@@ -64,6 +61,8 @@ std::vector<std::uint8_t> interiorMask(const RgbaImage& coverage, int margin) {
   }
   return mask;
 }
+
+namespace {
 
 // |a - b| × 8 per colour channel, opaque: the exercise view's difference.
 RgbaImage differenceImage(const RgbaImage& a, const RgbaImage& b) {

@@ -17,6 +17,7 @@
 #include "lightlab/grade_report.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -89,6 +90,16 @@ class ExerciseCaseGrader {
   std::vector<FailingCaseImages> m_images;
   bool m_done = false;
 };
+
+/// The scene drawn so that each object is one flat grey level of its own
+/// (ambient only, k_a = level) on black: the objects' coverage, object by
+/// object, in the same pixels the lit renders cover.
+Scene coverageScene(Scene scene);
+
+/// The pixels grading compares (1, else 0; top row first): covered by an
+/// object in `coverage` (coverageScene's picture), and every pixel within
+/// `margin` (in x and y) covered by the same object.
+std::vector<std::uint8_t> interiorMask(const RgbaImage& coverage, int margin);
 
 /// A report whose outcome is Refused: the problems checkStudentCode found.
 GradeReport refusedGradeReport(std::vector<StudentCodeProblem> problems, std::string_view studentFileName);

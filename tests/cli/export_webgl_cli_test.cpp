@@ -109,5 +109,46 @@ TEST_F(ExportWebglCli, MissingArgumentsAreBadUsage) {
   EXPECT_TRUE(files().empty());
 }
 
+// ---- --starter: an exercise's stub, and the check of it (its pixels drawn headless) ----
+
+TEST_F(ExportWebglCli, AStarterIsThePageWithTheExercisesStubAndItsCheck) {
+  const fs::path out = m_dir / "specular.html";
+  const auto r = run("export-webgl builtin:default -o " + q(out) + " --starter builtin:exercise-phong-specular");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(r.output, out.string() + "\n");
+  const std::string page = slurp(out);
+  EXPECT_NE(page.find("<script id=\"your-function\" type=\"x-shader/x-glsl\">\n// TODO: The Phong specular term"),
+            std::string::npos);
+  EXPECT_NE(page.find("float specularTerm(vec3 n, vec3 l, vec3 v, float alpha) {\n  return 0.0;  // TODO\n}"),
+            std::string::npos);
+  EXPECT_NE(page.find("<summary>Check: The Phong specular term</summary>"), std::string::npos);
+  std::size_t cases = 0;
+  for (std::size_t at = page.find("    reference: '"); at != std::string::npos;
+       at = page.find("    reference: '", at + 1)) {
+    ++cases;
+  }
+  EXPECT_EQ(cases, 3u);  // one per case of the exercise
+  EXPECT_EQ(files(), std::vector<std::string>{"specular.html"});
+}
+
+TEST_F(ExportWebglCli, AStarterOfAnUnknownExerciseIsBadUsageAndWritesNothing) {
+  const auto r = run("export-webgl builtin:default -o " + q(m_dir / "page.html") + " --starter builtin:exercise-none");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.output.find("exercise-none"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("nothing written to"), std::string::npos) << r.output;
+  EXPECT_TRUE(files().empty());
+}
+
+TEST_F(ExportWebglCli, AStarterOnASceneThatNeverCallsTheFunctionFailsAndWritesNothing) {
+  const fs::path scene = write("blinn.json", R"({"version": 1, "lighting": {"model": "blinn-phong"}})");
+  const auto r =
+      run("export-webgl " + q(scene) + " -o " + q(m_dir / "page.html") + " --starter builtin:exercise-phong-specular");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.output.find("blinn.json: lighting.model: exercise-phong-specular's specularTerm is Phong's term"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(files(), std::vector<std::string>{"blinn.json"});
+}
+
 }  // namespace
 }  // namespace lightlab

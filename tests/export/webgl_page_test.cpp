@@ -4,6 +4,7 @@
 #include "render/mesh_library.hpp"
 #include "render/shader_source.hpp"
 
+#include "lightlab/builtin_exercises.hpp"
 #include "lightlab/scene_link.hpp"
 #include "lightlab/transform.hpp"
 
@@ -11,11 +12,13 @@
 
 #include <glm/geometric.hpp>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -345,12 +348,27 @@ std::filesystem::path appendixALimits(const std::filesystem::path& folder) {
   return conf;
 }
 
+const std::filesystem::path kGlslFolder = std::filesystem::temp_directory_path() / "lightlab-export-glsl";
+
+bool haveGlslangValidator() {
+  return std::strlen(LIGHTLAB_GLSLANG_VALIDATOR) > 0 && std::filesystem::exists(LIGHTLAB_GLSLANG_VALIDATOR);
+}
+
+// glslangValidator's complaints about `text` as a GLSL ES 1.00 shader of `stage` ("vert", "frag") with
+// WebGL 1's limits: empty when it compiles. Its files are in kGlslFolder.
+std::string es100Problems(const std::string& stage, const std::string& text) {
+  const std::filesystem::path conf = kGlslFolder / "es100.conf";
+  if (!std::filesystem::exists(conf)) {
+    std::filesystem::create_directories(kGlslFolder);
+    appendixALimits(kGlslFolder);
+  }
+  const std::filesystem::path file = kGlslFolder / ("page." + stage);
+  std::ofstream(file) << "#version 100\n" << text;
+  return run(std::string(LIGHTLAB_GLSLANG_VALIDATOR) + " " + conf.string() + " " + file.string());
+}
+
 TEST(WebglPageGlsl, EveryVariantCompilesAsGlslEs100WithWebgl1sLimits) {
-  ASSERT_TRUE(std::strlen(LIGHTLAB_GLSLANG_VALIDATOR) > 0 && std::filesystem::exists(LIGHTLAB_GLSLANG_VALIDATOR))
-      << "glslangValidator is missing: scripts/install-deps.sh installs glslang-tools";
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "lightlab-export-glsl";
-  std::filesystem::create_directories(folder);
-  const std::filesystem::path conf = appendixALimits(folder);
+  ASSERT_TRUE(haveGlslangValidator()) << "glslangValidator is missing: scripts/install-deps.sh installs glslang-tools";
   const std::vector<std::vector<Light>> lightSets = {
       {pointLight({1, 2, 3})},
       {directionalLight({0, 1, 0}), directionalLight({1, 0, 0})},
@@ -366,13 +384,9 @@ TEST(WebglPageGlsl, EveryVariantCompilesAsGlslEs100WithWebgl1sLimits) {
           scene.lights = lights;
           const WebglPage page = pageFor(scene);
           for (const auto& [stage, text] : {std::pair{"vert", &page.vertexShader}, {"frag", &page.fragmentShader}}) {
-            const std::filesystem::path file = folder / (std::string("page.") + stage);
-            std::ofstream(file) << "#version 100\n" << *text;
-            const std::string log =
-                run(std::string(LIGHTLAB_GLSLANG_VALIDATOR) + " " + conf.string() + " " + file.string());
-            EXPECT_EQ(log, "") << "the " << stage << " shader of "
-                               << describe(lightingVariantFor(scene.lighting, lights)) << ":\n"
-                               << *text;
+            EXPECT_EQ(es100Problems(stage, *text), "")
+                << "the " << stage << " shader of " << describe(lightingVariantFor(scene.lighting, lights)) << ":\n"
+                << *text;
             ++compiled;
           }
         }
@@ -380,7 +394,199 @@ TEST(WebglPageGlsl, EveryVariantCompilesAsGlslEs100WithWebgl1sLimits) {
     }
   }
   EXPECT_EQ(compiled, 48);
-  std::filesystem::remove_all(folder);
+  std::filesystem::remove_all(kGlslFolder);
+}
+
+// ---- assignment starters (--starter): no GL here; the cases' pixels are made up ----
+
+constexpr int kFakeSize = 8;
+
+// `scene`'s page as a starter of the built-in exercise `id`: each case's
+// reference pixels (r, g, b) = (x, y, case) and its mask the pixels with x > y.
+WebglPageInput starterInputFor(const Scene& scene, const std::string& id) {
+  WebglPageInput input = inputFor(scene);
+  const std::optional<Exercise> exercise = findBuiltinExercise(id);
+  EXPECT_TRUE(exercise) << id;
+  StarterInput starter{exercise.value_or(Exercise{}), "builtin:" + id, {}, kFakeSize};
+  MeshLibrary library;
+  for (const ExerciseCase& c : starter.exercise.cases) {
+    StarterCase sc{c.name, c.hint, c.scene, {}, {}, {}};
+    ExportMeshes meshes = collectExportMeshes(c.scene, library, {});
+    for (const std::size_t m : meshes.objectMeshes) {
+      sc.objectMeshes.push_back(input.meshes.size());
+      input.meshes.push_back(meshes.meshes[m]);
+    }
+    for (int y = 0; y < kFakeSize; ++y) {
+      for (int x = 0; x < kFakeSize; ++x) {
+        sc.reference.insert(sc.reference.end(), {static_cast<std::uint8_t>(x), static_cast<std::uint8_t>(y),
+                                                 static_cast<std::uint8_t>(starter.cases.size()), 255});
+        sc.mask.push_back(x > y ? 1 : 0);
+      }
+    }
+    starter.cases.push_back(std::move(sc));
+  }
+  input.starter = std::move(starter);
+  return input;
+}
+
+Scene sceneOfModel(LightingModel model) {
+  Scene scene;
+  scene.lighting.model = model;
+  return scene;
+}
+
+// The starter's text of the script element `id`.
+std::string scriptText(const std::string& html, const std::string& id) {
+  const auto at = html.find("<script id=\"" + id + "\"");
+  EXPECT_NE(at, std::string::npos) << id;
+  const auto from = html.find('\n', at) + 1;
+  return at == std::string::npos ? "" : html.substr(from, html.find("</script>", from) - from);
+}
+
+// What the starter's JavaScript compiles: the shader with the student's code in place of the marked line.
+std::string withStudentCode(std::string shader, const std::string& code) {
+  const auto at = shader.find(kYourFunctionLine);
+  EXPECT_NE(at, std::string::npos);
+  if (at != std::string::npos) {
+    shader.replace(at, kYourFunctionLine.size(),
+                   "float lightlabPow(float x, float y) { return pow(abs(x), y); } "
+                   "vec2 lightlabPow(vec2 x, vec2 y) { return pow(abs(x), y); } "
+                   "vec3 lightlabPow(vec3 x, vec3 y) { return pow(abs(x), y); } "
+                   "vec4 lightlabPow(vec4 x, vec4 y) { return pow(abs(x), y); }\n"
+                   "#define pow(x, y) lightlabPow(x, y)\n" +
+                       code + "\n#undef pow");
+  }
+  return shader;
+}
+
+const std::vector<std::pair<std::string, LightingModel>> kStarterExercises = {
+    {"exercise-point-light", LightingModel::Phong},
+    {"exercise-normal-matrix", LightingModel::Phong},
+    {"exercise-phong-specular", LightingModel::Phong},
+    {"exercise-attenuation", LightingModel::Phong},
+    {"exercise-blinn-phong", LightingModel::BlinnPhong}};
+
+TEST(StarterPage, HoldsTheStubAndItsTodoAndCallsItInPlaceOfTheShippedTerm) {
+  for (const auto& [id, model] : kStarterExercises) {
+    const WebglPage page = makeWebglPage(starterInputFor(sceneOfModel(model), id), shippedTemplates());
+    ASSERT_TRUE(page.ok()) << id << ": " << page.errors.front();
+    const Exercise e = *findBuiltinExercise(id);
+    const std::string yours = scriptText(page.html, "your-function");
+    EXPECT_TRUE(yours.starts_with("// TODO: " + e.title + " (builtin:" + id + "): write this function.\n")) << yours;
+    EXPECT_TRUE(yours.ends_with(e.stub.substr(0, e.stub.size() - 1))) << yours;
+    const std::string name(e.seam().name);
+    const std::string& stage = name == "worldNormal" ? page.vertexShader : page.fragmentShader;
+    EXPECT_TRUE(has(stage, std::string(kYourFunctionLine))) << id;
+    EXPECT_TRUE(has(stage, name + "(")) << id << " never calls " << name << ":\n" << stage;
+    EXPECT_FALSE(has(page.html, "@if")) << id;
+    EXPECT_FALSE(has(page.html, "${")) << id;
+  }
+  // The answer is not in the page: the Phong starter has no reflection vector of its own.
+  const WebglPage phong = makeWebglPage(starterInputFor(Scene{}, "exercise-phong-specular"), shippedTemplates());
+  EXPECT_FALSE(has(phong.fragmentShader, "vec3 r = 2.0 * nDotL * n - l;"));
+  EXPECT_TRUE(has(phong.fragmentShader, "float spec = specularTerm(n, l, v, u_Shininess);"));
+}
+
+TEST(StarterPage, APlainPageHasNoneOfTheStartersParts) {
+  const WebglPage page = pageFor(Scene{});
+  for (const char* part : {"your-function", "check", "lightlabPow", "goes here", "refusals"}) {
+    EXPECT_FALSE(has(page.html, part)) << part;
+  }
+}
+
+TEST(StarterPage, TheCasesReferencePixelsAreTheMaskedOnesBottomRowFirst) {
+  const WebglPage page = makeWebglPage(starterInputFor(Scene{}, "exercise-phong-specular"), shippedTemplates());
+  ASSERT_TRUE(page.ok()) << page.errors.front();
+  const std::string mask = bytesAfter(page.html, "mask");
+  const std::string reference = bytesAfter(page.html, "reference");
+  ASSERT_EQ(mask.size(), static_cast<std::size_t>(kFakeSize * kFakeSize / 8));
+  std::size_t k = 0;
+  for (int p = 0; p < kFakeSize * kFakeSize; ++p) {
+    const int x = p % kFakeSize;
+    const int y = kFakeSize - 1 - p / kFakeSize;  // the page's pixel p is readPixels', bottom row first
+    const bool set = (static_cast<unsigned char>(mask[static_cast<std::size_t>(p / 8)]) >> (p % 8) & 1U) != 0;
+    EXPECT_EQ(set, x > y) << p;
+    if (set) {
+      ASSERT_LT(3 * k + 1, reference.size());
+      EXPECT_EQ(reference[3 * k], static_cast<char>(x)) << p;
+      EXPECT_EQ(reference[3 * k + 1], static_cast<char>(y)) << p;
+      ++k;
+    }
+  }
+  EXPECT_EQ(reference.size(), 3 * k);
+}
+
+TEST(StarterPage, ACaseLitOtherwiseThanTheSceneHasShadersOfItsOwn) {
+  // exercise-normal-matrix's cases: a directional light per vertex, a point light per vertex, a directional
+  // light per fragment; the default scene has a point light per fragment.
+  const WebglPage page = makeWebglPage(starterInputFor(Scene{}, "exercise-normal-matrix"), shippedTemplates());
+  ASSERT_TRUE(page.ok()) << page.errors.front();
+  EXPECT_TRUE(has(scriptText(page.html, "case-1-vertex-shader"), "v_Color = shade("));
+  EXPECT_TRUE(has(scriptText(page.html, "case-3-fragment-shader"), "vec3 colour = shade(v_Position, v_Normal);"));
+  EXPECT_TRUE(has(page.html, "shaders: ['case-2-vertex-shader', 'case-2-fragment-shader']"));
+  // exercise-phong-specular's cases are all lit as the default scene: they draw with the page's own shaders.
+  const WebglPage same = makeWebglPage(starterInputFor(Scene{}, "exercise-phong-specular"), shippedTemplates());
+  ASSERT_TRUE(same.ok()) << same.errors.front();
+  EXPECT_FALSE(has(same.html, "case-1-vertex-shader"));
+  std::size_t own = 0;
+  for (auto at = same.html.find("shaders: ['vertex-shader', 'fragment-shader']"); at != std::string::npos;
+       at = same.html.find("shaders: ['vertex-shader', 'fragment-shader']", at + 1)) {
+    ++own;
+  }
+  EXPECT_EQ(own, 3u);
+}
+
+TEST(StarterPage, ASceneThatNeverCallsTheFunctionIsRefused) {
+  const WebglPage blinn = makeWebglPage(
+      starterInputFor(sceneOfModel(LightingModel::BlinnPhong), "exercise-phong-specular"), shippedTemplates());
+  ASSERT_FALSE(blinn.ok());
+  EXPECT_TRUE(blinn.html.empty());
+  EXPECT_TRUE(blinn.errors.front().starts_with("lighting.model: exercise-phong-specular's specularTerm"))
+      << blinn.errors.front();
+  Scene directional;
+  directional.lights = {directionalLight({0, 1, 0})};
+  const WebglPage none = makeWebglPage(starterInputFor(directional, "exercise-point-light"), shippedTemplates());
+  ASSERT_FALSE(none.ok());
+  EXPECT_TRUE(none.errors.front().starts_with("lights: exercise-point-light's pointLightColor")) << none.errors.front();
+}
+
+// Every starter's shaders, of the scene and of each case, compiled by glslangValidator as GLSL ES 1.00 with
+// WebGL 1's limits, with each built-in exercise's stub, solution and mistakes in place, as the page splices them.
+TEST(StarterPageGlsl, EveryStartersShadersCompileWithItsStubSolutionAndMistakesAsGlslEs100) {
+  ASSERT_TRUE(haveGlslangValidator()) << "glslangValidator is missing: scripts/install-deps.sh installs glslang-tools";
+  int compiled = 0;
+  for (const auto& [id, model] : kStarterExercises) {
+    const WebglPage page = makeWebglPage(starterInputFor(sceneOfModel(model), id), shippedTemplates());
+    ASSERT_TRUE(page.ok()) << id;
+    std::vector<std::string> codes = {findBuiltinExercise(id)->stub};
+    for (const auto& f :
+         std::filesystem::directory_iterator(std::filesystem::path(LIGHTLAB_TEST_DATA_DIR) / "exercises" / id)) {
+      std::ifstream in(f.path());
+      codes.push_back(std::string(std::istreambuf_iterator<char>(in), {}));
+    }
+    std::vector<std::pair<std::string, std::string>> shaders = {{"vert", page.vertexShader},
+                                                                {"frag", page.fragmentShader}};
+    for (std::size_t k = 1; k <= 3; ++k) {
+      for (const char* stage : {"vertex", "fragment"}) {
+        const std::string name = "case-" + std::to_string(k) + "-" + stage + "-shader";
+        if (has(page.html, "<script id=\"" + name + "\"")) {
+          shaders.emplace_back(stage[0] == 'v' ? "vert" : "frag", scriptText(page.html, name));
+        }
+      }
+    }
+    for (const auto& [stage, text] : shaders) {
+      if (!has(text, std::string(kYourFunctionLine))) {
+        continue;
+      }
+      for (const std::string& code : codes) {
+        EXPECT_EQ(es100Problems(stage, withStudentCode(text, code)), "") << id << "'s " << stage << " shader with\n"
+                                                                         << code;
+        ++compiled;
+      }
+    }
+  }
+  EXPECT_GE(compiled, 5 * 3);
+  std::filesystem::remove_all(kGlslFolder);
 }
 
 }  // namespace

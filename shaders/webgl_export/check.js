@@ -442,6 +442,8 @@ function check() {
     if (items.length) box.append(list);
   };
   const item = (text, className) => Object.assign(document.createElement('li'), {textContent: text, className});
+  gl.clearColor(background[0], background[1], background[2], 1);
+  gl.clear(gl.COLOR_BUFFER_BIT);  // the scene's background, until the view can be drawn with your function
   const problems = refusals(yourFunction);
   if (problems.length) {
     const where = (p) => p.line ? 'line ' + p.line + ' of your function: ' : '';

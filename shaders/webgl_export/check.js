@@ -17,11 +17,25 @@ function refusals(code) {
   const add = (line, message) => problems.push({line, message});
   const size = new TextEncoder().encode(code).length;
   if (size > 16384) return [{line: 0, message: 'the file is ' + size + ' bytes long; at most 16384 are taken'}];
+  // A `\` before a line end joins two lines for the compiler, not for the tokens below. (A `\r` alone, which
+  // lightlab grade refuses too, cannot reach here: HTML reads it as a line end.)
+  code.split('\n').forEach((text, k) => {
+    if (text.includes('\\')) {
+      add(k + 1, '`\\` is not allowed in your file (even in a comment): before a line end, GLSL joins the two lines');
+    }
+  });
   const t = [];  // tokens: text, line, word (a name or keyword), at (offset)
   let line = 1;
   const tokenRe = /\/\/[^\n]*|\/\*[\s\S]*?(?:\*\/|$)|\s+|[A-Za-z_]\w*|(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?[uUfF]?|\+\+|--|<<=|>>=|[-+*/%<>=!&|^]=|&&|\|\||\^\^|<<|>>|[^]/g;
   for (const m of code.matchAll(tokenRe)) {
     if (!/^(?:\/\/|\/\*|\s)/.test(m[0])) t.push({text: m[0], line, word: /^[A-Za-z_]/.test(m[0]), at: m.index});
+    if (/^\/[/*]/.test(m[0])) {
+      m[0].split('\n').forEach((text, k) => {
+        if (text.includes('#')) {
+          add(line + k, '`#` is not allowed, even in a comment: the shader that runs your code refuses any `#` in it');
+        }
+      });
+    }
     line += m[0].split('\n').length - 1;
   }
   const form = '`for (int i = 0; i < 8; i++)`', why = 'so that your function always ends';
@@ -123,6 +137,16 @@ function refusals(code) {
       return null;
     }
     const isFloat = t[ib].text === 'float', i = t[ib + 1].text;
+    // A default precision below highp: on a GPU that honours it (16-bit floats on many phones) a float index
+    // may stop changing at 2048 and an int overflow at 32768, so the count would not hold.
+    const low = t.find((x, k) => x.text === 'precision' && /^(?:mediump|lowp)$/.test(t[k + 1]?.text) &&
+                                 t[k + 2]?.text === t[ib].text);
+    if (low) {
+      add(line, "a loop's `" + t[ib].text + '` index must keep its full precision: remove the `precision` line at ' +
+                'line ' + low.line + " (with less, the index may stop changing, or overflow, before the loop's " +
+                'bound and the loop would never end)');
+      return null;
+    }
     const a = constant(ib + 3, ie, isFloat, line, 'start');
     let op = '', b = null, s = null;
     if (ce - cb >= 3 && t[cb].text === i && /^(?:<|<=|>|>=|==|!=)$/.test(t[cb + 1].text)) {

@@ -192,6 +192,11 @@ describe('b. the page refuses what lightlab grade refuses, at the same line, in 
                                   '    s += 1.0;\n  }\n  return s;\n}\n'],
     ['the shader\'s own names', 'float specularTerm(vec3 n, vec3 l, vec3 v, float alpha) {\n' +
                                 '  return u_Shininess;\n}\n'],
+    ['a # in a comment', '// see #3\nfloat specularTerm(vec3 n, vec3 l, vec3 v, float alpha) {\n  return 0.0;\n}\n'],
+    ['a lower precision', 'precision mediump float;\nfloat specularTerm(vec3 n, vec3 l, vec3 v, float alpha) {\n' +
+                          '  float s = 0.0;\n  for (float x = 0.0; x < 8.0; x += 1.0) {\n    s += 1.0;\n  }\n' +
+                          '  return s;\n}\n'],
+    ['a backslash', 'float specularTerm(vec3 n, vec3 l, vec3 v, float alpha) {\n  // a \\\n  return 0.0;\n}\n'],
     ...['while-true.glsl', 'endless-loop.glsl', 'nested-60000.glsl', 'heavy-loops.glsl', 'include-passwd.glsl']
       .map((f) => [f, fs.readFileSync(path.join(data, f), 'utf8')]),
   ];

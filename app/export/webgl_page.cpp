@@ -12,7 +12,8 @@
 
 #include <algorithm>
 #include <bit>
-#include <charconv>
+#include <cstdio>
+#include <cstdlib>
 #include <cstdint>
 #include <span>
 
@@ -46,9 +47,17 @@ std::string number(float x) {
   if (x == 0.0f) {
     return "0";
   }
+  // The fewest significant digits that read back as x (std::to_chars for
+  // floats would do this, but Emscripten 3.1.6's libc++ has none: the page
+  // compiles this file too).
   char buffer[32];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return ec == std::errc() ? std::string(buffer, end) : "0";
+  for (int digits = 1; digits <= 9; ++digits) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, static_cast<double>(x));
+    if (std::strtof(buffer, nullptr) == x) {
+      break;
+    }
+  }
+  return buffer;
 }
 
 std::string numbers(std::span<const float> values) {

@@ -5,13 +5,24 @@
 
 namespace lightlab::keyboard_focus {
 
+namespace {
+
+// The frame in which toView() took the keyboard: NavActive is what that
+// frame's NewFrame found, so until the next one begins it still says a
+// panel has it. (NavWindow is no test of that: Dear ImGui leaves it unset
+// for a moment while the panels do have the keyboard, and the arrows then
+// moved the light.)
+int viewTookKeyboardInFrame = -1;
+
+}  // namespace
+
 bool inPanels() {
-  // NavActive is what the last NewFrame found; NavWindow is now (toView()).
-  return ImGui::GetIO().NavActive && ImGui::GetCurrentContext()->NavWindow != nullptr;
+  return ImGui::GetIO().NavActive && ImGui::GetFrameCount() != viewTookKeyboardInFrame;
 }
 
 void toView() {
   ImGui::FocusWindow(nullptr);
+  viewTookKeyboardInFrame = ImGui::GetFrameCount();
 }
 
 namespace {

@@ -675,6 +675,38 @@ describe('the page to a screen reader and the keyboard', () => {
     }
   });
 
+  test('?lang=es: the page speaks Spanish (<html lang>, the controls\' names, the menus); View ▸ Language ' +
+       'switches to German at once', async () => {
+    const page = await openMirrored(`${site.url}?lang=es`);
+    try {
+      await page.waitForFunction(() => document.documentElement.lang === 'es', {timeout: 10000});
+      let nodes = await tree(page);
+      assert.ok(find(nodes, 'slider', 'α brillo'), 'α shininess, in Spanish');
+      assert.ok(find(nodes, 'menuitem', 'Archivo'), 'the File menu, in Spanish');
+      assert.ok(find(nodes, 'radiogroup', 'Modelo de iluminación'), 'the lighting model\'s choice, in Spanish');
+      assert.deepEqual(await axeViolations(page), [], 'in Spanish');
+      // View ▸ Language ▸ Deutsch, through the mirror as a keyboard would.
+      await page.evaluate(() => [...document.querySelectorAll('#lightlab-controls [role=menubar] button')]
+                                    .find((b) => b.textContent === 'Ver').click());
+      await page.waitForSelector('#lightlab-controls [role=menu][aria-label="Ver"]', {timeout: 10000});
+      await page.evaluate(() => [...document.querySelectorAll('#lightlab-controls [role=menu] button')]
+                                    .find((b) => b.textContent === 'Idioma').click());
+      await page.waitForSelector('#lightlab-controls [role=menu][aria-label="Idioma"]', {timeout: 10000});
+      await page.evaluate(() => [...document.querySelectorAll('#lightlab-controls [role=menu] button')]
+                                    .find((b) => b.textContent === 'Deutsch').click());
+      await page.waitForFunction(() => document.documentElement.lang === 'de', {timeout: 10000});
+      await page.waitForFunction(
+          () => !!document.querySelector('#lightlab-controls [aria-label="α Glanz"]'), {timeout: 10000});
+      nodes = await tree(page);
+      assert.ok(find(nodes, 'menuitem', 'Datei'), 'the File menu, in German');
+      assert.ok(!find(nodes, 'slider', 'α brillo'), 'no Spanish left');
+      await shot(page, 'german');
+      assert.deepEqual(page.lightlabLog.errors, []);
+    } finally {
+      await page.closeAll();
+    }
+  });
+
   for (const [what, address] of [
          ['the default scene', ''], ['a lesson', '#open=builtin:lesson-lighting'],
          ['a challenge', '#open=builtin:challenge-shininess'],

@@ -233,11 +233,12 @@ describe('b. the page refuses what lightlab grade refuses, at the same line, in 
 });
 
 describe('c. the starter page itself', () => {
-  test('with WebGL 2 hidden, the stub fails and the solution passes', {timeout: 60000}, async () => {
-    const id = 'exercise-phong-specular';
-    assert.equal((await verdict(starter(id), {webgl1: true})).firstFailing, 1);
-    const v = await verdict(withFunction(id, read(id, 'solution.glsl'), 'solution-webgl1'), {webgl1: true});
-    assert.equal(v.outcome, 'passed', `${v.summary}\n${v.cases.join('\n')}`);
+  test('with WebGL 2 hidden, the stub fails and the solution passes, for every exercise', {timeout: 120000}, async () => {
+    for (const id of exercises) {
+      assert.equal((await verdict(starter(id), {webgl1: true})).firstFailing, 1, id);
+      const v = await verdict(withFunction(id, read(id, 'solution.glsl'), 'solution-webgl1'), {webgl1: true});
+      assert.equal(v.outcome, 'passed', `${id}: ${v.summary}\n${v.cases.join('\n')}`);
+    }
   });
 
   test('holds the stub with its TODO, not the shipped function, and passes HTML Tidy', () => {

@@ -141,6 +141,10 @@ class BrowserClipboard final : public Clipboard {
 EM_JS(void, lightlab_controls_changed, (const char* json), {
   if (Module.lightlabControls) Module.lightlabControls(UTF8ToString(json));
 });
+// The page's language, for screen readers: "zh_CN" as "zh-CN".
+EM_JS(void, lightlab_language_changed, (const char* code), {
+  document.documentElement.lang = UTF8ToString(code).replace("_", "-");
+});
 EM_JS(void, lightlab_view_described, (const char* text), {
   if (Module.lightlabDescribeView) Module.lightlabDescribeView(UTF8ToString(text));
 });
@@ -225,9 +229,6 @@ EM_JS(char*, lightlab_preferred_languages, (), {
   var out = _malloc(size);
   stringToUTF8(text, out, size);
   return out;
-});
-EM_JS(void, lightlab_language_changed, (const char* code), {
-  document.documentElement.lang = UTF8ToString(code).replace("_", "-");
 });
 // clang-format on
 

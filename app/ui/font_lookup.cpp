@@ -27,9 +27,7 @@ std::optional<FontFace> fontFor(std::string_view text, std::string_view language
     if (length <= 0) {
       break;
     }
-    if (c > 0x24F) {  // beyond Latin: what DejaVu's ranges in imgui_layer do not all cover
-      FcCharSetAddChar(wanted.get(), c);
-    }
+    FcCharSetAddChar(wanted.get(), c);
     i += static_cast<std::size_t>(length);
   }
   FcPatternAddCharSet(pattern.get(), FC_CHARSET, wanted.get());

@@ -14,7 +14,8 @@ struct FontFace {
   int index = 0;
 };
 
-/// The system's font for `text`'s characters, found through fontconfig (the
+/// The system's font for every character of `text` (those DejaVu Sans
+/// lacks), found through fontconfig (the
 /// desktop), or the one the web page preloads; nullopt when there is none
 /// (the characters then show as "?", and the caller says so once).
 std::optional<FontFace> fontFor(std::string_view text, std::string_view language);

@@ -43,6 +43,16 @@ const ImWchar* glyphRanges() {
   return ranges;
 }
 
+// `c` is in one of `ranges` (pairs of first and last, 0 at the end).
+bool inRanges(const ImWchar* ranges, unsigned int c) {
+  for (; ranges[0]; ranges += 2) {
+    if (c >= ranges[0] && c <= ranges[1]) {
+      return true;
+    }
+  }
+  return false;
+}
+
 void applyStyle(float scale, Theme theme) {
   ImGuiStyle style;
   style.WindowRounding = 6.0f;
@@ -137,14 +147,16 @@ void ImGuiLayer::buildFonts(float scale) {
 void ImGuiLayer::mergeLanguageGlyphs(float pixels) {
   const std::string text = i18n::currentLanguageText();
   ImFontGlyphRangesBuilder builder;
+  std::string missing;  // those characters, for fontconfig
   for (std::size_t i = 0; i < text.size();) {
     unsigned int c = 0;
     const int length = ImTextCharFromUtf8(&c, text.c_str() + i, text.c_str() + text.size());
     if (length <= 0) {
       break;
     }
-    if (c > 0x24F && c <= 0xFFFF) {  // beyond Latin (ImWchar is 16 bits in Debian's build)
+    if (c <= 0xFFFF && !inRanges(glyphRanges(), c)) {  // what DejaVu's ranges leave out (ImWchar: 16 bits)
       builder.AddChar(static_cast<ImWchar>(c));
+      missing.append(text, i, static_cast<std::size_t>(length));
     }
     i += static_cast<std::size_t>(length);
   }
@@ -153,7 +165,7 @@ void ImGuiLayer::mergeLanguageGlyphs(float pixels) {
   if (m_languageGlyphs.size() <= 1) {
     return;  // nothing beyond Latin: DejaVu's ranges have it
   }
-  const auto face = fontFor(text, i18n::currentLanguage());
+  const auto face = fontFor(missing, i18n::currentLanguage());
   if (!face) {
     if (!std::exchange(m_missingGlyphsSaid, true)) {
       std::cerr << "lightlab: no font has the characters of " << i18n::currentLanguage()

@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>  // getpid
+
 namespace lightlab {
 namespace {
 
@@ -348,7 +350,11 @@ std::filesystem::path appendixALimits(const std::filesystem::path& folder) {
   return conf;
 }
 
-const std::filesystem::path kGlslFolder = std::filesystem::temp_directory_path() / "lightlab-export-glsl";
+// One folder a process: CTest runs each test as its own process, two at a
+// time (-j2), and the folder is removed at the end (one test's removal took
+// the other's files away, and its compile failed).
+const std::filesystem::path kGlslFolder =
+    std::filesystem::temp_directory_path() / ("lightlab-export-glsl-" + std::to_string(getpid()));
 
 bool haveGlslangValidator() {
   return std::strlen(LIGHTLAB_GLSLANG_VALIDATOR) > 0 && std::filesystem::exists(LIGHTLAB_GLSLANG_VALIDATOR);

@@ -3,6 +3,7 @@ add_executable(lightlab_core_tests
   camera_test.cpp
   challenge_test.cpp
   exponent_match_test.cpp
+  formatted_test.cpp
   image_comparison_test.cpp
   lesson_test.cpp
   mesh_test.cpp

@@ -50,6 +50,7 @@ add_library(lightlab_core STATIC
   src/shading.cpp
   src/student_code_tokens.cpp
   src/student_loop_bounds.cpp
+  src/text_translations.cpp
   src/transform.cpp
   src/translation.cpp
   src/shipped_languages.cpp

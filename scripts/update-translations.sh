@@ -8,7 +8,9 @@
 #
 # A message is what the sources pass to tr("..."), trc("context", "..."),
 # trn("one", "many", n), trNoop("...") or trLabel("...") (core's
-# lightlab/translation.hpp, app/ui/translated_label.hpp). References carry
+# lightlab/translation.hpp, app/ui/translated_label.hpp), and each text of
+# the built-in lessons, challenges and exercises (their JSON's titles, notes,
+# tasks, hints...: scripts/extract-builtin-texts.py). References carry
 # the file, not the line, so moving code does not change the template.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -26,6 +28,13 @@ extract() {  # extract OUTPUT
     --copyright-holder="the LightLab developers"
   # xgettext writes "CHARSET" into a fresh template's header: UTF-8 is what it holds.
   sed -i 's/charset=CHARSET/charset=UTF-8/' "$1"
+  # The built-in lessons', challenges' and exercises' texts, which are JSON
+  # inside raw strings where xgettext sees no message (scripts/extract-builtin-texts.py).
+  local builtins
+  builtins="$(mktemp --suffix=.po)"
+  python3 scripts/extract-builtin-texts.py "$builtins"
+  msgcat --use-first --add-location=file --sort-output --output-file="$1" "$1" "$builtins"
+  rm -f "$builtins"
 }
 
 # The template without its creation date, which changes on every run.

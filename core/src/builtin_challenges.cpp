@@ -1,6 +1,7 @@
 #include "lightlab/builtin_challenges.hpp"
 
 #include "lightlab/exponent_match.hpp"
+#include "lightlab/translation.hpp"
 
 #include "number_text.hpp"
 
@@ -90,10 +91,12 @@ std::vector<BuiltinChallenge> makeBuiltins() {
     std::string step;
   };
   const Text texts[] = {
-      {"challenge-shininess", "Find \u03b1", std::string(kShininess)},
-      {"challenge-light-position", "Find the light's position", std::string(kLightPosition)},
-      {"challenge-attenuation", "Find a, b, c (attenuation)", std::string(kAttenuation)},
-      {"challenge-blinn-phong-exponent", "Match a Phong highlight with Blinn-Phong", blinnPhongExponent()},
+      // The menu's titles (their JSON's are the step's).
+      {"challenge-shininess", i18n::trNoop("Find α"), std::string(kShininess)},
+      {"challenge-light-position", i18n::trNoop("Find the light's position"), std::string(kLightPosition)},
+      {"challenge-attenuation", i18n::trNoop("Find a, b, c (attenuation)"), std::string(kAttenuation)},
+      {"challenge-blinn-phong-exponent", i18n::trNoop("Match a Phong highlight with Blinn-Phong"),
+       blinnPhongExponent()},
   };
   std::vector<BuiltinChallenge> out;
   for (const Text& t : texts) {

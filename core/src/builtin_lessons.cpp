@@ -1,6 +1,7 @@
 #include "lightlab/builtin_lessons.hpp"
 
 #include "lightlab/builtin_challenges.hpp"
+#include "lightlab/translation.hpp"
 
 #include <stdexcept>
 
@@ -101,7 +102,7 @@ std::vector<BuiltinLesson> makeBuiltins() {
     // A bug in the text above, caught by tests/core/lesson_test.cpp.
     throw std::logic_error("builtin:lesson-lighting: " + parsed.describe());
   }
-  return {{"lesson-lighting", "Lighting, step by step", std::move(*parsed.lesson)}};
+  return {{"lesson-lighting", i18n::trNoop("Lighting, step by step"), std::move(*parsed.lesson)}};
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "lightlab/exponent_match.hpp"
+#include "lightlab/translation.hpp"
 
 namespace lightlab {
 
@@ -144,24 +145,28 @@ Scene shininessSweep(LightingModel model) {
 
 std::vector<BuiltinScene> makeBuiltins() {
   return {
-      {"default", "Phong sphere", "A blue sphere under one white point light: a clear specular highlight",
-       phongSphere()},
-      {"slides-translated-rotated-cube", "Lighted translated-rotated cube",
-       "Slides: translate (0,1,0) then rotate 90° about z; directional light towards (0,3,4); per vertex, k_s = 0",
+      {"default", i18n::trNoop("Phong sphere"),
+       i18n::trNoop("A blue sphere under one white point light: a clear specular highlight"), phongSphere()},
+      {"slides-translated-rotated-cube", i18n::trNoop("Lighted translated-rotated cube"),
+       i18n::trNoop(
+           "Slides: translate (0,1,0) then rotate 90° about z; directional light towards (0,3,4); per vertex, k_s = 0"),
        slidesTranslatedRotatedCube()},
-      {"slides-translated-rotated-cube-specular", "Lighted translated-rotated cube + specular",
-       "The same with the specular term added (k_s = 1, α = 32)", withSpecularTerm(slidesTranslatedRotatedCube())},
-      {"slides-point-lighted-cube", "Point-lighted cube",
-       "Slides: rotate 90° about y; white point light at (0,3,4); per vertex, k_s = 0", slidesPointLightedCube()},
-      {"slides-point-lighted-cube-specular", "Point-lighted cube + specular",
-       "The same with the specular term added (k_s = 1, α = 32)", withSpecularTerm(slidesPointLightedCube())},
-      {"two-lights-torus", "Two coloured lights on a torus",
-       "A warm attenuated point light and a cool directional light", twoLightsTorus()},
-      {"shininess-sweep", "Shininess sweep (Phong)",
-       "Ten spheres, α = 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000: the highlight shrinks as α grows",
+      {"slides-translated-rotated-cube-specular", i18n::trNoop("Lighted translated-rotated cube + specular"),
+       i18n::trNoop("The same with the specular term added (k_s = 1, α = 32)"),
+       withSpecularTerm(slidesTranslatedRotatedCube())},
+      {"slides-point-lighted-cube", i18n::trNoop("Point-lighted cube"),
+       i18n::trNoop("Slides: rotate 90° about y; white point light at (0,3,4); per vertex, k_s = 0"),
+       slidesPointLightedCube()},
+      {"slides-point-lighted-cube-specular", i18n::trNoop("Point-lighted cube + specular"),
+       i18n::trNoop("The same with the specular term added (k_s = 1, α = 32)"),
+       withSpecularTerm(slidesPointLightedCube())},
+      {"two-lights-torus", i18n::trNoop("Two coloured lights on a torus"),
+       i18n::trNoop("A warm attenuated point light and a cool directional light"), twoLightsTorus()},
+      {"shininess-sweep", i18n::trNoop("Shininess sweep (Phong)"),
+       i18n::trNoop("Ten spheres, α = 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000: the highlight shrinks as α grows"),
        shininessSweep(LightingModel::Phong)},
-      {"shininess-sweep-blinn", "Shininess sweep (Blinn-Phong, matched)",
-       "The same spheres in Blinn-Phong with the matched exponents e'(α): the same highlight sizes",
+      {"shininess-sweep-blinn", i18n::trNoop("Shininess sweep (Blinn-Phong, matched)"),
+       i18n::trNoop("The same spheres in Blinn-Phong with the matched exponents e'(α): the same highlight sizes"),
        shininessSweep(LightingModel::BlinnPhong)},
   };
 }

@@ -6,6 +6,7 @@
 
 #include "json_reader.hpp"
 #include "scene_source_reader.hpp"
+#include "text_field_reader.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -53,8 +54,8 @@ class ExerciseReader : public json_reader::SceneSourceReader<json> {
       error("version", "expected 1 (the only version of the exercise format)");
     }
     readRequiredString(root, "id", "the exercise's id, e.g. \"exercise-phong-specular\"", ex.id);
-    readRequiredString(root, "title", "the exercise's title", ex.title);
-    readRequiredString(root, "task", "the task in words, for the student", ex.task);
+    readRequiredText(root, "title", "the exercise's title", ex.title, ex.titleTranslations);
+    readRequiredText(root, "task", "the task in words, for the student", ex.task, ex.taskTranslations);
     const ExerciseSeam* seam = nullptr;
     if (readRequiredString(root, "replaces", "the name of the shipped function the student writes", ex.replaces)) {
       seam = findExerciseSeam(ex.replaces);
@@ -109,6 +110,27 @@ class ExerciseReader : public json_reader::SceneSourceReader<json> {
     return true;
   }
 
+  // A text a student reads, which must be there and not be empty: a string,
+  // or an object of languages whose "en" is not empty.
+  bool readRequiredText(const json& obj, const char* key, const char* what, std::string& out,
+                        TextTranslations& translations, const std::string& path = {}) {
+    const json* v = find(obj, key);
+    if (v && v->is_object()) {
+      const auto report = [this](const std::string& at, std::string message) { error(at, std::move(message)); };
+      if (!json_reader::readText(*v, join(path, key), out, translations, report)) {
+        return false;
+      }
+      if (out.empty()) {
+        error(join(join(path, key), "en"),
+              "expected " + std::string(what) + " (\"en\": a string that is not empty), got an empty string");
+        return false;
+      }
+      return true;
+    }
+    translations.clear();
+    return readRequiredString(obj, key, what, out, path);
+  }
+
   void readCase(const json& j, const std::string& path, ExerciseCase& c) {
     if (!expectObject(j, path, {"name", "scene", "set", "shading", "hint", "points"})) {
       return;
@@ -121,8 +143,9 @@ class ExerciseReader : public json_reader::SceneSourceReader<json> {
         c.points = v->get<double>();
       }
     }
-    readRequiredString(j, "name", "the case's name, e.g. \"non-uniform scale after a rotation\"", c.name, path);
-    readRequiredString(j, "hint", "what a student can act on when the case fails", c.hint, path);
+    readRequiredText(j, "name", "the case's name, e.g. \"non-uniform scale after a rotation\"", c.name,
+                     c.nameTranslations, path);
+    readRequiredText(j, "hint", "what a student can act on when the case fails", c.hint, c.hintTranslations, path);
     if (const json* v = find(j, "set")) {
       readOverrides(*v, join(path, "set"), c.set);
     }

@@ -5,6 +5,7 @@
 #include "json_reader.hpp"
 #include "number_text.hpp"
 #include "scene_source_reader.hpp"
+#include "text_field_reader.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -69,7 +70,7 @@ class LessonReader : public json_reader::SceneSourceReader<json> {
       error("version", "expected 1 (the only version of the lesson format)");
     }
     if (const json* v = find(root, "title")) {
-      readString(*v, "title", lesson.title);
+      readText(*v, "title", lesson.title, lesson.titleTranslations);
     }
     const json* steps = find(root, "steps");
     if (!steps || !steps->is_array()) {
@@ -91,6 +92,12 @@ class LessonReader : public json_reader::SceneSourceReader<json> {
 
  private:
   static std::string join(const std::string& path, std::string_view key) { return json_reader::join(path, key); }
+
+  // A text a student reads: a string or an object of languages.
+  bool readText(const json& j, const std::string& path, std::string& out, TextTranslations& translations) {
+    return json_reader::readText(j, path, out, translations,
+                                 [this](const std::string& at, std::string message) { error(at, std::move(message)); });
+  }
 
   void readIndex(const json& j, const std::string& path, int& out, int count, const char* what) {
     if (!j.is_number_integer() || j.get<long long>() < 0 || j.get<long long>() >= count) {
@@ -125,13 +132,13 @@ class LessonReader : public json_reader::SceneSourceReader<json> {
       }
     }
     if (const json* v = find(j, "title")) {
-      readString(*v, join(path, "title"), step.title);
+      readText(*v, join(path, "title"), step.title, step.titleTranslations);
     }
     if (step.title.empty()) {
       error(join(path, "title"), "expected the step's title (a string that is not empty)");
     }
     if (const json* v = find(j, "notes")) {
-      readString(*v, join(path, "notes"), step.notes);
+      readText(*v, join(path, "notes"), step.notes, step.notesTranslations);
     }
     if (const json* v = find(j, "set")) {
       readOverrides(*v, join(path, "set"), step.set);
@@ -227,7 +234,7 @@ class LessonReader : public json_reader::SceneSourceReader<json> {
     p.keyPath = keyPath->get<std::string>();
     p.label = p.keyPath;
     if (const json* v = find(j, "label")) {
-      readString(*v, join(path, "label"), p.label);
+      readText(*v, join(path, "label"), p.label, p.labelTranslations);
     }
     std::optional<ParameterValue> start;
     if (sceneOk) {
@@ -470,8 +477,8 @@ json challengeToJson(const Challenge& c) {
   for (const ChallengeParameter& p : c.parameters) {
     json jp = json::object();
     jp["path"] = p.keyPath;
-    if (p.label != p.keyPath) {
-      jp["label"] = p.label;
+    if (p.label != p.keyPath || !p.labelTranslations.empty()) {
+      jp["label"] = json_reader::textToJson<json>(p.label, p.labelTranslations);
     }
     if (p.components == 3) {
       jp["hidden"] = {number_text::shortestAsDouble(p.hidden.x), number_text::shortestAsDouble(p.hidden.y),
@@ -542,16 +549,16 @@ LessonParseResult loadLessonFile(const fs::path& path) {
 std::string lessonToJson(const Lesson& lesson, JsonLayout layout) {
   json root = json::object();
   root["version"] = 1;
-  root["title"] = lesson.title;
+  root["title"] = json_reader::textToJson<json>(lesson.title, lesson.titleTranslations);
   json steps = json::array();
   for (const LessonStep& s : lesson.steps) {
     json step = json::object();
     if (s.kind != "scene") {
       step["kind"] = s.kind;
     }
-    step["title"] = s.title;
-    if (!s.notes.empty()) {
-      step["notes"] = s.notes;
+    step["title"] = json_reader::textToJson<json>(s.title, s.titleTranslations);
+    if (!s.notes.empty() || !s.notesTranslations.empty()) {
+      step["notes"] = json_reader::textToJson<json>(s.notes, s.notesTranslations);
     }
     // An inline scene is written with its overrides applied; they are
     // written too (applied again they change nothing), so the step reads

@@ -12,6 +12,7 @@ add_executable(lightlab_core_tests
   raycast_test.cpp
   shading_test.cpp
   student_loop_bounds_test.cpp
+  text_translations_test.cpp
   transform_test.cpp
   translation_test.cpp
   scene_description_test.cpp

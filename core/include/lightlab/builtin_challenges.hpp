@@ -12,7 +12,7 @@ namespace lightlab {
 /// "challenge", opened as `builtin:ID` like a built-in scene or lesson.
 struct BuiltinChallenge {
   std::string_view id;     ///< e.g. "challenge-shininess"
-  std::string_view title;  ///< as the viewer's menu shows it
+  std::string_view title;  ///< as the viewer's menu shows it (English: show it through i18n::tr)
   Lesson lesson;
 };
 

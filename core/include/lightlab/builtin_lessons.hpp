@@ -12,7 +12,7 @@ namespace lightlab {
 /// built-in scene.
 struct BuiltinLesson {
   std::string_view id;     ///< e.g. "lesson-lighting"
-  std::string_view title;  ///< as the viewer's menu shows it
+  std::string_view title;  ///< as the viewer's menu shows it (English: show it through i18n::tr)
   Lesson lesson;
 };
 

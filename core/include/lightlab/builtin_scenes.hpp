@@ -12,8 +12,8 @@ namespace lightlab {
 /// with their exact numbers.
 struct BuiltinScene {
   std::string_view id;           ///< e.g. "slides-point-lighted-cube"; `builtin:ID` on the command line
-  std::string_view title;        ///< as shown in the viewer's menu
-  std::string_view description;  ///< one line on what it shows
+  std::string_view title;        ///< as shown in the viewer's menu (English: show it through i18n::tr)
+  std::string_view description;  ///< one line on what it shows (English: show it through i18n::tr)
   Scene scene;
 };
 

@@ -9,6 +9,7 @@
 
 #include "lightlab/scene.hpp"
 #include "lightlab/scene_json.hpp"
+#include "lightlab/text_translations.hpp"
 
 #include <glm/vec3.hpp>
 
@@ -21,11 +22,12 @@ namespace lightlab {
 
 /// One parameter the student may move.
 struct ChallengeParameter {
-  std::string keyPath;     ///< as for --set: objects[0].material.shininess
-  std::string label;       ///< what the slider says ("α"); the key path when the file gives none
-  int components = 1;      ///< 1 (a number) or 3 (a vector: a position, RGB, a, b, c)
-  glm::vec3 hidden{0.0f};  ///< the answer (components beyond `components` are 0)
-  float min = 0.0f;        ///< the slider's range, for every component
+  std::string keyPath;                 ///< as for --set: objects[0].material.shininess
+  std::string label;                   ///< what the slider says ("α"); the key path when the file gives none
+  TextTranslations labelTranslations;  ///< the label's own translations (text_translations.hpp)
+  int components = 1;                  ///< 1 (a number) or 3 (a vector: a position, RGB, a, b, c)
+  glm::vec3 hidden{0.0f};              ///< the answer (components beyond `components` are 0)
+  float min = 0.0f;                    ///< the slider's range, for every component
   float max = 1.0f;
   bool logarithmic = false;  ///< the slider moves in log space
   friend bool operator==(const ChallengeParameter&, const ChallengeParameter&) = default;

@@ -9,6 +9,7 @@
 
 #include "lightlab/scene.hpp"
 #include "lightlab/scene_json.hpp"
+#include "lightlab/text_translations.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -59,6 +60,10 @@ struct ExerciseCase {
   /// What a student can act on when this case fails: "the normal needs the
   /// inverse transpose of the model matrix".
   std::string hint;
+  /// The name's and hint's own translations, when the file gives them as
+  /// objects of languages (shown through shownText, text_translations.hpp).
+  TextTranslations nameTranslations;
+  TextTranslations hintTranslations;
   /// What the case is worth in a partial-credit score (`points`, 1 unless
   /// the file says otherwise): the grade is the sum over the passing cases.
   double points = 1.0;
@@ -66,9 +71,11 @@ struct ExerciseCase {
 };
 
 struct Exercise {
-  std::string id;        ///< "exercise-phong-specular"
-  std::string title;     ///< "The Phong specular term"
-  std::string task;      ///< the task in words (plain text, may have line breaks)
+  std::string id;                      ///< "exercise-phong-specular"
+  std::string title;                   ///< "The Phong specular term"
+  std::string task;                    ///< the task in words (plain text, may have line breaks)
+  TextTranslations titleTranslations;  ///< the title's own translations (text_translations.hpp)
+  TextTranslations taskTranslations;   ///< the task's own translations
   std::string replaces;  ///< the seam's name: findExerciseSeam(replaces) is never nullptr for a parsed exercise
   std::string stub;      ///< the GLSL the student starts from: the function, its body to be written
   std::vector<ExerciseCase> cases;  ///< at least one

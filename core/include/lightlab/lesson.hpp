@@ -9,6 +9,7 @@
 #include "lightlab/challenge.hpp"
 #include "lightlab/scene.hpp"
 #include "lightlab/scene_json.hpp"
+#include "lightlab/text_translations.hpp"
 #include "lightlab/transform.hpp"
 
 #include <glm/vec3.hpp>
@@ -71,6 +72,10 @@ struct LessonStep {
   std::string kind = "scene";
   std::string title;
   std::string notes;  ///< the lecturer's notes (plain text, may have line breaks)
+  /// The title's and notes' own translations, when the file gives them as
+  /// objects of languages (shown through shownText, text_translations.hpp).
+  TextTranslations titleTranslations;
+  TextTranslations notesTranslations;
   /// Where the scene came from, as written: "builtin:ID", a scene file's
   /// path (relative to the lesson's folder), or empty for a scene written
   /// inline in the step. Saving writes it back the same way.
@@ -89,7 +94,8 @@ struct LessonStep {
 
 struct Lesson {
   std::string title;
-  std::vector<LessonStep> steps;  ///< at least one
+  TextTranslations titleTranslations;  ///< the title's own translations
+  std::vector<LessonStep> steps;       ///< at least one
   friend bool operator==(const Lesson&, const Lesson&) = default;
 };
 

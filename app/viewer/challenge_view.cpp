@@ -6,6 +6,9 @@
 #include "render/scene_renderer.hpp"
 #include "ui/notices.hpp"
 
+#include "lightlab/formatted.hpp"
+#include "lightlab/translation.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -50,7 +53,7 @@ void ChallengeView::draw(SceneRenderer* renderer, const Scene& live, const Chall
     m_width = 0;  // measure again
     if (!target.ok()) {
       m_panel.score.reset();
-      m_panel.problem = "The target cannot be drawn:\n" + target.describe();
+      m_panel.problem = formatted(i18n::tr("The target cannot be drawn:\n%s"), target.describe().c_str());
       notices.error(m_panel.problem, now);
     }
   }
@@ -89,7 +92,7 @@ void ChallengeView::measure(SceneRenderer& renderer, const Scene& live, const Ch
   const auto images = renderChallenge(renderer, live, challenge, meshes, base, width, height, &error);
   if (!images) {
     m_panel.score.reset();
-    m_panel.problem = "No score: " + error;
+    m_panel.problem = formatted(i18n::tr("No score: %s"), error.c_str());
     return;
   }
   m_panel.problem.clear();

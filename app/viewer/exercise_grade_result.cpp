@@ -2,6 +2,9 @@
 // report (the desktop's process, the page's own context).
 #include "viewer/exercise_grading.hpp"
 
+#include "lightlab/formatted.hpp"
+#include "lightlab/translation.hpp"
+
 #include <cstdio>
 
 namespace lightlab {
@@ -15,6 +18,20 @@ std::string percent(double share) {
 }
 
 }  // namespace
+
+const char* worded(Wording wording, const char* english) {
+  return wording == Wording::English ? english : i18n::tr(english);
+}
+
+std::string caseDetail(const ExerciseCaseMeasure& m, Wording wording) {
+  if (m.passed) {
+    return formatted(worded(wording, i18n::trNoop("%s of %zu pixels within 3/255 of the reference")),
+                     percent(m.shareWithin).c_str(), m.pixels);
+  }
+  // TRANSLATORS: the exercise's hint, then how far off the case is (3/255: the tolerance).
+  return formatted(worded(wording, i18n::trNoop("%s (%s within 3/255, worst %d/255)")), m.hint.c_str(),
+                   percent(m.shareWithin).c_str(), m.worst);
+}
 
 ExerciseGradeResult exerciseGradeResult(const GradeReport& report) {
   ExerciseGradeResult r;
@@ -34,13 +51,13 @@ ExerciseGradeResult exerciseGradeResult(const GradeReport& report) {
     r.errors.push_back(ExerciseLineError{0, report.compileLog.empty() ? report.message : report.compileLog});
   }
   for (const CaseResult& c : report.cases) {
+    const ExerciseCaseMeasure measure{c.passed, c.pixels, c.shareWithin, c.worst, c.hint};
     ExerciseCaseLine line;
     line.name = c.name;
     line.passed = c.passed;
-    line.detail =
-        c.passed ? percent(c.shareWithin) + " of " + std::to_string(c.pixels) + " pixels within 3/255 of the reference"
-                 : c.hint + " (" + percent(c.shareWithin) + " within 3/255, worst " + std::to_string(c.worst) + "/255)";
+    line.detail = caseDetail(measure, Wording::English);  // the desktop's worker thread: worded again on the UI's
     r.cases.push_back(std::move(line));
+    r.measures.push_back(measure);
   }
   r.firstFailing = report.firstFailing();
   r.message = report.message;

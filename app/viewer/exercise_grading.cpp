@@ -37,6 +37,7 @@ class DesktopGrading final : public ExerciseGrading {
     try {
       r = run(exerciseInput, code, seconds);
     } catch (const std::exception& e) {
+      // English: this is the worker thread, and tr() reads the catalogs on the thread that draws.
       r = failure(std::string("grading failed: ") + e.what());
     }
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -13,6 +13,26 @@
 
 namespace lightlab {
 
+/// Words for a person (the current language) or for a line printed for
+/// tests to read (English, whatever the language).
+enum class Wording { Translated, English };
+/// `english` (marked for the extractor with i18n::trNoop) in that wording.
+/// Translated only on the thread that draws (the catalogs are read there).
+const char* worded(Wording wording, const char* english);
+
+/// A case's measurement as the grader gave it, worded when it is shown.
+struct ExerciseCaseMeasure {
+  bool passed = false;
+  std::size_t pixels = 0;
+  double shareWithin = 0.0;
+  int worst = 0;
+  std::string hint;  ///< the exercise's, set only when it failed
+};
+
+/// "99.2 % of 4096 pixels within 3/255 of the reference", or the hint and
+/// how far off it is.
+std::string caseDetail(const ExerciseCaseMeasure& m, Wording wording);
+
 /// What one run of the grader found about a student's function, in the
 /// panel's terms (core's GradeReport, read for the viewer).
 struct ExerciseGradeResult {
@@ -25,11 +45,12 @@ struct ExerciseGradeResult {
     Error,         ///< grading itself failed: `message`
   };
   Kind kind = Kind::Error;
-  std::vector<ExerciseLineError> errors;  ///< at the student's lines
-  std::vector<ExerciseCaseLine> cases;    ///< every case, when it compiled
-  std::size_t firstFailing = 0;           ///< index into cases; cases.size() when none failed
-  std::string message;                    ///< the grader's verdict in one line
-  double seconds = 0.0;                   ///< how long the run took, for the status line
+  std::vector<ExerciseLineError> errors;      ///< at the student's lines
+  std::vector<ExerciseCaseLine> cases;        ///< every case, when it compiled (its detail in English)
+  std::vector<ExerciseCaseMeasure> measures;  ///< the same cases' numbers, to word them in the current language
+  std::size_t firstFailing = 0;               ///< index into cases; cases.size() when none failed
+  std::string message;                        ///< the grader's verdict in one line
+  double seconds = 0.0;                       ///< how long the run took, for the status line
 
   /// Compiled and every case drawn: safe to draw in the viewer's own GL context.
   bool ran() const { return kind == Kind::Passed || kind == Kind::Failed; }

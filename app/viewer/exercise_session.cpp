@@ -7,6 +7,8 @@
 #include "ui/notices.hpp"
 
 #include "lightlab/builtin_exercises.hpp"
+#include "lightlab/formatted.hpp"
+#include "lightlab/translation.hpp"
 
 #include <imgui.h>
 #include <nlohmann/json.hpp>
@@ -23,6 +25,8 @@
 namespace lightlab {
 
 namespace fs = std::filesystem;
+using i18n::tr;
+using i18n::trNoop;
 
 namespace {
 
@@ -46,29 +50,50 @@ std::string capitalised(std::string text) {
   return text;
 }
 
-std::string verdictOf(const ExerciseGradeResult& r) {
+// A case's detail in `wording` (tests' fakes give details without measures).
+std::string caseDetailOf(const ExerciseGradeResult& r, std::size_t i, Wording wording) {
+  return i < r.measures.size() ? caseDetail(r.measures[i], wording) : r.cases[i].detail;
+}
+
+// The panel's verdict (translated) or the one printed for tests (English).
+// The grader's messages, hints and compiler errors stay as they come.
+std::string verdictOf(const ExerciseGradeResult& r, Wording wording) {
+  const bool english = wording == Wording::English;
   switch (r.kind) {
-    case ExerciseGradeResult::Kind::Passed:
-      return "All " + std::to_string(r.cases.size()) + " case" + (r.cases.size() == 1 ? "" : "s") + " pass";
+    case ExerciseGradeResult::Kind::Passed: {
+      const long n = static_cast<long>(r.cases.size());
+      return formatted(english ? (n == 1 ? "All %zu case pass" : "All %zu cases pass")
+                               : i18n::trn("All %zu case pass", "All %zu cases pass", n),
+                       r.cases.size());
+    }
     case ExerciseGradeResult::Kind::Failed:
       if (r.message.empty() && r.firstFailing < r.cases.size()) {
         const ExerciseCaseLine& c = r.cases[r.firstFailing];
-        return "Case " + std::to_string(r.firstFailing + 1) + " (" + c.name + ") fails: " + c.detail;
+        // TRANSLATORS: the case's number and name, then what is wrong with it.
+        return formatted(worded(wording, trNoop("Case %zu (%s) fails: %s")), r.firstFailing + 1, c.name.c_str(),
+                         caseDetailOf(r, r.firstFailing, wording).c_str());
       }
       return capitalised(r.message);  // the grader's: it names the case and gives its hint
     case ExerciseGradeResult::Kind::Refused:
     case ExerciseGradeResult::Kind::CompileError: {
-      std::string text = r.kind == ExerciseGradeResult::Kind::Refused ? "Refused" : "Does not compile";
-      if (!r.errors.empty()) {
-        const ExerciseLineError& e = r.errors.front();
-        text += e.line > 0 ? ": line " + std::to_string(e.line) + ": " + e.message : ": " + e.message;
+      const bool refused = r.kind == ExerciseGradeResult::Kind::Refused;
+      if (r.errors.empty()) {
+        return worded(wording, refused ? trNoop("Refused") : trNoop("Does not compile"));
       }
-      return text;
+      // TRANSLATORS: then the line of the student's function and the checker's or compiler's message.
+      const ExerciseLineError& e = r.errors.front();
+      if (e.line > 0) {
+        return formatted(
+            worded(wording, refused ? trNoop("Refused: line %d: %s") : trNoop("Does not compile: line %d: %s")), e.line,
+            e.message.c_str());
+      }
+      return formatted(worded(wording, refused ? trNoop("Refused: %s") : trNoop("Does not compile: %s")),
+                       e.message.c_str());
     }
     case ExerciseGradeResult::Kind::TimedOut:
     case ExerciseGradeResult::Kind::Error: break;
   }
-  return r.message.empty() ? std::string("Grading failed") : r.message;
+  return r.message.empty() ? std::string(worded(wording, trNoop("Grading failed"))) : r.message;
 }
 
 // A result that grading the same text again would repeat: a time limit or a
@@ -192,6 +217,7 @@ void ExerciseSession::close(const Viewer& v) {
   m_ui.grading = false;
   m_exercise.reset();
   m_ui = ExerciseUi();
+  m_graded.reset();
   m_live = ExerciseLiveCheck();
   m_student.reset();
 }
@@ -242,7 +268,7 @@ void ExerciseSession::startCheck(const Viewer& v) {
   m_checkJob = startJob(m_work.text(), kLiveCheckSeconds);
   if (!m_checkJob) {
     ExerciseGradeResult r;
-    r.message = "grading did not start";
+    r.message = tr("grading did not start");
     m_checkResult = r;
   }
 }
@@ -290,7 +316,8 @@ void ExerciseSession::collect(const Viewer& v) {
     m_checkResult.reset();
     m_live.finish(r);
     std::cout << "exercise: checked " << m_live.checkedSource().size() << " bytes in "
-              << std::lround(r.seconds * 1000.0) << " ms: " << (r.ran() ? "runs, drawn" : verdictOf(r)) << std::endl;
+              << std::lround(r.seconds * 1000.0)
+              << " ms: " << (r.ran() ? "runs, drawn" : verdictOf(r, Wording::English)) << std::endl;
     if (std::exchange(m_gradeAwaitsCheck, false)) {
       if (settles(r)) {
         m_gradeResult = r;
@@ -306,17 +333,17 @@ void ExerciseSession::collect(const Viewer& v) {
     m_ui.grading = false;
     m_ui.graded = true;
     m_ui.allPass = r.kind == ExerciseGradeResult::Kind::Passed;
-    m_ui.verdict = verdictOf(r);
-    m_ui.cases = r.cases;
+    m_graded = r;
+    wordVerdict();
     m_gradedText = m_gradingText;
     if (r.kind == ExerciseGradeResult::Kind::Failed && r.firstFailing < r.cases.size()) {
       m_caseToShow = r.firstFailing;  // the failing case's scene, to look at
     }
-    std::cout << "exercise: graded: " << m_ui.verdict << std::endl;
+    std::cout << "exercise: graded: " << verdictOf(r, Wording::English) << std::endl;
     // The same verdict for tests that compare it with `lightlab grade --json`.
     std::cout << "exercise: outcome " << outcomeWord(r.kind) << " first failing case "
               << (r.firstFailing < r.cases.size() ? r.firstFailing + 1 : 0) << " of " << r.cases.size() << std::endl;
-    v.notices.info("Graded: " + m_ui.verdict, v.now);
+    v.notices.info(formatted(tr("Graded: %s"), m_ui.verdict.c_str()), v.now);
   }
 }
 
@@ -369,7 +396,21 @@ double ExerciseSession::secondsToNextUpdate(double now) const {
   return t;
 }
 
+// The verdict and the cases' details in the current language.
+void ExerciseSession::wordVerdict() {
+  const ExerciseGradeResult& r = *m_graded;
+  m_ui.verdict = verdictOf(r, Wording::Translated);
+  m_ui.cases = r.cases;
+  for (std::size_t i = 0; i < m_ui.cases.size(); ++i) {
+    m_ui.cases[i].detail = caseDetailOf(r, i, Wording::Translated);
+  }
+  m_gradedLanguage = i18n::languageGeneration();
+}
+
 void ExerciseSession::fillUi() {
+  if (m_graded && m_ui.graded && m_gradedLanguage != i18n::languageGeneration()) {
+    wordVerdict();
+  }
   m_ui.liveAvailable = available();
   m_ui.anyDrawn = m_student != nullptr;
   m_ui.gradedIsCurrent = m_gradedText == m_ui.text;
@@ -401,7 +442,8 @@ void ExerciseSession::fillUi() {
   }
   if (!m_studentBuildError.empty()) {
     m_ui.live = ExerciseLiveStatus::Failed;
-    m_ui.liveMessage = "it ran in the check but does not build in this window: " + m_studentBuildError;
+    m_ui.liveMessage =
+        formatted(tr("it ran in the check but does not build in this window: %s"), m_studentBuildError.c_str());
     return;
   }
   m_ui.live = m_live.drawn() == m_ui.text ? ExerciseLiveStatus::Drawn : ExerciseLiveStatus::Waiting;
@@ -441,8 +483,8 @@ float ExerciseSession::panel(const Viewer& v, float top, bool presentation, std:
       m_live.checkNow(v.now);
       keepWork(v);
       v.notices.info(m_work.keptBeside().empty()
-                         ? std::string("Reset to the stub")
-                         : "Reset to the stub; your previous text is in " + m_work.keptBeside().string(),
+                         ? std::string(tr("Reset to the stub"))
+                         : formatted(tr("Reset to the stub; your previous text is in %s"), m_work.keptBeside().c_str()),
                      v.now);
     }
   }
@@ -472,24 +514,25 @@ void ExerciseSession::viewCaptions(const ViewRect& view) const {
   const float pad = ImGui::GetFontSize() * 0.5f;
   const ImVec2 at(view.x + pad, view.y + pad);
   if (!m_student) {
-    caption(draw, at, "Reference (yours is drawn once it compiles and runs in time)");
+    caption(draw, at, tr("Reference (yours is drawn once it compiles and runs in time)"));
     return;
   }
   switch (m_ui.view) {
     case ExerciseView::Split: {
       const float x = view.x + std::round(m_ui.divider * view.width);
       draw->AddLine(ImVec2(x, view.y), ImVec2(x, view.y + view.height), IM_COL32(255, 255, 255, 200), 2.0f);
-      caption(draw, at, "Yours");
-      const char* reference = "Reference";
+      caption(draw, at, tr("Yours"));
+      const char* reference = tr("Reference");
       caption(draw, ImVec2(std::max(x + pad, view.x + view.width - pad - ImGui::CalcTextSize(reference).x), at.y),
               reference);
       break;
     }
     case ExerciseView::Difference:
-      caption(draw, at, "|yours \u2212 reference| \u00d7 8: black where they agree");
+      // TRANSLATORS: a formula, |yours − reference| × 8, then what it shows.
+      caption(draw, at, tr("|yours \u2212 reference| \u00d7 8: black where they agree"));
       break;
-    case ExerciseView::Yours: caption(draw, at, "Yours"); break;
-    case ExerciseView::Reference: caption(draw, at, "Reference"); break;
+    case ExerciseView::Yours: caption(draw, at, tr("Yours")); break;
+    case ExerciseView::Reference: caption(draw, at, tr("Reference")); break;
   }
 }
 
@@ -556,25 +599,25 @@ void ExerciseSession::releaseGl() {
 bool ExerciseSession::loadFunction(const Viewer& v, const fs::path& file) {
   const std::string name = file.filename().string();
   if (!active()) {
-    v.notices.error("Not loaded: " + name +
-                        " is a student's function for a shader exercise; open the exercise first (Scenes \u25b8 "
-                        "Exercises), then open or drop the file again",
+    v.notices.error(formatted(tr("Not loaded: %s is a student's function for a shader exercise; open the exercise "
+                                 "first (Scenes \u25b8 Exercises), then open or drop the file again"),
+                              name.c_str()),
                     v.now);
     return false;
   }
   std::error_code ec;
   const std::uintmax_t size = fs::file_size(file, ec);
   if (ec || size > kMaxLoadedFunctionBytes) {
-    v.notices.error("Not loaded: " + name +
-                        (ec ? " cannot be read (" + ec.message() + ")"
-                            : " is " + std::to_string(size / 1024) + " KB, far more than one function"),
+    v.notices.error(ec ? formatted(tr("Not loaded: %s cannot be read (%s)"), name.c_str(), ec.message().c_str())
+                       : formatted(tr("Not loaded: %s is %ju KB, far more than one function"), name.c_str(),
+                                   static_cast<std::uintmax_t>(size / 1024)),
                     v.now);
     return false;
   }
   std::ifstream in(file, std::ios::binary);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (!in && !in.eof()) {
-    v.notices.error("Not loaded: " + name + " cannot be read", v.now);
+    v.notices.error(formatted(tr("Not loaded: %s cannot be read"), name.c_str()), v.now);
     return false;
   }
   const std::string before = m_work.text();
@@ -586,10 +629,12 @@ bool ExerciseSession::loadFunction(const Viewer& v, const fs::path& file) {
   m_live.checkNow(v.now);
   keepWork(v);
   std::cout << "exercise: loaded " << name << " (" << m_ui.text.size() << " bytes) into the editor" << std::endl;
-  v.notices.info(
-      "Loaded " + name + " into the editor of \"" + m_exercise->title + "\"" +
-          (m_work.keptBeside().empty() ? std::string() : "; your previous text is in " + m_work.keptBeside().string()),
-      v.now);
+  // TRANSLATORS: the file's name, then the exercise's title.
+  v.notices.info(m_work.keptBeside().empty()
+                     ? formatted(tr("Loaded %s into the editor of \"%s\""), name.c_str(), m_exercise->title.c_str())
+                     : formatted(tr("Loaded %s into the editor of \"%s\"; your previous text is in %s"), name.c_str(),
+                                 m_exercise->title.c_str(), m_work.keptBeside().c_str()),
+                 v.now);
   return true;
 }
 

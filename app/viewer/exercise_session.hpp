@@ -80,6 +80,8 @@ class ExerciseSession {
   /// Keeps the work and closes; checks still running end on their own.
   void close(const Viewer& v);
   const Exercise* exercise() const { return m_exercise ? &*m_exercise : nullptr; }
+  /// What the open exercise was read from: builtin:ID or its file's path.
+  const std::string& input() const { return m_input; }
   /// The scene of case `index` (the view shows one at a time) and its folder.
   const Scene& scene(std::size_t index) const;
   std::filesystem::path folder() const;
@@ -141,6 +143,7 @@ class ExerciseSession {
   void collect(const Viewer& v);
   void buildStudentProgram();
   void fillUi();
+  void wordVerdict();
   void keepWork(const Viewer& v);
 
   bool pollJobs(const Viewer& v);
@@ -163,9 +166,11 @@ class ExerciseSession {
   std::unique_ptr<ExerciseGradeJob> m_gradeJob;
   std::optional<ExerciseGradeResult> m_checkResult;  // polled, collected next
   std::optional<ExerciseGradeResult> m_gradeResult;
-  std::string m_gradingText;                                   // what the running grade is of
-  bool m_gradeAwaitsCheck = false;                             // the running check is of m_gradingText
-  std::string m_gradedText;                                    // what the verdict shown is of
+  std::string m_gradingText;                    // what the running grade is of
+  bool m_gradeAwaitsCheck = false;              // the running check is of m_gradingText
+  std::string m_gradedText;                     // what the verdict shown is of
+  std::optional<ExerciseGradeResult> m_graded;  // the verdict shown, worded again when the language changes
+  int m_gradedLanguage = -1;                    // i18n::languageGeneration() it was worded in
   std::vector<std::unique_ptr<ExerciseGradeJob>> m_abandoned;  // of a closed exercise, left to end
   bool m_downloadAsked = false;
 

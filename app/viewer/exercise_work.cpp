@@ -2,6 +2,9 @@
 
 #include "io/atomic_file.hpp"
 
+#include "lightlab/formatted.hpp"
+#include "lightlab/translation.hpp"
+
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -11,6 +14,7 @@
 namespace lightlab {
 
 namespace fs = std::filesystem;
+using i18n::tr;
 
 namespace {
 
@@ -33,7 +37,7 @@ std::optional<std::string> writeIntoFolder(const fs::path& path, std::string_vie
   std::error_code ec;
   fs::create_directories(path.parent_path(), ec);
   if (ec) {
-    return "cannot create " + path.parent_path().string() + ": " + ec.message();
+    return formatted(tr("cannot create %s: %s"), path.parent_path().c_str(), ec.message().c_str());
   }
   return writeTextAtomically(path, text);
 }
@@ -49,8 +53,9 @@ ExerciseWork ExerciseWork::open(const fs::path& folder, const std::string& key, 
   std::error_code ec;
   if (!fs::exists(w.m_file, ec)) {
     if (ec && problem) {
-      *problem = "Your work in " + w.m_file.string() + " cannot be looked at (" + ec.message() +
-                 "); the stub is shown and that file is left alone";
+      *problem =
+          formatted(tr("Your work in %s cannot be looked at (%s); the stub is shown and that file is left alone"),
+                    w.m_file.c_str(), ec.message().c_str());
       w.m_readOnly = true;
     }
     return w;
@@ -62,8 +67,9 @@ ExerciseWork ExerciseWork::open(const fs::path& folder, const std::string& key, 
   }
   if (!in || in.bad()) {
     if (problem) {
-      *problem = "Your work in " + w.m_file.string() +
-                 " cannot be read; the stub is shown and that file is left alone (copy it somewhere to keep it)";
+      *problem = formatted(tr("Your work in %s cannot be read; the stub is shown and that file is left alone (copy it "
+                              "somewhere to keep it)"),
+                           w.m_file.c_str());
     }
     w.m_readOnly = true;
     return w;
@@ -79,7 +85,8 @@ void ExerciseWork::setText(std::string text) {
   }
 }
 
-std::optional<std::string> ExerciseWork::replaceKeepingBeside(std::string text, const char* suffix, const char* what) {
+std::optional<std::string> ExerciseWork::replaceKeepingBeside(std::string text, const char* suffix,
+                                                              const char* notKept) {
   if (text == m_text) {
     return std::nullopt;
   }
@@ -95,7 +102,7 @@ std::optional<std::string> ExerciseWork::replaceKeepingBeside(std::string text, 
       before = base + "-" + std::to_string(n) + ".glsl";
     }
     if (auto problem = writeIntoFolder(before, m_text)) {
-      return std::string(what) + ": your text could not be kept first: " + *problem;
+      return formatted(notKept, problem->c_str());
     }
     m_keptBeside = before;
   }
@@ -105,11 +112,12 @@ std::optional<std::string> ExerciseWork::replaceKeepingBeside(std::string text, 
 }
 
 std::optional<std::string> ExerciseWork::resetToStub() {
-  return replaceKeepingBeside(m_stub, ".before-reset.glsl", "Not reset");
+  return replaceKeepingBeside(m_stub, ".before-reset.glsl", tr("Not reset: your text could not be kept first: %s"));
 }
 
 std::optional<std::string> ExerciseWork::load(std::string text) {
-  return replaceKeepingBeside(std::move(text), ".before-load.glsl", "Not loaded");
+  return replaceKeepingBeside(std::move(text), ".before-load.glsl",
+                              tr("Not loaded: your text could not be kept first: %s"));
 }
 
 std::optional<std::string> ExerciseWork::keep() {
@@ -117,8 +125,8 @@ std::optional<std::string> ExerciseWork::keep() {
     return std::nullopt;
   }
   if (m_readOnly) {
-    return "Your work is not kept: " + m_file.string() +
-           " could not be read when the exercise opened, and is left alone";
+    return formatted(tr("Your work is not kept: %s could not be read when the exercise opened, and is left alone"),
+                     m_file.c_str());
   }
   if (auto problem = writeIntoFolder(m_file, m_text)) {
     return problem;

@@ -61,7 +61,8 @@ class ExerciseWork {
   bool m_readOnly = false;  // the kept file exists but could not be read
   std::filesystem::path m_keptBeside;
 
-  std::optional<std::string> replaceKeepingBeside(std::string text, const char* suffix, const char* what);
+  // `notKept`: the message when the old text cannot be kept first, a format with one %s (why).
+  std::optional<std::string> replaceKeepingBeside(std::string text, const char* suffix, const char* notKept);
 };
 
 /// A file name for an exercise's kept work: the exercise's id when it is a

@@ -9,13 +9,17 @@
 #include "viewer/viewer_settings.hpp"
 #include "window/window.hpp"
 
+#include "lightlab/formatted.hpp"
+#include "lightlab/translation.hpp"
+
 namespace lightlab {
 
 namespace fs = std::filesystem;
+using i18n::tr;
 
 bool LessonSession::open(const Viewer& v, const std::string& input, LessonParseResult read, bool fromFile) {
   if (!read.ok()) {
-    v.notices.error("Could not open the lesson " + input + ":\n" + read.describe(), v.now);
+    v.notices.error(formatted(tr("Could not open the lesson %s:\n%s"), input.c_str(), read.describe().c_str()), v.now);
     return false;
   }
   m_player.open(std::move(*read.lesson), fromFile ? fs::path(input) : fs::path());
@@ -28,9 +32,13 @@ bool LessonSession::open(const Viewer& v, const std::string& input, LessonParseR
   show(v, 0);
   // A challenge opened alone is a lesson of one step: nothing to step through.
   const std::size_t count = m_player.lesson().steps.size();
-  v.notices.info(count == 1 ? "Opened " + input
-                            : "Opened the lesson " + input + ": " + std::to_string(count) +
-                                  " steps (Page Down, → or Space: next; Page Up, ← or Backspace: back)",
+  v.notices.info(count == 1 ? formatted(tr("Opened %s"), input.c_str())
+                            : formatted(i18n::trn("Opened the lesson %s: %zu step (Page Down, → or Space: next; Page "
+                                                  "Up, ← or Backspace: back)",
+                                                  "Opened the lesson %s: %zu steps (Page Down, → or Space: next; Page "
+                                                  "Up, ← or Backspace: back)",
+                                                  static_cast<long>(count)),
+                                        input.c_str(), count),
                  v.now);
   return true;
 }
@@ -46,7 +54,7 @@ void LessonSession::show(const Viewer& v, std::size_t index) {
 
 void LessonSession::showName(const Viewer& v) {
   const Lesson& lesson = m_player.lesson();
-  const std::string title = lesson.title.empty() ? "Lesson" : lesson.title;
+  const std::string title = lesson.title.empty() ? std::string(tr("Lesson")) : lesson.title;
   v.ui.sceneName =
       title + " (" + std::to_string(m_player.current() + 1) + "/" + std::to_string(lesson.steps.size()) + ")";
   v.window.setTitle("LightLab - " + v.ui.sceneName);
@@ -55,7 +63,7 @@ void LessonSession::showName(const Viewer& v) {
 // What is on screen now, as a step (inline: it may come from anywhere).
 LessonStep LessonSession::currentAsStep(const Viewer& v) const {
   LessonStep s;
-  s.title = "New step";
+  s.title = tr("New step");
   s.scene = v.doc.scene;
   s.tools = lessonToolsOf(v.ui.teach);
   return s;
@@ -93,7 +101,7 @@ bool LessonSession::run(const Viewer& v, Command c) {
     case Command::SaveLesson:
       m_saving = true;
       v.platform.files->beginSave(m_player.file().empty() ? fs::path("lesson.json") : m_player.file(), {".json"},
-                                  "Save the lesson as JSON (docs/lesson-format.md)");
+                                  tr("Save the lesson as JSON (docs/lesson-format.md)"));
       break;
     case Command::CloseLesson:
       m_player.close();
@@ -108,12 +116,12 @@ bool LessonSession::run(const Viewer& v, Command c) {
 void LessonSession::save(const Viewer& v, const fs::path& path) {
   m_saving = false;
   if (auto problem = m_player.saveAs(path)) {
-    v.notices.error("Lesson not saved: " + *problem, v.now);
+    v.notices.error(formatted(tr("Lesson not saved: %s"), problem->c_str()), v.now);
     return;
   }
   std::error_code ec;
   v.settings.lastFile = fs::absolute(path, ec).string();
-  v.notices.info("Lesson saved: " + v.platform.exports->deliver(path), v.now);
+  v.notices.info(formatted(tr("Lesson saved: %s"), v.platform.exports->deliver(path).c_str()), v.now);
 }
 
 void LessonSession::fillUi(const Viewer& v) const {
@@ -155,7 +163,7 @@ std::string LessonSession::linkJson() const {
 
 std::string LessonSession::nameForNextStart() const {
   const std::string& title = m_player.lesson().title;
-  return m_player.step().title + " (" + (title.empty() ? "lesson" : title) + ")";
+  return m_player.step().title + " (" + (title.empty() ? std::string(tr("lesson")) : title) + ")";
 }
 
 }  // namespace lightlab

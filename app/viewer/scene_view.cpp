@@ -8,6 +8,9 @@
 #include "viewer/exercise_session.hpp"
 #include "viewer/teach_tools.hpp"
 
+#include "lightlab/formatted.hpp"
+#include "lightlab/translation.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -75,7 +78,7 @@ void SceneView::draw(const Shown& shown, const ViewRect& view, WindowSize frameb
     text += (text.empty() ? "" : "\n") + p;
   }
   if (!text.empty() && text != m_lastProblems) {
-    notices.error("Some objects cannot be drawn:\n" + text, now);
+    notices.error(formatted(i18n::tr("Some objects cannot be drawn:\n%s"), text.c_str()), now);
   }
   m_lastProblems = text;
 }
@@ -85,7 +88,7 @@ ScreenshotCapture::Sources SceneView::screenshotSources(const Shown& shown, cons
   ScreenshotCapture::Sources sources;
   sources.viewAt = [this, &shown, framebuffer](int w, int h, std::string* error) -> std::optional<RgbaImage> {
     if (!shown.renderer) {
-      *error = "the shaders did not build";
+      *error = i18n::tr("the shaders did not build");
       return std::nullopt;
     }
     // Drawn again at the asked size (a framed camera depends on the aspect).
@@ -129,7 +132,7 @@ void SceneView::paintLabels(const Shown& shown, const ViewRect& view, RgbaImage&
     std::string error;
     m_labelPainter = LabelPainter::load(labelFontPath(), &error);
     if (!m_labelPainter) {
-      notices.error("Screenshot labels not drawn: " + error, now);
+      notices.error(formatted(i18n::tr("Screenshot labels not drawn: %s"), error.c_str()), now);
       return;
     }
   }

@@ -5,6 +5,9 @@
 #include "ui/ui_ranges.hpp"
 #include "viewer/screenshot_files.hpp"
 
+#include "lightlab/formatted.hpp"
+#include "lightlab/translation.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -49,11 +52,11 @@ void ScreenshotCapture::capture(bool afterPanels, const Settings& settings, cons
   } else {
     image = sources.viewAsDrawn();
     if (!image) {
-      error = "nothing is drawn yet";
+      error = i18n::tr("nothing is drawn yet");
     }
   }
   if (!image) {
-    notices.error("Screenshot not taken: " + error, now);
+    notices.error(formatted(i18n::tr("Screenshot not taken: %s"), error.c_str()), now);
     return;
   }
   if (!afterPanels) {
@@ -61,7 +64,7 @@ void ScreenshotCapture::capture(bool afterPanels, const Settings& settings, cons
   }
   const auto path = reserveScreenshotPath(settings.folder, std::chrono::system_clock::now(), &error);
   if (!path) {
-    notices.error("Screenshot not saved: " + error, now);
+    notices.error(formatted(i18n::tr("Screenshot not saved: %s"), error.c_str()), now);
     return;
   }
   PendingWrite pending;
@@ -93,11 +96,11 @@ std::optional<std::filesystem::path> ScreenshotCapture::collect(Notices& notices
     if (const auto problem = it->result.get()) {
       std::error_code ec;
       std::filesystem::remove(it->path, ec);  // the empty placeholder
-      notices.error("Screenshot not saved: " + *problem, now);
+      notices.error(formatted(i18n::tr("Screenshot not saved: %s"), problem->c_str()), now);
     } else {
       saved = it->path;
       std::cout << "screenshot: " << it->path.string() << std::endl;
-      notices.info("Screenshot saved: " + m_exports->deliver(it->path), now);
+      notices.info(formatted(i18n::tr("Screenshot saved: %s"), m_exports->deliver(it->path).c_str()), now);
     }
     it = m_writes.erase(it);
   }

@@ -1,5 +1,8 @@
 #include "viewer/screenshot_files.hpp"
 
+#include "lightlab/formatted.hpp"
+#include "lightlab/translation.hpp"
+
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -18,7 +21,7 @@ std::optional<fs::path> reserveScreenshotPath(const fs::path& folder, std::chron
   if (!fs::is_directory(folder, ec)) {
     fs::create_directories(folder, ec);
     if (ec) {
-      *error = "cannot create folder " + folder.string() + ": " + ec.message();
+      *error = formatted(i18n::tr("cannot create folder %s: %s"), folder.c_str(), ec.message().c_str());
       return std::nullopt;
     }
   }
@@ -37,11 +40,11 @@ std::optional<fs::path> reserveScreenshotPath(const fs::path& folder, std::chron
       return path;
     }
     if (errno != EEXIST) {
-      *error = "cannot write in " + folder.string() + ": " + std::strerror(errno);
+      *error = formatted(i18n::tr("cannot write in %s: %s"), folder.c_str(), std::strerror(errno));
       return std::nullopt;
     }
   }
-  *error = "too many screenshots named lightlab-" + std::string(stamp) + "-N.png in " + folder.string();
+  *error = formatted(i18n::tr("too many screenshots named lightlab-%s-N.png in %s"), stamp, folder.c_str());
   return std::nullopt;
 }
 

@@ -3,8 +3,10 @@
 #include "viewer/viewer_settings.hpp"
 
 #include "lightlab/builtin_scenes.hpp"
+#include "lightlab/formatted.hpp"
 #include "lightlab/lesson.hpp"
 #include "lightlab/scene_json.hpp"
+#include "lightlab/translation.hpp"
 
 #include <filesystem>
 #include <iostream>
@@ -20,14 +22,29 @@ fs::path currentFolder() {
   return fs::current_path(ec);
 }
 
+// Why the default scene is open instead of the start text's: the page's
+// scene link (the usual origin, ViewerOptions' default) in a sentence of its
+// own, any other origin by its name. `why` is the reader's (key paths, English).
+std::string opensDefault(const std::string& origin, bool lesson, const std::string& why) {
+  using i18n::tr;
+  if (origin == "scene link") {
+    return formatted(lesson ? tr("The scene link holds no valid lesson; the default scene is open:\n%s")
+                            : tr("The scene link holds no valid scene; the default scene is open:\n%s"),
+                     why.c_str());
+  }
+  // TRANSLATORS: %s names where the text came from; then the reader's problems.
+  return formatted(lesson ? tr("The %s holds no valid lesson; the default scene is open:\n%s")
+                          : tr("The %s holds no valid scene; the default scene is open:\n%s"),
+                   origin.c_str(), why.c_str());
+}
+
 }  // namespace
 
 StartText readStartText(const ViewerOptions& options) {
   const std::string& origin = options.sceneTextOrigin;
-  const std::string opensDefault = "The " + origin + " holds no valid scene; the default scene is open:\n";
   if (!options.sceneTextProblem.empty()) {
     std::cerr << "lightlab: " << origin << ": " << options.sceneTextProblem << "\n";
-    return StartText{std::nullopt, std::nullopt, opensDefault + options.sceneTextProblem};
+    return StartText{std::nullopt, std::nullopt, opensDefault(origin, false, options.sceneTextProblem)};
   }
   if (options.sceneText.empty()) {
     return {};
@@ -38,8 +55,7 @@ StartText readStartText(const ViewerOptions& options) {
       for (const SceneError& e : lesson.errors) {
         std::cerr << "lightlab: " << e.describe() << "\n";
       }
-      const std::string why =
-          "The " + origin + " holds no valid lesson; the default scene is open:\n" + lesson.describe();
+      const std::string why = opensDefault(origin, true, lesson.describe());
       return StartText{std::nullopt, std::move(lesson), why};
     }
     return StartText{std::nullopt, std::move(lesson), std::nullopt};
@@ -49,7 +65,7 @@ StartText readStartText(const ViewerOptions& options) {
     for (const SceneError& e : parsed.errors) {
       std::cerr << "lightlab: " << e.describe() << "\n";
     }
-    return StartText{std::nullopt, std::nullopt, opensDefault + parsed.describe()};
+    return StartText{std::nullopt, std::nullopt, opensDefault(origin, false, parsed.describe())};
   }
   return StartText{SceneDocument::Opened{*parsed.scene, currentFolder(), origin, false}, std::nullopt, std::nullopt};
 }
@@ -61,7 +77,8 @@ std::optional<SceneDocument::Opened> lastSessionScene(const ConfigStore& config,
     return std::nullopt;
   }
   return SceneDocument::Opened{*last, settings.sceneFolder.empty() ? currentFolder() : fs::path(settings.sceneFolder),
-                               settings.sceneName.empty() ? "last session" : settings.sceneName, false};
+                               settings.sceneName.empty() ? std::string(i18n::tr("last session")) : settings.sceneName,
+                               false};
 }
 
 SceneDocument::Opened defaultStartScene() {

@@ -1,7 +1,9 @@
 #include "viewer/viewer_settings.hpp"
 
 #include "io/atomic_file.hpp"
+#include "lightlab/formatted.hpp"
 #include "lightlab/scene_json.hpp"
+#include "lightlab/translation.hpp"
 #include "ui/presentation.hpp"
 #include "ui/ui_ranges.hpp"
 
@@ -23,7 +25,7 @@ std::optional<std::string> writeIntoFolder(const fs::path& path, const std::stri
   std::error_code ec;
   fs::create_directories(path.parent_path(), ec);
   if (ec) {
-    return "cannot create " + path.parent_path().string() + ": " + ec.message();
+    return formatted(i18n::tr("cannot create %s: %s"), path.parent_path().c_str(), ec.message().c_str());
   }
   return writeTextAtomically(path, text);
 }
@@ -57,8 +59,12 @@ std::optional<Theme> readTheme(const nlohmann::json& j, const fs::path& file, st
     if (auto t = theme::fromKey(word)) {
       return t;
     }
-    notices->push_back("Ignored the saved theme \"" + word + "\" (" + file.string() +
-                       R"(): expected "dark", "projector" or "high-contrast"; using Dark)");
+    // TRANSLATORS: the words in quotes are what the settings file may hold (they stay as they are); Dark is the
+    // theme's name in View ▸ Theme.
+    notices->push_back(formatted(
+        i18n::tr(
+            "Ignored the saved theme \"%s\" (%s): expected \"dark\", \"projector\" or \"high-contrast\"; using Dark"),
+        word.c_str(), file.c_str()));
     return Theme::Dark;
   }
   bool presenting = false;
@@ -114,7 +120,8 @@ ViewerSettings ConfigStore::loadSettings(std::vector<std::string>* notices) cons
     }
     s = r;
   } catch (const std::exception& e) {
-    notices->push_back("Ignored the saved viewer settings (" + settingsPath().string() + "): " + e.what());
+    notices->push_back(
+        formatted(i18n::tr("Ignored the saved viewer settings (%s): %s"), settingsPath().c_str(), e.what()));
   }
   return s;
 }
@@ -126,7 +133,8 @@ std::optional<Scene> ConfigStore::loadLastScene(std::vector<std::string>* notice
   }
   SceneParseResult parsed = parseScene(*text, lastScenePath().string());
   if (!parsed.ok()) {
-    notices->push_back("Ignored the last scene, which does not load:\n" + parsed.describe());
+    notices->push_back(
+        formatted(i18n::tr("Ignored the last scene, which does not load:\n%s"), parsed.describe().c_str()));
     return std::nullopt;
   }
   return std::move(parsed.scene);

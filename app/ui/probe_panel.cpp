@@ -2,9 +2,11 @@
 // each term with the numbers in use, summed to the pixel's RGB.
 #include "ui/teach_panels.hpp"
 #include "ui/theme_colours.hpp"
+#include "ui/translated_label.hpp"
 #include "ui/widgets.hpp"
 
 #include "labels/number_text.hpp"
+#include "lightlab/translation.hpp"
 
 #include <imgui.h>
 
@@ -14,6 +16,8 @@
 
 namespace lightlab {
 
+using i18n::tr;
+
 namespace {
 
 // The read-out's lines wrap at this many font heights, narrow enough for
@@ -21,7 +25,8 @@ namespace {
 constexpr float kWrapFonts = 24.0f;
 
 // One line of the read-out: drawn, and when `spoken` (in the window, not
-// the hover tooltip) text for a screen reader too.
+// the hover tooltip) text for a screen reader too. `format` may be a
+// translation (tr keeps its conversions).
 [[gnu::format(printf, 2, 3)]] void line(bool spoken, const char* format, ...) {
   char text[256];
   va_list args;
@@ -32,6 +37,16 @@ constexpr float kWrapFonts = 24.0f;
     widgets::text(text);
   } else {
     ImGui::TextUnformatted(text);
+  }
+}
+
+// SameLine() when an item `nextWidth` wide still ends within `rowWidth` of
+// the window's left content edge (the window is sized to its content: its
+// own edge is no limit), else the next item starts a row.
+void sameLineWithin(float nextWidth, float rowWidth) {
+  const float end = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x + ImGui::GetStyle().ItemSpacing.x + nextWidth;
+  if (end <= ImGui::GetCursorStartPos().x + rowWidth) {
+    ImGui::SameLine();
   }
 }
 
@@ -60,13 +75,14 @@ void legend() {
   };
   // The hues of probeArrows (render/surface_probe.cpp), in the theme's inks.
   const ThemeColours& c = theme::colours();
-  const Entry entries[] = {{'n', c.vectorN, "normal"},
-                           {'l', c.vectorL, "to light"},
-                           {'v', c.vectorV, "to eye"},
-                           {'r', c.vectorR, "mirror of l"},
-                           {'h', c.vectorH, "halfway"}};
+  // TRANSLATORS: the legend of the probe's arrows: n normal, l to the light, v to the eye, r, h.
+  const Entry entries[] = {{'n', c.vectorN, tr("normal")},
+                           {'l', c.vectorL, tr("to light")},
+                           {'v', c.vectorV, tr("to eye")},
+                           {'r', c.vectorR, tr("mirror of l")},
+                           {'h', c.vectorH, tr("halfway")}};
   for (const Entry& e : entries) {
-    char text[32];
+    char text[96];
     std::snprintf(text, sizeof text, "%c %s", e.name, e.what);
     if (&e != entries) {
       widgets::sameLineIfFits(text, ImGui::GetFontSize() * kWrapFonts);
@@ -79,7 +95,7 @@ void legend() {
 void readout(const Scene& scene, const ProbeReading& r, bool compact) {
   const bool spoken = !compact;
   const bool phong = r.model == LightingModel::Phong;
-  line(spoken, "Object %zu, world point (%.3f, %.3f, %.3f)", r.anchor.object + 1, displayed(r.position.x, 3),
+  line(spoken, tr("Object %zu, world point (%.3f, %.3f, %.3f)"), r.anchor.object + 1, displayed(r.position.x, 3),
        displayed(r.position.y, 3), displayed(r.position.z, 3));
   if (!compact) {
     vec3Text("n", r.shading.n, spoken);
@@ -90,14 +106,14 @@ void readout(const Scene& scene, const ProbeReading& r, bool compact) {
     const LightContribution& c = t.c;
     const Light& light = scene.lights[i];
     ImGui::Separator();
-    line(spoken, "Light %zu (%s)", i + 1, light.type == LightType::Point ? "point" : "directional");
+    line(spoken, light.type == LightType::Point ? tr("Light %zu (point)") : tr("Light %zu (directional)"), i + 1);
     ImGui::Indent();
     if (light.type == LightType::Point) {
       line(spoken, "d = %.3f   att = 1/(%.3g + %.3g·d + %.3g·d²) = %.4f", static_cast<double>(c.distance),
            static_cast<double>(light.attenuation.x), static_cast<double>(light.attenuation.y),
            static_cast<double>(light.attenuation.z), static_cast<double>(c.attenuation));
     } else {
-      line(spoken, "directional: att = 1");
+      line(spoken, "%s", tr("directional: att = 1"));
     }
     if (!compact) {
       vec3Text("l", c.l, spoken);
@@ -112,22 +128,23 @@ void readout(const Scene& scene, const ProbeReading& r, bool compact) {
     if (c.nDotL > 0.0f) {
       std::snprintf(spec, sizeof spec, "ks·Ls·max(%s,0)^%s  [%.4f^%.4g = %.4f%s]", phong ? "r·v" : "n·h",
                     phong ? "α" : "e", displayed(c.specularBase, 4), static_cast<double>(r.shininess),
-                    displayed(c.specularPower, 4), r.specularScale != 1.0f ? ", × energy factor" : "");
+                    displayed(c.specularPower, 4), r.specularScale != 1.0f ? tr(", × energy factor") : "");
     } else {
-      std::snprintf(spec, sizeof spec, "ks·Ls·spec  [n·l ≤ 0: no highlight]");
+      std::snprintf(spec, sizeof spec, "%s", tr("ks·Ls·spec  [n·l ≤ 0: no highlight]"));
     }
     vec3Text(spec, t.ksLsSpecular, spoken);
     if (r.specularScale != 1.0f) {
-      line(spoken, "energy normalisation × %.4f", static_cast<double>(r.specularScale));
+      line(spoken, tr("energy normalisation × %.4f"), static_cast<double>(r.specularScale));
     }
-    vec3Text("ka·La + att·(diffuse + specular)", t.total, spoken);
+    vec3Text(tr("ka·La + att·(diffuse + specular)"), t.total, spoken);
     ImGui::Unindent();
   }
   ImGui::Separator();
   vec3Text("Σ", r.shading.unclamped, spoken);
   if (r.perVertex) {
-    ImGui::TextColored(theme::colours().warningText, "Per-vertex shading: the pixel is not Σ at this point but");
-    line(spoken, "b0·c0 + b1·c1 + b2·c2, b = (%.3f, %.3f, %.3f), the equation at the triangle's corners:",
+    ImGui::TextColored(theme::colours().warningText, "%s",
+                       tr("Per-vertex shading: the pixel is not Σ at this point but"));
+    line(spoken, tr("b0·c0 + b1·c1 + b2·c2, b = (%.3f, %.3f, %.3f), the equation at the triangle's corners:"),
          displayed(r.anchor.barycentric.x, 3), displayed(r.anchor.barycentric.y, 3),
          displayed(r.anchor.barycentric.z, 3));
     for (std::size_t k = 0; k < 3; ++k) {
@@ -151,35 +168,37 @@ void probeWindow(const Scene& scene, TeachState& teach, const ToolWindowArea& ar
     return;
   }
   const float font = ImGui::GetFontSize();
-  const int flags = placeToolWindow("Vector probe", area, font * 30.0f, font * (teach.probeReading ? 30.0f : 8.0f));
-  if (ImGui::Begin("Vector probe", &teach.probeOpen, flags)) {
-    widgets::windowHeading("Vector probe", &teach.probeOpen);
+  const char* title = trLabel("Vector probe");
+  const int flags = placeToolWindow(title, area, font * 30.0f, font * (teach.probeReading ? 30.0f : 8.0f));
+  if (ImGui::Begin(title, &teach.probeOpen, flags)) {
+    widgets::windowHeading(tr("Vector probe"), &teach.probeOpen);
     // Every line wraps at a width of its own (a window sized to its content
     // has no width to wrap at until the text gives it one), narrow enough
     // for the window to open beside the object.
     ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + font * kWrapFonts);
-    ImGui::TextWrapped(
-        "Click a point on an object: its vectors are drawn there and the equation is written out "
-        "with the current numbers. It follows the surface point as the object moves.");
+    ImGui::TextWrapped("%s", tr("Click a point on an object: its vectors are drawn there and the equation is written "
+                                "out with the current numbers. It follows the surface point as the object moves."));
     legend();
-    widgets::checkbox("Read-out under the mouse", &teach.hoverReadout);
+    widgets::checkbox(trLabel("Read-out under the mouse"), &teach.hoverReadout);
     if (scene.lights.size() > 1) {
-      ImGui::SameLine();
+      sameLineWithin(font * 6.0f + ImGui::GetStyle().ItemInnerSpacing.x +
+                         ImGui::CalcTextSize(trLabel("Arrows for light"), nullptr, true).x,
+                     font * kWrapFonts);
       ImGui::SetNextItemWidth(font * 6.0f);
       int light = teach.probeLight + 1;
-      if (widgets::intSlider("Arrows for light", &light, 1, static_cast<int>(scene.lights.size()))) {
+      if (widgets::intSlider(trLabel("Arrows for light"), &light, 1, static_cast<int>(scene.lights.size()))) {
         teach.probeLight = light - 1;
       }
     }
     teach.probeLight = std::clamp(teach.probeLight, 0, static_cast<int>(scene.lights.size()) - 1);
-    if (widgets::button("Place nearest the view's centre")) {
+    if (widgets::button(trLabel("Place nearest the view's centre"))) {
       teach.probeAtCentreRequested = true;
     }
-    widgets::tooltip("Without the mouse: Ctrl+arrows turn the camera to bring another point to the centre");
+    widgets::tooltip(tr("Without the mouse: Ctrl+arrows turn the camera to bring another point to the centre"));
     if (teach.probe) {
-      ImGui::SameLine();
+      sameLineWithin(widgets::buttonWidth(trLabel("Remove the probe")), font * kWrapFonts);
     }
-    if (teach.probe && widgets::button("Remove the probe")) {
+    if (teach.probe && widgets::button(trLabel("Remove the probe"))) {
       teach.probe.reset();
       teach.probeReading.reset();
     }
@@ -187,9 +206,9 @@ void probeWindow(const Scene& scene, TeachState& teach, const ToolWindowArea& ar
     if (teach.probeReading) {
       readout(scene, *teach.probeReading, false);
     } else if (teach.probe) {
-      ImGui::TextDisabled("The probed point is gone (mesh changed or object removed).");
+      ImGui::TextDisabled("%s", tr("The probed point is gone (mesh changed or object removed)."));
     } else {
-      ImGui::TextDisabled("No point probed yet.");
+      ImGui::TextDisabled("%s", tr("No point probed yet."));
     }
     ImGui::PopTextWrapPos();
   }

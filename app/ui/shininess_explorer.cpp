@@ -4,12 +4,14 @@
 #include "ui/panels.hpp"
 #include "ui/teach_panels.hpp"
 #include "ui/theme_colours.hpp"
+#include "ui/translated_label.hpp"
 #include "ui/ui_ranges.hpp"
 #include "ui/widgets.hpp"
 
 #include "labels/number_text.hpp"
 #include "lightlab/exponent_match.hpp"
 #include "lightlab/parameters.hpp"
+#include "lightlab/translation.hpp"
 
 #include <imgui.h>
 
@@ -22,6 +24,8 @@
 #include <vector>
 
 namespace lightlab {
+
+using i18n::tr;
 
 namespace {
 
@@ -68,6 +72,11 @@ void curve(ImDrawList* draw, const Plot& plot, float (*f)(float, float), float e
     points.push_back(plot.at(deg, f(deg, exponent)));
   }
   draw->AddPolyline(points.data(), static_cast<int>(points.size()), colour, ImDrawFlags_None, thickness);
+}
+
+// The width legendEntry takes for `text`.
+float legendWidth(const char* text) {
+  return ImGui::GetTextLineHeight() * 1.7f + ImGui::GetStyle().ItemSpacing.x + ImGui::CalcTextSize(text).x;
 }
 
 void legendEntry(ImU32 colour, const char* text) {
@@ -133,23 +142,22 @@ void anglePlot(float alpha, bool examples, bool zoom) {
     draw->AddLine(plot.at(half, 0.0f), plot.at(half, 0.5f), ink(&ThemeColours::plotHalfWidth), 2.0f);
     draw->AddCircleFilled(plot.at(half, 0.5f), 4.0f, ink(&ThemeColours::plotHalfWidth));
     char text[64];
-    std::snprintf(text, sizeof text, "φ½ = %.2f°  (width %.2f°)", phi0, 2.0 * phi0);
+    std::snprintf(text, sizeof text, tr("φ½ = %.2f°  (width %.2f°)"), phi0, 2.0 * phi0);
     const ImVec2 at = plot.at(half, 0.5f);
     draw->AddText(ImVec2(at.x + 6.0f, at.y - font * 1.2f), ink(&ThemeColours::plotHalfWidth), text);
   }
   draw->PopClipRect();
   ImGui::Dummy(ImVec2(width + font * 2.5f, height + font * 1.8f));
-  ImGui::TextDisabled("x: φ, the angle between r and v (coplanar: ψ = angle(n, h) = φ/2)");
-  char text[96];
+  ImGui::TextDisabled("%s", tr("x: φ, the angle between r and v (coplanar: ψ = angle(n, h) = φ/2)"));
+  char text[160];
   std::snprintf(text, sizeof text, "Phong (r·v)^α, α = %.4g", static_cast<double>(alpha));
   legendEntry(ink(&ThemeColours::plotPhong), text);
-  std::snprintf(text, sizeof text, "Blinn-Phong (n·h)^α, same exponent: broader");
-  legendEntry(ink(&ThemeColours::plotBlinnSame), text);
-  std::snprintf(text, sizeof text, "Blinn-Phong (n·h)^e', matched e' = %.4g", static_cast<double>(matched));
+  legendEntry(ink(&ThemeColours::plotBlinnSame), tr("Blinn-Phong (n·h)^α, same exponent: broader"));
+  std::snprintf(text, sizeof text, tr("Blinn-Phong (n·h)^e', matched e' = %.4g"), static_cast<double>(matched));
   legendEntry(ink(&ThemeColours::plotMatched), text);
   if (examples) {
-    legendEntry(ink(&ThemeColours::plotBroad), "α = 5, 20, 50: broad highlights (< 100)");
-    legendEntry(ink(&ThemeColours::plotMetals), "α = 100, 250, 500: metals");
+    legendEntry(ink(&ThemeColours::plotBroad), tr("α = 5, 20, 50: broad highlights (< 100)"));
+    legendEntry(ink(&ThemeColours::plotMetals), tr("α = 100, 250, 500: metals"));
   }
 }
 
@@ -168,11 +176,11 @@ void polarPlot(const ProbeReading& reading, std::size_t lightIndex, float expone
     return;
   }
   if (model == LightingModel::Phong) {
-    legendEntry(ink(&ThemeColours::plotPhong), "Phong lobe (r·d)^α");
-    ImGui::SameLine();
-    legendEntry(ink(&ThemeColours::plotMatched), "Blinn-Phong, matched e'");
+    legendEntry(ink(&ThemeColours::plotPhong), tr("Phong lobe (r·d)^α"));
+    widgets::sameLineOrWrap(legendWidth(tr("Blinn-Phong, matched e'")));
+    legendEntry(ink(&ThemeColours::plotMatched), tr("Blinn-Phong, matched e'"));
   } else {
-    legendEntry(ink(&ThemeColours::plotBlinnSame), "Blinn-Phong lobe (n·h(d))^e");
+    legendEntry(ink(&ThemeColours::plotBlinnSame), tr("Blinn-Phong lobe (n·h(d))^e"));
   }
   const LightContribution& c = reading.lights[lightIndex].c;
   const glm::vec3 n = reading.shading.n;
@@ -232,7 +240,7 @@ void polarPlot(const ProbeReading& reading, std::size_t lightIndex, float expone
   }
   ImGui::Text("θ(n,l) = %.1f°   φ(r,v) = %.1f°   ψ(n,h) = %.1f°", displayed(c.angleNLDeg(), 1),
               displayed(c.angleRVDeg(), 1), displayed(c.angleNHDeg(), 1));
-  ImGui::Text("spec at v = %.4f   (v is %.1f° out of the plane of n and l)", displayed(c.specularPower, 4),
+  ImGui::Text(tr("spec at v = %.4f   (v is %.1f° out of the plane of n and l)"), displayed(c.specularPower, 4),
               displayed(outOfPlane, 1));
 }
 
@@ -244,41 +252,41 @@ bool shininessExplorerWindow(Scene& scene, UiState& ui, TeachState& teach, const
   }
   bool changed = false;
   const float font = ImGui::GetFontSize();
-  const int flags = placeToolWindow("Shininess explorer", area, font * 27.0f, font * 46.0f);
+  const char* title = trLabel("Shininess explorer");
+  const int flags = placeToolWindow(title, area, font * 27.0f, font * 46.0f);
   // The plots take the width they are given, so the width is fixed (its
   // legend fits in it) and only the height follows the content.
   ImGui::SetNextWindowContentSize(ImVec2(font * 25.0f, 0.0f));
-  if (ImGui::Begin("Shininess explorer", &teach.explorerOpen, flags)) {
-    widgets::windowHeading("Shininess explorer", &teach.explorerOpen);
+  if (ImGui::Begin(title, &teach.explorerOpen, flags)) {
+    widgets::windowHeading(tr("Shininess explorer"), &teach.explorerOpen);
     ImGui::PushTextWrapPos(0.0f);  // at the fixed content width: long captions wrap, never cut
     const std::size_t index =
         static_cast<std::size_t>(std::clamp(ui.selectedObject, 0, static_cast<int>(scene.objects.size()) - 1));
     const widgets::SliderBand bands[] = {
-        {ui_ranges::kShininessSlider.min, parameters::kBroadHighlightBelow, "broad < 100",
+        {ui_ranges::kShininessSlider.min, parameters::kBroadHighlightBelow, tr("broad < 100"),
          ink(&ThemeColours::bandBroad)},
-        {parameters::kMetalsFrom, parameters::kMetalsTo, "metals 100–500", ink(&ThemeColours::bandMetals)},
+        {parameters::kMetalsFrom, parameters::kMetalsTo, tr("metals 100–500"), ink(&ThemeColours::bandMetals)},
     };
     float alpha = phongShininess(scene, ui, index);
     ImGui::PushItemWidth(-font * 7.5f);
-    if (widgets::logSlider("α shininess", &alpha, ui_ranges::kShininessSlider, bands)) {
+    if (widgets::logSlider(trLabel("α shininess"), &alpha, ui_ranges::kShininessSlider, bands)) {
       setPhongShininess(scene, ui, index, alpha);
       changed = true;
     }
     ImGui::PopItemWidth();
-    widgets::checkbox("Example α", &teach.explorerExamples);
-    ImGui::SameLine();
-    widgets::checkbox("Zoom to the lobe", &teach.explorerZoom);
+    widgets::checkbox(trLabel("Example α"), &teach.explorerExamples);
+    widgets::sameLineOrWrap(widgets::choiceWidth(trLabel("Zoom to the lobe")));
+    widgets::checkbox(trLabel("Zoom to the lobe"), &teach.explorerZoom);
     anglePlot(alpha, teach.explorerExamples, teach.explorerZoom);
     ImGui::Separator();
-    ImGui::TextUnformatted("The lobe around r, for the light and view at");
+    ImGui::TextUnformatted(teach.probe ? tr("The lobe around r, for the light and view at the probe")
+                                       : tr("The lobe around r, for the light and view at the object's centre"));
     if (teach.lobeReading) {
-      ImGui::SameLine();
-      ImGui::TextUnformatted(teach.probe ? "the probe" : "the object's centre");
       const float exponent = scene.objects[teach.lobeReading->anchor.object].material.shininess;
       polarPlot(*teach.lobeReading, static_cast<std::size_t>(std::max(0, teach.probeLight)), exponent,
                 scene.lighting.model);
     } else {
-      ImGui::TextDisabled("(the selected object is not in view)");
+      ImGui::TextDisabled("%s", tr("(the selected object is not in view)"));
     }
     ImGui::PopTextWrapPos();
   }

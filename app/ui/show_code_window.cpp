@@ -1,14 +1,21 @@
 #include "ui/show_code_window.hpp"
 
 #include "ui/theme_colours.hpp"
+#include "ui/translated_label.hpp"
 #include "ui/widgets.hpp"
 
+#include "lightlab/translation.hpp"
+
 #include <imgui.h>
+
+#include <cstdio>
 
 #include <algorithm>
 #include <string_view>
 
 namespace lightlab {
+
+using i18n::tr;
 
 namespace {
 
@@ -26,20 +33,27 @@ float widestLine(const std::string& text) {
 }
 
 // A shader's row: its name and length, Copy; then the text itself.
+// `title` and `copyName` are translated.
 bool shaderField(const char* id, const char* title, const char* copyName, const std::string& text, float width,
                  float height) {
   ImGui::AlignTextToFramePadding();
-  widgets::text(std::string(title) + ": " + std::to_string(lineCount(text)) + " lines");
+  char heading[160];
+  const int lines = lineCount(text);
+  // TRANSLATORS: a shader's heading in Teach > Show code: "Vertex shader: 12 lines".
+  std::snprintf(heading, sizeof heading, i18n::trn("%s: %d line", "%s: %d lines", lines), title, lines);
+  widgets::text(heading);
   ImGui::SameLine();
-  const bool copy = widgets::button((std::string("Copy##") + id).c_str(), 0.0f, 0.0f, copyName);
-  widgets::tooltip("Copy it to the clipboard, to paste into your own page");
+  ImGui::PushID(id);
+  const bool copy = widgets::button(trLabel("Copy"), 0.0f, 0.0f, copyName);
+  ImGui::PopID();
+  widgets::tooltip(tr("Copy it to the clipboard, to paste into your own page"));
   widgets::codeText((std::string("##") + id).c_str(), text, width, height, title);
   return copy;
 }
 
-constexpr const char* kIntro =
+constexpr const char* kIntro = i18n::trNoop(
     "The shaders File > Export as WebGL page... writes for this scene (GLSL ES 1.00, for WebGL 1 and 2). "
-    "They follow the scene's lighting and lights as you change them.";
+    "They follow the scene's lighting and lights as you change them.");
 
 }  // namespace
 
@@ -73,7 +87,7 @@ ShaderCopy showCodeWindow(const ShaderCode& code, TeachState& teach, const ToolW
   // vertex shader's at most a third of the lines: the fragment shader is
   // where the equation is. Wrapped or longer code scrolls inside its box.
   const float most = area.view.height - area.reservedTop - 2.0f * style.ItemSpacing.x;
-  const float intro = ImGui::CalcTextSize(kIntro, nullptr, false, field).y;
+  const float intro = ImGui::CalcTextSize(tr(kIntro), nullptr, false, field).y;
   const float chrome = ImGui::GetFrameHeight() + 2.0f * style.WindowPadding.y + intro +
                        2.0f * ImGui::GetFrameHeightWithSpacing() + 4.0f * style.WindowPadding.y +
                        6.0f * style.ItemSpacing.y;
@@ -85,22 +99,26 @@ ShaderCopy showCodeWindow(const ShaderCode& code, TeachState& teach, const ToolW
   ShaderCopy copy = ShaderCopy::None;
   // In the view, never over the sidebar: its Lighting model and Lights
   // panels are what the code follows.
-  const int flags = placeToolWindow("Show code", area, field + 2.0f * style.WindowPadding.x,
+  const char* title = trLabel("Show code");
+  const int flags = placeToolWindow(title, area, field + 2.0f * style.WindowPadding.x,
                                     chrome + height(vertexLines) + height(fragmentLines), false);
-  if (ImGui::Begin("Show code", &teach.codeOpen, flags)) {
-    widgets::windowHeading("Show code", &teach.codeOpen);
+  if (ImGui::Begin(title, &teach.codeOpen, flags)) {
+    widgets::windowHeading(tr("Show code"), &teach.codeOpen);
     ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + field);
-    widgets::text(kIntro);
+    widgets::text(tr(kIntro));
     if (!haveCode) {
-      widgets::textColored(theme::colours().errorText,
-                           "No shaders: " + (code.error.empty() ? std::string("not made yet") : code.error));
+      char none[512];
+      std::snprintf(none, sizeof none, tr("No shaders: %s"),
+                    code.error.empty() ? tr("not made yet") : code.error.c_str());
+      widgets::textColored(theme::colours().errorText, none);
     }
     ImGui::PopTextWrapPos();
     if (haveCode) {
-      if (shaderField("vertex", "Vertex shader", "Copy the vertex shader", *code.vertex, field, height(vertexLines))) {
+      if (shaderField("vertex", tr("Vertex shader"), tr("Copy the vertex shader"), *code.vertex, field,
+                      height(vertexLines))) {
         copy = ShaderCopy::Vertex;
       }
-      if (shaderField("fragment", "Fragment shader", "Copy the fragment shader", *code.fragment, field,
+      if (shaderField("fragment", tr("Fragment shader"), tr("Copy the fragment shader"), *code.fragment, field,
                       height(fragmentLines))) {
         copy = ShaderCopy::Fragment;
       }

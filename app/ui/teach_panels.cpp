@@ -10,6 +10,7 @@
 #include "labels/view_labels.hpp"
 #include "labels/window_placement.hpp"
 #include "lightlab/exponent_match.hpp"
+#include "lightlab/translation.hpp"
 
 #include <imgui.h>
 #include <imgui_internal.h>  // ImGui::FindWindowByName: where the other Teach windows are
@@ -26,6 +27,8 @@
 #include <vector>
 
 namespace lightlab {
+
+using i18n::tr;
 
 namespace {
 
@@ -81,14 +84,15 @@ void normalLegend(NormalTransformMode mode) {
     ImGui::SameLine();
   };
   swatch(kCorrectNormalColour);
-  ImGui::TextColored(theme::colours().correctNormal, "n' = (M^-1)^T n: correct, perpendicular");
+  ImGui::TextColored(theme::colours().correctNormal, "%s", tr("n' = (M^-1)^T n: correct, perpendicular"));
   swatch(kWrongNormalColour);
   ImGui::TextColored(theme::colours().wrongNormal, "%s",
-                     mode == NormalTransformMode::ModelMatrixW1 ? "n' = M·(n, 1): wrong, bent and shifted"
-                                                                : "n' = M n: wrong under non-uniform scale");
-  ImGui::TextDisabled("Under a uniform scale the two coincide (green drawn on top).");
+                     mode == NormalTransformMode::ModelMatrixW1 ? tr("n' = M·(n, 1): wrong, bent and shifted")
+                                                                : tr("n' = M n: wrong under non-uniform scale"));
+  ImGui::TextDisabled("%s", tr("Under a uniform scale the two coincide (green drawn on top)."));
 }
 
+// Their windows' names are trLabel() of these (a title in the language, the English's ID).
 constexpr const char* kToolWindows[] = {"Shininess explorer", "Vector probe", "Normal matrix", "Comparisons",
                                         "Show code"};
 
@@ -149,8 +153,8 @@ int placeToolWindow(const char* name, const ToolWindowArea& area, float estimate
     in.labels.push_back(screenRect(l));
   }
   for (const char* other : kToolWindows) {
-    const ImGuiWindow* w = ImGui::FindWindowByName(other);
-    if (std::string_view(other) != name && w && (w->Active || w->WasActive)) {
+    const ImGuiWindow* w = ImGui::FindWindowByName(trLabel(other));
+    if (std::string_view(trLabel(other)) != name && w && (w->Active || w->WasActive)) {
       in.others.push_back({w->Pos.x, w->Pos.y, w->Pos.x + w->Size.x, w->Pos.y + w->Size.y});
     }
   }
@@ -184,12 +188,13 @@ void teachMenu(TeachState& teach) {
   if (widgets::menuItem(trLabel("Show code"), nullptr, teach.codeOpen)) {
     teach.codeOpen = !teach.codeOpen;
   }
-  widgets::tooltip("The vertex and fragment shaders File > Export as WebGL page... writes for this scene, with Copy");
+  widgets::tooltip(
+      tr("The vertex and fragment shaders File > Export as WebGL page... writes for this scene, with Copy"));
   ImGui::Separator();
   if (widgets::menuItem(trLabel("Labels on objects"), nullptr, teach.labels)) {
     teach.labels = !teach.labels;
   }
-  widgets::tooltip("α over each object when the scene has more than one (the shininess sweep)");
+  widgets::tooltip(tr("α over each object when the scene has more than one (the shininess sweep)"));
   widgets::endMenu();
 }
 
@@ -199,72 +204,75 @@ bool normalMatrixWindow(Scene& scene, UiState& ui, TeachState& teach, const Tool
   }
   bool changed = false;
   const float font = ImGui::GetFontSize();
-  const int flags = placeToolWindow("Normal matrix", area, font * 27.0f, font * 24.0f);
-  if (ImGui::Begin("Normal matrix", &teach.normalsOpen, flags)) {
-    widgets::windowHeading("Normal matrix", &teach.normalsOpen);
+  const char* title = trLabel("Normal matrix");
+  const int flags = placeToolWindow(title, area, font * 27.0f, font * 24.0f);
+  if (ImGui::Begin(title, &teach.normalsOpen, flags)) {
+    widgets::windowHeading(tr("Normal matrix"), &teach.normalsOpen);
     // Long lines wrap rather than widen the window past the object's side.
     ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + font * 22.0f);
     const std::size_t index = selected(scene, ui);
     SceneObject& object = scene.objects[index];
     const glm::mat4 m = object.modelMatrix();
-    ImGui::TextUnformatted("Normals to world space with:");
+    ImGui::TextUnformatted(tr("Normals to world space with:"));
     const struct {
       NormalTransformMode mode;
       const char* label;
       const char* tip;
     } modes[] = {
         {NormalTransformMode::InverseTranspose, "N = (M^-1)^T",
-         "The normal matrix: stays perpendicular to the surface"},
-        {NormalTransformMode::ModelMatrix, "M", "The model matrix itself: wrong under non-uniform scale"},
-        {NormalTransformMode::ModelMatrixW1, "M·(n, 1)", "w = 1: the translation is added to the normal as well"},
+         i18n::trNoop("The normal matrix: stays perpendicular to the surface")},
+        {NormalTransformMode::ModelMatrix, "M", i18n::trNoop("The model matrix itself: wrong under non-uniform scale")},
+        {NormalTransformMode::ModelMatrixW1, "M·(n, 1)",
+         i18n::trNoop("w = 1: the translation is added to the normal as well")},
     };
     for (const auto& mode : modes) {
       if (&mode != modes) {
         ImGui::SameLine();
       }
-      if (widgets::radio("Normals transformed with", mode.label, teach.normalMode == mode.mode)) {
+      if (widgets::radio(tr("Normals transformed with"), mode.label, teach.normalMode == mode.mode)) {
         teach.normalMode = mode.mode;
       }
-      widgets::tooltip(mode.tip);
+      widgets::tooltip(tr(mode.tip));
     }
-    ImGui::Text("M of object %zu (det of 3×3 = %.4g):", index + 1, displayedG(glm::determinant(glm::mat3(m))));
+    ImGui::Text(tr("M of object %zu (det of 3×3 = %.4g):"), index + 1, displayedG(glm::determinant(glm::mat3(m))));
     matrixTable("M", m, teach.normalMode == NormalTransformMode::ModelMatrixW1 ? 3 : -1);
     const auto normal = normalMatrixOf(m);
     if (!normal) {
-      ImGui::TextColored(theme::colours().errorText,
-                         "M is singular (a zero scale): it has no inverse, so there is no normal matrix. "
-                         "The object is not drawn (cuon-matrix's setInverseOf would silently use M itself).");
+      ImGui::TextColored(theme::colours().errorText, "%s",
+                         tr("M is singular (a zero scale): it has no inverse, so there is no normal matrix. "
+                            "The object is not drawn (cuon-matrix's setInverseOf would silently use M itself)."));
     }
     switch (teach.normalMode) {
       case NormalTransformMode::InverseTranspose:
         if (normal) {
-          ImGui::TextUnformatted("N = (M^-1)^T of the upper-left 3×3, uploaded as u_NormalMatrix:");
+          ImGui::TextUnformatted(tr("N = (M^-1)^T of the upper-left 3×3, uploaded as u_NormalMatrix:"));
           matrixTable("N", normal->m);
         }
         break;
       case NormalTransformMode::ModelMatrix:
-        ImGui::TextUnformatted("Used for normals: the upper-left 3×3 of M itself:");
+        ImGui::TextUnformatted(tr("Used for normals: the upper-left 3×3 of M itself:"));
         matrixTable("N", glm::mat3(m));
         break;
       case NormalTransformMode::ModelMatrixW1:
-        ImGui::TextUnformatted("Used for normals: n' = M·(n, 1), the 4×4 above; its last column");
-        ImGui::TextUnformatted("(marked) is added to every normal.");
+        ImGui::TextUnformatted(
+            tr("Used for normals: n' = M·(n, 1), the 4×4 above; its last column (marked) is "
+               "added to every normal."));
         break;
     }
     const bool uniform = isUniform(glm::mat3(m));
     ImGui::TextColored(uniform ? theme::colours().successText : theme::colours().warningText, "%s",
-                       uniform ? "Scale is uniform: M and N give the same directions."
-                               : "Scale is non-uniform: M bends the normals off the surface.");
-    if (uniform && widgets::button("Add a non-uniform scale (2, 0.5, 1)")) {
+                       uniform ? tr("Scale is uniform: M and N give the same directions.")
+                               : tr("Scale is non-uniform: M bends the normals off the surface."));
+    if (uniform && widgets::button(trLabel("Add a non-uniform scale (2, 0.5, 1)"))) {
       object.transforms.push_back(Scale{{2.0f, 0.5f, 1.0f}});
       changed = true;
     }
-    widgets::checkbox("Show vertex normals", &teach.vertexNormals);
-    ImGui::SameLine();
-    widgets::checkbox("Face normals", &teach.faceNormals);
+    widgets::checkbox(trLabel("Show vertex normals"), &teach.vertexNormals);
+    widgets::sameLineIfFits(trLabel("Face normals"), font * 22.0f);
+    widgets::checkbox(trLabel("Face normals"), &teach.faceNormals);
     widgets::tooltip(
-        "Short lines along the normal at an even sample of the vertices (face centres), a few hundred at most, "
-        "on the side facing the camera");
+        tr("Short lines along the normal at an even sample of the vertices (face centres), a few hundred at most, "
+           "on the side facing the camera"));
     if (teach.vertexNormals || teach.faceNormals) {
       normalLegend(teach.normalMode);
     }
@@ -279,33 +287,35 @@ bool comparisonWindow(Scene& scene, UiState& ui, TeachState& teach, const ToolWi
     return false;
   }
   const float font = ImGui::GetFontSize();
-  const int flags = placeToolWindow("Comparisons", area, font * 22.0f, font * 20.0f);
-  if (ImGui::Begin("Comparisons", &teach.compareOpen, flags)) {
-    widgets::windowHeading("Comparisons", &teach.compareOpen);
+  const char* title = trLabel("Comparisons");
+  const int flags = placeToolWindow(title, area, font * 22.0f, font * 20.0f);
+  if (ImGui::Begin(title, &teach.compareOpen, flags)) {
+    widgets::windowHeading(tr("Comparisons"), &teach.compareOpen);
     // Rows of choices wrap at this width, so the window stays narrow enough
     // to open beside the object.
     const float row = font * 20.0f;
-    ImGui::TextUnformatted("Split view");
-    if (widgets::radio("Split view", "Off", teach.split == SplitMode::Off && !teach.difference)) {
+    const char* splitGroup = tr("Split view");
+    ImGui::TextUnformatted(splitGroup);
+    if (widgets::radio(splitGroup, trLabel("Off"), teach.split == SplitMode::Off && !teach.difference)) {
       teach.split = SplitMode::Off;
       teach.difference = false;
     }
     widgets::sameLineIfFits("Phong | Blinn-Phong", row);
-    if (widgets::radio("Split view", "Phong | Blinn-Phong", teach.split == SplitMode::Models)) {
+    if (widgets::radio(splitGroup, "Phong | Blinn-Phong", teach.split == SplitMode::Models)) {
       teach.split = SplitMode::Models;
       teach.difference = false;
     }
-    widgets::sameLineIfFits("Vertex | Fragment", row);
-    if (widgets::radio("Split view", "Vertex | Fragment", teach.split == SplitMode::Shading)) {
+    widgets::sameLineIfFits(trLabel("Vertex | Fragment"), row);
+    if (widgets::radio(splitGroup, trLabel("Vertex | Fragment"), teach.split == SplitMode::Shading)) {
       teach.split = SplitMode::Shading;
       teach.difference = false;
     }
-    if (widgets::radio("Split view", "Difference |Phong − Blinn-Phong|", teach.difference)) {
+    if (widgets::radio(splitGroup, trLabel("Difference |Phong − Blinn-Phong|"), teach.difference)) {
       teach.difference = true;
       teach.split = SplitMode::Off;
       teach.differenceStale = true;
     }
-    widgets::checkbox("Blinn-Phong with the matched e'", &teach.splitMatched);
+    widgets::checkbox(trLabel("Blinn-Phong with the matched e'"), &teach.splitMatched);
     const std::size_t index = selected(scene, ui);
     const float alpha = phongShininess(scene, ui, index);
     ImGui::Indent();
@@ -315,45 +325,50 @@ bool comparisonWindow(Scene& scene, UiState& ui, TeachState& teach, const ToolWi
     widgets::textDisabled(matched);
     ImGui::Unindent();
     if (teach.split != SplitMode::Off) {
-      widgets::rangeSlider("Divider", &teach.divider, 0.0f, 1.0f, "%.2f");
-      widgets::tooltip("Or drag the line in the view");
+      widgets::rangeSlider(trLabel("Divider"), &teach.divider, 0.0f, 1.0f, "%.2f");
+      widgets::tooltip(tr("Or drag the line in the view"));
     }
     if (teach.difference) {
-      widgets::rangeSlider("Gain", &teach.differenceGain, 1.0f, 32.0f, "×%.1f", true);
-      widgets::tooltip("The heat map's white is a difference of 255/gain");
-      if (widgets::button("Measure")) {
+      widgets::rangeSlider(trLabel("Gain"), &teach.differenceGain, 1.0f, 32.0f, "×%.1f", true);
+      widgets::tooltip(tr("The heat map's white is a difference of 255/gain"));
+      if (widgets::button(trLabel("Measure"))) {
         teach.measureRequested = true;
       }
       ImGui::SameLine();
       if (teach.differenceMax >= 0) {
-        widgets::text("max |Phong − Blinn-Phong| = " + std::to_string(teach.differenceMax) + "/255" +
-                      (teach.differenceStale ? " (changed since)" : ""));
+        char measured[96];
+        std::snprintf(measured, sizeof measured,
+                      teach.differenceStale ? tr("max |Phong − Blinn-Phong| = %d/255 (changed since)")
+                                            : "max |Phong − Blinn-Phong| = %d/255",
+                      teach.differenceMax);
+        widgets::text(measured);
       } else {
-        widgets::textDisabled("not measured yet");
+        widgets::textDisabled(tr("not measured yet"));
       }
     }
     ImGui::SetNextItemWidth(font * 10.0f);
-    if (widgets::intSlider("Sphere / torus segments", &teach.sphereSegments, 4, 128)) {
+    if (widgets::intSlider(trLabel("Sphere / torus segments"), &teach.sphereSegments, 4, 128)) {
       teach.sphereSegments = std::max(4, teach.sphereSegments);
     }
     widgets::tooltip(
-        "Coarser meshes show what per-vertex (Gouraud) shading loses inside large triangles. "
-        "The contract's images use 64.");
+        tr("Coarser meshes show what per-vertex (Gouraud) shading loses inside large triangles. "
+           "The contract's images use 64."));
     ImGui::Separator();
-    ImGui::TextUnformatted("Term isolation");
+    const char* termGroup = tr("Term isolation");
+    ImGui::TextUnformatted(termGroup);
     const struct {
       TermView view;
       const char* label;
-    } terms[] = {{TermView::All, "All"},
-                 {TermView::Ambient, "Ambient"},
-                 {TermView::Diffuse, "Diffuse"},
-                 {TermView::Specular, "Specular"},
-                 {TermView::Attenuation, "Attenuation"}};
+    } terms[] = {{TermView::All, trLabel("All")},
+                 {TermView::Ambient, trLabel("Ambient")},
+                 {TermView::Diffuse, trLabel("Diffuse")},
+                 {TermView::Specular, trLabel("Specular")},
+                 {TermView::Attenuation, trLabel("Attenuation")}};
     for (const auto& t : terms) {
       if (&t != terms) {
         widgets::sameLineIfFits(t.label, row);
       }
-      if (widgets::radio("Term isolation", t.label, teach.terms == t.view)) {
+      if (widgets::radio(termGroup, t.label, teach.terms == t.view)) {
         teach.terms = t.view;
       }
     }
@@ -361,11 +376,12 @@ bool comparisonWindow(Scene& scene, UiState& ui, TeachState& teach, const ToolWi
       teach.termLight = std::clamp(teach.termLight, 0, static_cast<int>(scene.lights.size()) - 1);
       if (scene.lights.size() > 1) {
         int light = teach.termLight + 1;
-        if (widgets::intSlider("Light", &light, 1, static_cast<int>(scene.lights.size()), "Attenuation of light")) {
+        if (widgets::intSlider(trLabel("Light"), &light, 1, static_cast<int>(scene.lights.size()),
+                               tr("Attenuation of light"))) {
           teach.termLight = light - 1;
         }
       }
-      ImGui::TextDisabled("att = 1/(a + b·d + c·d²): black 0 … white 1");
+      ImGui::TextDisabled("%s", tr("att = 1/(a + b·d + c·d²): black 0 … white 1"));
     }
   }
   ImGui::End();
@@ -389,14 +405,15 @@ std::vector<ViewLabel> viewLabelsFor(const Scene& scene, const UiState& ui, cons
   if (teach.split != SplitMode::Off) {
     const std::size_t index = selected(scene, ui);
     const float alpha = phongShininess(scene, ui, index);
-    char left[64], right[64];
+    char left[128], right[128];
     if (teach.split == SplitMode::Models) {
       std::snprintf(left, sizeof left, "Phong  α = %.4g", static_cast<double>(alpha));
       const double e = teach.splitMatched ? matchedBlinnPhongExponent(alpha) : alpha;
-      std::snprintf(right, sizeof right, "Blinn-Phong  e = %.4g%s", e, teach.splitMatched ? " (matched)" : "");
+      std::snprintf(right, sizeof right,
+                    teach.splitMatched ? tr("Blinn-Phong  e = %.4g (matched)") : "Blinn-Phong  e = %.4g", e);
     } else {
-      std::snprintf(left, sizeof left, "Per vertex (Gouraud)");
-      std::snprintf(right, sizeof right, "Per fragment (Phong shading)");
+      std::snprintf(left, sizeof left, "%s", tr("Per vertex (Gouraud)"));
+      std::snprintf(right, sizeof right, "%s", tr("Per fragment (Phong shading)"));
     }
     const auto more = splitCaptions(left, right, teach.divider, viewport, textHeight);
     labels.insert(labels.end(), more.begin(), more.end());

@@ -4,6 +4,8 @@
 #include "ui/accessible_controls.hpp"
 #include "ui/legible_slider.hpp"
 
+#include "lightlab/translation.hpp"
+
 #include <imgui.h>
 #include <imgui_internal.h>
 #include <imgui_stdlib.h>
@@ -126,8 +128,19 @@ bool takeSliderInput(std::uint32_t key, float* value, const ParameterRange& rang
   return came;
 }
 
-constexpr const char* kAxes[] = {"x", "y", "z"};
-constexpr const char* kChannels[] = {"red", "green", "blue"};
+// A vector's components as a screen reader names them ("Position x",
+// "Diffuse red"): formats of the row's name. The axes are letters in every
+// language; the colours are words, said in the page's language (tr them).
+constexpr const char* kAxes[] = {"%s x", "%s y", "%s z"};
+// TRANSLATORS: a screen reader's name of a colour field's red component; %s is the row's name ("Diffuse").
+constexpr const char* kChannels[] = {i18n::trNoop("%s red"), i18n::trNoop("%s green"), i18n::trNoop("%s blue")};
+
+// `format` (a translation with one %s) filled with `name`.
+std::string withName(const char* format, const std::string& name) {
+  char text[256];
+  std::snprintf(text, sizeof text, format, name.c_str());
+  return text;
+}
 
 // A vector's components as sliders of the mirror, where ImGui drew the row
 // (split in three, as SliderFloat3 and ColorEdit3 lay them out).
@@ -144,7 +157,7 @@ void recordComponents(ImGuiID base, const char* label, const glm::vec3& value, c
   const float width = (fieldsWidth - 2.0f * spacing) / 3.0f;
   for (int c = 0; c < 3; ++c) {
     Control control =
-        sliderControl(componentKey(base, c), name + " " + componentNames[c], value[c], range.min, range.max, format);
+        sliderControl(componentKey(base, c), withName(componentNames[c], name), value[c], range.min, range.max, format);
     control.group = name;
     control.left = rowMin.x + (width + spacing) * static_cast<float>(c);
     control.right = control.left + width;
@@ -548,7 +561,8 @@ void windowHeading(const char* title, bool* open) {
     Control close = heading;
     close.key = closeKey;
     close.role = Role::Button;
-    close.name = std::string("Close ") + title;
+    // TRANSLATORS: a screen reader's name of a window's close button (its ×); %s is the window's title.
+    close.name = withName(i18n::tr("Close %s"), title);
     close.left = place.Max.x - size - ImGui::GetStyle().FramePadding.x * 2.0f;
     accessible::record(std::move(close));
   }
@@ -604,7 +618,9 @@ bool logSlider(const char* label, float* value, const ParameterRange& range, std
     changed = true;
   }
   if (accessible::recording()) {
-    Control exact = lastItem(Role::Number, exactKey, accessible::visibleName(label) + ", exact value");
+    Control exact = lastItem(Role::Number, exactKey,
+                             // TRANSLATORS: a screen reader's name of the number field beside a slider named %s.
+                             withName(i18n::tr("%s, exact value"), accessible::visibleName(label)));
     exact.value = *value;
     exact.min = range.min;
     exact.max = range.max;
@@ -614,7 +630,7 @@ bool logSlider(const char* label, float* value, const ParameterRange& range, std
     exact.valueText = text;
     accessible::record(std::move(exact));
   }
-  tooltip("Type an exact value and press Enter");
+  tooltip(i18n::tr("Type an exact value and press Enter"));
 
   // Row 2: the slider over the whole width, moving in log space.
   float u = valueToLogSlider(range, *value);
@@ -889,7 +905,8 @@ bool colourEdit(const char* label, glm::vec3* value, const ParameterRange& range
   if (changed) {
     *value = glm::clamp(*value, range.min, range.max);
   }
-  recordComponents(key, label, *value, range, "%.2f", kChannels, fields);
+  const char* channels[] = {i18n::tr(kChannels[0]), i18n::tr(kChannels[1]), i18n::tr(kChannels[2])};
+  recordComponents(key, label, *value, range, "%.2f", channels, fields);
   return changed || fromMirror;
 }
 

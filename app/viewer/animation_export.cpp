@@ -6,7 +6,9 @@
 #include "render/offscreen_render.hpp"
 #include "video/animation_writer.hpp"
 
+#include "lightlab/formatted.hpp"
 #include "lightlab/scene_json.hpp"
+#include "lightlab/translation.hpp"
 
 #include <cstdio>
 #include <ctime>
@@ -15,6 +17,7 @@
 namespace lightlab {
 
 namespace fs = std::filesystem;
+using i18n::tr;
 
 namespace {
 
@@ -114,7 +117,7 @@ std::optional<std::string> AnimationExportJob::start(const AnimationExportUi& ui
   const fs::path& base = context.base;
   const int selectedObject = context.selectedObject;
   if (running()) {
-    return "an export is already running";
+    return std::string(tr("an export is already running"));
   }
   // The plan, with the command line's parsers and limits.
   const AnimationSpecs specs = animationSpecsFor(ui, selectedObject);
@@ -129,20 +132,22 @@ std::optional<std::string> AnimationExportJob::start(const AnimationExportUi& ui
   for (const std::string& o : specs.orbit) {
     auto parsed = parseOrbitSpec(o);
     if (!parsed) {
-      return "orbit '" + o + "': expected light:K (K = 0, 1, ...) or camera";
+      return formatted(tr("orbit '%s': expected light:K (K = 0, 1, ...) or camera"), o.c_str());
     }
     plan.orbits.push_back(*parsed);
   }
   if (ui.frames < 1 || ui.frames > kMaxExportFrames) {
-    return "Frames: " + std::to_string(ui.frames) + ": must be 1 to " + std::to_string(kMaxExportFrames);
+    // TRANSLATORS: "Frames" is the Export animation window's field.
+    return formatted(tr("Frames: %d: must be 1 to %d"), ui.frames, kMaxExportFrames);
   }
   if (ui.fps < 1 || ui.fps > kMaxAnimationFps) {
-    return "Frames per second: " + std::to_string(ui.fps) + ": must be 1 to " + std::to_string(kMaxAnimationFps);
+    // TRANSLATORS: "Frames per second" is the Export animation window's field.
+    return formatted(tr("Frames per second: %d: must be 1 to %d"), ui.fps, kMaxAnimationFps);
   }
   plan.frames = ui.frames;
   if (const std::optional<int> k = orbitLightMissing(plan, scene)) {
-    return "lights[" + std::to_string(*k) + "]: no such light (the scene has " + std::to_string(scene.lights.size()) +
-           ")";
+    // TRANSLATORS: lights[%d] is a key path of the scene file; then how many lights the scene has.
+    return formatted(tr("lights[%d]: no such light (the scene has %zu)"), *k, scene.lights.size());
   }
 
   // Every frame's scene, validated by the scene rules (the key path named)
@@ -155,7 +160,7 @@ std::optional<std::string> AnimationExportJob::start(const AnimationExportUi& ui
     const SceneParseResult parsed =
         parseScene(json, "frame " + std::to_string(i), animationFrameOverrides(plan, scene, centre, i));
     if (!parsed.ok()) {
-      return parsed.describe() + "\nNothing was written.";
+      return formatted(tr("%s\nNothing was written."), parsed.describe().c_str());
     }
     frames.push_back(*parsed.scene);
   }
@@ -179,7 +184,8 @@ std::optional<std::string> AnimationExportJob::start(const AnimationExportUi& ui
   if (settings.format == AnimationFormat::PngFolder) {
     if (!fs::is_directory(output, ec)) {
       if (!fs::create_directories(output, ec) || ec) {
-        return output.string() + ": cannot make the folder for PNG frames" + (ec ? ": " + ec.message() : "");
+        return ec ? formatted(tr("%s: cannot make the folder for PNG frames: %s"), output.c_str(), ec.message().c_str())
+                  : formatted(tr("%s: cannot make the folder for PNG frames"), output.c_str());
       }
       m_madeFolder = true;
     }
@@ -233,7 +239,7 @@ std::optional<AnimationExport::Outcome> AnimationExportJob::step(SceneRenderer& 
     return std::nullopt;
   }
   if (m_cancelled) {
-    return end(std::nullopt, "Export cancelled; nothing written (" + m_output.string() + ")");
+    return end(std::nullopt, formatted(tr("Export cancelled; nothing written (%s)"), m_output.c_str()));
   }
   const int count = static_cast<int>(m_frames.size());
   if (m_next >= count) {
@@ -242,7 +248,7 @@ std::optional<AnimationExport::Outcome> AnimationExportJob::step(SceneRenderer& 
       return std::nullopt;
     }
     if (auto problem = m_writer->finish()) {
-      return end(std::nullopt, "Export failed; nothing written: " + *problem);
+      return end(std::nullopt, formatted(tr("Export failed; nothing written: %s"), problem->c_str()));
     }
     return end(m_output, "");
   }
@@ -253,7 +259,7 @@ std::optional<AnimationExport::Outcome> AnimationExportJob::step(SceneRenderer& 
     std::string error;
     auto image = renderOffscreen(renderer, scene, meshes, m_base, m_width, m_height, RenderOptions{}, &report, &error);
     if (!image) {
-      return end(std::nullopt, "Export failed at frame " + std::to_string(m_next) + "; nothing written: " + error);
+      return end(std::nullopt, formatted(tr("Export failed at frame %d; nothing written: %s"), m_next, error.c_str()));
     }
     if (m_painter) {
       const Viewport viewport{m_width, m_height};
@@ -261,7 +267,7 @@ std::optional<AnimationExport::Outcome> AnimationExportJob::step(SceneRenderer& 
       m_painter->paint(*image, exponentLabels(scene, camera, viewport), defaultLabelHeight(m_height));
     }
     if (auto problem = m_writer->addFrame(*image, sceneToJson(scene))) {
-      return end(std::nullopt, "Export failed; nothing written: " + *problem);
+      return end(std::nullopt, formatted(tr("Export failed; nothing written: %s"), problem->c_str()));
     }
     ++m_next;
   } while (m_next < count && std::chrono::steady_clock::now() - started < budget);
@@ -274,9 +280,9 @@ float AnimationExportJob::progress() const {
 
 std::string AnimationExportJob::status() const {
   if (m_next >= static_cast<int>(m_frames.size())) {
-    return "Encoding…";
+    return tr("Encoding…");
   }
-  return "Frame " + std::to_string(m_next + 1) + " of " + std::to_string(m_frames.size());
+  return formatted(tr("Frame %d of %zu"), m_next + 1, m_frames.size());
 }
 
 std::variant<AnimationExportUi, std::string> animationExportUiFromScript(std::string_view argument) {

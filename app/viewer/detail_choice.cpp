@@ -1,5 +1,8 @@
 #include "viewer/detail_choice.hpp"
 
+#include "lightlab/formatted.hpp"
+#include "lightlab/translation.hpp"
+
 #include <cstdio>
 
 namespace lightlab {
@@ -51,7 +54,9 @@ std::string roughCount(std::size_t n) {
 }  // namespace
 
 std::string simplifiedNoteText(const TriangleCounts& counts) {
-  return "simplified while moving: " + roughCount(counts.drawn) + " of " + roughCount(counts.full) + " triangles";
+  // TRANSLATORS: the view's corner while a large model is moved; the counts read "120 k", "1.2 M".
+  return formatted(i18n::tr("simplified while moving: %s of %s triangles"), roughCount(counts.drawn).c_str(),
+                   roughCount(counts.full).c_str());
 }
 
 }  // namespace lightlab

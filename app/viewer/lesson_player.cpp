@@ -3,6 +3,8 @@
 #include "io/atomic_file.hpp"
 #include "scene_input.hpp"
 
+#include "lightlab/translation.hpp"
+
 #include <algorithm>
 
 namespace lightlab {
@@ -108,7 +110,7 @@ void LessonPlayer::deleteCurrent() {
 
 std::optional<std::string> LessonPlayer::saveAs(const fs::path& path) {
   if (!m_lesson) {
-    return "no lesson is open";
+    return std::string(i18n::tr("no lesson is open"));
   }
   Lesson saved = *m_lesson;
   std::error_code ec;
@@ -126,7 +128,7 @@ std::optional<std::string> LessonPlayer::saveAs(const fs::path& path) {
   const std::string text = lessonToJson(saved);
   if (auto problem = writeFileAtomically(path, [&](std::FILE* out) -> std::optional<std::string> {
         if (std::fwrite(text.data(), 1, text.size(), out) != text.size()) {
-          return "cannot write";
+          return std::string(i18n::tr("cannot write"));
         }
         return std::nullopt;
       })) {

@@ -10,6 +10,8 @@
 #include "viewer/webgl_export.hpp"
 
 #include "lightlab/exponent_match.hpp"
+#include "lightlab/formatted.hpp"
+#include "lightlab/translation.hpp"
 
 #include <imgui.h>
 
@@ -302,8 +304,22 @@ bool TeachTools::frame(Scene& scene, UiState& ui, MeshLibrary& meshes, const fs:
     d.exportedShaders.update(scene);  // made again only when the lighting or the lights changed
     const ShaderCode code{&d.exportedShaders.vertex(), &d.exportedShaders.fragment(), d.exportedShaders.error()};
     switch (showCodeWindow(code, t, area)) {
-      case ShaderCopy::Vertex: d.copy = Copy{"the vertex shader", d.exportedShaders.vertex()}; break;
-      case ShaderCopy::Fragment: d.copy = Copy{"the fragment shader", d.exportedShaders.fragment()}; break;
+      case ShaderCopy::Vertex: {
+        const std::string& text = d.exportedShaders.vertex();
+        const int lines = lineCount(text);
+        d.copy = Copy{text, formatted(i18n::trn("Copied the vertex shader (%d line)",
+                                                "Copied the vertex shader (%d lines)", lines),
+                                      lines)};
+        break;
+      }
+      case ShaderCopy::Fragment: {
+        const std::string& text = d.exportedShaders.fragment();
+        const int lines = lineCount(text);
+        d.copy = Copy{text, formatted(i18n::trn("Copied the fragment shader (%d line)",
+                                                "Copied the fragment shader (%d lines)", lines),
+                                      lines)};
+        break;
+      }
       case ShaderCopy::None: break;
     }
   }

@@ -44,8 +44,8 @@ class TeachTools {
   /// What Show code's Copy asked to put on the clipboard this frame
   /// ("the vertex shader" and its text); the viewer copies it (platform/).
   struct Copy {
-    std::string what;
     std::string text;
+    std::string notice;  ///< "Copied the vertex shader (12 lines)", in the current language
   };
   std::optional<Copy> takeCopy();
   /// Show code reads the page's templates again (a shader file changed, F5).

@@ -942,7 +942,7 @@ struct ViewerApp::State {
     changed |= teach.frame(doc.scene, ui, meshes, doc.base(), view, navigation.orbitStartedThisFrame());
     if (const auto copy = teach.takeCopy()) {
       platform.clipboard->copy(copy->text);
-      notices.info("Copied " + copy->what + " (" + std::to_string(lineCount(copy->text)) + " lines)", now());
+      notices.info(copy->notice, now());
     }
     notices.draw(view, now());
     exercise.viewCaptions(view);

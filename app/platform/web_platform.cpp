@@ -7,6 +7,9 @@
 #include "ui/accessible_controls.hpp"
 #include "ui/keyboard_focus.hpp"
 
+#include "lightlab/formatted.hpp"
+#include "lightlab/translation.hpp"
+
 #include <emscripten.h>
 
 #include <cstdint>
@@ -122,7 +125,8 @@ class DownloadExports final : public ExportTarget {
   bool backgroundWrites() const override { return false; }
   std::string deliver(const std::filesystem::path& path) override {
     lightlab_download(path.c_str());
-    return path.filename().string() + " (in the browser's downloads)";
+    // TRANSLATORS: a file's name; the notice reads "Screenshot saved: lightlab-….png (in the browser's downloads)".
+    return formatted(i18n::tr("%s (in the browser's downloads)"), path.filename().c_str());
   }
 };
 

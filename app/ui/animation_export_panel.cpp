@@ -1,16 +1,19 @@
 #include "ui/animation_export_panel.hpp"
 #include "ui/legible_slider.hpp"
 #include "ui/theme_colours.hpp"
+#include "ui/translated_label.hpp"
 
 #include "ui/ui_state.hpp"
 #include "ui/widgets.hpp"
 
 #include "lightlab/parameters.hpp"
+#include "lightlab/translation.hpp"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 
 namespace lightlab {
@@ -19,10 +22,24 @@ namespace {
 
 using Parameter = AnimationExportUi::Parameter;
 
+using i18n::tr;
+
 constexpr const char* kParameterNames[] = {
-    "Shininess α (selected object)", "k_s (selected object)",  "Light position (orbit)",    "Camera (orbit)",
-    "Attenuation a (constant)",      "Attenuation b (linear)", "Attenuation c (quadratic)", "Key path"};
-constexpr const char* kFormatNames[] = {"MP4 (H.264)", "WebM (VP9)", "GIF", "PNG frames"};
+    i18n::trNoop("Shininess α (selected object)"), i18n::trNoop("k_s (selected object)"),
+    i18n::trNoop("Light position (orbit)"),        i18n::trNoop("Camera (orbit)"),
+    i18n::trNoop("Attenuation a (constant)"),      i18n::trNoop("Attenuation b (linear)"),
+    i18n::trNoop("Attenuation c (quadratic)"),     i18n::trNoop("Key path")};
+constexpr const char* kFormatNames[] = {"MP4 (H.264)", "WebM (VP9)", "GIF", i18n::trNoop("PNG frames")};
+
+// A table's names in the current language, for ImGui::Combo.
+template <std::size_t N>
+std::array<const char*, N> translated(const char* const (&names)[N]) {
+  std::array<const char*, N> shown{};
+  for (std::size_t i = 0; i < N; ++i) {
+    shown[i] = tr(names[i]);
+  }
+  return shown;
+}
 
 std::string number(float v) {
   char text[32];
@@ -109,7 +126,7 @@ void animationExportWindow(const Scene& scene, int selectedObject, AnimationExpo
       ImGuiCond_FirstUseEver, ImVec2(0.5f, 0.5f));
   // No close button while running (Cancel is the way out). Sized to its contents, so the progress bar and a message are
   // never scrolled away.
-  if (!ImGui::Begin("Export animation", ui.running ? nullptr : &ui.open,
+  if (!ImGui::Begin(trLabel("Export animation"), ui.running ? nullptr : &ui.open,
                     ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::End();
     return;
@@ -123,31 +140,32 @@ void animationExportWindow(const Scene& scene, int selectedObject, AnimationExpo
   ImGui::PushItemWidth(ImGui::GetFontSize() * 16.0f);
   ImGui::BeginDisabled(ui.running);
   int parameter = static_cast<int>(ui.parameter);
-  if (ImGui::Combo("Parameter", &parameter, kParameterNames, IM_ARRAYSIZE(kParameterNames))) {
+  const auto parameterNames = translated(kParameterNames);
+  if (ImGui::Combo(trLabel("Parameter"), &parameter, parameterNames.data(), static_cast<int>(parameterNames.size()))) {
     ui.parameter = static_cast<Parameter>(parameter);
     setAnimationDefaults(ui, scene, selectedObject);
   }
   if (usesLight(ui.parameter)) {
     const int lights = static_cast<int>(scene.lights.size());
-    if (widgets::legibleSliderInt("Light", &ui.light, 0, std::max(0, lights - 1))) {
+    if (widgets::legibleSliderInt(trLabel("Light"), &ui.light, 0, std::max(0, lights - 1))) {
       setAnimationDefaults(ui, scene, selectedObject);
     }
   }
   if (ui.parameter == Parameter::KeyPath) {
-    ImGui::InputTextWithHint("Key path", "objects[0].material.shininess", &ui.keyPath);
+    ImGui::InputTextWithHint(trLabel("Key path"), "objects[0].material.shininess", &ui.keyPath);
   }
   if (isOrbit(ui.parameter)) {
-    ImGui::TextDisabled("Once around, about the vertical (light) or the camera's up");
+    ImGui::TextDisabled("%s", tr("Once around, about the vertical (light) or the camera's up"));
   } else {
     float range[2] = {ui.from, ui.to};
-    if (ImGui::InputFloat2("From, to", range, "%g")) {
+    if (ImGui::InputFloat2(trLabel("From, to"), range, "%g")) {
       ui.from = range[0];
       ui.to = range[1];
     }
-    ImGui::Checkbox("Logarithmic steps (equal ratios)", &ui.logSteps);
+    ImGui::Checkbox(trLabel("Logarithmic steps (equal ratios)"), &ui.logSteps);
   }
   int timing[2] = {ui.frames, ui.fps};
-  if (ImGui::InputInt2("Frames, per second", timing)) {
+  if (ImGui::InputInt2(trLabel("Frames, per second"), timing)) {
     ui.frames = timing[0];
     ui.fps = timing[1];
   }
@@ -159,17 +177,18 @@ void animationExportWindow(const Scene& scene, int selectedObject, AnimationExpo
   }
   ImGui::EndDisabled();
   ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
-  ImGui::Checkbox("Width × height", &ui.customSize);
-  widgets::tooltip("Off: the view's size");
+  ImGui::Checkbox(trLabel("Width × height"), &ui.customSize);
+  widgets::tooltip(tr("Off: the view's size"));
   int format = static_cast<int>(ui.format);
-  if (ImGui::Combo("Format", &format, kFormatNames, IM_ARRAYSIZE(kFormatNames))) {
+  const auto formatNames = translated(kFormatNames);
+  if (ImGui::Combo(trLabel("Format"), &format, formatNames.data(), static_cast<int>(formatNames.size()))) {
     ui.format = static_cast<AnimationExportUi::Format>(format);
   }
-  ImGui::Checkbox("Labels (α under each object)", &ui.labels);
-  ImGui::InputTextWithHint("Output", "lightlab-DATE-TIME in the screenshot folder", &ui.output);
+  ImGui::Checkbox(trLabel("Labels (α under each object)"), &ui.labels);
+  ImGui::InputTextWithHint(trLabel("Output"), tr("lightlab-DATE-TIME in the screenshot folder"), &ui.output);
   widgets::tooltip(
-      "A file (.mp4, .webm, .gif) or, for PNG frames, a folder; empty: a new name that "
-      "overwrites nothing, in the screenshot folder");
+      tr("A file (.mp4, .webm, .gif) or, for PNG frames, a folder; empty: a new name that "
+         "overwrites nothing, in the screenshot folder"));
   ImGui::EndDisabled();
 
   if (!ui.error.empty()) {
@@ -181,10 +200,10 @@ void animationExportWindow(const Scene& scene, int selectedObject, AnimationExpo
   }
   if (ui.running) {
     ImGui::ProgressBar(ui.progress, ImVec2(ImGui::GetFontSize() * 24.0f, 0.0f), ui.status.c_str());
-    if (ImGui::Button("Cancel")) {
+    if (ImGui::Button(trLabel("Cancel"))) {
       actions.cancelAnimationExport = true;
     }
-  } else if (ImGui::Button("Export")) {
+  } else if (ImGui::Button(trLabel("Export"))) {
     actions.startAnimationExport = true;
   }
   ImGui::PopItemWidth();

@@ -1,19 +1,27 @@
 #include "ui/file_dialog.hpp"
 #include "ui/theme_colours.hpp"
+#include "ui/translated_label.hpp"
+
+#include "lightlab/translation.hpp"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <utility>
 
 namespace lightlab {
 
 namespace fs = std::filesystem;
+using i18n::tr;
 
 namespace {
-constexpr const char* kPopup = "File###lightlab-file-dialog";
+// "File" in the current language; the ID is "###lightlab-file-dialog" in every one.
+std::string popupTitle() {
+  return std::string(tr("File")) + "###lightlab-file-dialog";
 }
+}  // namespace
 
 void FileDialog::open(Mode mode, const fs::path& start, std::vector<std::string> extensions, std::string heading) {
   m_mode = mode;
@@ -70,7 +78,7 @@ std::optional<fs::path> FileDialog::draw() {
   }
   const bool appearing = m_justOpened;
   if (m_justOpened) {
-    ImGui::OpenPopup(kPopup);
+    ImGui::OpenPopup(popupTitle().c_str());
     m_justOpened = false;
   }
   std::optional<fs::path> chosen;
@@ -80,12 +88,14 @@ std::optional<fs::path> FileDialog::draw() {
                                   std::min(viewport->Size.y * 0.85f, ImGui::GetFontSize() * 28.0f)),
                            ImGuiCond_Appearing);
   bool keepOpen = true;
-  if (ImGui::BeginPopupModal(kPopup, &keepOpen)) {
+  if (ImGui::BeginPopupModal(popupTitle().c_str(), &keepOpen)) {
+    ImGui::PushTextWrapPos(0.0f);
     ImGui::TextUnformatted(!m_heading.empty() ? m_heading.c_str()
                            : m_mode == Mode::Open
-                               ? "Open a scene, lesson or model (.json, a LightLab .png, .gltf, .glb)"
-                               : "Save the scene as JSON");
-    if (ImGui::Button("Up")) {
+                               ? tr("Open a scene, lesson or model (.json, a LightLab .png, .gltf, .glb)")
+                               : tr("Save the scene as JSON"));
+    ImGui::PopTextWrapPos();
+    if (ImGui::Button(trLabel("Up"))) {
       enter(m_folder.parent_path());
     }
     ImGui::SameLine();
@@ -120,12 +130,20 @@ std::optional<fs::path> FileDialog::draw() {
     if (!m_error.empty()) {
       ImGui::TextColored(theme::colours().errorText, "%s", m_error.c_str());
     } else if (m_confirmReplace) {
-      ImGui::TextColored(theme::colours().warningText, "The file exists. Press Replace (or Enter) to overwrite it.");
+      ImGui::TextColored(theme::colours().warningText, "%s",
+                         tr("The file exists. Press Replace (or Enter) to overwrite it."));
     } else {
       ImGui::NewLine();
     }
-    const char* okLabel = m_mode == Mode::Open ? "Open" : (m_confirmReplace ? "Replace" : "Save");
-    if (ImGui::Button(okLabel, ImVec2(ImGui::GetFontSize() * 6.0f, 0)) || entered) {
+    const char* okLabel =
+        m_mode == Mode::Open ? trLabel("Open") : (m_confirmReplace ? trLabel("Replace") : trLabel("Save"));
+    // As wide as the wider of the two labels, at least six fonts.
+    const char* cancelLabel = trLabel("Cancel");
+    const float buttonWidth = std::max(
+        ImGui::GetFontSize() * 6.0f,
+        std::max(ImGui::CalcTextSize(okLabel, nullptr, true).x, ImGui::CalcTextSize(cancelLabel, nullptr, true).x) +
+            2.0f * ImGui::GetStyle().FramePadding.x);
+    if (ImGui::Button(okLabel, ImVec2(buttonWidth, 0)) || entered) {
       fs::path p = m_pathText;
       std::error_code ec;
       m_error.clear();
@@ -134,7 +152,10 @@ std::optional<fs::path> FileDialog::draw() {
         m_pathText = m_folder.string() + "/";
       } else if (m_mode == Mode::Open) {
         if (!fs::exists(p, ec)) {
-          m_error = "No such file: " + p.string();
+          const std::string path = p.string();
+          std::vector<char> text(path.size() + 256);
+          std::snprintf(text.data(), text.size(), tr("No such file: %s"), path.c_str());
+          m_error = text.data();
         } else {
           chosen = p;
         }
@@ -152,7 +173,7 @@ std::optional<fs::path> FileDialog::draw() {
       }
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(ImGui::GetFontSize() * 6.0f, 0)) ||
+    if (ImGui::Button(cancelLabel, ImVec2(buttonWidth, 0)) ||
         ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
       keepOpen = false;
     }

@@ -1,7 +1,10 @@
 #include "ui/notices.hpp"
 
 #include "ui/theme_colours.hpp"
+#include "ui/translated_label.hpp"
 #include "ui/widgets.hpp"
+
+#include "lightlab/translation.hpp"
 
 #include <imgui.h>
 
@@ -79,13 +82,13 @@ void Notices::draw(const ViewRect& view, double now) {
     if (ImGui::Begin(name, nullptr, flags)) {
       ImGui::PushTextWrapPos(std::max(200.0f, view.width - 4 * pad));
       if (n.isError) {
-        ImGui::TextColored(colours.noticeErrorText, "Error");
+        ImGui::TextColored(colours.noticeErrorText, "%s", i18n::tr("Error"));
         ImGui::SameLine();
-        if (widgets::smallButton("Close", "Close the error")) {
+        if (widgets::smallButton(trLabel("Close"), i18n::tr("Close the error"))) {
           closeId = n.id;
         }
         ImGui::SameLine();
-        if (widgets::smallButton("Copy", "Copy the error")) {
+        if (widgets::smallButton(trLabel("Copy"), i18n::tr("Copy the error"))) {
           ImGui::SetClipboardText(n.text.c_str());
         }
       }

@@ -2,6 +2,8 @@
 #include "ui/translated_label.hpp"
 #include "ui/widgets.hpp"
 
+#include "lightlab/translation.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -27,8 +29,11 @@ bool menuItems(PresentationSettings& p) {
     p.on = !p.on;
   }
   for (float s : kScales) {
-    char label[32];
-    std::snprintf(label, sizeof label, "    UI scale ×%g", static_cast<double>(s));
+    char shown[64];
+    std::snprintf(shown, sizeof shown, i18n::tr("UI scale ×%g"), static_cast<double>(s));
+    char label[128];
+    // Indented under Presentation mode; ###: the item's ID is the English's in every language.
+    std::snprintf(label, sizeof label, "    %s###    UI scale ×%g", shown, static_cast<double>(s));
     if (widgets::menuItem(label, nullptr, nearestScale(p.scale) == s, p.on)) {
       p.scale = s;
     }

@@ -3,6 +3,8 @@
 #include "ui/translated_label.hpp"
 #include "ui/widgets.hpp"
 
+#include "lightlab/translation.hpp"
+
 #include <imgui.h>
 
 #include <string>
@@ -267,20 +269,21 @@ std::optional<Theme> fromKey(std::string_view k) {
 
 const char* description(Theme t) {
   switch (t) {
-    case Theme::Dark: return "Light text on dark panels";
-    case Theme::Projector: return "Dark text on light panels: what a washed-out projector in a lit room shows best";
-    case Theme::HighContrast: return "White on black, yellow for what is checked or grabbed";
+    case Theme::Dark: return i18n::trNoop("Light text on dark panels");
+    case Theme::Projector:
+      return i18n::trNoop("Dark text on light panels: what a washed-out projector in a lit room shows best");
+    case Theme::HighContrast: return i18n::trNoop("White on black, yellow for what is checked or grabbed");
   }
   return "";
 }
 
 std::string_view name(Theme t) {
   switch (t) {
-    case Theme::Dark: return "Dark";
-    case Theme::Projector: return "Projector (light)";
-    case Theme::HighContrast: return "High contrast";
+    case Theme::Dark: return i18n::trNoop("Dark");
+    case Theme::Projector: return i18n::trNoop("Projector (light)");
+    case Theme::HighContrast: return i18n::trNoop("High contrast");
   }
-  return "Dark";
+  return i18n::trNoop("Dark");
 }
 
 void apply(ImGuiStyle& style, Theme t) {
@@ -344,11 +347,11 @@ bool menu(Theme& t) {
   const Theme before = t;
   if (widgets::beginMenu(trLabel("Theme"))) {  // the page's mirror lists it, as the other menus
     for (Theme option : kThemes) {
-      const std::string label(name(option));
-      if (widgets::menuItem(label.c_str(), nullptr, t == option)) {
+      // name() is a literal: trLabel keeps the English name as the item's ID.
+      if (widgets::menuItem(trLabel(name(option).data()), nullptr, t == option)) {
         t = option;
       }
-      widgets::tooltip(description(option));
+      widgets::tooltip(i18n::tr(description(option)));
     }
     widgets::endMenu();
   }

@@ -20,9 +20,11 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace lightlab {
 
@@ -116,32 +118,32 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
       }
     }
     ImGui::Separator();
-    ImGui::TextDisabled("Lessons");
+    ImGui::TextDisabled("%s", tr("Lessons"));
     for (const BuiltinLesson& b : builtinLessons()) {
       const std::string title(b.title);
       if (widgets::menuItem(title.c_str())) {
         actions.builtinScene = std::string(b.id);
       }
       widgets::tooltip(
-          "Step through it with Page Down / Page Up (a presenter clicker), \u2192 / \u2190 or Space / "
-          "Backspace");
+          tr("Step through it with Page Down / Page Up (a presenter clicker), \u2192 / \u2190 or Space / "
+             "Backspace"));
     }
     ImGui::Separator();
-    ImGui::TextDisabled("Challenges");
+    ImGui::TextDisabled("%s", tr("Challenges"));
     for (const BuiltinChallenge& b : builtinChallenges()) {
       const std::string title(b.title);
       if (widgets::menuItem(title.c_str())) {
         actions.builtinScene = std::string(b.id);
       }
-      widgets::tooltip("Match the target: move the challenge's parameters until your view is the target");
+      widgets::tooltip(tr("Match the target: move the challenge's parameters until your view is the target"));
     }
     ImGui::Separator();
-    ImGui::TextDisabled("Exercises");
+    ImGui::TextDisabled("%s", tr("Exercises"));
     for (const BuiltinExercise& b : builtinExercises()) {
       if (widgets::menuItem(b.exercise.title.c_str())) {
         actions.builtinScene = std::string(b.id);
       }
-      widgets::tooltip("Write one function of the shader yourself; Grade compares it with the reference");
+      widgets::tooltip(tr("Write one function of the shader yourself; Grade compares it with the reference"));
     }
     widgets::endMenu();
   }
@@ -178,34 +180,38 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
 void screenshotPanel(UiState& ui, UiActions& actions, int viewWidth, int viewHeight) {
   ScreenshotSettings& s = ui.screenshot;
   if (ui.platform.screenshotFolder) {
-    ImGui::TextUnformatted("Folder");
-    const float defaultWidth = ImGui::CalcTextSize("Default").x + 2.0f * ImGui::GetStyle().FramePadding.x;
+    ImGui::TextUnformatted(tr("Folder"));
+    const char* defaultLabel = trLabel("Default");
+    const float defaultWidth = widgets::buttonWidth(defaultLabel);
     ImGui::SetNextItemWidth(-(defaultWidth + ImGui::GetStyle().ItemSpacing.x));
-    widgets::inputText("##folder", "~/Pictures/LightLab", &s.folder, "Screenshot folder");
-    widgets::tooltip("Screenshots are saved here as lightlab-DATE-TIME.png, never over an existing file");
+    widgets::inputText("##folder", "~/Pictures/LightLab", &s.folder, tr("Screenshot folder"));
+    widgets::tooltip(tr("Screenshots are saved here as lightlab-DATE-TIME.png, never over an existing file"));
     ImGui::SameLine();
-    if (widgets::button("Default", 0.0f, 0.0f, "Default screenshot folder")) {
+    if (widgets::button(defaultLabel, 0.0f, 0.0f, tr("Default screenshot folder"))) {
       s.folder.clear();
     }
-    widgets::tooltip("~/Pictures/LightLab (or the current folder)");
+    widgets::tooltip(tr("~/Pictures/LightLab (or the current folder)"));
   } else {
-    widgets::text("Screenshots are downloads, named lightlab-DATE-TIME.png, each carrying its scene.", true);
+    widgets::text(tr("Screenshots are downloads, named lightlab-DATE-TIME.png, each carrying its scene."), true);
   }
 
-  char viewLabel[64];
+  char viewSize[96];
+  std::snprintf(viewSize, sizeof viewSize, tr("View size (%d × %d)"), viewWidth, viewHeight);
+  char viewLabel[128];
   // ###: one control whatever the size it names.
-  std::snprintf(viewLabel, sizeof viewLabel, "View size (%d × %d)###view-size", viewWidth, viewHeight);
-  if (widgets::radio("Screenshot size", viewLabel, !s.customSize)) {
+  std::snprintf(viewLabel, sizeof viewLabel, "%s###view-size", viewSize);
+  const char* sizeGroup = tr("Screenshot size");
+  if (widgets::radio(sizeGroup, viewLabel, !s.customSize)) {
     s.customSize = false;
   }
-  if (widgets::radio("Screenshot size", "Chosen size, rendered offscreen", s.customSize)) {
+  if (widgets::radio(sizeGroup, trLabel("Chosen size, rendered offscreen"), s.customSize)) {
     s.customSize = true;
   }
   if (s.customSize) {
     ImGui::Indent();
     int size[2] = {s.width, s.height};
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9.0f);
-    if (widgets::intFields2("Pixels", size, "Width in pixels", "Height in pixels")) {
+    if (widgets::intFields2(trLabel("Pixels"), size, tr("Width in pixels"), tr("Height in pixels"))) {
       s.width = std::clamp(size[0], 1, ui_ranges::kMaxScreenshotWidth);
       s.height = std::clamp(size[1], 1, ui_ranges::kMaxScreenshotHeight);
     }
@@ -227,19 +233,21 @@ void screenshotPanel(UiState& ui, UiActions& actions, int viewWidth, int viewHei
   }
   ImGui::BeginDisabled(s.customSize);
   bool withPanels = s.withPanels && !s.customSize;
-  if (widgets::checkbox("Include the panels", &withPanels)) {
+  if (widgets::checkbox(trLabel("Include the panels"), &withPanels)) {
     s.withPanels = withPanels;
   }
   ImGui::EndDisabled();
-  widgets::tooltip("The whole window as it looks (at the view's size only)");
-  if (widgets::button("Take screenshot  (F12)", -1.0f, 0.0f)) {
+  widgets::tooltip(tr("The whole window as it looks (at the view's size only)"));
+  if (widgets::button(trLabel("Take screenshot  (F12)"), -1.0f, 0.0f)) {
     actions.ask(Command::Screenshot);
   }
   if (!ui.lastScreenshot.empty()) {
     ImGui::PushTextWrapPos(0.0f);
-    widgets::textDisabled("Last: " + ui.lastScreenshot);
+    std::vector<char> last(ui.lastScreenshot.size() + 128);
+    std::snprintf(last.data(), last.size(), tr("Last: %s"), ui.lastScreenshot.c_str());
+    widgets::textDisabled(last.data());
     ImGui::PopTextWrapPos();
-    if (widgets::smallButton("Copy path", "Copy the screenshot's path")) {
+    if (widgets::smallButton(trLabel("Copy path"), tr("Copy the screenshot's path"))) {
       ImGui::SetClipboardText(ui.lastScreenshot.c_str());
     }
   }
@@ -302,8 +310,8 @@ float sidebar(Scene& scene, UiState& ui, UiActions& actions, float top, int view
     ImGui::Spacing();
     // In the page Tab moves the browser's focus into the panels' elements
     // (web/page.js): hiding the panels is View ▸ Panels there.
-    ImGui::TextDisabled(ui.platform.browser ? "F1: shortcuts · Tab: to the controls"
-                                            : "F1: shortcuts · Tab: hide panels");
+    ImGui::TextDisabled("%s", ui.platform.browser ? tr("F1: shortcuts · Tab: to the controls")
+                                                  : tr("F1: shortcuts · Tab: hide panels"));
     ImGui::PopTextWrapPos();
   }
   width = ImGui::GetWindowWidth();
@@ -360,12 +368,12 @@ void helpWindow(UiState& ui) {
     if (ui.platform.browser) {
       // Browsers keep some keys for themselves (F12 opens the developer
       // tools in several; F11 and F1 in some): the menus do the same.
-      widgets::text("In a browser: Ctrl+S takes a screenshot where F12 opens the developer tools;");
-      widgets::text("View > Full screen where F11 is the browser's; Help > Shortcuts where F1 is.");
-      widgets::text("Tab and Shift+Tab move between the panels' controls; Esc goes back to the view.");
-      widgets::text("One finger orbits, two fingers pinch to zoom on a touch screen.");
+      widgets::text(tr("In a browser: Ctrl+S takes a screenshot where F12 opens the developer tools;"));
+      widgets::text(tr("View > Full screen where F11 is the browser's; Help > Shortcuts where F1 is."));
+      widgets::text(tr("Tab and Shift+Tab move between the panels' controls; Esc goes back to the view."));
+      widgets::text(tr("One finger orbits, two fingers pinch to zoom on a touch screen."));
     }
-    ImGui::TextDisabled("Press F1 or Esc to close.");
+    ImGui::TextDisabled("%s", tr("Press F1 or Esc to close."));
   }
   ImGui::End();
 }
@@ -376,11 +384,12 @@ void aboutWindow(UiState& ui) {
   }
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(viewport->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-  if (ImGui::Begin("About LightLab", &ui.aboutOpen, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
-    widgets::windowHeading("About LightLab", &ui.aboutOpen);
-    widgets::text("LightLab: Phong and Blinn-Phong lighting, live.");
+  if (ImGui::Begin(trLabel("About LightLab"), &ui.aboutOpen,
+                   ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
+    widgets::windowHeading(tr("About LightLab"), &ui.aboutOpen);
+    widgets::text(tr("LightLab: Phong and Blinn-Phong lighting, live."));
     widgets::text("colour = Σ [ ka·La + att·( kd·Ld·max(n·l,0) + ks·Ls·s^α ) ]");
-    ImGui::TextDisabled("Pixels are the equation's numbers: no gamma, no tone mapping.");
+    ImGui::TextDisabled("%s", tr("Pixels are the equation's numbers: no gamma, no tone mapping."));
     ImGui::Text("Dear ImGui %s", ImGui::GetVersion());
   }
   ImGui::End();

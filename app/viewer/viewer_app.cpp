@@ -50,6 +50,7 @@
 
 #include "lightlab/builtin_exercises.hpp"
 #include "lightlab/builtin_lessons.hpp"
+#include "lightlab/formatted.hpp"
 #include "lightlab/scene_json.hpp"
 #include "lightlab/scene_link.hpp"
 #include "lightlab/translation.hpp"
@@ -161,7 +162,7 @@ struct ViewerApp::State {
     std::string error;
     const auto opened = SceneDocument::read(input, &error);
     if (!opened) {
-      notices.error("Could not open " + input + ":\n" + error, now());
+      notices.error(formatted(i18n::tr("Could not open %s:\n%s"), input.c_str(), error.c_str()), now());
       return false;
     }
     setScene(opened->scene, opened->base, opened->name);
@@ -169,7 +170,7 @@ struct ViewerApp::State {
       std::error_code ec;
       settings.lastFile = fs::absolute(fs::path(input), ec).string();
     }
-    notices.info("Opened " + input, now());
+    notices.info(formatted(i18n::tr("Opened %s"), input.c_str()), now());
     return true;
   }
 
@@ -182,13 +183,17 @@ struct ViewerApp::State {
       said += "\n" + n;
     }
     if (!r.scene) {
-      notices.error("Could not open " + input + "; the scene stays as it was:\n" + r.error + said, now());
+      // TRANSLATORS: the file, then the loader's error and its notices (each on a line of its own).
+      notices.error(formatted(i18n::tr("Could not open %s; the scene stays as it was:\n%s%s"), input.c_str(),
+                              r.error.c_str(), said.c_str()),
+                    now());
       return false;
     }
     setScene(*r.scene, doc.base(), fs::path(input).filename().string(), true);
     std::error_code ec;
     settings.lastFile = fs::absolute(fs::path(input), ec).string();
-    notices.info("Opened the model " + input + said, now());
+    // TRANSLATORS: the file, then the loader's notices (each on a line of its own).
+    notices.info(formatted(i18n::tr("Opened the model %s%s"), input.c_str(), said.c_str()), now());
     return true;
   }
 
@@ -208,14 +213,14 @@ struct ViewerApp::State {
 
   void saveScene(const fs::path& path) {
     if (auto problem = doc.saveAs(path)) {
-      notices.error("Scene not saved: " + *problem, now());
+      notices.error(formatted(i18n::tr("Scene not saved: %s"), problem->c_str()), now());
       return;
     }
     std::error_code ec;
     settings.lastFile = fs::absolute(path, ec).string();
     ui.sceneName = path.filename().string();
     window->setTitle("LightLab - " + ui.sceneName);
-    notices.info("Scene saved: " + platform.exports->deliver(path), now());
+    notices.info(formatted(i18n::tr("Scene saved: %s"), platform.exports->deliver(path).c_str()), now());
   }
 
   // --- lessons (viewer/lesson_session.hpp) -------------------------------
@@ -246,7 +251,8 @@ struct ViewerApp::State {
   // keeps the lesson, its bar and its name in the title).
   bool openExercise(const std::string& input, ExerciseParseResult read, bool inLesson = false) {
     if (!read.ok()) {
-      notices.error("Could not open the exercise " + input + ":\n" + read.describe(), now());
+      notices.error(formatted(i18n::tr("Could not open the exercise %s:\n%s"), input.c_str(), read.describe().c_str()),
+                    now());
       return false;
     }
     if (!inLesson) {
@@ -258,9 +264,10 @@ struct ViewerApp::State {
       std::error_code ec;
       settings.lastFile = fs::absolute(fs::path(input), ec).string();
     }
-    notices.info("Opened the exercise " + input +
-                     ": write the function in the editor; Grade compares it with the "
-                     "reference on every test case",
+    // TRANSLATORS: "Grade" is the exercise panel's button.
+    notices.info(formatted(i18n::tr("Opened the exercise %s: write the function in the editor; Grade compares it "
+                                    "with the reference on every test case"),
+                           input.c_str()),
                  now());
     return true;
   }
@@ -299,7 +306,8 @@ struct ViewerApp::State {
     if (auto read = readExerciseInput(input)) {
       openExercise(input, std::move(*read), true);
     } else {
-      notices.error("This step's exercise " + ref + " is not there, or is not an exercise file", now());
+      notices.error(
+          formatted(i18n::tr("This step's exercise %s is not there, or is not an exercise file"), ref.c_str()), now());
     }
   }
 
@@ -312,13 +320,14 @@ struct ViewerApp::State {
     }
     if (close) {
       exercise.close(exerciseHands());
-      notices.info("Exercise closed; your function is kept for the next time you open it", now());
+      notices.info(i18n::tr("Exercise closed; your function is kept for the next time you open it"), now());
     }
     if (exercise.takeDownloadAsked()) {
       // The desktop's dialog asks where; the browser's "choice" is a download of this name.
       exerciseSavePending = true;
       webglPageSavePending = false;
-      platform.files->beginSave(exercise.functionFileName(), {".glsl"}, "Save your function (the file you hand in)");
+      platform.files->beginSave(exercise.functionFileName(), {".glsl"},
+                                i18n::tr("Save your function (the file you hand in)"));
     }
     return width;
   }
@@ -355,10 +364,10 @@ struct ViewerApp::State {
 
   void saveExerciseFunction(const fs::path& path) {
     if (auto problem = exercise.saveFunction(path)) {
-      notices.error("Your function is not saved: " + *problem, now());
+      notices.error(formatted(i18n::tr("Your function is not saved: %s"), problem->c_str()), now());
       return;
     }
-    notices.info("Your function is saved: " + platform.exports->deliver(path), now());
+    notices.info(formatted(i18n::tr("Your function is saved: %s"), platform.exports->deliver(path).c_str()), now());
   }
 
   // --- input ------------------------------------------------------------
@@ -400,8 +409,7 @@ struct ViewerApp::State {
     }
     const int count = static_cast<int>(doc.scene.lights.size());
     ui.selectedLight = (std::clamp(ui.selectedLight, 0, count - 1) + 1) % count;
-    notices.info("Light " + std::to_string(ui.selectedLight + 1) + " of " + std::to_string(count) +
-                     " selected: the arrow keys move it",
+    notices.info(formatted(i18n::tr("Light %d of %d selected: the arrow keys move it"), ui.selectedLight + 1, count),
                  now());
   }
 
@@ -505,7 +513,7 @@ struct ViewerApp::State {
         start.replace_extension(".lightlab.json");
       }
       platform.files->beginSave(start.empty() ? fs::path("scene.lightlab.json") : start, {".json"},
-                                "Save the scene as JSON");
+                                i18n::tr("Save the scene as JSON"));
     }
   }
 
@@ -522,8 +530,12 @@ struct ViewerApp::State {
     }
     const std::string link = platform.linkBase + "#" + sceneLinkFragment(json);
     platform.clipboard->copy(link);
-    notices.info(std::string("Link to this ") + (lesson.active() ? "lesson" : "scene") + " copied (" +
-                     std::to_string(link.size()) + " characters)",
+    const long characters = static_cast<long>(link.size());
+    notices.info(formatted(lesson.active() ? i18n::trn("Link to this lesson copied (%zu character)",
+                                                       "Link to this lesson copied (%zu characters)", characters)
+                                           : i18n::trn("Link to this scene copied (%zu character)",
+                                                       "Link to this scene copied (%zu characters)", characters),
+                           link.size()),
                  now());
   }
 
@@ -608,20 +620,23 @@ struct ViewerApp::State {
 
   // --- rendering --------------------------------------------------------
 
-  void reloadShaders(const std::string& why = {}) {
+  // `changedIn`: the folder whose file changed, when that is why.
+  void reloadShaders(const std::string& changedIn = {}) {
     teach.reloadShaders();  // Show code's templates too
     std::string error;
     if (!renderer) {
       renderer = SceneRenderer::create(ShaderFileSource::fromEnvironment(), &error);
       if (!renderer) {
-        notices.error("Shaders failed to build:\n" + error, now());
+        notices.error(formatted(i18n::tr("Shaders failed to build:\n%s"), error.c_str()), now());
         return;
       }
     } else if (!renderer->reloadShaders(&error)) {
-      notices.error("Shader reload failed; the last good shaders stay:\n" + error, now());
+      notices.error(formatted(i18n::tr("Shader reload failed; the last good shaders stay:\n%s"), error.c_str()), now());
       return;
     }
-    notices.info("Shaders reloaded" + why, now());
+    notices.info(changedIn.empty() ? std::string(i18n::tr("Shaders reloaded"))
+                                   : formatted(i18n::tr("Shaders reloaded (a file in %s changed)"), changedIn.c_str()),
+                 now());
   }
 
   RenderOptions renderOptions() const {
@@ -704,7 +719,7 @@ struct ViewerApp::State {
     ui.animationExport.error = problem.value_or("");
     ui.animationExport.running = exporting();
     if (problem) {
-      notices.error("Animation not exported: " + *problem, now());
+      notices.error(formatted(i18n::tr("Animation not exported: %s"), problem->c_str()), now());
     }
   }
 
@@ -720,7 +735,8 @@ struct ViewerApp::State {
     e.progress = animationExport->progress();
     e.status = animationExport->status();
     if (outcome && outcome->path) {
-      notices.info("Animation exported: " + platform.exports->deliver(*outcome->path), now());
+      notices.info(formatted(i18n::tr("Animation exported: %s"), platform.exports->deliver(*outcome->path).c_str()),
+                   now());
     } else if (outcome) {
       e.error = outcome->message;
       notices.error(outcome->message, now());
@@ -810,7 +826,7 @@ struct ViewerApp::State {
     std::string error;
     if (doc.autosave(config, now(), force, &error)) {
       if (!error.empty()) {
-        notices.error("Could not keep the scene for next time: " + error, now());
+        notices.error(formatted(i18n::tr("Could not keep the scene for next time: %s"), error.c_str()), now());
       }
       platform.settings->written();
     }
@@ -824,7 +840,7 @@ struct ViewerApp::State {
     std::string error;
     if (imgui.saveLayout(false, &error)) {
       if (!error.empty()) {
-        notices.error("Could not keep the panel layout for next time: " + error, now());
+        notices.error(formatted(i18n::tr("Could not keep the panel layout for next time: %s"), error.c_str()), now());
       }
       platform.settings->written();
     }
@@ -844,18 +860,24 @@ struct ViewerApp::State {
   // What the Teach tools make of the view, in words: a split, a difference.
   std::string viewNote() const {
     const TeachState& t = ui.teach;
-    const char* matched = t.splitMatched ? " with the matched exponent e'" : "";
+    using i18n::tr;
     if (t.difference) {
-      std::string note = "Difference view: |Phong − Blinn-Phong|" + std::string(matched) + ", black where equal";
+      const std::string note = t.splitMatched
+                                   ? tr("Difference view: |Phong − Blinn-Phong| with the matched exponent e', black "
+                                        "where equal")
+                                   : tr("Difference view: |Phong − Blinn-Phong|, black where equal");
       if (t.differenceMax >= 0) {
-        note += "; the largest difference is " + std::to_string(t.differenceMax) + "/255";
+        // TRANSLATORS: the view's note above, then the largest difference of any pixel (0 to 255).
+        return formatted(tr("%s; the largest difference is %d/255"), note.c_str(), t.differenceMax);
       }
       return note;
     }
     switch (t.split) {
       case SplitMode::Models:
-        return "Split view: Phong on the left, Blinn-Phong" + std::string(matched) + " on the right";
-      case SplitMode::Shading: return "Split view: per vertex on the left, per fragment on the right";
+        return t.splitMatched
+                   ? tr("Split view: Phong on the left, Blinn-Phong with the matched exponent e' on the right")
+                   : tr("Split view: Phong on the left, Blinn-Phong on the right");
+      case SplitMode::Shading: return tr("Split view: per vertex on the left, per fragment on the right");
       case SplitMode::Off: break;
     }
     return {};
@@ -992,7 +1014,7 @@ struct ViewerApp::State {
     }
     if (actions.startAnimationExport && animationExport) {
       exportStarted(renderer ? animationExport->start(ui.animationExport, exportContext())
-                             : std::optional<std::string>("the shaders did not build"));
+                             : std::optional<std::string>(i18n::tr("the shaders did not build")));
     }
     if (actions.cancelAnimationExport && animationExport) {
       animationExport->cancel();
@@ -1020,11 +1042,11 @@ ViewerApp::~ViewerApp() {
 bool ViewerApp::init() {
   State& s = *m_state;
   gl::keepHeapForDrawing();
+  // What reading the settings says is in the system's language (the saved choice is applied below).
+  const std::vector<std::string> catalogProblems = i18n::useShippedLanguages();
+  i18n::useLanguage(i18n::chooseLanguage(s.platform.preferredLanguages));
   std::vector<std::string> startNotices;
   s.settings = s.config.loadSettings(&startNotices);
-  for (const std::string& problem : i18n::useShippedLanguages()) {
-    startNotices.push_back("A translation is left out: " + problem);
-  }
   s.ui.platform.browser = s.platform.inBrowser;
   s.ui.platform.quit = !s.platform.inBrowser;
   s.ui.platform.sceneLinks = !s.platform.linkBase.empty();
@@ -1040,6 +1062,9 @@ bool ViewerApp::init() {
   s.ui.panelsVisible = s.ui.panelsVisible && !s.options.embed;
   s.applyModelNormals();
   s.applyLanguage();
+  for (const std::string& problem : catalogProblems) {
+    startNotices.push_back(formatted(i18n::tr("A translation is left out: %s"), problem.c_str()));
+  }
   s.meshes.enableSimplifiedCopies();
   if (!s.settings.theme && s.platform.prefersMoreContrast) {
     s.ui.theme = Theme::HighContrast;  // a first start in a browser asked for more contrast
@@ -1077,8 +1102,8 @@ bool ViewerApp::init() {
     return false;
   }
   if (ec) {
-    startNotices.push_back("Settings will not be kept: cannot create " + s.config.folder().string() + ": " +
-                           ec.message());
+    startNotices.push_back(formatted(i18n::tr("Settings will not be kept: cannot create %s: %s"),
+                                     s.config.folder().c_str(), ec.message().c_str()));
   }
   const double t = s.now();
   if (s.options.embed) {
@@ -1091,7 +1116,7 @@ bool ViewerApp::init() {
   s.renderer = SceneRenderer::create(ShaderFileSource::fromEnvironment(), &error);
   s.shaderWatcher = ShaderWatcher(ShaderFileSource::fromEnvironment().folder());
   if (!s.renderer) {
-    s.notices.error("Shaders failed to build (fix them and press F5):\n" + error, t);
+    s.notices.error(formatted(i18n::tr("Shaders failed to build (fix them and press F5):\n%s"), error.c_str()), t);
   }
 
   // The scene (viewer/start_scene.hpp says in which order).
@@ -1168,14 +1193,15 @@ bool ViewerApp::update() {
     const std::string& chosen = fileToOpenOfDropped(drops);
     s.openScene(chosen);
     if (drops.size() > 1) {
-      s.notices.info(
-          "Dropped " + std::to_string(drops.size()) + " files; opened " + fs::path(chosen).filename().string(),
-          s.now());
+      s.notices.info(formatted(i18n::trn("Dropped %zu file; opened %s", "Dropped %zu files; opened %s",
+                                         static_cast<long>(drops.size())),
+                               drops.size(), fs::path(chosen).filename().c_str()),
+                     s.now());
     }
   }
   s.collectWrites();
   if (s.shaderWatcher.poll(s.now())) {
-    s.reloadShaders(" (a file in " + s.shaderWatcher.folder()->string() + " changed)");
+    s.reloadShaders(s.shaderWatcher.folder()->string());
     s.framesToDraw = std::max(s.framesToDraw, 1);
   }
   s.runScript();

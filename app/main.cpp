@@ -77,6 +77,9 @@ int main(int argc, char** argv) {
   renderApp->add_option("--frames", render.frames, "Frames in an animation (default 60)");
   renderApp->add_option("--fps", render.fps, "Frames per second of an animation (default 30)");
   renderApp->add_flag("-v,--verbose", render.verbose, "Print the GL renderer in use");
+  renderApp->add_option("--lang", render.language,
+                        "A lesson's handout in this language: es, de, zh_CN (also es_ES, zh), pseudo or en "
+                        "(default en; the locale is not read): its page, its steps' texts, the labels' words");
 
   lightlab::ExportWebglCommand exportWebgl;
   CLI::App* exportWebglApp = app.add_subcommand(

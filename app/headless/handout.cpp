@@ -14,7 +14,10 @@
 
 #include "lightlab/exponent_match.hpp"
 #include "lightlab/scene_json.hpp"
+#include "lightlab/text_translations.hpp"
+#include "lightlab/translation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -100,7 +103,7 @@ Scene withShading(Scene scene, ShadingMode shading) {
 
 // What the viewer writes over the step's view (teach_panels' viewLabelsFor
 // for the state a lesson sets: exponents with several objects, the split's
-// captions).
+// captions), its words in the current language (the formulas stay).
 std::vector<ViewLabel> stepLabels(const LessonStep& step, const std::optional<ProbeReading>& probe,
                                   const Camera& camera, Viewport viewport, float textHeight) {
   const Scene& scene = step.scene;
@@ -119,10 +122,11 @@ std::vector<ViewLabel> stepLabels(const LessonStep& step, const std::optional<Pr
       const double alpha = scene.objects.front().material.shininess;
       std::snprintf(left, sizeof left, "Phong  α = %.4g", alpha);
       const double e = step.tools.matched ? matchedBlinnPhongExponent(alpha) : alpha;
-      std::snprintf(right, sizeof right, "Blinn-Phong  e = %.4g%s", e, step.tools.matched ? " (matched)" : "");
+      std::snprintf(right, sizeof right,
+                    step.tools.matched ? i18n::tr("Blinn-Phong  e = %.4g (matched)") : "Blinn-Phong  e = %.4g", e);
     } else {
-      std::snprintf(left, sizeof left, "Per vertex (Gouraud)");
-      std::snprintf(right, sizeof right, "Per fragment (Phong shading)");
+      std::snprintf(left, sizeof left, "%s", i18n::tr("Per vertex (Gouraud)"));
+      std::snprintf(right, sizeof right, "%s", i18n::tr("Per fragment (Phong shading)"));
     }
     const auto captions = splitCaptions(left, right, step.tools.divider, viewport, textHeight);
     labels.insert(labels.end(), captions.begin(), captions.end());
@@ -152,6 +156,14 @@ class StepPainter {
       return nullptr;
     }
     p->m_labels = std::make_unique<LabelPainter>(std::move(*painter));
+    if (p->m_labels->lacksGlyphs(i18n::currentLanguageText())) {
+      // Chinese captions: the characters DejaVu lacks from Noto Sans CJK.
+      const LabelFallbackFont& fallback = labelFallbackFont();
+      std::string why;
+      if (!p->m_labels->addFallback(fallback.file, fallback.index, &why)) {
+        std::cerr << "lightlab render: " << why << " (the labels' characters it has are drawn as boxes)\n";
+      }
+    }
     p->m_overlay = OverlayRenderer::create(ShaderFileSource::fromEnvironment(), error);
     if (!p->m_overlay) {
       return nullptr;
@@ -248,10 +260,21 @@ class StepPainter {
 
 }  // namespace
 
+std::string handoutLanguageTag(std::string_view code) {
+  if (code == "pseudo") {
+    return "en-XA";  // the pseudo-locale's conventional tag: English, made longer
+  }
+  std::string tag(code);
+  std::replace(tag.begin(), tag.end(), '_', '-');  // zh_CN (gettext) is zh-CN (BCP 47)
+  return tag;
+}
+
 std::string handoutHtml(const Lesson& lesson, const std::vector<std::string>& images, int width, int height) {
-  const std::string title = escapeHtml(lesson.title.empty() ? "Lesson" : lesson.title);
+  const std::string title = escapeHtml(lesson.title.empty() ? std::string(i18n::tr("Lesson"))
+                                                            : shownText(lesson.title, lesson.titleTranslations));
   std::string html =
-      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + title +
+      "<!DOCTYPE html>\n<html lang=\"" + handoutLanguageTag(i18n::currentLanguage()) +
+      "\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + title +
       "</title>\n"
       "<style>\n"
       "body { font-family: 'DejaVu Sans', Helvetica, Arial, sans-serif; max-width: 60em; margin: 2em auto;"
@@ -266,14 +289,14 @@ std::string handoutHtml(const Lesson& lesson, const std::vector<std::string>& im
       title + "</h1>\n";
   for (std::size_t i = 0; i < lesson.steps.size(); ++i) {
     const LessonStep& s = lesson.steps[i];
-    const std::string stepTitle = escapeHtml(s.title);
+    const std::string stepTitle = escapeHtml(shownText(s.title, s.titleTranslations));
     html += "<section>\n<h2>" + std::to_string(i + 1) + ". " + stepTitle + "</h2>\n<img src=\"" +
             escapeHtml(images[i]) + "\" width=\"" + std::to_string(width) + "\" height=\"" + std::to_string(height) +
-            "\" alt=\"" + stepTitle + "\">\n" + notesHtml(s.notes) + "</section>\n";
+            "\" alt=\"" + stepTitle + "\">\n" + notesHtml(shownText(s.notes, s.notesTranslations)) + "</section>\n";
   }
-  html +=
-      "<footer>Made with LightLab; each image carries its scene: open it in LightLab to explore it.</footer>\n"
-      "</body>\n</html>\n";
+  html += "<footer>" +
+          escapeHtml(i18n::tr("Made with LightLab; each image carries its scene: open it in LightLab to explore it.")) +
+          "</footer>\n</body>\n</html>\n";
   return html;
 }
 

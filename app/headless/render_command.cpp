@@ -7,6 +7,7 @@
 #include "scene_input.hpp"
 
 #include "lightlab/scene_json.hpp"
+#include "lightlab/translation.hpp"
 
 #include <filesystem>
 #include <iostream>
@@ -71,6 +72,27 @@ struct Job {
   fs::path output;
 };
 
+// --lang: the shipped catalogs registered, and the one asked for in use
+// ("es_ES" and "zh" as the viewer reads LANGUAGE); false with a message
+// when none matches.
+bool useHandoutLanguage(const std::string& asked) {
+  for (const std::string& problem : i18n::useShippedLanguages()) {
+    std::cerr << "lightlab render: " << problem << "\n";
+  }
+  const std::string wanted[] = {asked};
+  const std::string code = asked == "pseudo" ? asked : i18n::chooseLanguage(wanted);
+  const bool english = asked == "en" || asked.starts_with("en_") || asked.starts_with("en-");
+  if ((code == "en" && !english) || !i18n::useLanguage(code)) {
+    std::string codes;
+    for (const i18n::Language& l : i18n::languages()) {
+      codes += (codes.empty() ? "" : ", ") + l.code;
+    }
+    std::cerr << "lightlab render: --lang " << asked << ": expected one of " << codes << "\n";
+    return false;
+  }
+  return true;
+}
+
 // A lesson renders as a handout (headless/handout.hpp), alone and into a folder.
 int renderLesson(const RenderCommand& cmd, const std::string& input, LessonParseResult lesson) {
   if (cmd.inputs.size() > 1 || !cmd.sets.empty() || !cmd.sweep.empty() || !cmd.animate.empty() || !cmd.orbit.empty()) {
@@ -107,6 +129,9 @@ int renderLesson(const RenderCommand& cmd, const std::string& input, LessonParse
 int runRenderCommand(const RenderCommand& cmd) {
   if (cmd.width < 1 || cmd.height < 1 || cmd.width > kMaxRenderSize || cmd.height > kMaxRenderSize) {
     std::cerr << "lightlab render: --width and --height must be 1 to " << kMaxRenderSize << "\n";
+    return 2;
+  }
+  if (!cmd.language.empty() && !useHandoutLanguage(cmd.language)) {
     return 2;
   }
   const bool animation = !cmd.animate.empty() || !cmd.orbit.empty() || cmd.frames || cmd.fps;

@@ -17,6 +17,11 @@ struct RenderCommand {
   bool lightMarkers = false;
   bool labels = false;  ///< each object's exponent under it, as the viewer's sweep labels
   bool verbose = false;
+  /// --lang: the language of a lesson's handout (its page, its steps' texts,
+  /// the labels' words): a shipped catalog's code ("es", "de", "zh_CN",
+  /// also "es_ES" or "zh"), "pseudo", or "en"; empty is English. The
+  /// environment's locale is not read: a handout's language is the command's.
+  std::string language;
 
   /// Animation (issue 12): any of these makes OUT an animation, its
   /// extension choosing the format (.mp4, .webm, .gif, or a folder of PNGs).

@@ -49,19 +49,47 @@ Colour unpack(unsigned int c) {
           static_cast<float>((c >> 24) & 0xFFu) / 255.0f};
 }
 
-// Walks the pen along `cps` at `scale`, kerning included: calls
-// glyph(codePoint, penX) for each, penX from 0; returns the total advance.
-template <typename GlyphFn>
-float layOut(const stbtt_fontinfo& info, const std::vector<char32_t>& cps, float scale, GlyphFn glyph) {
+// A character's glyph: in the first face that has it (else the first face's
+// "missing" glyph), with its face's scale: the line height is the first
+// face's, and a fallback is drawn at the first face's em size (as the
+// viewer's atlas merges it), not at its own taller line.
+struct Glyph {
+  const stbtt_fontinfo* info;
+  int index;
+  float scale;
+};
+template <typename Fonts>
+Glyph glyphFor(const Fonts& fonts, char32_t cp, float height) {
+  const stbtt_fontinfo* first = &fonts.front()->info;
+  const float scale = stbtt_ScaleForPixelHeight(first, height);
+  for (const auto& f : fonts) {
+    if (const int index = stbtt_FindGlyphIndex(&f->info, static_cast<int>(cp)); index != 0) {
+      if (&f->info == first) {
+        return {first, index, scale};
+      }
+      const float em = scale / stbtt_ScaleForMappingEmToPixels(first, 1.0f);
+      return {&f->info, index, stbtt_ScaleForMappingEmToPixels(&f->info, em)};
+    }
+  }
+  return {first, 0, scale};
+}
+
+// Walks the pen along `cps` at the line height, kerning included (within a
+// face): calls glyph(Glyph, penX) for each, penX from 0; returns the total advance.
+template <typename Fonts, typename GlyphFn>
+float layOut(const Fonts& fonts, const std::vector<char32_t>& cps, float height, GlyphFn glyph) {
   float pen = 0.0f;
   for (std::size_t i = 0; i < cps.size(); ++i) {
-    const int cp = static_cast<int>(cps[i]);
-    glyph(cp, pen);
+    const Glyph g = glyphFor(fonts, cps[i], height);
+    glyph(g, pen);
     int advance = 0, bearing = 0;
-    stbtt_GetCodepointHMetrics(&info, cp, &advance, &bearing);
-    pen += static_cast<float>(advance) * scale;
+    stbtt_GetGlyphHMetrics(g.info, g.index, &advance, &bearing);
+    pen += static_cast<float>(advance) * g.scale;
     if (i + 1 < cps.size()) {
-      pen += static_cast<float>(stbtt_GetCodepointKernAdvance(&info, cp, static_cast<int>(cps[i + 1]))) * scale;
+      const Glyph next = glyphFor(fonts, cps[i + 1], height);
+      if (next.info == g.info) {
+        pen += static_cast<float>(stbtt_GetGlyphKernAdvance(g.info, g.index, next.index)) * g.scale;
+      }
     }
   }
   return pen;
@@ -112,41 +140,72 @@ const std::filesystem::path& labelFontPath() {
   return path;
 }
 
-std::optional<LabelPainter> LabelPainter::load(const std::filesystem::path& font, std::string* error) {
+const LabelFallbackFont& labelFallbackFont() {
+  static const LabelFallbackFont font{"/usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc", 2};  // SC
+  return font;
+}
+
+std::shared_ptr<LabelPainter::Font> LabelPainter::readFace(const std::filesystem::path& font, int index,
+                                                           const char* package, std::string* error) {
   std::ifstream in(font, std::ios::binary);
   if (!in) {
-    *error = font.string() + ": cannot open the label font (Debian package fonts-dejavu-core)";
-    return std::nullopt;
+    *error = font.string() + ": cannot open the label font (Debian package " + package + ")";
+    return nullptr;
   }
-  auto f = std::make_shared<Font>();
+  auto f = std::make_shared<LabelPainter::Font>();
   f->data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  const int offset = f->data.size() > 12 ? stbtt_GetFontOffsetForIndex(f->data.data(), 0) : -1;
+  const int offset = f->data.size() > 12 ? stbtt_GetFontOffsetForIndex(f->data.data(), index) : -1;
   if (offset < 0 || stbtt_InitFont(&f->info, f->data.data(), offset) == 0) {
-    *error = font.string() + ": not a TrueType font";
+    *error = font.string() + ": not a TrueType or OpenType font with a face " + std::to_string(index);
+    return nullptr;
+  }
+  return f;
+}
+
+std::optional<LabelPainter> LabelPainter::load(const std::filesystem::path& font, std::string* error) {
+  auto f = readFace(font, 0, "fonts-dejavu-core", error);
+  if (!f) {
     return std::nullopt;
   }
   return LabelPainter(std::move(f));
 }
 
+bool LabelPainter::addFallback(const std::filesystem::path& font, int index, std::string* error) {
+  auto f = readFace(font, index, "fonts-noto-cjk", error);
+  if (!f) {
+    return false;
+  }
+  m_fonts.push_back(std::move(f));
+  return true;
+}
+
+bool LabelPainter::lacksGlyphs(std::string_view text) const {
+  for (const char32_t cp : codePoints(text)) {
+    if (cp >= 0x20 && glyphFor(m_fonts, cp, 10.0f).index == 0) {
+      return true;
+    }
+  }
+  return false;
+}
+
 float LabelPainter::width(std::string_view text, float height) const {
-  const stbtt_fontinfo& info = m_font->info;
-  return layOut(info, codePoints(text), stbtt_ScaleForPixelHeight(&info, height), [](int, float) {});
+  return layOut(m_fonts, codePoints(text), height, [](const Glyph&, float) {});
 }
 
 void LabelPainter::paint(RgbaImage& image, std::span<const ViewLabel> labels, float labelHeight) const {
-  const stbtt_fontinfo& info = m_font->info;
+  const stbtt_fontinfo& info = m_fonts.front()->info;
   int ascent = 0, descent = 0, gap = 0;
   stbtt_GetFontVMetrics(&info, &ascent, &descent, &gap);
   const glm::vec2 size(static_cast<float>(image.width), static_cast<float>(image.height));
   std::vector<unsigned char> glyph;
   for (const ViewLabel& label : labels) {
     const std::vector<char32_t> cps = codePoints(label.text);
-    const float fullWidth = layOut(info, cps, stbtt_ScaleForPixelHeight(&info, labelHeight), [](int, float) {});
+    const float fullWidth = layOut(m_fonts, cps, labelHeight, [](const Glyph&, float) {});
     const LabelPlacement placed = placeLabel(label, fullWidth, labelHeight, size);
     // Shrunk to its room, the label is laid out again at its own height.
     const float height = placed.height;
     const float scale = stbtt_ScaleForPixelHeight(&info, height);
-    const float textWidth = layOut(info, cps, scale, [](int, float) {});
+    const float textWidth = layOut(m_fonts, cps, height, [](const Glyph&, float) {});
     const glm::vec2 at = placed.topLeft;
 
     const float black[3] = {0.0f, 0.0f, 0.0f};
@@ -162,18 +221,18 @@ void LabelPainter::paint(RgbaImage& image, std::span<const ViewLabel> labels, fl
 
     const Colour colour = unpack(label.colour);
     const float baseline = at.y + static_cast<float>(ascent) * scale;
-    layOut(info, cps, scale, [&](int cp, float penX) {
+    layOut(m_fonts, cps, height, [&](const Glyph& g, float penX) {
       const float pen = at.x + penX;
       const float fx = pen - std::floor(pen);
       const float fy = baseline - std::floor(baseline);
       int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-      stbtt_GetCodepointBitmapBoxSubpixel(&info, cp, scale, scale, fx, fy, &x0, &y0, &x1, &y1);
+      stbtt_GetGlyphBitmapBoxSubpixel(g.info, g.index, g.scale, g.scale, fx, fy, &x0, &y0, &x1, &y1);
       const int gw = x1 - x0, gh = y1 - y0;
       if (gw <= 0 || gh <= 0) {
         return;  // a space
       }
       glyph.assign(static_cast<std::size_t>(gw) * static_cast<std::size_t>(gh), 0);
-      stbtt_MakeCodepointBitmapSubpixel(&info, glyph.data(), gw, gh, gw, scale, scale, fx, fy, cp);
+      stbtt_MakeGlyphBitmapSubpixel(g.info, glyph.data(), gw, gh, gw, g.scale, g.scale, fx, fy, g.index);
       const int ox = static_cast<int>(std::floor(pen)) + x0;
       const int oy = static_cast<int>(std::floor(baseline)) + y0;
       for (int gy = 0; gy < gh; ++gy) {

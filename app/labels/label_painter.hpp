@@ -15,11 +15,21 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace lightlab {
 
 /// The font the viewer and the painter use (Debian's fonts-dejavu-core).
 const std::filesystem::path& labelFontPath();
+
+/// The face for the characters DejaVu Sans lacks, a translation's words in
+/// Chinese (Noto Sans CJK SC in Debian's fonts-noto-cjk: the file and the
+/// face's index in it), as the viewer's atlas merges them.
+struct LabelFallbackFont {
+  std::filesystem::path file;
+  int index = 0;
+};
+const LabelFallbackFont& labelFallbackFont();
 
 /// The split view's divider: a vertical line `lineWidth` pixels wide centred
 /// on column `x`, in `colour` (0xAABBGGRR) blended over the image, as the
@@ -31,6 +41,15 @@ class LabelPainter {
   /// Reads the font; nullopt with `error` naming the file when it cannot.
   static std::optional<LabelPainter> load(const std::filesystem::path& font, std::string* error);
 
+  /// Adds a face for the characters the font lacks (labelFallbackFont()):
+  /// each character is drawn from the first face that has it. False, with
+  /// `error` naming the file, when it cannot be read; the labels then keep
+  /// the first face alone.
+  bool addFallback(const std::filesystem::path& font, int index, std::string* error);
+
+  /// True when a character of `text` is in none of the faces.
+  bool lacksGlyphs(std::string_view text) const;
+
   /// Width in pixels of `text` at `height` (the line height).
   float width(std::string_view text, float height) const;
 
@@ -40,8 +59,11 @@ class LabelPainter {
 
  private:
   struct Font;
-  explicit LabelPainter(std::shared_ptr<const Font> font) : m_font(std::move(font)) {}
-  std::shared_ptr<const Font> m_font;
+  // Face `index` of a font file (a .ttc holds several), or nullptr and `error`.
+  static std::shared_ptr<Font> readFace(const std::filesystem::path& font, int index, const char* package,
+                                        std::string* error);
+  explicit LabelPainter(std::shared_ptr<const Font> font) : m_fonts{std::move(font)} {}
+  std::vector<std::shared_ptr<const Font>> m_fonts;  ///< the font, then its fallbacks
 };
 
 }  // namespace lightlab

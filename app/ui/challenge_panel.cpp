@@ -3,6 +3,7 @@
 #include "ui/widgets.hpp"
 
 #include "lightlab/scene_json.hpp"
+#include "lightlab/text_translations.hpp"
 
 #include <imgui.h>
 
@@ -49,15 +50,16 @@ std::string valueText(const ChallengeParameter& p, glm::vec3 v) {
 
 bool parameterSlider(Scene& scene, const ChallengeParameter& p) {
   const std::optional<ParameterValue> now = readParameter(scene, p.keyPath);
-  ImGui::TextUnformatted(p.label.c_str());
+  const std::string label = shownText(p.label, p.labelTranslations);  // in the current language
+  ImGui::TextUnformatted(label.c_str());
   if (!now) {
-    widgets::textDisabled(p.label + " (not in this scene)");
+    widgets::textDisabled(label + " (not in this scene)");
     return false;
   }
   glm::vec3 v = now->value;
   ImGui::SetNextItemWidth(-1.0f);
   const bool moved =
-      widgets::clampedSlider("##value", p.label.c_str(), &v, p.components, p.min, p.max, formatFor(p), p.logarithmic);
+      widgets::clampedSlider("##value", label.c_str(), &v, p.components, p.min, p.max, formatFor(p), p.logarithmic);
   if (ImGui::IsItemHovered()) {
     ImGui::SetTooltip("%s\nCtrl+click to type a value", p.keyPath.c_str());
   }
@@ -131,7 +133,7 @@ float challengePanel(Scene& scene, const Challenge& challenge, ChallengePanelSta
     if (state.revealed) {
       for (const ChallengeParameter& p : challenge.parameters) {
         ImGui::Bullet();
-        widgets::text(p.label + " = " + valueText(p, p.hidden));
+        widgets::text(shownText(p.label, p.labelTranslations) + " = " + valueText(p, p.hidden));
       }
       if (widgets::button("Set these values")) {
         for (const ChallengeParameter& p : challenge.parameters) {

@@ -1,6 +1,7 @@
 #include "ui/exercise_panel.hpp"
 #include "ui/translated_label.hpp"
 
+#include "lightlab/text_translations.hpp"
 #include "lightlab/translation.hpp"
 #include "ui/legible_slider.hpp"
 #include "ui/theme_colours.hpp"
@@ -234,7 +235,7 @@ void caseChoice(const ExerciseUi& ui, ExerciseActions& actions) {
   if (ui.caseNames.empty()) {
     return;
   }
-  const auto label = [&ui](std::size_t i) { return std::to_string(i + 1) + ". " + ui.caseNames[i]; };
+  const auto label = [&ui](std::size_t i) { return std::to_string(i + 1) + ". " + shownText(ui.caseNames[i]); };
   ImGui::AlignTextToFramePadding();
   ImGui::TextUnformatted("Scene:");
   ImGui::SameLine();
@@ -276,9 +277,10 @@ void verdict(const ExerciseUi& ui, ExerciseActions& actions) {
     ImGui::PushID(static_cast<int>(i));
     ImGui::TextColored(c.passed ? passColour() : errorColour(), "%s", c.passed ? "pass" : "FAIL");
     ImGui::SameLine();
+    const std::string name = shownText(c.name);
     const std::string spoken =
-        std::string(c.passed ? "pass: " : "FAIL: ") + c.name + (c.detail.empty() ? "" : ". " + c.detail);
-    if (widgets::selectable(c.name.c_str(), ui.shownCase == i, spoken.c_str())) {
+        std::string(c.passed ? "pass: " : "FAIL: ") + name + (c.detail.empty() ? "" : ". " + c.detail);
+    if (widgets::selectable(name.c_str(), ui.shownCase == i, spoken.c_str())) {
       actions.showCase = i;
     }
     if (ImGui::IsItemHovered()) {
@@ -328,8 +330,9 @@ float exercisePanel(ExerciseUi& ui, ExerciseActions& actions, float top, bool pr
     const char* closeLabel = "Close exercise";
     const float closeWidth = ImGui::CalcTextSize(closeLabel).x + 2.0f * style.FramePadding.x;
     ImGui::AlignTextToFramePadding();
-    widgets::windowHeading(ui.title.c_str());
-    ImGui::TextUnformatted(ui.title.c_str());
+    const std::string title = shownText(ui.title);  // the exercise's texts in the current language
+    widgets::windowHeading(title.c_str());
+    ImGui::TextUnformatted(title.c_str());
     ImGui::SameLine(std::max(ImGui::GetCursorPosX(), ImGui::GetWindowContentRegionMax().x - closeWidth));
     if (widgets::button(closeLabel)) {
       actions.close = true;
@@ -338,10 +341,11 @@ float exercisePanel(ExerciseUi& ui, ExerciseActions& actions, float top, bool pr
 
     // The task in words: as tall as it is, up to a quarter of the panel.
     const float wrap = ImGui::GetContentRegionAvail().x - style.ScrollbarSize;
+    const std::string task = shownText(ui.task);
     const float taskHeight =
-        std::min(ImGui::CalcTextSize(ui.task.c_str(), nullptr, false, wrap).y + style.WindowPadding.y, height * 0.25f);
+        std::min(ImGui::CalcTextSize(task.c_str(), nullptr, false, wrap).y + style.WindowPadding.y, height * 0.25f);
     ImGui::BeginChild("##task", ImVec2(-FLT_MIN, taskHeight), false);
-    widgets::text(ui.task, true);
+    widgets::text(task, true);
     ImGui::EndChild();
     ImGui::Separator();
 

@@ -4,6 +4,8 @@
 #include "ui/translated_label.hpp"
 #include "ui/widgets.hpp"
 
+#include "lightlab/text_translations.hpp"
+
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
@@ -37,9 +39,11 @@ void stepsPopup(UiState& ui, UiActions& actions) {
   if (!widgets::beginPopupMenu("lesson-steps", "Steps")) {
     return;
   }
-  ImGui::TextDisabled("%s", lesson.title.empty() ? "Lesson" : lesson.title.c_str());
+  const std::string lessonTitle = shownText(lesson.title);  // the lesson's texts in the current language
+  ImGui::TextDisabled("%s", lesson.title.empty() ? "Lesson" : lessonTitle.c_str());
   for (std::size_t i = 0; i < lesson.stepTitles.size(); ++i) {
-    const std::string label = std::to_string(i + 1) + "  " + lesson.stepTitles[i] + "##step" + std::to_string(i);
+    const std::string label =
+        std::to_string(i + 1) + "  " + shownText(lesson.stepTitles[i]) + "##step" + std::to_string(i);
     if (widgets::menuItem(label.c_str(), nullptr, i == lesson.current)) {
       actions.goToStep = i;
     }
@@ -108,10 +112,11 @@ float lessonBar(UiState& ui, UiActions& actions, const ViewRect& area) {
                         ImVec2(ImGui::GetWindowPos().x + std::max(titleStart, titleEnd),
                                ImGui::GetCursorScreenPos().y + ImGui::GetFrameHeight()),
                         true);
-    widgets::text(lesson.stepTitle);
+    const std::string stepTitle = shownText(lesson.stepTitle);
+    widgets::text(stepTitle);
     ImGui::PopClipRect();
-    if (ImGui::IsItemHovered() && ImGui::CalcTextSize(lesson.stepTitle.c_str()).x > titleEnd - titleStart) {
-      ImGui::SetTooltip("%s", lesson.stepTitle.c_str());
+    if (ImGui::IsItemHovered() && ImGui::CalcTextSize(stepTitle.c_str()).x > titleEnd - titleStart) {
+      ImGui::SetTooltip("%s", stepTitle.c_str());
     }
     ImGui::SameLine(std::max(titleStart, titleEnd + style.ItemSpacing.x));
     if (lesson.stepChanged) {
@@ -152,7 +157,7 @@ float lessonNotes(UiState& ui, UiActions& actions, const ViewRect& area) {
         lesson.editing = false;
       }
     } else {
-      widgets::text(lesson.notes, true);
+      widgets::text(shownText(lesson.notes), true);  // edited in English, shown in the current language
     }
     height = ImGui::GetWindowSize().y;
   }

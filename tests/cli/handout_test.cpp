@@ -6,8 +6,10 @@
 
 #include "image/png_file.hpp"
 
+#include "lightlab/builtin_lessons.hpp"
 #include "lightlab/lesson.hpp"
 #include "lightlab/scene_json.hpp"
+#include "lightlab/translation.hpp"
 
 #include "cli/run_lightlab.hpp"
 
@@ -138,6 +140,100 @@ TEST_F(Handout, AnUnwritableFolderIsNamedAndLeftAsItWas) {
   EXPECT_EQ(r.exitCode, 1) << r.output;
   EXPECT_NE(r.output.find("no/such/folder"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "no"));
+}
+
+// --- In the students' language (issue 24) ------------------------------------
+
+std::string escaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    out += c == '&' ? "&amp;" : c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '"' ? "&quot;" : std::string(1, c);
+  }
+  return out;
+}
+
+// The Spanish of `english` in the shipped catalog (po/es.po, read here as a
+// translator's tool reads it), or "" when it has none.
+std::string spanish(const std::string& english) {
+  static const i18n::Catalog catalog = [] {
+    const i18n::PoParse parsed = i18n::parsePo(slurp(fs::path(LIGHTLAB_PO_DIR) / "es.po"));
+    return parsed.file ? i18n::Catalog::fromPo(*parsed.file) : i18n::Catalog();
+  }();
+  const std::string* t = catalog.find("", english);
+  return t ? *t : std::string();
+}
+
+TEST_F(Handout, TheBuiltinLessonInSpanishHasASpanishPageFromTheCatalog) {
+  const RunResult r = run("render builtin:lesson-lighting --lang es -o " + q(dir / "es/") + " --width 64 --height 36");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const std::string html = slurp(dir / "es" / "index.html");
+  EXPECT_NE(html.find("<html lang=\"es\">"), std::string::npos) << html.substr(0, 200);
+  const std::optional<Lesson> lesson = findBuiltinLesson("lesson-lighting");
+  ASSERT_TRUE(lesson);
+  const std::string title = spanish(lesson->title);
+  ASSERT_FALSE(title.empty()) << "po/es.po has no Spanish for \"" << lesson->title << "\"";
+  EXPECT_NE(html.find("<h1>" + escaped(title) + "</h1>"), std::string::npos) << html;
+  for (std::size_t i = 0; i < lesson->steps.size(); ++i) {
+    const LessonStep& s = lesson->steps[i];
+    const std::string number = std::to_string(i + 1) + ". ";
+    const std::string stepTitle = spanish(s.title);
+    ASSERT_FALSE(stepTitle.empty() || stepTitle == s.title) << "po/es.po: steps[" << i << "].title " << s.title;
+    EXPECT_NE(html.find("<h2>" + number + escaped(stepTitle) + "</h2>"), std::string::npos) << stepTitle;
+    EXPECT_NE(html.find("alt=\"" + escaped(stepTitle) + "\""), std::string::npos) << stepTitle;
+    EXPECT_EQ(html.find("<h2>" + number + escaped(s.title) + "</h2>"), std::string::npos) << "English: " << s.title;
+    const std::string notes = spanish(s.notes);
+    ASSERT_FALSE(notes.empty() || notes == s.notes) << "po/es.po: steps[" << i << "].notes";
+    // Each line of the notes, as the page writes it (a <br> or a paragraph apart).
+    std::istringstream lines(notes);
+    for (std::string line; std::getline(lines, line);) {
+      EXPECT_NE(html.find(escaped(line)), std::string::npos) << line;
+    }
+    std::istringstream english(s.notes);
+    std::string first;
+    std::getline(english, first);
+    EXPECT_EQ(html.find(escaped(first)), std::string::npos) << "English notes: " << first;
+  }
+  const std::string footer =
+      spanish("Made with LightLab; each image carries its scene: open it in LightLab to explore it.");
+  ASSERT_FALSE(footer.empty());
+  EXPECT_NE(html.find("<footer>" + escaped(footer) + "</footer>"), std::string::npos) << html;
+  // The files keep their English names: links and scripts find them in every language.
+  EXPECT_TRUE(fs::exists(dir / "es" / "01-the-point-lighted-cube.png"));
+}
+
+TEST_F(Handout, ALessonsOwnTranslationsComeFirstAndZhCnFallsBackToZh) {
+  std::ofstream(dir / "own.json") << R"({"title": {"en": "Highlights", "es": "Brillos", "zh": "高光"},
+    "steps": [{"title": {"en": "Broad", "es": "Ancho"}, "scene": "sphere.json",
+               "notes": {"en": "A broad highlight.", "es": "Un brillo ancho.", "zh": "宽的高光。"}}]})";
+  RunResult r = run("render " + q(dir / "own.json") + " --lang es_ES -o " + q(dir / "es/") + " --width 32 --height 18");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::string html = slurp(dir / "es" / "index.html");
+  EXPECT_NE(html.find("<html lang=\"es\">"), std::string::npos);
+  EXPECT_NE(html.find("<h1>Brillos</h1>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<h2>1. Ancho</h2>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<p>Un brillo ancho.</p>"), std::string::npos) << html;
+  EXPECT_TRUE(fs::exists(dir / "es" / "01-broad.png")) << "named after the English title";
+
+  r = run("render " + q(dir / "own.json") + " --lang zh_CN -o " + q(dir / "zh/") + " --width 32 --height 18");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  html = slurp(dir / "zh" / "index.html");
+  EXPECT_NE(html.find("<html lang=\"zh-CN\">"), std::string::npos);
+  EXPECT_NE(html.find("<h1>高光</h1>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<h2>1. Broad</h2>"), std::string::npos) << "no Chinese title: the English";
+  EXPECT_NE(html.find("<p>宽的高光。</p>"), std::string::npos) << html;
+
+  r = run("render " + q(dir / "own.json") + " -o " + q(dir / "en/") + " --width 32 --height 18");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  html = slurp(dir / "en" / "index.html");
+  EXPECT_NE(html.find("<html lang=\"en\">"), std::string::npos) << "no --lang: English";
+  EXPECT_NE(html.find("<h1>Highlights</h1>"), std::string::npos) << html;
+}
+
+TEST_F(Handout, AnUnknownLanguageIsRefusedWithTheCodesThereAre) {
+  const RunResult r = run("render " + q(lesson(kThreeSteps)) + " --lang fr -o " + q(dir / "fr/"));
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("--lang fr: expected one of en, es, de, zh_CN"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "fr"));
 }
 
 }  // namespace

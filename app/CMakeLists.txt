@@ -104,6 +104,7 @@ set(LIGHTLAB_UI_SOURCES
   ui/teach_panels.cpp
   ui/theme.cpp
   ui/translated_label.cpp
+  ui/webgl_export_window.cpp
   ui/widgets.cpp
 )
 set(LIGHTLAB_VIEWER_SOURCES

@@ -5,6 +5,7 @@
 #include "ui/lesson_ui.hpp"
 #include "ui/presentation.hpp"
 #include "ui/theme.hpp"
+#include "ui/webgl_export_window.hpp"
 
 #include "ui/teach_state.hpp"
 
@@ -74,6 +75,7 @@ struct UiState {
   std::string language;
   ModelFileUi model;
   AnimationExportUi animationExport;  ///< File ▸ Export animation…
+  WebglExportUi webglExport;          ///< File ▸ Export as WebGL page…
   bool canUndo = false;               ///< for the Edit menu
   bool canRedo = false;
   /// The sidebar's width and the font size it was drawn with, so a change of
@@ -96,6 +98,7 @@ struct UiActions {
   bool lessonTextEdited = false;            ///< LessonUi's step title or notes were typed in
   bool startAnimationExport = false;        ///< Export in the Export animation window
   bool cancelAnimationExport = false;       ///< its Cancel
+  bool exportWebglPage = false;             ///< Export… in the Export as WebGL page window
 
   void ask(Command c) { commands.push_back(c); }
 };

@@ -51,6 +51,7 @@
 #include "lightlab/builtin_exercises.hpp"
 #include "lightlab/builtin_lessons.hpp"
 #include "lightlab/formatted.hpp"
+#include "lightlab/formatted.hpp"
 #include "lightlab/scene_json.hpp"
 #include "lightlab/scene_link.hpp"
 #include "lightlab/translation.hpp"
@@ -338,28 +339,48 @@ struct ViewerApp::State {
     lesson.forgetSave();
     exerciseSavePending = false;
     webglPageSavePending = true;  // the desktop's dialog asks where; the browser's "choice" is a download
-    platform.files->beginSave(suggestedWebglPagePath(webglPageTitle(ui.sceneName), settings.lastFile), {".html"},
-                              "Export the scene as a WebGL page (one .html file)");
+    const bool starter = ui.webglExport.chosenStarter() != nullptr;
+    const std::string title = webglPageTitle(ui.sceneName) + (starter ? "-starter" : "");
+    platform.files->beginSave(suggestedWebglPagePath(title, settings.lastFile), {".html"},
+                              starter ? i18n::tr("Export the scene as an assignment starter (one .html file)")
+                                      : i18n::tr("Export the scene as a WebGL page (one .html file)"));
   }
 
   // The whole page or nothing: a refused mesh or a failed write leaves
   // what was at `path` as it was, and the viewer goes on.
   void exportWebglPage(const fs::path& path) {
+    std::optional<ViewerStarter> starter;
+    if (const WebglExportUi::Exercise* choice = ui.webglExport.chosenStarter()) {
+      starter = starterFor(*choice, exercise.exercise(), exercise.input(), exercise.folder());
+      if (!starter) {
+        notices.error(formatted(i18n::tr("Not exported (nothing was written): the exercise %s is no longer open"),
+                                choice->input.c_str()),
+                      now());
+        return;
+      }
+    }
     const WebglPage page = viewerWebglPage(doc.scene, doc.base(), webglPageTitle(ui.sceneName), meshes,
-                                           ShaderFileSource::fromEnvironment());
+                                           ShaderFileSource::fromEnvironment(), starter ? &*starter : nullptr);
+    if (starter) {
+      // Its cases were drawn offscreen: the window's framebuffer again for the rest of the frame.
+      const WindowSize fb = window->framebufferSize();
+      gl::bindWindow(fb.width, fb.height);
+    }
     if (!page.ok()) {
       std::string why;
       for (const std::string& e : page.errors) {
         why += "\n" + e;
       }
-      notices.error("Not exported to " + path.string() + " (nothing was written):" + why, now());
+      // TRANSLATORS: %s is a file; the reasons follow, one a line, each in English (they name the scene's key paths).
+      notices.error(formatted(i18n::tr("Not exported to %s (nothing was written):"), path.string().c_str()) + why,
+                    now());
       return;
     }
     if (const auto problem = writeWebglPage(path, page)) {
-      notices.error("Not exported (nothing was written): " + *problem, now());
+      notices.error(formatted(i18n::tr("Not exported (nothing was written): %s"), problem->c_str()), now());
       return;
     }
-    notices.info("WebGL page exported: " + platform.exports->deliver(path), now());
+    notices.info(formatted(i18n::tr("WebGL page exported: %s"), platform.exports->deliver(path).c_str()), now());
   }
 
   void saveExerciseFunction(const fs::path& path) {
@@ -454,7 +475,10 @@ struct ViewerApp::State {
           setAnimationDefaults(ui.animationExport, doc.scene, ui.selectedObject);
         }
         break;
-      case Command::ExportWebglPage: beginWebglPageExport(); break;
+      case Command::ExportWebglPage:
+        ui.webglExport.open = true;
+        framesToDraw = std::max(framesToDraw, kFramesAfterInput);  // a new window appears a frame late
+        break;
       case Command::ReloadShaders: reloadShaders(); break;
       case Command::Quit:
         if (!platform.inBrowser) {
@@ -936,6 +960,10 @@ struct ViewerApp::State {
     helpWindow(ui);
     aboutWindow(ui);
     animationExportWindow(doc.scene, ui.selectedObject, ui.animationExport, actions);
+    if (ui.webglExport.open) {  // the list in the current language, with the exercise open now
+      ui.webglExport.exercises = starterChoices(exercise.exercise(), exercise.input());
+    }
+    webglExportWindow(ui.webglExport, actions);
     if (auto chosen = platform.files->poll()) {
       if (chosen->purpose == FileChooser::Purpose::Open) {
         openScene(chosen->path.string());
@@ -1018,6 +1046,9 @@ struct ViewerApp::State {
     }
     if (actions.cancelAnimationExport && animationExport) {
       animationExport->cancel();
+    }
+    if (actions.exportWebglPage) {
+      beginWebglPageExport();
     }
     exportFrames(framebuffer);
 

@@ -1,8 +1,15 @@
 #include "viewer/webgl_export.hpp"
 
 #include "export/export_meshes.hpp"
+#include "export/starter_cases.hpp"
 #include "io/atomic_file.hpp"
 #include "viewer/model_open.hpp"
+
+#include "scene_input.hpp"
+
+#include "lightlab/builtin_exercises.hpp"
+#include "lightlab/formatted.hpp"
+#include "lightlab/translation.hpp"
 
 #include <cctype>
 
@@ -11,7 +18,8 @@ namespace lightlab {
 namespace fs = std::filesystem;
 
 WebglPage viewerWebglPage(const Scene& scene, const fs::path& base, const std::string& title,
-                          const MeshLibrary& viewerMeshes, const ShaderFileSource& shaders) {
+                          const MeshLibrary& viewerMeshes, const ShaderFileSource& shaders,
+                          const ViewerStarter* starter) {
   // As the scene's file names its models, so the page's comments and
   // messages are the CLI's ("objects[0]: models/duck.glb"), not this machine's paths.
   const Scene named = gltfPathsForFolder(scene, base);
@@ -30,9 +38,52 @@ WebglPage viewerWebglPage(const Scene& scene, const fs::path& base, const std::s
     page.errors.push_back(error);
     return page;
   }
-  const WebglPageInput input{named, std::move(meshes.meshes), std::move(meshes.objectMeshes), meshes.sceneBounds,
-                             title};
+  WebglPageInput input{named, std::move(meshes.meshes), std::move(meshes.objectMeshes), meshes.sceneBounds, title};
+  if (starter) {
+    // As `lightlab export-webgl --starter` draws them, at the grader's tessellation.
+    MeshLibrary caseLibrary;
+    StarterCases cases = renderStarterCases(starter->exercise, starter->folder, caseLibrary, input.meshes);
+    if (!cases.ok()) {
+      for (const std::string& e : cases.errors) {
+        page.errors.push_back(starter->input + ": " + e);
+      }
+      return page;
+    }
+    input.starter = StarterInput{starter->exercise, starter->input, std::move(cases.cases), kStarterImageSize};
+  }
   return makeWebglPage(input, *templates);
+}
+
+std::vector<WebglExportUi::Exercise> starterChoices(const Exercise* open, const std::string& openInput) {
+  std::vector<WebglExportUi::Exercise> choices;
+  if (open) {
+    // TRANSLATORS: an exercise's title in File > Export as WebGL page's list of exercises.
+    choices.push_back({openInput, formatted(i18n::tr("%s (the open exercise)"), i18n::tr(open->title.c_str()))});
+  }
+  for (const BuiltinExercise& b : builtinExercises()) {
+    const std::string input = std::string(kBuiltinPrefix) + std::string(b.id);
+    if (!open || input != openInput) {
+      choices.push_back({input, i18n::tr(b.exercise.title.c_str())});
+    }
+  }
+  return choices;
+}
+
+std::optional<ViewerStarter> starterFor(const WebglExportUi::Exercise& choice, const Exercise* open,
+                                        const std::string& openInput, const fs::path& openFolder) {
+  std::error_code ec;
+  if (open && choice.input == openInput) {
+    // A file's name as `lightlab export-webgl --starter` quotes it, not this machine's path.
+    const bool builtin = openInput.starts_with(kBuiltinPrefix);
+    return ViewerStarter{*open, builtin ? openInput : fs::path(openInput).filename().string(),
+                         builtin ? fs::current_path(ec) : openFolder};
+  }
+  if (choice.input.starts_with(kBuiltinPrefix)) {
+    if (std::optional<Exercise> builtin = findBuiltinExercise(choice.input.substr(kBuiltinPrefix.size()))) {
+      return ViewerStarter{std::move(*builtin), choice.input, fs::current_path(ec)};
+    }
+  }
+  return std::nullopt;
 }
 
 std::optional<std::string> writeWebglPage(const fs::path& path, const WebglPage& page) {

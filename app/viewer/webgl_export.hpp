@@ -7,7 +7,9 @@
 #include "export/webgl_page.hpp"
 #include "render/mesh_library.hpp"
 #include "render/shader_source.hpp"
+#include "ui/webgl_export_window.hpp"
 
+#include "lightlab/exercise.hpp"
 #include "lightlab/scene.hpp"
 
 #include <cstdint>
@@ -18,15 +20,39 @@
 
 namespace lightlab {
 
+/// An assignment starter's exercise as the viewer has it: File ▸ Export as
+/// WebGL page…'s "Assignment starter" (ui/webgl_export_window.hpp).
+struct ViewerStarter {
+  Exercise exercise;
+  std::string input;             ///< builtin:exercise-ID or its file, as the page quotes it
+  std::filesystem::path folder;  ///< where its cases' files are
+};
+
 /// The page for the viewer's `scene` (its glTF paths absolute, as the
 /// viewer keeps them; they are named in the page relative to `base`, the
 /// scene file's folder, as in the file). Its meshes are loaded afresh at the
 /// tessellation and with the glTF options of `viewerMeshes`, so a page
 /// exported while the view shows a simplified copy still has the full mesh,
 /// and the Comparisons window's segments are the page's. `title` is the
-/// page's <title>. Errors as makeWebglPage and collectExportMeshes give them.
+/// page's <title>. With `starter`, the page is its assignment starter (the
+/// scene's shaders with the exercise's function left as a stub, and a check
+/// of it against the cases' reference pixels, drawn here: call it while a
+/// GL context is current, and bind the window's framebuffer again after).
+/// Errors as makeWebglPage, collectExportMeshes and renderStarterCases give them.
 WebglPage viewerWebglPage(const Scene& scene, const std::filesystem::path& base, const std::string& title,
-                          const MeshLibrary& viewerMeshes, const ShaderFileSource& shaders);
+                          const MeshLibrary& viewerMeshes, const ShaderFileSource& shaders,
+                          const ViewerStarter* starter = nullptr);
+
+/// The exercises File ▸ Export as WebGL page… offers a starter of: the one
+/// open in the viewer (`open`, read from `openInput`; null for none), then
+/// each built-in not already listed, by their titles in the current language.
+std::vector<WebglExportUi::Exercise> starterChoices(const Exercise* open, const std::string& openInput);
+
+/// `choice` as a starter: a built-in by its builtin:ID, else the open
+/// exercise when `openInput` is its input (its folder `openFolder`). Nullopt
+/// when it is neither (the open exercise closed while the window was open).
+std::optional<ViewerStarter> starterFor(const WebglExportUi::Exercise& choice, const Exercise* open,
+                                        const std::string& openInput, const std::filesystem::path& openFolder);
 
 /// Writes `page` (ok()) to `path` whole or not at all (io/atomic_file).
 /// Nullopt, or why not, naming the file and what was expected:

@@ -5,14 +5,20 @@ viewer_e2e.py beside it):
 
  1. on a scene file with a sphere and a glTF box beside it (models/Box.gltf,
     relative to the scene), F6 F6 to the menu bar, ↓ opens File, ↓×5 to
-    Export as WebGL page…, Space: the dialog offers highlight.html beside
-    the scene with its name field focused, Enter writes it; the page is byte
-    for byte what `lightlab export-webgl highlight.json -o …` writes, and no
-    temporary file is left beside it;
+    Export as WebGL page…, Space: its window opens on Export…, Enter: the
+    file dialog offers highlight.html beside the scene with its name field
+    focused, Enter writes it; the page is byte for byte what `lightlab
+    export-webgl highlight.json -o …` writes, and no temporary file is left
+    beside it;
+ 1b. Ctrl+E, ↑ to "Assignment starter", Space, Enter (the first exercise,
+    the built-in exercise-point-light), Enter: highlight-starter.html, byte
+    for byte what `lightlab export-webgl highlight.json --starter
+    builtin:exercise-point-light` writes (its cases' reference pixels drawn
+    by the viewer, the CLI's drawn headless);
  2. Ctrl+E, a folder that does not exist, Enter: nothing is written anywhere
     and the viewer goes on (F12 still takes a screenshot);
  3. the viewer on a model over the page's 65 536 vertices: Ctrl+E, Enter,
-    Replace over a page already there: the page is refused, the old file is
+    Enter, Replace over a page already there: the page is refused, the old file is
     untouched, and the viewer goes on.
 
 Set LIGHTLAB_E2E_KEEP=1 to keep the temporary folder (the screenshots show
@@ -87,6 +93,7 @@ def main():
         for _ in range(5):  # Open scene, Save scene, Screenshot, Export animation, Export as WebGL page
             viewer.key("Down", pause=0.25)
         viewer.key("space", pause=0.8)  # Dear ImGui's keyboard activates with Space
+        viewer.key("Return", pause=0.8)  # Export… in the window of choices
         viewer.key("Return")  # the name field has the keyboard, holding highlight.html beside the scene
         page = os.path.join(tmp, "highlight.html")
         wait_for(lambda: os.path.exists(page), "highlight.html")
@@ -102,8 +109,26 @@ def main():
         beside = sorted(n for n in os.listdir(tmp) if n.startswith("highlight"))
         check(beside == ["highlight.html", "highlight.json"], f"nothing else beside the page ({beside})")
 
+        # 1b. The assignment starter, from the same window.
+        viewer.key("ctrl+e", pause=0.8)
+        viewer.key("Up", pause=0.3)  # from Export… to the check box
+        viewer.key("space", pause=0.5)  # Assignment starter: the list of exercises appears
+        viewer.key("Return", pause=1.0)  # Export…
+        viewer.key("Return")  # highlight-starter.html
+        starter = os.path.join(tmp, "highlight-starter.html")
+        wait_for(lambda: os.path.exists(starter), "highlight-starter.html")
+        cli_starter = os.path.join(tmp, "cli", "highlight-starter.html")
+        subprocess.run([args.lightlab, "export-webgl", scene_path, "--starter", "builtin:exercise-point-light", "-o",
+                        cli_starter], env=env, check=True, capture_output=True)
+        written = open(starter, "rb").read()
+        check(written == open(cli_starter, "rb").read(),
+              f"the starter is the page export-webgl --starter writes ({len(written)} bytes)")
+        check(b"builtin:exercise-point-light" in written and b"TODO" in written,
+              "it names the exercise and leaves its function to do")
+
         # 2. A folder that does not exist.
         viewer.key("ctrl+e", pause=0.8)
+        viewer.key("Return", pause=0.8)  # Export…
         viewer.key("ctrl+a", pause=0.2)
         missing = os.path.join(tmp, "no-such-folder", "page.html")
         viewer.xdo("type", "--delay", "20", missing, pause=0.3)
@@ -120,6 +145,7 @@ def main():
         viewer = e2e.Viewer(args.lightlab, [model], env, os.path.join(tmp, "viewer2.log"))
         time.sleep(2.0)
         viewer.key("ctrl+e", pause=0.8)
+        viewer.key("Return", pause=0.8)  # Export…
         viewer.key("Return", pause=0.5)  # big-sphere.html beside the model: it exists
         viewer.key("Return", pause=2.0)  # Replace
         check(open(old).read() == "the page that was there\n", "a mesh over the limit: the old page is untouched")

@@ -92,6 +92,35 @@ function meshData(html) {
 
 const shaderOf = (html, id) => html.match(new RegExp(`<script id="${id}"[^>]*>\\n([\\s\\S]*?)</script>`))?.[1];
 
+// A button of the mirror, pressed once it is there.
+async function press(page, label) {
+  await page.waitForFunction((l) => [...document.querySelectorAll('#lightlab-controls button')]
+                                 .some((b) => b.textContent === l), {timeout: 10000}, label);
+  await page.evaluate((l) => [...document.querySelectorAll('#lightlab-controls button')]
+                                 .find((b) => b.textContent === l).click(), label);
+}
+
+// File > Export as WebGL page (download), its window's choices, Export…: the
+// download's file name and text.
+async function exportPage(page, downloads, choose = async () => {}) {
+  const before = await page.evaluate(() => (window.lightlabDownloads || []).length);
+  await chooseFromMenu(page, 'File', 'Export as WebGL page (download)');
+  await page.waitForFunction(
+      () => [...document.querySelectorAll('#lightlab-controls h2')].some((e) => e.textContent === 'Export as WebGL page'),
+      {timeout: 10000});
+  await choose();
+  await press(page, 'Export...');
+  await page.waitForFunction((n) => (window.lightlabDownloads || []).length > n, {polling: 200, timeout: 30000},
+                             before);
+  const listed = (await page.evaluate(() => window.lightlabDownloads))[before];
+  const file = path.join(downloads, listed.name);
+  const deadline = Date.now() + 20000;
+  while (!(fs.existsSync(file) && fs.statSync(file).size === listed.size) && Date.now() < deadline) {
+    await h.sleep(200);
+  }
+  return {name: listed.name, html: fs.readFileSync(file, 'utf8')};
+}
+
 describe('File > Export as WebGL page and Teach > Show code on the page', () => {
   test('a. the export is a download, the page lightlab export-webgl writes for the same scene', {timeout: 90000},
        async () => {
@@ -100,18 +129,8 @@ describe('File > Export as WebGL page and Teach > Show code on the page', () => 
     try {
       const cdp = await page.createCDPSession();
       await cdp.send('Page.setDownloadBehavior', {behavior: 'allow', downloadPath: downloads});
-      const before = await page.evaluate(() => (window.lightlabDownloads || []).length);
-      await chooseFromMenu(page, 'File', 'Export as WebGL page (download)');
-      await page.waitForFunction((n) => (window.lightlabDownloads || []).length > n, {polling: 200, timeout: 20000},
-                                 before);
-      const listed = (await page.evaluate(() => window.lightlabDownloads))[before];
-      assert.equal(listed.name, 'scene-link.html', 'named after the scene');
-      const file = path.join(downloads, listed.name);
-      const deadline = Date.now() + 20000;
-      while (!(fs.existsSync(file) && fs.statSync(file).size === listed.size) && Date.now() < deadline) {
-        await h.sleep(200);
-      }
-      const html = fs.readFileSync(file, 'utf8');
+      const {name, html} = await exportPage(page, downloads);
+      assert.equal(name, 'scene-link.html', 'named after the scene');
       const cli = cliPage();
       if (html !== cli) {
         fs.mkdirSync(h.failureDir, {recursive: true});
@@ -134,6 +153,31 @@ describe('File > Export as WebGL page and Teach > Show code on the page', () => 
       await page.waitForFunction(() => [...document.querySelectorAll('#lightlab-controls [role=status]')]
                                      .some((p) => /^WebGL page exported: /.test(p.textContent)), {timeout: 10000});
       await shot(page, 'downloaded');
+      assert.deepEqual(page.lightlabLog.errors, []);
+    } finally {
+      await page.closeAll();
+    }
+  });
+
+  test('a2. the window\'s Assignment starter: the page of the exercise chosen, its function left to do',
+       {timeout: 120000}, async () => {
+    const page = await openMirrored(`${site.url}#scene=${h.base64url(sceneJson)}`);
+    const downloads = fs.mkdtempSync(path.join(h.tmp, 'webgl-starter-downloads-'));
+    try {
+      const cdp = await page.createCDPSession();
+      await cdp.send('Page.setDownloadBehavior', {behavior: 'allow', downloadPath: downloads});
+      const {name, html} = await exportPage(page, downloads, async () => {
+        await page.click('#lightlab-controls input[type=checkbox][aria-label="Assignment starter"]');
+        await page.waitForSelector('#lightlab-controls select[aria-label="Exercise"]', {timeout: 10000});
+        const options = await page.$$eval('#lightlab-controls select[aria-label="Exercise"] option',
+                                          (os) => os.map((o) => o.textContent));
+        assert.deepEqual(options.length, 5, `the five built-in exercises (${options.join(', ')})`);
+        await shot(page, 'starter-window');
+      });
+      assert.equal(name, 'scene-link-starter.html');
+      assert.match(html, /builtin:exercise-point-light/, 'the first exercise, named in the page');
+      assert.match(html, /TODO/, 'its function left for the student');
+      assert.match(html, /<script id="your-function"/, 'in a script of its own');
       assert.deepEqual(page.lightlabLog.errors, []);
     } finally {
       await page.closeAll();

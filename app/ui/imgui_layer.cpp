@@ -154,7 +154,9 @@ void ImGuiLayer::mergeLanguageGlyphs(float pixels) {
     if (length <= 0) {
       break;
     }
-    if (c <= 0xFFFF && !inRanges(glyphRanges(), c)) {  // what DejaVu's ranges leave out (ImWchar: 16 bits)
+    // What DejaVu's ranges leave out (ImWchar: 16 bits); not a line break,
+    // which no font draws and for which fontconfig then finds no font at all.
+    if (c >= 0x20 && c <= 0xFFFF && !inRanges(glyphRanges(), c)) {
       builder.AddChar(static_cast<ImWchar>(c));
       missing.append(text, i, static_cast<std::size_t>(length));
     }

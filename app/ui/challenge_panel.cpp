@@ -1,9 +1,11 @@
 #include "ui/challenge_panel.hpp"
 #include "ui/theme_colours.hpp"
+#include "ui/translated_label.hpp"
 #include "ui/widgets.hpp"
 
 #include "lightlab/scene_json.hpp"
 #include "lightlab/text_translations.hpp"
+#include "lightlab/translation.hpp"
 
 #include <imgui.h>
 
@@ -61,7 +63,7 @@ bool parameterSlider(Scene& scene, const ChallengeParameter& p) {
   const bool moved =
       widgets::clampedSlider("##value", label.c_str(), &v, p.components, p.min, p.max, formatFor(p), p.logarithmic);
   if (ImGui::IsItemHovered()) {
-    ImGui::SetTooltip("%s\nCtrl+click to type a value", p.keyPath.c_str());
+    ImGui::SetTooltip("%s\n%s", p.keyPath.c_str(), i18n::tr("Ctrl+click to type a value"));
   }
   return moved && setParameter(scene, p, v);
 }
@@ -81,10 +83,11 @@ float challengePanel(Scene& scene, const Challenge& challenge, ChallengePanelSta
                                  ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings |
                                  ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoFocusOnAppearing;
   if (ImGui::Begin("Challenge", nullptr, flags)) {
-    widgets::windowHeading("Challenge: match the target");
-    ImGui::TextUnformatted("Challenge: match the target");
+    widgets::windowHeading(i18n::tr("Challenge: match the target"));
     ImGui::PushTextWrapPos(0.0f);
-    widgets::textDisabled("Move these until your view (right) is the target (left). Nothing else changes the score.");
+    ImGui::TextUnformatted(i18n::tr("Challenge: match the target"));
+    widgets::textDisabled(
+        i18n::tr("Move these until your view (right) is the target (left). Nothing else changes the score."));
     ImGui::PopTextWrapPos();
     ImGui::Separator();
     for (std::size_t i = 0; i < challenge.parameters.size(); ++i) {
@@ -95,19 +98,21 @@ float challengePanel(Scene& scene, const Challenge& challenge, ChallengePanelSta
     ImGui::Separator();
     if (state.score) {
       const ChallengeScore& s = *state.score;
-      char text[64];
-      std::snprintf(text, sizeof text, "%.1f %% within 3/255", 100.0 * s.shareWithin);
-      ImGui::TextUnformatted("Score");
+      char text[128];
+      std::snprintf(text, sizeof text, i18n::tr("%.1f %% within 3/255"), 100.0 * s.shareWithin);
+      ImGui::TextUnformatted(i18n::tr("Score"));
       ImGui::ProgressBar(static_cast<float>(s.shareWithin), ImVec2(-1.0f, 0.0f), text);
-      widgets::describeAsText(std::string("Score: ") + text);
-      char mean[64];
-      std::snprintf(mean, sizeof mean, "Mean difference: %.2f / 255", s.meanDifference);
+      char spoken[192];
+      std::snprintf(spoken, sizeof spoken, i18n::tr("Score: %s"), text);
+      widgets::describeAsText(spoken);
+      char mean[128];
+      std::snprintf(mean, sizeof mean, i18n::tr("Mean difference: %.2f / 255"), s.meanDifference);
       widgets::text(mean);
       if (s.bestShare < 1.0) {
         ImGui::PushTextWrapPos(0.0f);
         ImGui::TextDisabled(
-            "The target is drawn differently from your scene, so no setting reaches 100 %%; the answer scores "
-            "%.1f %%, and that counts as matched.",
+            i18n::tr("The target is drawn differently from your scene, so no setting reaches 100 %%; the answer scores "
+                     "%.1f %%, and that counts as matched."),
             100.0 * s.bestShare);
         ImGui::PopTextWrapPos();
       }
@@ -115,7 +120,7 @@ float challengePanel(Scene& scene, const Challenge& challenge, ChallengePanelSta
         ImGui::Spacing();
         ImGui::SetWindowFontScale(1.6f);
         ImGui::PushStyleColor(ImGuiCol_Text, theme::colours().successText);
-        widgets::announcement("Matched!", false);  // said when it appears
+        widgets::announcement(i18n::tr("Matched!"), false);  // said when it appears
         ImGui::PopStyleColor();
         ImGui::SetWindowFontScale(1.0f);
       }
@@ -124,10 +129,13 @@ float challengePanel(Scene& scene, const Challenge& challenge, ChallengePanelSta
       widgets::text(state.problem);
       ImGui::PopTextWrapPos();
     } else {
-      widgets::textDisabled("Score: measuring...");
+      widgets::textDisabled(i18n::tr("Score: measuring..."));
     }
     ImGui::Separator();
-    if (widgets::button(state.revealed ? "Hide the answer###reveal" : "Reveal###reveal")) {
+    // ###reveal: one button whichever it says.
+    const std::string reveal =
+        std::string(state.revealed ? i18n::tr("Hide the answer") : i18n::tr("Reveal")) + "###reveal";
+    if (widgets::button(reveal.c_str())) {
       state.revealed = !state.revealed;
     }
     if (state.revealed) {
@@ -135,7 +143,7 @@ float challengePanel(Scene& scene, const Challenge& challenge, ChallengePanelSta
         ImGui::Bullet();
         widgets::text(shownText(p.label, p.labelTranslations) + " = " + valueText(p, p.hidden));
       }
-      if (widgets::button("Set these values")) {
+      if (widgets::button(trLabel("Set these values"))) {
         for (const ChallengeParameter& p : challenge.parameters) {
           *changed |= setParameter(scene, p, p.hidden);
         }
@@ -161,8 +169,8 @@ void challengeCaptions(const ViewRect& view, const ChallengePanelState& state) {
                         pad * 0.5f);
     draw->AddText(at, colour, text);
   };
-  caption(view.x, "Target", IM_COL32(255, 255, 255, 255));
-  caption(half, matched ? "Yours - Matched!" : "Yours",
+  caption(view.x, i18n::tr("Target"), IM_COL32(255, 255, 255, 255));
+  caption(half, matched ? i18n::tr("Yours - Matched!") : i18n::tr("Yours"),
           matched ? ImGui::ColorConvertFloat4ToU32(kMatchedGreen) : IM_COL32(255, 255, 255, 255));
 }
 

@@ -13,10 +13,13 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <cstdio>
 #include <string>
 #include <vector>
 
 namespace lightlab {
+
+using i18n::tr;
 
 namespace {
 
@@ -114,7 +117,7 @@ void editor(ExerciseUi& ui, ExerciseActions& actions, float height) {
   CursorWatch cursor;
   ImGui::PushStyleColor(ImGuiCol_FrameBg, IM_COL32(0, 0, 0, 0));  // the child's background and the marks show
   const ImGuiInputTextFlags flags = ImGuiInputTextFlags_AllowTabInput | ImGuiInputTextFlags_CallbackAlways;
-  actions.edited |= widgets::inputTextMultiline("##code", &ui.text, -FLT_MIN, fieldHeight, "Your function", flags,
+  actions.edited |= widgets::inputTextMultiline("##code", &ui.text, -FLT_MIN, fieldHeight, tr("Your function"), flags,
                                                 watchCursor, &cursor);
   ImGui::PopStyleColor();
   const ImVec2 shownMin = ImGui::GetWindowPos();
@@ -143,40 +146,57 @@ void editor(ExerciseUi& ui, ExerciseActions& actions, float height) {
 void liveStatus(const ExerciseUi& ui) {
   ImGui::PushTextWrapPos(0.0f);
   if (!ui.liveAvailable) {
-    widgets::textDisabled("Nothing can check your code here: the live view and Grade are off.");
+    widgets::textDisabled(tr("Nothing can check your code here: the live view and Grade are off."));
     ImGui::PopTextWrapPos();
     return;
   }
-  const char* kept = ui.anyDrawn ? "your last good version stays on screen" : "the view shows the reference only";
+  const char* kept =
+      ui.anyDrawn ? tr("your last good version stays on screen") : tr("the view shows the reference only");
+  const long errors = static_cast<long>(ui.errors.size());
+  char status[512];
   switch (ui.live) {
     case ExerciseLiveStatus::Waiting:
-      widgets::textDisabled("Edited: checked when you pause typing (Ctrl+Enter checks now)");
+      widgets::textDisabled(tr("Edited: checked when you pause typing (Ctrl+Enter checks now)"));
       break;
-    case ExerciseLiveStatus::Checking: widgets::textColored(busyColour(), "Checking\u2026"); break;
-    case ExerciseLiveStatus::Drawn: widgets::textColored(passColour(), "Compiles; drawn live on the left"); break;
+    case ExerciseLiveStatus::Checking: widgets::textColored(busyColour(), tr("Checking\u2026")); break;
+    case ExerciseLiveStatus::Drawn: widgets::textColored(passColour(), tr("Compiles; drawn live on the left")); break;
     case ExerciseLiveStatus::Refused:
-      widgets::textColored(errorColour(), "Refused before compiling (" + std::to_string(ui.errors.size()) +
-                                              (ui.errors.size() == 1 ? " problem); " : " problems); ") + kept);
+      // TRANSLATORS: %s is "your last good version stays on screen" or "the view shows the reference only".
+      std::snprintf(status, sizeof status,
+                    i18n::trn("Refused before compiling (%ld problem); %s",
+                              "Refused before compiling (%ld problems); %s", errors),
+                    errors, kept);
+      widgets::textColored(errorColour(), status);
       break;
     case ExerciseLiveStatus::CompileError:
-      widgets::textColored(errorColour(), "Does not compile (" + std::to_string(ui.errors.size()) +
-                                              (ui.errors.size() == 1 ? " error); " : " errors); ") + kept);
+      std::snprintf(status, sizeof status,
+                    i18n::trn("Does not compile (%ld error); %s", "Does not compile (%ld errors); %s", errors), errors,
+                    kept);
+      widgets::textColored(errorColour(), status);
       break;
     case ExerciseLiveStatus::TimedOut: widgets::textColored(errorColour(), ui.liveMessage + "; " + kept); break;
-    case ExerciseLiveStatus::Failed: widgets::textColored(errorColour(), "Not checked: " + ui.liveMessage); break;
+    case ExerciseLiveStatus::Failed:
+      std::snprintf(status, sizeof status, tr("Not checked: %s"), ui.liveMessage.c_str());
+      widgets::textColored(errorColour(), status);
+      break;
   }
   if (ui.live == ExerciseLiveStatus::CompileError || ui.live == ExerciseLiveStatus::Refused) {
     constexpr std::size_t kShown = 4;
     for (std::size_t i = 0; i < std::min(ui.errors.size(), kShown); ++i) {
       const ExerciseLineError& e = ui.errors[i];
       if (e.line > 0) {
-        widgets::textColored(errorColour(), "line " + std::to_string(e.line) + ": " + e.message);
+        char where[512];
+        std::snprintf(where, sizeof where, tr("line %d: %s"), e.line, e.message.c_str());
+        widgets::textColored(errorColour(), where);
       } else {
         widgets::textColored(errorColour(), e.message);
       }
     }
     if (ui.errors.size() > kShown) {
-      widgets::textDisabled("and " + std::to_string(ui.errors.size() - kShown) + " more");
+      const long more = static_cast<long>(ui.errors.size() - kShown);
+      char text[96];
+      std::snprintf(text, sizeof text, i18n::trn("and %ld more", "and %ld more", more), more);
+      widgets::textDisabled(text);
     }
   }
   ImGui::PopTextWrapPos();
@@ -185,20 +205,23 @@ void liveStatus(const ExerciseUi& ui) {
 void resetQuestion(const ExerciseUi& ui, ExerciseActions& actions) {
   ImGui::SetNextWindowSizeConstraints(ImVec2(ImGui::GetFontSize() * 16.0f, 0.0f),
                                       ImVec2(ImGui::GetFontSize() * 26.0f, FLT_MAX));
-  if (!ImGui::BeginPopupModal("Reset to stub?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+  if (!ImGui::BeginPopupModal(trLabel("Reset to stub?"), nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     return;
   }
   ImGui::PushTextWrapPos(ImGui::GetFontSize() * 24.0f);
-  widgets::text("Replace your function in \"" + ui.title +
-                "\" with the exercise's stub? Your text is kept beside your work as a "
-                ".before-reset.glsl file in the settings folder.");
+  std::vector<char> question(ui.title.size() + 512);
+  std::snprintf(question.data(), question.size(),
+                tr("Replace your function in \"%s\" with the exercise's stub? Your text is kept beside your work as a "
+                   ".before-reset.glsl file in the settings folder."),
+                ui.title.c_str());
+  widgets::text(question.data());
   ImGui::PopTextWrapPos();
-  if (widgets::button("Reset to stub")) {
+  if (widgets::button(trLabel("Reset to stub"))) {
     actions.resetToStub = true;
     ImGui::CloseCurrentPopup();
   }
   ImGui::SameLine();
-  if (widgets::button("Keep my function") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+  if (widgets::button(trLabel("Keep my function")) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
     ImGui::CloseCurrentPopup();
   }
   ImGui::EndPopup();
@@ -211,19 +234,21 @@ void viewChoice(ExerciseUi& ui) {
     const char* help;
   };
   constexpr Choice kChoices[] = {
-      {ExerciseView::Split, "Side by side",
-       "Yours on the left, the reference on the right (drag the divider's place below)"},
-      {ExerciseView::Difference, "Difference",
-       "Where yours differs from the reference: black is equal, bright is far off"},
-      {ExerciseView::Yours, "Yours", "Only your function's picture"},
-      {ExerciseView::Reference, "Reference", "Only the reference's picture"},
+      {ExerciseView::Split, i18n::trNoop("Side by side"),
+       i18n::trNoop("Yours on the left, the reference on the right (drag the divider's place below)")},
+      {ExerciseView::Difference, i18n::trNoop("Difference"),
+       i18n::trNoop("Where yours differs from the reference: black is equal, bright is far off")},
+      {ExerciseView::Yours, i18n::trNoop("Yours"), i18n::trNoop("Only your function's picture")},
+      {ExerciseView::Reference, i18n::trNoop("Reference"), i18n::trNoop("Only the reference's picture")},
   };
   ImGui::AlignTextToFramePadding();
-  ImGui::TextUnformatted("View:");
+  ImGui::TextUnformatted(tr("View:"));
   const float row = ImGui::GetContentRegionAvail().x;
+  // TRANSLATORS: the group of the exercise's view choices (side by side, difference, ...), for a screen reader.
+  const char* group = i18n::trc("exercise view", "View");
   for (const Choice& c : kChoices) {
-    widgets::sameLineIfFits(c.label, row);
-    if (widgets::radio("View", c.label, ui.view == c.view)) {
+    widgets::sameLineIfFits(trLabel(c.label), row);
+    if (widgets::radio(group, trLabel(c.label), ui.view == c.view)) {
       ui.view = c.view;
     }
     widgets::tooltip(i18n::tr(c.help));
@@ -237,7 +262,7 @@ void caseChoice(const ExerciseUi& ui, ExerciseActions& actions) {
   }
   const auto label = [&ui](std::size_t i) { return std::to_string(i + 1) + ". " + shownText(ui.caseNames[i]); };
   ImGui::AlignTextToFramePadding();
-  ImGui::TextUnformatted("Scene:");
+  ImGui::TextUnformatted(tr("Scene:"));
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-FLT_MIN);
   const std::size_t shown = std::min(ui.shownCase, ui.caseNames.size() - 1);
@@ -247,20 +272,20 @@ void caseChoice(const ExerciseUi& ui, ExerciseActions& actions) {
     labels.push_back(label(i));
   }
   int chosen = static_cast<int>(shown);
-  if (widgets::combo("##case", &chosen, labels, nullptr, "Test case's scene")) {
+  if (widgets::combo("##case", &chosen, labels, nullptr, tr("Test case's scene"))) {
     actions.showCase = static_cast<std::size_t>(chosen);
   }
-  widgets::tooltip("The test cases' scenes: try your function on each");
+  widgets::tooltip(tr("The test cases' scenes: try your function on each"));
 }
 
 void verdict(const ExerciseUi& ui, ExerciseActions& actions) {
   if (ui.grading) {
-    widgets::textColored(busyColour(), "Grading\u2026");
+    widgets::textColored(busyColour(), tr("Grading\u2026"));
     return;
   }
   if (!ui.graded) {
     ImGui::PushTextWrapPos(0.0f);
-    widgets::textDisabled("Grade renders every test case with your function and compares it with the reference.");
+    widgets::textDisabled(tr("Grade renders every test case with your function and compares it with the reference."));
     ImGui::PopTextWrapPos();
     return;
   }
@@ -270,12 +295,13 @@ void verdict(const ExerciseUi& ui, ExerciseActions& actions) {
   widgets::announcement(ui.verdict, false);
   ImGui::PopStyleColor();
   if (!ui.gradedIsCurrent) {
-    widgets::textDisabled("(of your function before its last edit: Grade again)");
+    widgets::textDisabled(tr("(of your function before its last edit: Grade again)"));
   }
   for (std::size_t i = 0; i < ui.cases.size(); ++i) {
     const ExerciseCaseLine& c = ui.cases[i];
     ImGui::PushID(static_cast<int>(i));
-    ImGui::TextColored(c.passed ? passColour() : errorColour(), "%s", c.passed ? "pass" : "FAIL");
+    // TRANSLATORS: a test case's result in the exercise's verdict.
+    ImGui::TextColored(c.passed ? passColour() : errorColour(), "%s", c.passed ? tr("pass") : tr("FAIL"));
     ImGui::SameLine();
     const std::string name = shownText(c.name);
     const std::string spoken =
@@ -284,7 +310,7 @@ void verdict(const ExerciseUi& ui, ExerciseActions& actions) {
       actions.showCase = i;
     }
     if (ImGui::IsItemHovered()) {
-      ImGui::SetTooltip("%s%sClick: show this case's scene", c.detail.c_str(), c.detail.empty() ? "" : "\n");
+      ImGui::SetTooltip("%s%s%s", c.detail.c_str(), c.detail.empty() ? "" : "\n", tr("Click: show this case's scene"));
     }
     ImGui::PopID();
   }
@@ -327,8 +353,8 @@ float exercisePanel(ExerciseUi& ui, ExerciseActions& actions, float top, bool pr
   if (ImGui::Begin("Exercise", nullptr, flags)) {
     const ImGuiStyle& style = ImGui::GetStyle();
     // The title, and Close at the right.
-    const char* closeLabel = "Close exercise";
-    const float closeWidth = ImGui::CalcTextSize(closeLabel).x + 2.0f * style.FramePadding.x;
+    const char* closeLabel = trLabel("Close exercise");
+    const float closeWidth = widgets::buttonWidth(closeLabel);
     ImGui::AlignTextToFramePadding();
     const std::string title = shownText(ui.title);  // the exercise's texts in the current language
     widgets::windowHeading(title.c_str());
@@ -337,7 +363,7 @@ float exercisePanel(ExerciseUi& ui, ExerciseActions& actions, float top, bool pr
     if (widgets::button(closeLabel)) {
       actions.close = true;
     }
-    widgets::tooltip("Back to the scene panels (your function is kept for next time)");
+    widgets::tooltip(tr("Back to the scene panels (your function is kept for next time)"));
 
     // The task in words: as tall as it is, up to a quarter of the panel.
     const float wrap = ImGui::GetContentRegionAvail().x - style.ScrollbarSize;
@@ -359,35 +385,36 @@ float exercisePanel(ExerciseUi& ui, ExerciseActions& actions, float top, bool pr
 
     liveStatus(ui);
     ImGui::BeginDisabled(!ui.liveAvailable || ui.grading);
-    if (widgets::button("Grade")) {
+    if (widgets::button(trLabel("Grade"))) {
       actions.grade = true;
     }
     ui.gradeX = (ImGui::GetItemRectMin().x + ImGui::GetItemRectMax().x) * 0.5f;
     ui.gradeY = (ImGui::GetItemRectMin().y + ImGui::GetItemRectMax().y) * 0.5f;
     ImGui::EndDisabled();
     widgets::tooltip(
-        "Render every hidden test case with your function and compare it with the reference (Ctrl+Shift+Enter in "
-        "the editor)");
-    ImGui::SameLine();
+        tr("Render every hidden test case with your function and compare it with the reference (Ctrl+Shift+Enter in "
+           "the editor)"));
     ImGui::BeginDisabled(ui.grading);
-    if (widgets::button("Reset to stub\u2026")) {
-      ImGui::OpenPopup("Reset to stub?");
+    widgets::sameLineIfFits(trLabel("Reset to stub\u2026"),
+                            ImGui::GetWindowContentRegionMax().x - ImGui::GetWindowContentRegionMin().x);
+    if (widgets::button(trLabel("Reset to stub\u2026"))) {
+      ImGui::OpenPopup(trLabel("Reset to stub?"));
     }
     ImGui::EndDisabled();
     resetQuestion(ui, actions);
-    widgets::sameLineIfFits("Download my function",
+    widgets::sameLineIfFits(trLabel("Download my function"),
                             ImGui::GetWindowContentRegionMax().x - ImGui::GetWindowContentRegionMin().x);
-    if (widgets::button("Download my function")) {
+    if (widgets::button(trLabel("Download my function"))) {
       actions.download = true;
     }
     widgets::tooltip(
-        "Save your function as a .glsl file: the file you hand in (open or drop a .glsl to load one back)");
+        tr("Save your function as a .glsl file: the file you hand in (open or drop a .glsl to load one back)"));
     viewChoice(ui);
     caseChoice(ui, actions);
     if (ui.view == ExerciseView::Split) {
       ImGui::SetNextItemWidth(-FLT_MIN);
-      widgets::legibleSliderFloat("##divider", &ui.divider, 0.05f, 0.95f, "divider %.2f");
-      widgets::tooltip("Where yours ends and the reference begins");
+      widgets::legibleSliderFloat("##divider", &ui.divider, 0.05f, 0.95f, tr("divider %.2f"));
+      widgets::tooltip(tr("Where yours ends and the reference begins"));
     }
     ImGui::Separator();
     verdict(ui, actions);

@@ -1,5 +1,6 @@
 #include "ui/lesson_panel.hpp"
 
+#include "lightlab/translation.hpp"
 #include "ui/commands.hpp"
 #include "ui/translated_label.hpp"
 #include "ui/widgets.hpp"
@@ -14,6 +15,8 @@
 #include <string>
 
 namespace lightlab {
+
+using i18n::tr;
 
 namespace {
 
@@ -36,7 +39,7 @@ void commandItem(UiActions& actions, Command c, bool enabled = true) {
 
 void stepsPopup(UiState& ui, UiActions& actions) {
   LessonUi& lesson = ui.lesson;
-  if (!widgets::beginPopupMenu("lesson-steps", "Steps")) {
+  if (!widgets::beginPopupMenu("lesson-steps", tr("Steps"))) {
     return;
   }
   const std::string lessonTitle = shownText(lesson.title);  // the lesson's texts in the current language
@@ -50,13 +53,13 @@ void stepsPopup(UiState& ui, UiActions& actions) {
   }
   ImGui::Separator();
   commandItem(actions, Command::AddStep);
-  widgets::tooltip("A new step after this one: the scene and the Teach tools as they are now");
+  widgets::tooltip(tr("A new step after this one: the scene and the Teach tools as they are now"));
   commandItem(actions, Command::UpdateStep, lesson.stepChanged);
-  widgets::tooltip("This step becomes what is on screen now (its title and notes stay)");
+  widgets::tooltip(tr("This step becomes what is on screen now (its title and notes stay)"));
   commandItem(actions, Command::MoveStepUp, lesson.current > 0);
   commandItem(actions, Command::MoveStepDown, lesson.current + 1 < lesson.stepTitles.size());
   commandItem(actions, Command::DeleteStep, lesson.stepTitles.size() > 1);
-  if (widgets::menuItem("Edit title and notes", nullptr, lesson.editing)) {
+  if (widgets::menuItem(trLabel("Edit title and notes"), nullptr, lesson.editing)) {
     lesson.editing = !lesson.editing;
     lesson.showNotes = lesson.showNotes || lesson.editing;
   }
@@ -77,31 +80,31 @@ float lessonBar(UiState& ui, UiActions& actions, const ViewRect& area) {
   ImGui::SetNextWindowSize(ImVec2(area.width, 0.0f));  // 0: fit the height to the content
   float height = 0.0f;
   if (ImGui::Begin("##lesson-bar", nullptr, kFixedStrip | ImGuiWindowFlags_NoFocusOnAppearing)) {
-    if (widgets::arrowButton("##previous", ImGuiDir_Left, "Previous step")) {
+    if (widgets::arrowButton("##previous", ImGuiDir_Left, tr("Previous step"))) {
       actions.ask(Command::PreviousStep);
     }
-    widgets::tooltip("Previous step (Page Up, ←, Backspace)");
+    widgets::tooltip(tr("Previous step (Page Up, ←, Backspace)"));
     ImGui::SameLine();
     const std::string number = stepsMenuLabel(lesson);
     if (widgets::button((number + "##steps").c_str())) {
       ImGui::OpenPopup("lesson-steps");
     }
-    widgets::tooltip("The steps: jump to one, add, update, move, delete; save the lesson");
+    widgets::tooltip(tr("The steps: jump to one, add, update, move, delete; save the lesson"));
     stepsPopup(ui, actions);
     ImGui::SameLine();
-    if (widgets::arrowButton("##next", ImGuiDir_Right, "Next step")) {
+    if (widgets::arrowButton("##next", ImGuiDir_Right, tr("Next step"))) {
       actions.ask(Command::NextStep);
     }
-    widgets::tooltip("Next step (Page Down, →, Space)");
+    widgets::tooltip(tr("Next step (Page Down, →, Space)"));
     ImGui::SameLine();
 
     // The right end: the Notes switch, and a way back when the step was changed.
     const ImGuiStyle& style = ImGui::GetStyle();
-    const char* notesLabel = lesson.showNotes ? "Hide notes" : "Notes";
-    const char* revertLabel = "As written";
-    float rightWidth = ImGui::CalcTextSize(notesLabel).x + 2.0f * style.FramePadding.x;
+    const char* notesLabel = lesson.showNotes ? trLabel("Hide notes") : trLabel("Notes");
+    const char* revertLabel = trLabel("As written");
+    float rightWidth = widgets::buttonWidth(notesLabel);
     if (lesson.stepChanged) {
-      rightWidth += ImGui::CalcTextSize(revertLabel).x + 2.0f * style.FramePadding.x + style.ItemSpacing.x;
+      rightWidth += widgets::buttonWidth(revertLabel) + style.ItemSpacing.x;
     }
     const float titleEnd = ImGui::GetWindowContentRegionMax().x - rightWidth - style.ItemSpacing.x;
 
@@ -123,13 +126,13 @@ float lessonBar(UiState& ui, UiActions& actions, const ViewRect& area) {
       if (widgets::button(revertLabel)) {
         actions.goToStep = lesson.current;
       }
-      widgets::tooltip("Back to this step as the lesson has it (what you changed is undone)");
+      widgets::tooltip(tr("Back to this step as the lesson has it (what you changed is undone)"));
       ImGui::SameLine();
     }
     if (widgets::button(notesLabel)) {
       actions.ask(Command::ToggleNotes);
     }
-    widgets::tooltip("The lecturer's notes for this step (N)");
+    widgets::tooltip(tr("The lecturer's notes for this step (N)"));
     height = ImGui::GetWindowSize().y;
   }
   ImGui::End();
@@ -150,10 +153,11 @@ float lessonNotes(UiState& ui, UiActions& actions, const ViewRect& area) {
   if (ImGui::Begin("##lesson-notes", nullptr, flags)) {
     if (lesson.editing) {
       ImGui::SetNextItemWidth(-1.0f);
-      actions.lessonTextEdited |= widgets::inputText("##step-title", "Step title", &lesson.stepTitle, "Step title");
+      actions.lessonTextEdited |=
+          widgets::inputText("##step-title", tr("Step title"), &lesson.stepTitle, tr("Step title"));
       actions.lessonTextEdited |= widgets::inputTextMultiline("##step-notes", &lesson.notes, -1.0f,
-                                                              ImGui::GetTextLineHeight() * 5.0f, "Step notes");
-      if (widgets::button("Done")) {
+                                                              ImGui::GetTextLineHeight() * 5.0f, tr("Step notes"));
+      if (widgets::button(trLabel("Done"))) {
         lesson.editing = false;
       }
     } else {

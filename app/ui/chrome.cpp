@@ -103,7 +103,7 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
   }
   if (widgets::beginMenu(trLabel("Scenes"))) {
     for (const BuiltinScene& b : builtinScenes()) {
-      const std::string title(b.title);
+      const std::string title(trLabel(b.title.data()));  // the built-ins' names: literals, marked trNoop
       const bool variant = b.id.ends_with("-specular");
       if (variant) {
         ImGui::Indent();
@@ -111,7 +111,7 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
       if (widgets::menuItem(title.c_str())) {
         actions.builtinScene = std::string(b.id);
       }
-      const std::string description(b.description);
+      const std::string description(tr(b.description.data()));
       widgets::tooltip(description.c_str());
       if (variant) {
         ImGui::Unindent();
@@ -120,7 +120,7 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
     ImGui::Separator();
     ImGui::TextDisabled("%s", tr("Lessons"));
     for (const BuiltinLesson& b : builtinLessons()) {
-      const std::string title(b.title);
+      const std::string title(trLabel(b.title.data()));
       if (widgets::menuItem(title.c_str())) {
         actions.builtinScene = std::string(b.id);
       }
@@ -131,7 +131,7 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
     ImGui::Separator();
     ImGui::TextDisabled("%s", tr("Challenges"));
     for (const BuiltinChallenge& b : builtinChallenges()) {
-      const std::string title(b.title);
+      const std::string title(trLabel(b.title.data()));
       if (widgets::menuItem(title.c_str())) {
         actions.builtinScene = std::string(b.id);
       }
@@ -140,7 +140,7 @@ float mainMenuBar(UiState& ui, UiActions& actions, bool fullScreen) {
     ImGui::Separator();
     ImGui::TextDisabled("%s", tr("Exercises"));
     for (const BuiltinExercise& b : builtinExercises()) {
-      if (widgets::menuItem(b.exercise.title.c_str())) {
+      if (widgets::menuItem(trLabel(b.exercise.title.c_str()))) {  // its JSON's title: in the catalog
         actions.builtinScene = std::string(b.id);
       }
       widgets::tooltip(tr("Write one function of the shader yourself; Grade compares it with the reference"));

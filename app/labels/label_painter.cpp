@@ -156,7 +156,8 @@ std::shared_ptr<LabelPainter::Font> LabelPainter::readFace(const std::filesystem
   f->data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   const int offset = f->data.size() > 12 ? stbtt_GetFontOffsetForIndex(f->data.data(), index) : -1;
   if (offset < 0 || stbtt_InitFont(&f->info, f->data.data(), offset) == 0) {
-    *error = font.string() + ": not a TrueType or OpenType font with a face " + std::to_string(index);
+    *error = font.string() + ": not a TrueType font" +
+             (index > 0 ? " (or one without a face " + std::to_string(index) + ")" : std::string());
     return nullptr;
   }
   return f;

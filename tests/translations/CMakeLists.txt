@@ -1,6 +1,6 @@
 # The translations (issue 24): the shipped catalogs against the template,
 # and the template against the sources.
-add_executable(lightlab_translation_tests catalogs_test.cpp)
+add_executable(lightlab_translation_tests catalogs_test.cpp builtin_texts_test.cpp)
 target_link_libraries(lightlab_translation_tests PRIVATE LightLab::Core GTest::gtest_main lightlab_warnings)
 target_compile_definitions(lightlab_translation_tests PRIVATE LIGHTLAB_PO_DIR="${PROJECT_SOURCE_DIR}/po")
 gtest_discover_tests(lightlab_translation_tests PROPERTIES LABELS translations)

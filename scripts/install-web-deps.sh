@@ -12,6 +12,9 @@
 #                       header-only libraries third_party/web links into the
 #                       Emscripten build (the desktop list has them too; listed
 #                       here so this script is enough for a web-only machine)
+#   fonts-noto-cjk fonttools   the page's Chinese glyphs: Noto Sans CJK SC cut
+#                       down at build time (pyftsubset) to the characters
+#                       po/zh_CN.po uses (app/web/web.cmake)
 # Idempotent: when everything is present it only runs dpkg-query and exits;
 # apt-get update runs only when something has to be installed.
 set -euo pipefail
@@ -23,6 +26,7 @@ packages=(
   curl xz-utils bzip2 patch
   cmake ninja-build
   libglm-dev nlohmann-json3-dev libstb-dev libtinygltf-dev libcli11-dev
+  fonts-noto-cjk fonttools
 )
 
 bash "$(dirname "${BASH_SOURCE[0]}")/apt-install-missing.sh" install-web-deps --with-recommends "${packages[@]}"

@@ -29,6 +29,39 @@ set(LIGHTLAB_WEB_FONT /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)
 if(NOT EXISTS "${LIGHTLAB_WEB_FONT}")
   message(FATAL_ERROR "${LIGHTLAB_WEB_FONT} is missing: apt-get install fonts-dejavu-core")
 endif()
+# Chinese glyphs: Noto Sans CJK SC (Debian's fonts-noto-cjk, face 2 of the
+# collection) cut down by pyftsubset (Debian's fonttools) to the characters
+# po/zh_CN.po's translations use (scripts/subset-cjk-font.py): remade when
+# the catalog changes, so a new message's characters are in the next build.
+# About 190 bytes a character (the collection is 19 MB). The page's
+# ui/font_lookup_web.cpp hands it to the ImGui layer, which merges it into
+# the atlas as the desktop merges the font fontconfig finds.
+set(LIGHTLAB_WEB_CJK_COLLECTION /usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc)
+set(LIGHTLAB_WEB_CJK_FACE 2)  # Noto Sans CJK SC (fc-query lists JP, KR, SC, TC, HK)
+set(LIGHTLAB_WEB_CJK_PAGE_PATH /usr/share/lightlab/fonts/NotoSansCJKsc-LightLab.otf)  # in the page's files
+if(NOT EXISTS "${LIGHTLAB_WEB_CJK_COLLECTION}")
+  message(FATAL_ERROR "${LIGHTLAB_WEB_CJK_COLLECTION} is missing: bash scripts/install-web-deps.sh (fonts-noto-cjk)")
+endif()
+find_program(LIGHTLAB_PYFTSUBSET pyftsubset)
+if(NOT LIGHTLAB_PYFTSUBSET)
+  message(FATAL_ERROR "pyftsubset is missing: bash scripts/install-web-deps.sh (fonttools)")
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(cjk_font "${CMAKE_CURRENT_BINARY_DIR}/NotoSansCJKsc-LightLab.otf")
+set(cjk_catalogs "${PROJECT_SOURCE_DIR}/po/zh_CN.po")
+add_custom_command(
+  OUTPUT "${cjk_font}"
+  COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/subset-cjk-font.py"
+          --pyftsubset "${LIGHTLAB_PYFTSUBSET}" --font "${LIGHTLAB_WEB_CJK_COLLECTION}"
+          --face ${LIGHTLAB_WEB_CJK_FACE} --output "${cjk_font}" ${cjk_catalogs}
+  DEPENDS ${cjk_catalogs} "${PROJECT_SOURCE_DIR}/scripts/subset-cjk-font.py" "${LIGHTLAB_WEB_CJK_COLLECTION}"
+  COMMENT "Cutting Noto Sans CJK SC down to the characters of ${cjk_catalogs}")
+set_property(SOURCE ui/font_lookup_web.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             "LIGHTLAB_WEB_CJK_FONT=\"${LIGHTLAB_WEB_CJK_PAGE_PATH}\"")
+
+add_custom_target(lightlab_web_page_files DEPENDS "${cjk_font}")
+set(web_link_depends "${CMAKE_CURRENT_SOURCE_DIR}/web/shell.html;${CMAKE_CURRENT_SOURCE_DIR}/web/page.js;${cjk_font}")
+
 set(web_link_options
   -sUSE_GLFW=3
   -sMIN_WEBGL_VERSION=2
@@ -40,24 +73,27 @@ set(web_link_options
   -sMINIFY_HTML=0                       # Debian's patched HTML minifier crashes (web-notes)
   --shell-file "${CMAKE_CURRENT_SOURCE_DIR}/web/shell.html"
   --pre-js "${CMAKE_CURRENT_SOURCE_DIR}/web/page.js"
-  "--embed-file=${LIGHTLAB_WEB_FONT}@${LIGHTLAB_WEB_FONT}")
+  "--embed-file=${LIGHTLAB_WEB_FONT}@${LIGHTLAB_WEB_FONT}"
+  "--embed-file=${cjk_font}@${LIGHTLAB_WEB_CJK_PAGE_PATH}")
 
 # The site: index.html, index.js, index.wasm, for any static host.
 add_executable(lightlab_web web/web_main.cpp "${embedded_cpp}")
 target_link_libraries(lightlab_web PRIVATE lightlab_web_app lightlab_warnings)
 target_link_options(lightlab_web PRIVATE ${web_link_options})
+add_dependencies(lightlab_web lightlab_web_page_files)
 set_target_properties(lightlab_web PROPERTIES OUTPUT_NAME index SUFFIX ".html"
   RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/site"
-  LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/web/shell.html;${CMAKE_CURRENT_SOURCE_DIR}/web/page.js")
+  LINK_DEPENDS "${web_link_depends}")
 
 # One self-contained file (script and wasm inlined) that opens from file://
 # with no server: for a course page, a mail or a USB stick.
 add_executable(lightlab_web_single web/web_main.cpp "${embedded_cpp}")
 target_link_libraries(lightlab_web_single PRIVATE lightlab_web_app lightlab_warnings)
 target_link_options(lightlab_web_single PRIVATE ${web_link_options} -sSINGLE_FILE=1)
+add_dependencies(lightlab_web_single lightlab_web_page_files)
 set_target_properties(lightlab_web_single PROPERTIES OUTPUT_NAME lightlab SUFFIX ".html"
   RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}"
-  LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/web/shell.html;${CMAKE_CURRENT_SOURCE_DIR}/web/page.js")
+  LINK_DEPENDS "${web_link_depends}")
 
 # A variant of the site with other shaders embedded: each file in
 # LIGHTLAB_WEB_VARIANT_SHADER_DIR replaces shaders/'s of the same name, into
@@ -88,7 +124,8 @@ if(LIGHTLAB_WEB_VARIANT_SHADER_DIR)
   add_executable(lightlab_web_variant EXCLUDE_FROM_ALL web/web_main.cpp "${variant_cpp}")
   target_link_libraries(lightlab_web_variant PRIVATE lightlab_web_app lightlab_warnings)
   target_link_options(lightlab_web_variant PRIVATE ${web_link_options} -O1)
+  add_dependencies(lightlab_web_variant lightlab_web_page_files)
   set_target_properties(lightlab_web_variant PROPERTIES OUTPUT_NAME index SUFFIX ".html"
     RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/site-variant"
-    LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/web/shell.html;${CMAKE_CURRENT_SOURCE_DIR}/web/page.js")
+    LINK_DEPENDS "${web_link_depends}")
 endif()

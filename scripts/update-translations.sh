@@ -8,7 +8,9 @@
 #
 # A message is what the sources pass to tr("..."), trc("context", "..."),
 # trn("one", "many", n), trNoop("...") or trLabel("...") (core's
-# lightlab/translation.hpp, app/ui/translated_label.hpp), and each text of
+# lightlab/translation.hpp, app/ui/translated_label.hpp), what the web
+# page's script passes to lightlabTr("...") or lightlabTrNoop("...")
+# (app/web/page.js), and each text of
 # the built-in lessons, challenges and exercises (their JSON's titles, notes,
 # tasks, hints...: scripts/extract-builtin-texts.py). References carry
 # the file, not the line, so moving code does not change the template.
@@ -28,6 +30,15 @@ extract() {  # extract OUTPUT
     --copyright-holder="the LightLab developers"
   # xgettext writes "CHARSET" into a fresh template's header: UTF-8 is what it holds.
   sed -i 's/charset=CHARSET/charset=UTF-8/' "$1"
+  # The web page's own words (app/web/page.js: lightlabTr("..."), lightlabTrNoop("...")).
+  local page
+  page="$(mktemp --suffix=.pot)"
+  xgettext --output="$page" --from-code=UTF-8 --language=JavaScript \
+    --keyword= --keyword=lightlabTr --keyword=lightlabTrNoop \
+    --add-comments=TRANSLATORS: --add-location=file app/web/page.js
+  sed -i 's/charset=CHARSET/charset=UTF-8/' "$page"
+  msgcat --use-first --add-location=file --sort-output --output-file="$1" "$1" "$page"
+  rm -f "$page"
   # The built-in lessons', challenges' and exercises' texts, which are JSON
   # inside raw strings where xgettext sees no message (scripts/extract-builtin-texts.py).
   local builtins

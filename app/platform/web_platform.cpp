@@ -145,9 +145,11 @@ class BrowserClipboard final : public Clipboard {
 EM_JS(void, lightlab_controls_changed, (const char* json), {
   if (Module.lightlabControls) Module.lightlabControls(UTF8ToString(json));
 });
-// The page's language, for screen readers: "zh_CN" as "zh-CN".
+// The page's language, for screen readers: "zh_CN" as "zh-CN"; the page's
+// own words follow it (web/page.js).
 EM_JS(void, lightlab_language_changed, (const char* code), {
   document.documentElement.lang = UTF8ToString(code).replace("_", "-");
+  if (Module.lightlabLanguageChanged) Module.lightlabLanguageChanged();
 });
 EM_JS(void, lightlab_view_described, (const char* text), {
   if (Module.lightlabDescribeView) Module.lightlabDescribeView(UTF8ToString(text));

@@ -98,6 +98,110 @@ Module.lightlabStarted = function() {
   Module.canvas.focus();
 };
 
+// --- the page's own words, in the program's language ------------------------
+// The text the page shows or a screen reader reads outside the canvas
+// (shell.html's names, the mirror's fixed words, the error below) comes
+// from the same catalogs as the canvas's: lightlabTr("English") is the
+// program's i18n::tr (web_main.cpp's lightlab_tr) once the program has
+// chosen its language. Before that (while the WebAssembly downloads) it is
+// the build's table of these words from the same catalogs
+// (scripts/page-words.py: lightlabEarlyWords, a script before this one), in
+// the language the program will choose, or the English. The extractor
+// (scripts/update-translations.sh) reads this file's lightlabTr("...") and
+// lightlabTrNoop("...") as messages; the page's words change with View ▸
+// Language (Module.lightlabLanguageChanged).
+var lightlabProgramSpeaks = false;  // the program has chosen its language
+
+// The language the program will choose, as it will (viewer/viewer_app's
+// applyLanguage, core's chooseLanguage): the one kept from View ▸ Language,
+// else the first of ?lang= and the browser's languages that a catalog has,
+// exactly or by its language part ("es-MX": es, "zh-Hans-CN": zh_CN).
+function lightlabEarlyLanguage() {
+  var words = typeof lightlabEarlyWords === "undefined" ? {} : lightlabEarlyWords;
+  var normalised = function(code) {
+    var c = String(code || "").split(/[.@]/)[0].toLowerCase().replace(/-/g, "_");
+    return c.indexOf("zh_hans") === 0 ? "zh_cn" : c.indexOf("zh_hant") === 0 ? "zh_tw" : c;
+  };
+  var wanted = [];
+  var storage = lightlabStorage();
+  try {
+    var kept = storage && JSON.parse(storage.getItem(lightlabStorageKey + "viewer.json") || "{}");
+    if (kept && typeof kept.language === "string" && kept.language) wanted.push(kept.language);
+  } catch (e) {}
+  var lang = new URLSearchParams(window.location.search).get("lang");
+  if (lang) wanted.push(lang);
+  wanted = wanted.concat(navigator.languages || [navigator.language || ""]);
+  var codes = Object.keys(words);
+  for (var i = 0; i < wanted.length; ++i) {
+    var asked = normalised(wanted[i]);
+    if (asked === "en" || asked.indexOf("en_") === 0 || asked === "pseudo") return "";  // the English
+    var exact = codes.filter(function(c) { return normalised(c) === asked; })[0];
+    if (exact) return exact;
+    var part = codes.filter(function(c) { return normalised(c).split("_")[0] === asked.split("_")[0]; })[0];
+    if (part) return part;
+  }
+  return "";
+}
+var lightlabEarly = lightlabEarlyLanguage();
+
+function lightlabTr(english) {
+  if (!lightlabProgramSpeaks || typeof runtimeInitialized === "undefined" || !runtimeInitialized ||
+      !Module._lightlab_tr) {
+    var early = lightlabEarly && lightlabEarlyWords[lightlabEarly];
+    return (early && early[english]) || english;
+  }
+  var size = Module.lengthBytesUTF8(english) + 1;
+  var at = Module._malloc(size);
+  Module.stringToUTF8(english, at, size);
+  var text = Module.UTF8ToString(Module._lightlab_tr(at));  // read before the English it may point to is freed
+  Module._free(at);
+  return text;
+}
+function lightlabTrNoop(english) { return english; }
+
+// shell.html's words: [element, attribute (or "" for its text), English].
+// shell.html holds the same English, for the moment before the program runs.
+var lightlabPageWords = [
+  ["meta[name=description]", "content",
+   lightlabTrNoop("LightLab: Phong and Blinn-Phong lighting, live, for teaching computer graphics")],
+  // TRANSLATORS: the name a screen reader gives the picture the page draws.
+  ["#canvas", "aria-label", lightlabTrNoop("LightLab view")],
+  // TRANSLATORS: the name a screen reader gives the region of the page that holds the controls of the panels.
+  ["#lightlab-controls", "aria-label", lightlabTrNoop("Controls")],
+  ["#status", "", lightlabTrNoop("Loading LightLab…")]
+];
+
+function lightlabTranslatePage() {
+  lightlabPageWords.forEach(function(w) {
+    var el = document.querySelector(w[0]);
+    if (!el) return;
+    var text = lightlabTr(w[2]);
+    if (w[1]) el.setAttribute(w[1], text); else el.textContent = text;
+  });
+  // (lightlabMirror is made further down, after this runs for "Loading".)
+  if (lightlabMirror && lightlabMirror.menubar) lightlabMirror.menubar.setAttribute("aria-label", lightlabTr("Menus"));
+}
+
+// Called by the program whenever its language is chosen, at start too
+// (platform/web_platform.cpp), after <html lang> follows it.
+Module.lightlabLanguageChanged = function() {
+  lightlabProgramSpeaks = true;
+  lightlabTranslatePage();
+};
+// While the program downloads: "Loading" and the names in the language it will speak.
+if (lightlabEarly) lightlabTranslatePage();
+
+// The program could not start (no WebGL2, most often): said where
+// "Loading" was, in the page's language; the console has the program's why.
+Module.lightlabFailed = function() {
+  var s = document.getElementById("status");
+  if (!s) return;
+  s.textContent = lightlabTr("LightLab could not start in this browser: it needs WebGL2 (is hardware acceleration " +
+                             "or WebGL turned off?). The browser's console says more.");
+  s.classList.add("error");
+  s.setAttribute("role", "alert");
+};
+
 // --- files picked with File ▸ Open -----------------------------------------
 // Every picked file goes into one fresh folder, so a .gltf finds the .bin
 // and images chosen with it; the main file (a model or a scene, not a
@@ -539,6 +643,20 @@ function lightlabMenuKey(e) {
   return true;
 }
 
+// Whether a button's name is a window's Close button's ("Close Help",
+// "Hilfe schließen"): the program's message "Close %s" (ui/widgets.cpp) in
+// the current language, %s any title. Not marked here: the message is the
+// program's, and its English is the fallback.
+var lightlabCloseMessage = "Close %s";
+function lightlabClosesWindow(name) {
+  return [lightlabCloseMessage, lightlabTr(lightlabCloseMessage)].some(function(format) {
+    var parts = format.split("%s");
+    if (parts.length !== 2) return false;
+    var quote = function(t) { return t.replace(/[.*+?^${}()|[\]\\]/g, "\\$&"); };
+    return new RegExp("^" + quote(parts[0]) + ".+" + quote(parts[1]) + "$").test(name);
+  });
+}
+
 function lightlabSyncChildren(parent, nodes) {
   var keep = new Set(nodes);
   Array.prototype.slice.call(parent.children).forEach(function(c) {
@@ -570,7 +688,9 @@ Module.lightlabControls = function(json) {
     }
     seen.set(id, el);
     lightlabMirrorUpdate(el, c, scale);
-    order.push(id + (c.r === "radio" ? "@" + c.g : ""));
+    // A radio's group and a menu's item's menu by name: a new language
+    // renames them, and their elements are named after them.
+    order.push(id + (c.r === "radio" || c.r === "menuitem" || c.r === "menu" ? "@" + c.g : ""));
     el.lightlabControl = c;
   });
   lightlabMirror.elements = seen;
@@ -596,7 +716,8 @@ Module.lightlabControls = function(json) {
       if (!menubar) {
         menubar = lightlabMirror.menubar || document.createElement("div");
         menubar.setAttribute("role", "menubar");
-        menubar.setAttribute("aria-label", "Menus");
+        // TRANSLATORS: the name a screen reader gives the page's menu bar.
+        menubar.setAttribute("aria-label", lightlabTr("Menus"));
         menubar.lightlabItems = [];
         lightlabMirror.menubar = menubar;
         nodes.push(menubar);
@@ -607,7 +728,7 @@ Module.lightlabControls = function(json) {
     }
     if (c.r === "menuitem" || c.r === "menu") {
       group = null;
-      var name = c.g || "Menu";
+      var name = c.g || lightlabTr("Menu");
       var menu = menus.get(name);
       if (!menu) {
         menu = (lightlabMirror.menus && lightlabMirror.menus.get(name)) || document.createElement("div");
@@ -662,7 +783,7 @@ Module.lightlabControls = function(json) {
   // opener, so that the keyboard never falls back to the page's start.
   if (focused && focused !== document.body && root.contains(focused) === false && focused.lightlabControl) {
     var opened = created.filter(function(el) {
-      return el.lightlabControl.r === "button" && /^Close /.test(el.lightlabControl.n);
+      return el.lightlabControl.r === "button" && lightlabClosesWindow(el.lightlabControl.n);
     })[0];
     var next = opened || (focusedOpener && focusedOpener.isConnected ? focusedOpener : Module.canvas);
     next.focus();

@@ -59,8 +59,19 @@ add_custom_command(
 set_property(SOURCE ui/font_lookup_web.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              "LIGHTLAB_WEB_CJK_FONT=\"${LIGHTLAB_WEB_CJK_PAGE_PATH}\"")
 
-add_custom_target(lightlab_web_page_files DEPENDS "${cjk_font}")
-set(web_link_depends "${CMAKE_CURRENT_SOURCE_DIR}/web/shell.html;${CMAKE_CURRENT_SOURCE_DIR}/web/page.js;${cjk_font}")
+# The page's own words (web/page.js) from the catalogs, for the moment
+# before the program runs and can translate them ("Loading LightLab…"):
+# a table the page's script starts with (scripts/page-words.py).
+file(GLOB page_catalogs CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/po/*.po")
+set(page_words "${CMAKE_CURRENT_BINARY_DIR}/page_words.js")
+add_custom_command(
+  OUTPUT "${page_words}"
+  COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/page-words.py" --output "${page_words}" ${page_catalogs}
+  DEPENDS ${page_catalogs} "${PROJECT_SOURCE_DIR}/scripts/page-words.py"
+  COMMENT "The page's own words from the catalogs")
+add_custom_target(lightlab_web_page_files DEPENDS "${cjk_font}" "${page_words}")
+set(web_link_depends
+    "${CMAKE_CURRENT_SOURCE_DIR}/web/shell.html;${CMAKE_CURRENT_SOURCE_DIR}/web/page.js;${cjk_font};${page_words}")
 
 set(web_link_options
   -sUSE_GLFW=3
@@ -68,11 +79,13 @@ set(web_link_options
   -sMAX_WEBGL_VERSION=2
   -sALLOW_MEMORY_GROWTH=1
   -sMAXIMUM_MEMORY=2GB                  # an 8K screenshot is 133 MB of pixels, and its PNG more
-  -sEXPORTED_FUNCTIONS=_main,_malloc,_free,_lightlab_save_state,_lightlab_wake,_lightlab_accessible_input,_lightlab_accessible_text,_lightlab_keyboard_to_view
+  -sEXPORTED_FUNCTIONS=_main,_malloc,_free,_lightlab_save_state,_lightlab_wake,_lightlab_accessible_input,_lightlab_accessible_text,_lightlab_keyboard_to_view,_lightlab_tr,_lightlab_missing_glyphs
   -sEXPORTED_RUNTIME_METHODS=FS,UTF8ToString,stringToUTF8,lengthBytesUTF8
   -sMINIFY_HTML=0                       # Debian's patched HTML minifier crashes (web-notes)
   --shell-file "${CMAKE_CURRENT_SOURCE_DIR}/web/shell.html"
-  --pre-js "${CMAKE_CURRENT_SOURCE_DIR}/web/page.js"
+  # SHELL: keeps each --pre-js with its file (CMake drops a repeated option).
+  "SHELL:--pre-js ${page_words}"
+  "SHELL:--pre-js ${CMAKE_CURRENT_SOURCE_DIR}/web/page.js"
   "--embed-file=${LIGHTLAB_WEB_FONT}@${LIGHTLAB_WEB_FONT}"
   "--embed-file=${cjk_font}@${LIGHTLAB_WEB_CJK_PAGE_PATH}")
 

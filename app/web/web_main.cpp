@@ -7,12 +7,16 @@
 #include "window/window.hpp"
 
 #include "lightlab/scene_link.hpp"
+#include "lightlab/translation.hpp"
 
 #include <emscripten.h>
+#include <imgui.h>
+#include <imgui_internal.h>  // ImTextCharFromUtf8
 #include <sys/stat.h>
 
 #include <atomic>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <string>
 
@@ -34,6 +38,9 @@ EM_JS(void, lightlab_frames_drawn, (double count), {
 });
 EM_JS(void, lightlab_started, (), {
   if (Module.lightlabStarted) Module.lightlabStarted();
+});
+EM_JS(void, lightlab_failed, (), {
+  if (Module.lightlabFailed) Module.lightlabFailed();
 });
 // clang-format on
 
@@ -109,6 +116,43 @@ EMSCRIPTEN_KEEPALIVE void lightlab_wake() {
     w->wakeUp();
   }
 }
+
+// The page's own text (web/page.js's lightlabTr): `english` in the current
+// language, from the same catalogs as the canvas's, with their fallback to
+// the English. The result is valid until the language changes, or is
+// `english` itself: the page reads it at once.
+EMSCRIPTEN_KEEPALIVE const char* lightlab_tr(const char* english) {
+  return lightlab::i18n::tr(english);
+}
+
+// For the browser tests (tests/web/page_language_test.mjs): the characters of
+// the current language's catalog that the canvas's font draws as a fallback
+// glyph, one after another (UTF-8, freed by the caller): empty when every one
+// has its own glyph. The atlas is rebuilt on the frame after a language change.
+EMSCRIPTEN_KEEPALIVE char* lightlab_missing_glyphs() {
+  std::string missing;
+  if (ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().Fonts->Fonts.Size > 0) {
+    const ImFont* font = ImGui::GetIO().Fonts->Fonts[0];
+    const std::string text = lightlab::i18n::currentLanguageText();
+    for (std::size_t i = 0; i < text.size();) {
+      unsigned int c = 0;
+      const int length = ImTextCharFromUtf8(&c, text.c_str() + i, text.c_str() + text.size());
+      if (length <= 0) {
+        break;
+      }
+      // Line breaks and tabs are not drawn; everything else needs a glyph.
+      const bool drawn = c >= 0x20 && c != 0x7F;
+      if (drawn && (c > 0xFFFF || font->FindGlyphNoFallback(static_cast<ImWchar>(c)) == nullptr) &&
+          missing.find(text.substr(i, static_cast<std::size_t>(length))) == std::string::npos) {
+        missing.append(text, i, static_cast<std::size_t>(length));
+      }
+      i += static_cast<std::size_t>(length);
+    }
+  }
+  char* out = static_cast<char*>(std::malloc(missing.size() + 1));
+  std::memcpy(out, missing.c_str(), missing.size() + 1);
+  return out;
+}
 }
 
 int main() {
@@ -134,6 +178,7 @@ int main() {
   // code is accepted only when its work is bounded (checkStudentCode).
   app()->setExerciseGrading(lightlab::makeInPageExerciseGrading());
   if (!app()->init()) {
+    lightlab_failed();  // the page says so where "Loading" was; the console has why
     return 1;
   }
   lightlab_started();

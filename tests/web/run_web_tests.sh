@@ -12,7 +12,9 @@
 #      `lightlab export-webgl` writes, against the same reference, and HTML
 #      Tidy; export_starter_test.mjs: its assignment starters' checks against
 #      `lightlab grade --json`; viewer_webgl_export_test.mjs: the page's File ▸
-#      Export as WebGL page and Teach ▸ Show code); exits non-zero on any failure.
+#      Export as WebGL page and Teach ▸ Show code; page_language_test.mjs: the
+#      page's own words in the catalogs' languages, Chinese glyphs, the site's
+#      size); exits non-zero on any failure.
 # Prints how long each step took.
 #
 #   bash tests/web/run_web_tests.sh [node --test arguments, e.g. --test-name-pattern=idle]
@@ -54,7 +56,7 @@ timed "npm ci (tests/web)" npm_deps
 
 export LIGHTLAB_DESKTOP_BUILD="$root/$desktop"
 export LIGHTLAB_WEB_BROKEN_SITE="$root/build-web/site-variant"
-timed "node --test tests/web/web_test.mjs tests/web/accessibility_test.mjs tests/web/exercise_test.mjs tests/web/export_webgl_test.mjs tests/web/export_starter_test.mjs tests/web/viewer_webgl_export_test.mjs" \
+timed "node --test tests/web/web_test.mjs tests/web/accessibility_test.mjs tests/web/exercise_test.mjs tests/web/export_webgl_test.mjs tests/web/export_starter_test.mjs tests/web/viewer_webgl_export_test.mjs tests/web/page_language_test.mjs" \
   node --test --test-concurrency=1 --test-reporter=spec "$@" tests/web/web_test.mjs tests/web/accessibility_test.mjs \
   tests/web/exercise_test.mjs tests/web/export_webgl_test.mjs tests/web/export_starter_test.mjs \
-  tests/web/viewer_webgl_export_test.mjs
+  tests/web/viewer_webgl_export_test.mjs tests/web/page_language_test.mjs

@@ -358,8 +358,12 @@ float exercisePanel(ExerciseUi& ui, ExerciseActions& actions, float top, bool pr
     ImGui::AlignTextToFramePadding();
     const std::string title = shownText(ui.title);  // the exercise's texts in the current language
     widgets::windowHeading(title.c_str());
+    // A title longer than the room beside Close wraps there, never runs under the button.
+    const float closeX = ImGui::GetWindowContentRegionMax().x - closeWidth;
+    ImGui::PushTextWrapPos(closeX - style.ItemSpacing.x);
     ImGui::TextUnformatted(title.c_str());
-    ImGui::SameLine(std::max(ImGui::GetCursorPosX(), ImGui::GetWindowContentRegionMax().x - closeWidth));
+    ImGui::PopTextWrapPos();
+    ImGui::SameLine(std::max(ImGui::GetCursorPosX(), closeX));
     if (widgets::button(closeLabel)) {
       actions.close = true;
     }

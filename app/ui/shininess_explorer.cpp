@@ -144,7 +144,12 @@ void anglePlot(float alpha, bool examples, bool zoom) {
     char text[64];
     std::snprintf(text, sizeof text, tr("φ½ = %.2f°  (width %.2f°)"), phi0, 2.0 * phi0);
     const ImVec2 at = plot.at(half, 0.5f);
-    draw->AddText(ImVec2(at.x + 6.0f, at.y - font * 1.2f), ink(&ThemeColours::plotHalfWidth), text);
+    // Right of the point, or left of it where the caption would run past the plot's edge.
+    const float textWidth = ImGui::CalcTextSize(text).x;
+    const float x = at.x + 6.0f + textWidth <= plot.origin.x + plot.size.x
+                        ? at.x + 6.0f
+                        : std::max(plot.origin.x, at.x - 6.0f - textWidth);
+    draw->AddText(ImVec2(x, at.y - font * 1.2f), ink(&ThemeColours::plotHalfWidth), text);
   }
   draw->PopClipRect();
   ImGui::Dummy(ImVec2(width + font * 2.5f, height + font * 1.8f));

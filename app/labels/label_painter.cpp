@@ -177,6 +177,7 @@ bool LabelPainter::addFallback(const std::filesystem::path& font, int index, std
     return false;
   }
   m_fonts.push_back(std::move(f));
+  m_fallbackTried = true;
   return true;
 }
 
@@ -189,7 +190,19 @@ bool LabelPainter::lacksGlyphs(std::string_view text) const {
   return false;
 }
 
+void LabelPainter::fallBackFor(std::string_view text) const {
+  if (m_fallbackTried || !lacksGlyphs(text)) {
+    return;
+  }
+  m_fallbackTried = true;
+  std::string ignored;  // without the face, the characters are drawn as the font's "missing" box
+  if (auto f = readFace(labelFallbackFont().file, labelFallbackFont().index, "fonts-noto-cjk", &ignored)) {
+    m_fonts.push_back(std::move(f));
+  }
+}
+
 float LabelPainter::width(std::string_view text, float height) const {
+  fallBackFor(text);
   return layOut(m_fonts, codePoints(text), height, [](const Glyph&, float) {});
 }
 
@@ -200,6 +213,7 @@ void LabelPainter::paint(RgbaImage& image, std::span<const ViewLabel> labels, fl
   const glm::vec2 size(static_cast<float>(image.width), static_cast<float>(image.height));
   std::vector<unsigned char> glyph;
   for (const ViewLabel& label : labels) {
+    fallBackFor(label.text);
     const std::vector<char32_t> cps = codePoints(label.text);
     const float fullWidth = layOut(m_fonts, cps, labelHeight, [](const Glyph&, float) {});
     const LabelPlacement placed = placeLabel(label, fullWidth, labelHeight, size);

@@ -44,7 +44,8 @@ class LabelPainter {
   /// Adds a face for the characters the font lacks (labelFallbackFont()):
   /// each character is drawn from the first face that has it. False, with
   /// `error` naming the file, when it cannot be read; the labels then keep
-  /// the first face alone.
+  /// the first face alone. (A label with characters no face has loads
+  /// labelFallbackFont() by itself, once; this says when it cannot.)
   bool addFallback(const std::filesystem::path& font, int index, std::string* error);
 
   /// True when a character of `text` is in none of the faces.
@@ -63,7 +64,10 @@ class LabelPainter {
   static std::shared_ptr<Font> readFace(const std::filesystem::path& font, int index, const char* package,
                                         std::string* error);
   explicit LabelPainter(std::shared_ptr<const Font> font) : m_fonts{std::move(font)} {}
-  std::vector<std::shared_ptr<const Font>> m_fonts;  ///< the font, then its fallbacks
+  // labelFallbackFont() added the first time a text needs it (Chinese captions).
+  void fallBackFor(std::string_view text) const;
+  mutable std::vector<std::shared_ptr<const Font>> m_fonts;  ///< the font, then its fallbacks
+  mutable bool m_fallbackTried = false;
 };
 
 }  // namespace lightlab

@@ -152,6 +152,35 @@ TEST(LabelPainter, MissingOrBrokenFontIsAClearError) {
   std::filesystem::remove(text);
 }
 
+// A translation's characters DejaVu lacks (the split captions in Chinese)
+// come from Noto Sans CJK SC at DejaVu's em size, not as "missing" boxes.
+TEST(LabelPainter, ChineseCharactersAreDrawnFromTheCjkFace) {
+  if (!std::filesystem::exists(labelFallbackFont().file)) {
+    GTEST_SKIP() << labelFallbackFont().file << " is missing (Debian's fonts-noto-cjk)";
+  }
+  std::string error;
+  auto painter = LabelPainter::load(labelFontPath(), &error);
+  ASSERT_TRUE(painter) << error;
+  const std::string chinese = "逐顶点";
+  EXPECT_TRUE(painter->lacksGlyphs(chinese)) << "DejaVu Sans has no Chinese";
+  const float height = 28.0f;
+  const float width = painter->width(chinese, height);  // loads the face the text needs
+  EXPECT_FALSE(painter->lacksGlyphs(chinese));
+  // Three ideographs, each about one em wide (DejaVu's em: 28 / 1.164 ≈ 24 pixels).
+  EXPECT_GT(width, 3.0f * 20.0f);
+  EXPECT_LT(width, 3.0f * 28.0f);
+  // Drawn, they differ from the box the font draws for a character it lacks.
+  const RgbaImage before = grey(200, 60, 0);
+  RgbaImage drawn = before, boxes = before;
+  const ViewLabel label{{10.0f, 10.0f}, chinese, 0xFFFFFFFFu, LabelAlign::Left};
+  painter->paint(drawn, std::span(&label, 1), height);
+  auto alone = LabelPainter::load(labelFontPath(), &error);
+  const ViewLabel missing{{10.0f, 10.0f}, "\uFFFF\uFFFF\uFFFF", 0xFFFFFFFFu, LabelAlign::Left};
+  alone->paint(boxes, std::span(&missing, 1), height);
+  EXPECT_NE(drawn.pixels, boxes.pixels);
+  EXPECT_NE(drawn.pixels, before.pixels);
+}
+
 // The sweep's labels: one per sphere with its α, centred under the sphere's
 // centre as drawn.
 TEST(ViewLabels, EachSweepSphereIsLabelledWithItsExponentUnderIt) {

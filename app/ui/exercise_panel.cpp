@@ -209,11 +209,12 @@ void resetQuestion(const ExerciseUi& ui, ExerciseActions& actions) {
     return;
   }
   ImGui::PushTextWrapPos(ImGui::GetFontSize() * 24.0f);
-  std::vector<char> question(ui.title.size() + 512);
+  const std::string title = shownText(ui.title);  // as the panel shows it
+  std::vector<char> question(title.size() + 512);
   std::snprintf(question.data(), question.size(),
                 tr("Replace your function in \"%s\" with the exercise's stub? Your text is kept beside your work as a "
                    ".before-reset.glsl file in the settings folder."),
-                ui.title.c_str());
+                title.c_str());
   widgets::text(question.data());
   ImGui::PopTextWrapPos();
   if (widgets::button(trLabel("Reset to stub"))) {

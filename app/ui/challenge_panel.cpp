@@ -55,7 +55,10 @@ bool parameterSlider(Scene& scene, const ChallengeParameter& p) {
   const std::string label = shownText(p.label, p.labelTranslations);  // in the current language
   ImGui::TextUnformatted(label.c_str());
   if (!now) {
-    widgets::textDisabled(label + " (not in this scene)");
+    // TRANSLATORS: %s is a challenge parameter's label.
+    char missing[256];
+    std::snprintf(missing, sizeof missing, i18n::tr("%s (not in this scene)"), label.c_str());
+    widgets::textDisabled(missing);
     return false;
   }
   glm::vec3 v = now->value;

@@ -306,7 +306,7 @@ void verdict(const ExerciseUi& ui, ExerciseActions& actions) {
     ImGui::SameLine();
     const std::string name = shownText(c.name);
     const std::string spoken =
-        std::string(c.passed ? "pass: " : "FAIL: ") + name + (c.detail.empty() ? "" : ". " + c.detail);
+        std::string(c.passed ? tr("pass") : tr("FAIL")) + ": " + name + (c.detail.empty() ? "" : ". " + c.detail);
     if (widgets::selectable(name.c_str(), ui.shownCase == i, spoken.c_str())) {
       actions.showCase = i;
     }

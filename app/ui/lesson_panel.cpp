@@ -43,7 +43,7 @@ void stepsPopup(UiState& ui, UiActions& actions) {
     return;
   }
   const std::string lessonTitle = shownText(lesson.title);  // the lesson's texts in the current language
-  ImGui::TextDisabled("%s", lesson.title.empty() ? "Lesson" : lessonTitle.c_str());
+  ImGui::TextDisabled("%s", lesson.title.empty() ? tr("Lesson") : lessonTitle.c_str());
   for (std::size_t i = 0; i < lesson.stepTitles.size(); ++i) {
     const std::string label =
         std::to_string(i + 1) + "  " + shownText(lesson.stepTitles[i]) + "##step" + std::to_string(i);

@@ -3,6 +3,7 @@
 #include "viewer/exercise_grading.hpp"
 
 #include "lightlab/formatted.hpp"
+#include "lightlab/text_translations.hpp"
 #include "lightlab/translation.hpp"
 
 #include <cstdio>
@@ -28,8 +29,10 @@ std::string caseDetail(const ExerciseCaseMeasure& m, Wording wording) {
     return formatted(worded(wording, i18n::trNoop("%s of %zu pixels within 3/255 of the reference")),
                      percent(m.shareWithin).c_str(), m.pixels);
   }
+  // The hint in the reader's language (the exercise file's own translation, or the catalogs').
+  const std::string hint = wording == Wording::English ? m.hint : shownText(m.hint);
   // TRANSLATORS: the exercise's hint, then how far off the case is (3/255: the tolerance).
-  return formatted(worded(wording, i18n::trNoop("%s (%s within 3/255, worst %d/255)")), m.hint.c_str(),
+  return formatted(worded(wording, i18n::trNoop("%s (%s within 3/255, worst %d/255)")), hint.c_str(),
                    percent(m.shareWithin).c_str(), m.worst);
 }
 

@@ -8,6 +8,7 @@
 
 #include "lightlab/builtin_exercises.hpp"
 #include "lightlab/formatted.hpp"
+#include "lightlab/text_translations.hpp"
 #include "lightlab/translation.hpp"
 
 #include <imgui.h>
@@ -70,8 +71,16 @@ std::string verdictOf(const ExerciseGradeResult& r, Wording wording) {
       if (r.message.empty() && r.firstFailing < r.cases.size()) {
         const ExerciseCaseLine& c = r.cases[r.firstFailing];
         // TRANSLATORS: the case's number and name, then what is wrong with it.
-        return formatted(worded(wording, trNoop("Case %zu (%s) fails: %s")), r.firstFailing + 1, c.name.c_str(),
+        const std::string name = english ? c.name : shownText(c.name);
+        return formatted(worded(wording, trNoop("Case %zu (%s) fails: %s")), r.firstFailing + 1, name.c_str(),
                          caseDetailOf(r, r.firstFailing, wording).c_str());
+      }
+      if (!english && r.firstFailing < r.cases.size() && r.firstFailing < r.measures.size()) {
+        // The grader's message, its hint and case name in the reader's language (the English is
+        // app/render/exercise_case_grader's: hint (case N, "name")).
+        // TRANSLATORS: the failing case's hint, then its number and name.
+        return formatted(tr("%s (case %zu, \"%s\")"), capitalised(shownText(r.measures[r.firstFailing].hint)).c_str(),
+                         r.firstFailing + 1, shownText(r.cases[r.firstFailing].name).c_str());
       }
       return capitalised(r.message);  // the grader's: it names the case and gives its hint
     case ExerciseGradeResult::Kind::Refused:

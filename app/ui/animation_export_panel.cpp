@@ -41,6 +41,18 @@ std::array<const char*, N> translated(const char* const (&names)[N]) {
   return shown;
 }
 
+// Before a combo of `names`: the item width, or more where the longest name
+// would be cut off (a translation longer than the English).
+template <std::size_t N>
+void widenForCombo(const std::array<const char*, N>& names) {
+  float widest = 0.0f;
+  for (const char* n : names) {
+    widest = std::max(widest, ImGui::CalcTextSize(n).x);
+  }
+  const float needed = widest + ImGui::GetFrameHeight() + 2.0f * ImGui::GetStyle().FramePadding.x;
+  ImGui::SetNextItemWidth(std::max(ImGui::CalcItemWidth(), needed));
+}
+
 std::string number(float v) {
   char text[32];
   std::snprintf(text, sizeof text, "%g", static_cast<double>(v));
@@ -141,6 +153,7 @@ void animationExportWindow(const Scene& scene, int selectedObject, AnimationExpo
   ImGui::BeginDisabled(ui.running);
   int parameter = static_cast<int>(ui.parameter);
   const auto parameterNames = translated(kParameterNames);
+  widenForCombo(parameterNames);
   if (ImGui::Combo(trLabel("Parameter"), &parameter, parameterNames.data(), static_cast<int>(parameterNames.size()))) {
     ui.parameter = static_cast<Parameter>(parameter);
     setAnimationDefaults(ui, scene, selectedObject);
@@ -181,11 +194,16 @@ void animationExportWindow(const Scene& scene, int selectedObject, AnimationExpo
   widgets::tooltip(tr("Off: the view's size"));
   int format = static_cast<int>(ui.format);
   const auto formatNames = translated(kFormatNames);
+  widenForCombo(formatNames);
   if (ImGui::Combo(trLabel("Format"), &format, formatNames.data(), static_cast<int>(formatNames.size()))) {
     ui.format = static_cast<AnimationExportUi::Format>(format);
   }
   ImGui::Checkbox(trLabel("Labels (α under each object)"), &ui.labels);
-  ImGui::InputTextWithHint(trLabel("Output"), tr("lightlab-DATE-TIME in the screenshot folder"), &ui.output);
+  const char* outputHint = tr("lightlab-DATE-TIME in the screenshot folder");
+  // Wide enough for its hint (what an empty field does) in every language.
+  ImGui::SetNextItemWidth(
+      std::max(ImGui::CalcItemWidth(), ImGui::CalcTextSize(outputHint).x + 2.0f * ImGui::GetStyle().FramePadding.x));
+  ImGui::InputTextWithHint(trLabel("Output"), outputHint, &ui.output);
   widgets::tooltip(
       tr("A file (.mp4, .webm, .gif) or, for PNG frames, a folder; empty: a new name that "
          "overwrites nothing, in the screenshot folder"));

@@ -88,6 +88,7 @@ set(LIGHTLAB_UI_SOURCES
   ui/imgui_layer.cpp
   ui/keyboard_focus.cpp
   ui/language_menu.cpp
+  ui/layout_check.cpp
   ui/legible_slider.cpp
   ui/challenge_panel.cpp
   ui/lesson_panel.cpp

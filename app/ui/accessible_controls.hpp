@@ -53,6 +53,15 @@ struct Control {
   /// ImGui's last item when it was recorded (a row's components share it):
   /// what a tooltip drawn next belongs to.
   std::uint32_t item = 0;
+  /// For ui/layout_check (translations that do not fit): the part of the
+  /// screen its window shows, left to right (its clip rectangle within the
+  /// main viewport); a label drawn inside a frame of a width of its own (a
+  /// sized button, a section's header): the label's width and the room the
+  /// frame gives it (0 and 0 where the item is sized to its label); and the
+  /// characters of its name the font has no glyph for (drawn as '?').
+  float shownLeft = 0.0f, shownRight = 0.0f;
+  float labelWidth = 0.0f, labelRoom = 0.0f;
+  std::string missingGlyphs;
 };
 
 struct Input {

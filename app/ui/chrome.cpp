@@ -335,33 +335,44 @@ void helpWindow(UiState& ui) {
   if (ImGui::Begin(trLabel("Shortcuts"), &ui.helpOpen,
                    ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
     widgets::windowHeading(tr("Keyboard shortcuts"), &ui.helpOpen);
-    // What a key does wraps at a reading width (a German line is longer than the screen).
-    const float doesWidth =
-        std::min(ImGui::GetFontSize() * 46.0f, viewport->WorkSize.x * 0.96f - ImGui::GetFontSize() * 14.0f);
-    if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
-      ImGui::TableSetupColumn(tr("Key"));
-      ImGui::TableSetupColumn(tr("Does"));
-      ImGui::TableHeadersRow();
-      auto row = [doesWidth](std::string_view keys, std::string_view does) {
-        ImGui::TableNextRow();
-        ImGui::TableSetColumnIndex(0);
-        widgets::text(keys);
-        ImGui::TableSetColumnIndex(1);
-        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + doesWidth);
-        widgets::text(does);
-        ImGui::PopTextWrapPos();
-      };
-      for (const CommandInfo& c : commandTable()) {
-        std::string keys = shortcutText(c);
-        if (ui.platform.browser && keys == "Tab") {
-          keys = tr("View > Panels");  // a page's Tab moves between its controls
-        }
-        if (!keys.empty() && !(ui.platform.browser && c.desktopOnly)) {
-          row(keys, c.lessonOnly ? std::string(tr(c.help)) + tr(" (in a lesson)") : std::string(tr(c.help)));
-        }
+    std::vector<std::pair<std::string, std::string>> rows;
+    for (const CommandInfo& c : commandTable()) {
+      std::string keys = shortcutText(c);
+      if (ui.platform.browser && keys == "Tab") {
+        keys = tr("View > Panels");  // a page's Tab moves between its controls
       }
-      for (const PointerHelp& p : kPointerHelp) {
-        row(tr(p.what), tr(p.does));
+      if (!keys.empty() && !(ui.platform.browser && c.desktopOnly)) {
+        rows.emplace_back(keys,
+                          c.lessonOnly ? std::string(tr(c.help)) + tr(" (in a lesson)") : std::string(tr(c.help)));
+      }
+    }
+    for (const PointerHelp& p : kPointerHelp) {
+      rows.emplace_back(tr(p.what), tr(p.does));
+    }
+    // Both columns within the window's widest (96 % of the screen), each
+    // wrapping: the keys at their longest up to a third of it, what they do
+    // in the rest up to a reading width. (A German line, or any line at
+    // presentation's ×2, is longer than the screen.)
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float widest = viewport->WorkSize.x * 0.96f - 2.0f * style.WindowPadding.x - style.ScrollbarSize -
+                         4.0f * style.CellPadding.x - 2.0f;
+    float keysWidth = 0.0f;
+    for (const auto& [keys, does] : rows) {
+      keysWidth = std::max(keysWidth, ImGui::CalcTextSize(keys.c_str()).x);
+    }
+    keysWidth = std::min(keysWidth, widest / 3.0f);
+    const float doesWidth = std::min(ImGui::GetFontSize() * 46.0f, widest - keysWidth);
+    if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+      ImGui::TableSetupColumn(tr("Key"), ImGuiTableColumnFlags_WidthFixed, keysWidth);
+      ImGui::TableSetupColumn(tr("Does"), ImGuiTableColumnFlags_WidthFixed, doesWidth);
+      ImGui::TableHeadersRow();
+      for (const auto& [keys, does] : rows) {
+        ImGui::TableNextRow();
+        // Wrapped at each cell's own right edge (its column's width).
+        ImGui::TableSetColumnIndex(0);
+        widgets::text(keys, true);
+        ImGui::TableSetColumnIndex(1);
+        widgets::text(does, true);
       }
       ImGui::EndTable();
     }

@@ -13,6 +13,7 @@
 #include <glm/common.hpp>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -85,7 +86,29 @@ Control lastItem(Role role, std::uint32_t key, std::string name) {
   c.bottom = max.y;
   c.disabled = itemsDisabled();
   c.item = ImGui::GetItemID();
+  // What of the screen the window shows: its clip rectangle, within the
+  // main viewport (a window may hang off the screen's edge).
+  const ImGuiWindow* window = ImGui::GetCurrentWindowRead();
+  const ImGuiViewport* screen = ImGui::GetMainViewport();
+  c.shownLeft = std::max(window->ClipRect.Min.x, screen->Pos.x);
+  c.shownRight = std::min(window->ClipRect.Max.x, screen->Pos.x + screen->Size.x);
+  const ImFont* font = ImGui::GetFont();
+  for (const char* at = c.name.c_str(); *at != '\0';) {
+    unsigned int codepoint = 0;
+    const int bytes = ImTextCharFromUtf8(&codepoint, at, nullptr);
+    if (codepoint >= 0x20 && font->FindGlyphNoFallback(static_cast<ImWchar>(codepoint)) == nullptr) {
+      c.missingGlyphs.append(at, static_cast<std::size_t>(bytes));
+    }
+    at += std::max(1, bytes);
+  }
   return c;
+}
+
+// The room a frame of its own width gives its label (a sized button, a
+// section's header), for ui/layout_check.
+void measureLabel(Control& c, const char* label, float decoration) {
+  c.labelWidth = ImGui::CalcTextSize(label, nullptr, true).x;
+  c.labelRoom = c.right - c.left - decoration;
 }
 
 // A key for component `index` of the control `base` (the x of Position).
@@ -212,7 +235,11 @@ bool button(const char* label, float width, float height, const char* name) {
   const ImGuiID key = ImGui::GetID(label);
   const bool pressed = pressedOrAsked(key, ImGui::Button(label, ImVec2(width, height)));
   if (accessible::recording()) {
-    accessible::record(lastItem(Role::Button, key, name ? name : accessible::visibleName(label)));
+    Control c = lastItem(Role::Button, key, name ? name : accessible::visibleName(label));
+    if (width > 0.0f) {  // else ImGui sized it to its label
+      measureLabel(c, label, 2.0f * ImGui::GetStyle().FramePadding.x);
+    }
+    accessible::record(std::move(c));
   }
   return pressed;
 }
@@ -277,6 +304,9 @@ bool sectionOf(const char* label, bool defaultOpen, int level, bool treeNode) {
     Control c = lastItem(Role::Section, key, accessible::visibleName(label));
     c.checked = open;
     c.level = level;
+    // The arrow before the label, and the frame's padding each side of them.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    measureLabel(c, label, ImGui::GetFontSize() + style.FramePadding.x * (treeNode ? 1.0f : 3.0f));
     accessible::record(std::move(c));
   }
   return open;
@@ -480,11 +510,116 @@ ImGuiID textPlaceKey(const char* kind) {
 
 }  // namespace
 
+namespace {
+
+// Chinese (and Japanese) characters, their punctuation and full-width forms:
+// a line may break between any two of them.
+bool breaksAnywhere(unsigned int c) {
+  return (c >= 0x2E80 && c <= 0x9FFF) || (c >= 0xF900 && c <= 0xFAFF) || (c >= 0xFF00 && c <= 0xFFEF);
+}
+
+// Punctuation that must not start a line (，。）) or end one (（「).
+bool closesLine(unsigned int c) {
+  return c == 0x3001 || c == 0x3002 || c == 0xFF0C || c == 0xFF1A || c == 0xFF1B || c == 0xFF01 || c == 0xFF1F ||
+         c == 0xFF09 || c == 0x300D || c == 0x300F || c == 0x3011;
+}
+bool opensLine(unsigned int c) {
+  return c == 0xFF08 || c == 0x300C || c == 0x300E || c == 0x3010;
+}
+
+// `words` with a line break wherever the next piece would pass `width`:
+// Dear ImGui 1.86 wraps only at spaces, so a Chinese sentence, which has
+// none, ran on past the wrap width in one piece. Pieces are a word of
+// other scripts, a run of spaces, or one CJK character (with the
+// punctuation that goes with it), as Chinese is set.
+std::string brokenIntoLines(std::string_view words, float width) {
+  const ImFont* font = ImGui::GetFont();
+  const float size = ImGui::GetFontSize();
+  const auto widthOf = [&](std::string_view piece) {
+    return font->CalcTextSizeA(size, FLT_MAX, 0.0f, piece.data(), piece.data() + piece.size()).x;
+  };
+  const auto decode = [&](std::size_t at, unsigned int* c) {
+    return static_cast<std::size_t>(std::max(1, ImTextCharFromUtf8(c, words.data() + at, words.data() + words.size())));
+  };
+  std::string out;
+  float line = 0.0f;
+  std::size_t i = 0;
+  while (i < words.size()) {
+    unsigned int c = 0;
+    std::size_t end = i + decode(i, &c);
+    if (c == '\n') {
+      out += '\n';
+      line = 0.0f;
+      i = end;
+      continue;
+    }
+    const bool space = c == ' ';
+    if (breaksAnywhere(c)) {
+      // One character, with the closing punctuation after it; an opening
+      // one goes with the character it opens.
+      bool opening = opensLine(c);
+      while (end < words.size()) {
+        unsigned int next = 0;
+        const std::size_t length = decode(end, &next);
+        if (!(closesLine(next) || opening)) {
+          break;
+        }
+        opening = opensLine(next);
+        end += length;
+      }
+    } else {
+      while (end < words.size()) {
+        unsigned int next = 0;
+        const std::size_t length = decode(end, &next);
+        if (next == '\n' || breaksAnywhere(next) || (next == ' ') != space) {
+          break;
+        }
+        end += length;
+      }
+    }
+    const std::string_view piece = words.substr(i, end - i);
+    const float w = widthOf(piece);
+    if (line > 0.0f && line + w > width) {
+      out += '\n';
+      line = 0.0f;
+      if (space) {
+        i = end;  // a break takes the place of the spaces
+        continue;
+      }
+    }
+    out += piece;
+    line += w;
+    i = end;
+  }
+  return out;
+}
+
+bool hasCharactersThatBreakAnywhere(std::string_view words) {
+  for (std::size_t i = 0; i < words.size();) {
+    unsigned int c = 0;
+    i += static_cast<std::size_t>(std::max(1, ImTextCharFromUtf8(&c, words.data() + i, words.data() + words.size())));
+    if (breaksAnywhere(c)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 void text(std::string_view words, bool wrapped) {
   if (wrapped) {
     ImGui::PushTextWrapPos(0.0f);
   }
-  ImGui::TextUnformatted(words.data(), words.data() + words.size());
+  const float wrapPos = ImGui::GetCurrentWindowRead()->DC.TextWrapPos;
+  if (wrapPos >= 0.0f && hasCharactersThatBreakAnywhere(words)) {
+    const std::string lines = brokenIntoLines(words, ImGui::CalcWrapWidthForPos(ImGui::GetCursorScreenPos(), wrapPos));
+    ImGui::PushTextWrapPos(-1.0f);  // broken here: ImGui's own wrapping would measure them again, wider
+    ImGui::TextUnformatted(lines.data(), lines.data() + lines.size());
+    ImGui::PopTextWrapPos();
+  } else {
+    ImGui::TextUnformatted(words.data(), words.data() + words.size());
+  }
   if (wrapped) {
     ImGui::PopTextWrapPos();
   }

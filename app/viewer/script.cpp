@@ -89,9 +89,15 @@ std::optional<std::vector<ScriptCommand>> loadScript(const std::filesystem::path
       }
     } else if (word == "cancel-export") {
       c.kind = ScriptCommand::Kind::CancelExport;
+    } else if (word == "check-layout") {
+      c.kind = ScriptCommand::Kind::CheckLayout;
+      if (argument.empty()) {
+        *error = where + "expected check-layout FILE";
+        return std::nullopt;
+      }
     } else {
       *error = where + "unknown command '" + word +
-               "' (key, set, open, drop, frames, sleep, quit, teach, export-animation, cancel-export)";
+               "' (key, set, open, drop, frames, sleep, quit, teach, export-animation, cancel-export, check-layout)";
       return std::nullopt;
     }
     commands.push_back(c);
@@ -124,6 +130,7 @@ bool ScriptRunner::step(bool ready, double now, const Hands& hands, Notices& not
     case ScriptCommand::Kind::Teach: problem = hands.teach(c.argument); break;
     case ScriptCommand::Kind::ExportAnimation: problem = hands.exportAnimation(c.argument); break;
     case ScriptCommand::Kind::CancelExport: hands.cancelExport(); break;
+    case ScriptCommand::Kind::CheckLayout: hands.checkLayout(c.argument); break;
   }
   if (problem) {
     notices.error(where + ": " + *problem, now);

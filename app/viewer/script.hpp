@@ -34,10 +34,15 @@ namespace lightlab {
 ///                    PNG frames). Later commands wait until it has ended,
 ///                    except cancel-export
 ///   cancel-export    the window's Cancel
+///   check-layout FILE
+///                    write into FILE the text that does not fit in the
+///                    next frame (ui/layout_check: a label past its panel's
+///                    edge or its button's frame, a character without a
+///                    glyph): "controls N" then one problem a line
 ///
 /// A command waits until screenshots still being written are on disk.
 struct ScriptCommand {
-  enum class Kind { Key, Set, Open, Drop, Frames, Sleep, Quit, Teach, ExportAnimation, CancelExport };
+  enum class Kind { Key, Set, Open, Drop, Frames, Sleep, Quit, Teach, ExportAnimation, CancelExport, CheckLayout };
   Kind kind = Kind::Frames;
   std::string argument;
   int line = 0;
@@ -64,6 +69,7 @@ class ScriptRunner {
     std::function<void()> quit;
     std::function<std::optional<std::string>(const std::string& argument)> exportAnimation;
     std::function<void()> cancelExport;
+    std::function<void(const std::string& file)> checkLayout;
   };
 
   ScriptRunner() = default;

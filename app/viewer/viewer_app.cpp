@@ -11,6 +11,7 @@
 #include "gl/debug_output.hpp"
 #include "gl/driver_heap.hpp"
 #include "gl/window_framebuffer.hpp"
+#include "io/atomic_file.hpp"
 #include "platform/platform.hpp"
 #include "render/mesh_library.hpp"
 #include "render/scene_renderer.hpp"
@@ -20,6 +21,7 @@
 #include "ui/detail_note.hpp"
 #include "ui/imgui_layer.hpp"
 #include "ui/keyboard_focus.hpp"
+#include "ui/layout_check.hpp"
 #include "ui/lesson_panel.hpp"
 #include "ui/notices.hpp"
 #include "ui/panels.hpp"
@@ -54,6 +56,7 @@
 #include "lightlab/formatted.hpp"
 #include "lightlab/scene_json.hpp"
 #include "lightlab/scene_link.hpp"
+#include "lightlab/text_translations.hpp"
 #include "lightlab/translation.hpp"
 
 #include <imgui.h>
@@ -117,6 +120,8 @@ struct ViewerApp::State {
   ViewNavigation navigation;
   ScreenshotCapture screenshots{*platform.exports};
   FrameLog frameLog = FrameLog::fromEnvironment();
+  std::optional<fs::path> layoutCheckFile;  // the script's check-layout, until written
+  int layoutCheckFrames = 0;
   std::uint64_t framesDrawn = 0;
 
   ScriptRunner script;
@@ -277,7 +282,7 @@ struct ViewerApp::State {
     doc.replace(exercise.scene(index), exercise.folder(), now());
     resetSceneUiState(ui);
     if (rename) {
-      ui.sceneName = exercise.exercise()->title;
+      ui.sceneName = shownText(exercise.exercise()->title);  // as its panel names it
       window->setTitle("LightLab - " + ui.sceneName);
     }
     framesToDraw = std::max(framesToDraw, kFramesAfterInput);
@@ -803,11 +808,40 @@ struct ViewerApp::State {
         animationExport->cancel();
       }
     };
+    h.checkLayout = [this](const std::string& file) {
+      accessible::setRecording(true);  // on the desktop only while a check needs it
+      layoutCheckFile = file;
+      layoutCheckFrames = 2;  // the frame now under way started before recording did
+    };
     return h;
   }
 
+  // check-layout FILE: what ui/layout_check finds in the controls of one
+  // whole frame, "controls N" then a problem a line, written whole.
+  void checkLayoutAtFrameEnd() {
+    if (!platform.mirror) {
+      accessible::endFrame();  // the page's mirror ends the list's frames; here no one else does
+    }
+    if (--layoutCheckFrames > 0) {
+      framesToDraw = std::max(framesToDraw, 1);
+      return;
+    }
+    std::string text = "controls " + std::to_string(accessible::controls().size()) + "\n";
+    for (const std::string& problem : layoutProblems(accessible::controls())) {
+      text += problem + "\n";
+    }
+    if (const auto failed = writeTextAtomically(*layoutCheckFile, text)) {
+      notices.error(*failed, now());
+    }
+    layoutCheckFile.reset();
+    if (!platform.mirror) {
+      accessible::setRecording(false);
+    }
+  }
+
   void runScript() {
-    const bool ready = !screenshots.busy() && (!exporting() || script.nextIs(ScriptCommand::Kind::CancelExport));
+    const bool ready = !screenshots.busy() && !layoutCheckFile &&
+                       (!exporting() || script.nextIs(ScriptCommand::Kind::CancelExport));
     if (script.step(ready, now(), scriptHands(), notices)) {
       framesToDraw = std::max(framesToDraw, 2);
     }
@@ -919,6 +953,9 @@ struct ViewerApp::State {
 
   // The panels' controls to the page's mirror, when they changed this frame.
   void publishControls() {
+    if (layoutCheckFile) {
+      checkLayoutAtFrameEnd();
+    }
     if (!platform.mirror) {
       return;
     }

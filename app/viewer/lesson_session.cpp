@@ -10,6 +10,7 @@
 #include "window/window.hpp"
 
 #include "lightlab/formatted.hpp"
+#include "lightlab/text_translations.hpp"
 #include "lightlab/translation.hpp"
 
 namespace lightlab {
@@ -54,7 +55,7 @@ void LessonSession::show(const Viewer& v, std::size_t index) {
 
 void LessonSession::showName(const Viewer& v) {
   const Lesson& lesson = m_player.lesson();
-  const std::string title = lesson.title.empty() ? std::string(tr("Lesson")) : lesson.title;
+  const std::string title = lesson.title.empty() ? std::string(tr("Lesson")) : shownText(lesson.title);
   v.ui.sceneName =
       title + " (" + std::to_string(m_player.current() + 1) + "/" + std::to_string(lesson.steps.size()) + ")";
   v.window.setTitle("LightLab - " + v.ui.sceneName);

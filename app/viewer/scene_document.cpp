@@ -7,6 +7,7 @@
 
 #include "lightlab/builtin_scenes.hpp"
 #include "lightlab/scene_json.hpp"
+#include "lightlab/translation.hpp"
 
 #include <algorithm>
 
@@ -37,7 +38,8 @@ std::optional<SceneDocument::Opened> SceneDocument::builtin(std::string_view id)
   for (const BuiltinScene& b : builtinScenes()) {
     if (b.id == id) {
       std::error_code ec;
-      return Opened{b.scene, fs::current_path(ec), std::string(b.title), true};
+      // Named as the Scenes menu names it, in the current language.
+      return Opened{b.scene, fs::current_path(ec), i18n::tr(std::string(b.title).c_str()), true};
     }
   }
   return std::nullopt;

@@ -82,7 +82,8 @@ std::optional<SceneDocument::Opened> lastSessionScene(const ConfigStore& config,
 }
 
 SceneDocument::Opened defaultStartScene() {
-  return SceneDocument::Opened{defaultScene(), currentFolder(), std::string(builtinScenes().front().title), true};
+  return SceneDocument::Opened{defaultScene(), currentFolder(),
+                               i18n::tr(std::string(builtinScenes().front().title).c_str()), true};
 }
 
 }  // namespace lightlab

@@ -145,10 +145,13 @@ class BrowserClipboard final : public Clipboard {
 EM_JS(void, lightlab_controls_changed, (const char* json), {
   if (Module.lightlabControls) Module.lightlabControls(UTF8ToString(json));
 });
-// The page's language, for screen readers: "zh_CN" as "zh-CN"; the page's
-// own words follow it (web/page.js).
+// The page's language, for screen readers: "zh_CN" as "zh-CN", the
+// pseudo-locale (accented English) as "en-XA", the tag pseudo-locales take
+// (a private-use region: "pseudo" is no language tag); the page's own words
+// follow it (web/page.js).
 EM_JS(void, lightlab_language_changed, (const char* code), {
-  document.documentElement.lang = UTF8ToString(code).replace("_", "-");
+  var language = UTF8ToString(code);
+  document.documentElement.lang = language === "pseudo" ? "en-XA" : language.replace("_", "-");
   if (Module.lightlabLanguageChanged) Module.lightlabLanguageChanged();
 });
 EM_JS(void, lightlab_view_described, (const char* text), {

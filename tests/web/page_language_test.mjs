@@ -117,6 +117,7 @@ describe('the page in the students\' languages', () => {
         role: 'alert',
         error: true,
       });
+      assert.equal(await missingGlyphs(page), '', 'Spanish\'s characters are all DejaVu\'s');
       await shot(page, 'es');
 
       await choose(page, 'Ver', 'Idioma', 'Deutsch');
@@ -181,6 +182,20 @@ describe('the page in the students\' languages', () => {
       await page.waitForFunction(
           () => ![...document.querySelectorAll('#lightlab-controls h2')].some((x) => x.textContent === 'Tastenkürzel'),
           {timeout: 10000});
+      assert.deepEqual(page.lightlabLog.errors, []);
+    } finally {
+      await page.closeAll();
+    }
+  });
+
+  test('?lang=pseudo: the page\'s own words are the pseudo-locale\'s too, and <html lang> is en-XA', async () => {
+    const page = await openMirrored(`${site.url}?lang=pseudo`);
+    try {
+      await page.waitForFunction(() => document.documentElement.lang === 'en-XA', {timeout: 10000});
+      const words = await pageWords(page);
+      assert.match(words.view, /^\[LíghtLáb víéw ~+\]$/);
+      assert.match(words.menus, /^\[Méñús ~+\]$/);
+      assert.equal(await missingGlyphs(page), '');
       assert.deepEqual(page.lightlabLog.errors, []);
     } finally {
       await page.closeAll();

@@ -88,7 +88,7 @@ ViewerSettings ConfigStore::loadSettings(std::vector<std::string>* notices) cons
   try {
     const nlohmann::json j = nlohmann::json::parse(*text);
     if (!j.is_object()) {
-      throw std::runtime_error("not a JSON object");
+      throw std::runtime_error(i18n::tr("not a JSON object"));
     }
     ViewerSettings r;
     readKey(j, "window_width", r.windowWidth);
@@ -110,13 +110,14 @@ ViewerSettings ConfigStore::loadSettings(std::vector<std::string>* notices) cons
     readKey(j, "gltf_flat_normals", r.gltfFlatNormals);
     readKey(j, "gltf_smoothing_angle_deg", r.gltfSmoothingAngleDeg);
     if (!(r.presentationScale >= 1.0f && r.presentationScale <= 4.0f)) {
-      throw std::runtime_error("presentation_scale out of range");
+      // TRANSLATORS: %s is a key of viewer.json (it stays as it is).
+      throw std::runtime_error(formatted(i18n::tr("%s out of range"), "presentation_scale"));
     }
     if (!(r.gltfSmoothingAngleDeg >= 0.0f && r.gltfSmoothingAngleDeg <= 180.0f)) {
-      throw std::runtime_error("gltf_smoothing_angle_deg out of range");
+      throw std::runtime_error(formatted(i18n::tr("%s out of range"), "gltf_smoothing_angle_deg"));
     }
     if (r.windowWidth < 1 || r.windowHeight < 1 || r.windowWidth > 100000 || r.windowHeight > 100000) {
-      throw std::runtime_error("window size out of range");
+      throw std::runtime_error(i18n::tr("window size out of range"));
     }
     s = r;
   } catch (const std::exception& e) {

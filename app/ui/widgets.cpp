@@ -873,6 +873,30 @@ bool slider(const char* label, float* value, const ParameterRange& range, const 
   return changed || fromMirror;
 }
 
+namespace {
+
+// A slider's label drawn after it, as ImGui does, where it fits in the
+// window beside the item width; else (a long translation, 200 % text) on a
+// line of its own above the slider, which then takes the whole width (or
+// the width the caller set). Returns the label to draw the slider with.
+std::string labelBesideOrAbove(const char* label) {
+  const char* end = ImGui::FindRenderedTextEnd(label);
+  if (end == label) {
+    return label;
+  }
+  const bool widthSet = (GImGui->NextItemData.Flags & ImGuiNextItemDataFlags_HasWidth) != 0;
+  const float width = ImGui::CalcItemWidth();
+  const float needed = width + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label, end).x;
+  if (needed <= ImGui::GetContentRegionAvail().x) {
+    return label;
+  }
+  ImGui::TextUnformatted(label, end);
+  ImGui::SetNextItemWidth(widthSet ? width : -FLT_MIN);
+  return std::string("##") + label;
+}
+
+}  // namespace
+
 bool clampedSlider(const char* label, const char* name, glm::vec3* value, int components, float min, float max,
                    const char* format, bool logarithmic) {
   const ImGuiID key = ImGui::GetID(label);
@@ -886,8 +910,9 @@ bool clampedSlider(const char* label, const char* name, glm::vec3* value, int co
   const bool fromMirror = *value != before;
   const ImGuiSliderFlags flags =
       ImGuiSliderFlags_AlwaysClamp | (logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
-  const bool moved = components == 3 ? legibleSliderFloat3(label, &value->x, min, max, format, flags)
-                                     : legibleSliderFloat(label, &value->x, min, max, format, flags);
+  const std::string shown = labelBesideOrAbove(label);
+  const bool moved = components == 3 ? legibleSliderFloat3(shown.c_str(), &value->x, min, max, format, flags)
+                                     : legibleSliderFloat(shown.c_str(), &value->x, min, max, format, flags);
   if (accessible::recording()) {
     if (components == 3) {
       recordComponents(key, name, *value, range, format, kAxes, ImGui::GetItemRectSize().x);
@@ -921,7 +946,8 @@ bool intSlider(const char* label, int* value, int min, int max, const char* name
   }
   *value = std::clamp(static_cast<int>(std::lround(asked)), min, max);
   const bool fromMirror = *value != before;
-  const bool moved = legibleSliderInt(label, value, min, max, "%d", ImGuiSliderFlags_AlwaysClamp);
+  const std::string shown = labelBesideOrAbove(label);
+  const bool moved = legibleSliderInt(shown.c_str(), value, min, max, "%d", ImGuiSliderFlags_AlwaysClamp);
   if (accessible::recording()) {
     Control c = sliderControl(key, name ? name : accessible::visibleName(label), static_cast<float>(*value), range.min,
                               range.max, "%.0f");

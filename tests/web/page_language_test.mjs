@@ -147,6 +147,16 @@ describe('the page in the students\' languages', () => {
       await page.setRequestInterception(true);
       const held = [];
       page.on('request', (r) => (r.url().endsWith('.wasm') ? held.push(r) : r.continue()));
+      // Every text the status line has until it goes (not Emscripten's English "Running...").
+      await page.evaluateOnNewDocument(() => {
+        window.lightlabStatusTexts = [];
+        document.addEventListener('DOMContentLoaded', () => {
+          const s = document.getElementById('status');
+          window.lightlabStatusTexts.push(s.textContent);
+          new MutationObserver(() => window.lightlabStatusTexts.push(s.textContent))
+              .observe(s, {childList: true, characterData: true, subtree: true});
+        });
+      });
       await page.goto(`${site.url}?lang=es`, {waitUntil: 'domcontentloaded'});
       await page.waitForFunction(() => document.getElementById('status')?.textContent === 'Cargando LightLab…',
                                  {timeout: 10000});
@@ -160,6 +170,9 @@ describe('the page in the students\' languages', () => {
       await page.waitForFunction(() => window.lightlabFrames > 0 && !document.getElementById('status'),
                                  {timeout: 30000});
       assert.equal(await page.evaluate(() => document.documentElement.lang), 'es');
+      const said = await page.evaluate(() => window.lightlabStatusTexts);
+      assert.ok(said.every((t) => t === 'Loading LightLab…' || t === 'Cargando LightLab…'),
+                `the status line said only "Loading" (the shell's English, then Spanish): ${JSON.stringify(said)}`);
     } finally {
       await context.close();
     }

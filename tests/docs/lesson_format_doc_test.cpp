@@ -106,6 +106,41 @@ TEST(LessonFormatDoc, ChallengeExampleIsAValidLessonWithChallengeAndExerciseStep
   EXPECT_EQ(r.lesson->steps[2].exerciseRef, "builtin:exercise-phong-specular");
 }
 
+// "Texts in several languages": its step is valid, gives each language
+// its text, and the errors the section quotes are the reader's, word for word.
+TEST(LessonFormatDoc, TextsInSeveralLanguagesExampleAndErrorsAreTheReaders) {
+  const std::string doc = readDoc("lesson-format.md");
+  const std::size_t from = doc.find("## Texts in several languages");
+  ASSERT_NE(from, std::string::npos);
+  const std::string step = firstJsonBlock(doc.substr(from));
+  const LessonParseResult r = parseLesson(R"({"steps": [)" + step + "]}", "docs/lesson-format.md", {});
+  ASSERT_TRUE(r.ok()) << r.describe();
+  const LessonStep& s = r.lesson->steps[0];
+  EXPECT_EQ(s.title, "The halfway vector");
+  EXPECT_EQ(s.titleTranslations.at("es"), "El vector intermedio");
+  EXPECT_EQ(s.notesTranslations.at("zh_CN"), "h 位于 l 与 v 的中间。");
+  auto quoted = [&doc](const std::string& text) {
+    std::string flat;  // the doc wraps its lines and indents them
+    for (const char c : doc) {
+      const bool space = c == '\n' || c == ' ';
+      if (!space || (!flat.empty() && flat.back() != ' ')) {
+        flat += space ? ' ' : c;
+      }
+    }
+    return flat.find(text) != std::string::npos;
+  };
+  const std::string twoSteps =
+      R"({"title": "A", "scene": "builtin:default"}, {"title": "B", "scene": "builtin:default"}, )";
+  for (const char* notes : {R"({"en": "N", "fr": "N"})", R"({"en": "N", "es": 3})"}) {
+    const LessonParseResult bad = parseLesson(
+        R"({"steps": [)" + twoSteps + R"({"title": "C", "scene": "builtin:default", "notes": )" + notes + "}]}",
+        "lesson.json", {});
+    ASSERT_EQ(bad.errors.size(), 1u) << bad.describe();
+    const std::string said = bad.errors[0].keyPath + ": " + bad.errors[0].message;
+    EXPECT_TRUE(quoted(said)) << "docs/lesson-format.md does not quote: " << said;
+  }
+}
+
 // The table of built-in challenges names exactly the ones there are.
 TEST(LessonFormatDoc, BuiltinChallengesTableListsEveryBuiltinChallenge) {
   const std::string doc = readDoc("lesson-format.md");

@@ -42,9 +42,15 @@ bool shaderField(const char* id, const char* title, const char* copyName, const 
   // TRANSLATORS: a shader's heading in Teach > Show code: "Vertex shader: 12 lines".
   std::snprintf(heading, sizeof heading, i18n::trn("%s: %d line", "%s: %d lines", lines), title, lines);
   widgets::text(heading);
-  ImGui::SameLine();
   ImGui::PushID(id);
-  const bool copy = widgets::button(trLabel("Copy"), 0.0f, 0.0f, copyName);
+  // Copy beside the heading where both fit in the field's width, else under it.
+  const char* copyLabel = trLabel("Copy");
+  const float end = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x + ImGui::GetStyle().ItemSpacing.x +
+                    widgets::buttonWidth(copyLabel);
+  if (end <= ImGui::GetCursorStartPos().x + width) {
+    ImGui::SameLine();
+  }
+  const bool copy = widgets::button(copyLabel, 0.0f, 0.0f, copyName);
   ImGui::PopID();
   widgets::tooltip(tr("Copy it to the clipboard, to paste into your own page"));
   widgets::codeText((std::string("##") + id).c_str(), text, width, height, title);

@@ -49,6 +49,25 @@ TEST(ExerciseFormatDoc, ExampleIsAValidExercise) {
   EXPECT_EQ(r.exercise->maxLoopIterations, kDefaultMaxLoopIterations);
 }
 
+// "Texts in several languages": its task and case read as an exercise's,
+// each language with its text.
+TEST(ExerciseFormatDoc, TextsInSeveralLanguagesExampleIsValid) {
+  const std::string doc = readDoc("exercise-format.md");
+  const std::size_t from = doc.find("## Texts in several languages");
+  ASSERT_NE(from, std::string::npos);
+  const std::string fields = firstJsonBlock(doc.substr(from));
+  const ExerciseParseResult r = parseExercise(
+      R"({"version": 1, "id": "exercise-doc", "title": "T", "replaces": "specularTerm",
+          "stub": "float specularTerm(vec3 n, vec3 l, vec3 v, float alpha) {\n  return 0.0;\n}\n", )" +
+          fields + "}",
+      "docs/exercise-format.md", {});
+  ASSERT_TRUE(r.ok()) << r.describe();
+  EXPECT_EQ(r.exercise->taskTranslations.size(), 2u);
+  ASSERT_EQ(r.exercise->cases.size(), 1u);
+  EXPECT_EQ(r.exercise->cases[0].nameTranslations.at("zh_CN"), "高光");
+  EXPECT_EQ(r.exercise->cases[0].hint, "the highlight differs: Phong's term is max(r.v, 0)^alpha");
+}
+
 // Under "### Loops": each ```glsl file, then a ```text block with the one
 // problem checkStudentCode reports for it, as `describe("student.glsl")`.
 TEST(ExerciseFormatDoc, EachRefusedLoopGetsTheMessageShown) {

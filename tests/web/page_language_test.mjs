@@ -8,6 +8,8 @@
 //    font has a glyph of its own for every character of the Chinese catalog
 //    (the subset of Noto Sans CJK SC the build embeds: app/web/web.cmake),
 //    read back from the program (web_main.cpp's lightlab_missing_glyphs);
+//  - axe-core finds no WCAG 2.1 A or AA violation in Chinese and in the
+//    pseudo-locale (<html lang> en-XA);
 //  - the whole site stays within 4 MB gzipped, that font included.
 // LIGHTLAB_WEB_SHOTS=folder keeps the 1280×720 screenshots in Spanish and
 // Chinese there, to look at.
@@ -70,6 +72,17 @@ async function choose(page, menu, ...path) {
                                               .find((b) => b.textContent === name).click(), opened, item);
     opened = item;
   }
+}
+
+// axe-core's WCAG 2.0/2.1 A and AA violations (accessibility_test.mjs's check):
+// the page's names and <html lang> in another language are still valid.
+const axeSource = path.join(h.root, 'tests/web/node_modules/axe-core/axe.min.js');
+async function axeViolations(page) {
+  await page.addScriptTag({path: axeSource});
+  const result = await page.evaluate(
+      () => window.axe.run(document, {runOnly: {type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']}}));
+  return result.violations.map(
+      (v) => `${v.id} (${v.impact}): ${v.help}: ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join('; ')}`);
 }
 
 // What the program's font lacks of the current catalog's characters.
@@ -209,6 +222,7 @@ describe('the page in the students\' languages', () => {
       assert.match(words.view, /^\[LíghtLáb víéw ~+\]$/);
       assert.match(words.menus, /^\[Méñús ~+\]$/);
       assert.equal(await missingGlyphs(page), '');
+      assert.deepEqual(await axeViolations(page), [], 'in the pseudo-locale');
       assert.deepEqual(page.lightlabLog.errors, []);
     } finally {
       await page.closeAll();
@@ -226,6 +240,7 @@ describe('the page in the students\' languages', () => {
                    'LightLab 视图');
       assert.ok(!page.lightlabLog.messages.some((m) => /no font has the characters/.test(m)),
                 'the program found the font');
+      assert.deepEqual(await axeViolations(page), [], 'in Chinese');
       await shot(page, 'zh_CN');
       assert.deepEqual(page.lightlabLog.errors, []);
     } finally {

@@ -91,7 +91,6 @@ float challengePanel(Scene& scene, const Challenge& challenge, ChallengePanelSta
     ImGui::TextUnformatted(i18n::tr("Challenge: match the target"));
     widgets::textDisabled(
         i18n::tr("Move these until your view (right) is the target (left). Nothing else changes the score."));
-    ImGui::PopTextWrapPos();
     ImGui::Separator();
     for (std::size_t i = 0; i < challenge.parameters.size(); ++i) {
       ImGui::PushID(static_cast<int>(i));
@@ -104,7 +103,13 @@ float challengePanel(Scene& scene, const Challenge& challenge, ChallengePanelSta
       char text[128];
       std::snprintf(text, sizeof text, i18n::tr("%.1f %% within 3/255"), 100.0 * s.shareWithin);
       ImGui::TextUnformatted(i18n::tr("Score"));
-      ImGui::ProgressBar(static_cast<float>(s.shareWithin), ImVec2(-1.0f, 0.0f), text);
+      // The share on the bar where it fits there, else on a line under it.
+      const bool onBar =
+          ImGui::CalcTextSize(text).x + 2.0f * ImGui::GetStyle().FramePadding.x <= ImGui::GetContentRegionAvail().x;
+      ImGui::ProgressBar(static_cast<float>(s.shareWithin), ImVec2(-1.0f, 0.0f), onBar ? text : "");
+      if (!onBar) {
+        ImGui::TextUnformatted(text);
+      }
       char spoken[192];
       std::snprintf(spoken, sizeof spoken, i18n::tr("Score: %s"), text);
       widgets::describeAsText(spoken);
@@ -152,6 +157,7 @@ float challengePanel(Scene& scene, const Challenge& challenge, ChallengePanelSta
         }
       }
     }
+    ImGui::PopTextWrapPos();  // every line wraps at the panel's edge (a translation, presentation's x2)
   }
   const float used = ImGui::GetWindowWidth();
   ImGui::End();

@@ -109,18 +109,14 @@ float lessonBar(UiState& ui, UiActions& actions, const ViewRect& area) {
     const float titleEnd = ImGui::GetWindowContentRegionMax().x - rightWidth - style.ItemSpacing.x;
 
     // The title, as large as the strip allows: this is the slide's heading.
+    // One too long for the room (a translation, presentation's x2) wraps
+    // there: the strip grows a line rather than cutting the title off.
     ImGui::AlignTextToFramePadding();
     const float titleStart = ImGui::GetCursorPosX();
-    ImGui::PushClipRect(ImGui::GetCursorScreenPos(),
-                        ImVec2(ImGui::GetWindowPos().x + std::max(titleStart, titleEnd),
-                               ImGui::GetCursorScreenPos().y + ImGui::GetFrameHeight()),
-                        true);
+    ImGui::PushTextWrapPos(std::max(titleStart + ImGui::GetFontSize() * 4.0f, titleEnd));
     const std::string stepTitle = shownText(lesson.stepTitle);
     widgets::text(stepTitle);
-    ImGui::PopClipRect();
-    if (ImGui::IsItemHovered() && ImGui::CalcTextSize(stepTitle.c_str()).x > titleEnd - titleStart) {
-      ImGui::SetTooltip("%s", stepTitle.c_str());
-    }
+    ImGui::PopTextWrapPos();
     ImGui::SameLine(std::max(titleStart, titleEnd + style.ItemSpacing.x));
     if (lesson.stepChanged) {
       if (widgets::button(revertLabel)) {

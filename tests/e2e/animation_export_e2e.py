@@ -127,7 +127,8 @@ def main():
         ini = os.path.join(env["XDG_CONFIG_HOME"], "lightlab", "imgui.ini")
         with open(ini) as f:
             layout = f.read()
-        check("[Window][Export animation]" in layout,
+        # The window's title is trLabel's "Export animation###Export animation": ImGui keeps "###Export animation".
+        check("[Window][###Export animation]" in layout,
               f"File ▸ Export animation… opened its window (the kept layout names it; see {tmp}/menu.png)")
 
         # 2. A 6-frame GIF.

@@ -102,11 +102,12 @@ constexpr CommandInfo kCommands[] = {
 
 std::string keyText(const CommandKey& k) {
   std::string text;
+  // The modifiers as a keyboard of the language labels them (German's Strg, Umschalt).
   if (k.ctrl) {
-    text += "Ctrl+";
+    text += std::string(i18n::trc("key", "Ctrl")) + "+";
   }
   if (k.shift) {
-    text += "Shift+";
+    text += std::string(i18n::trc("key", "Shift")) + "+";
   }
   return text + keyName(k.key);
 }

@@ -279,6 +279,27 @@ void caseChoice(const ExerciseUi& ui, ExerciseActions& actions) {
   widgets::tooltip(tr("The test cases' scenes: try your function on each"));
 }
 
+// `text` with a line break before each word that would end past `width`
+// (a selectable draws its label's lines but does not wrap it).
+std::string brokenToWidth(const std::string& text, float width) {
+  std::string out;
+  std::string line;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t space = std::min(text.find(' ', start), text.size());
+    const std::string word = text.substr(start, space - start);
+    const std::string longer = line.empty() ? word : line + " " + word;
+    if (!line.empty() && ImGui::CalcTextSize(longer.c_str()).x > width) {
+      out += line + "\n";
+      line = word;
+    } else {
+      line = longer;
+    }
+    start = space + 1;
+  }
+  return out + line;
+}
+
 void verdict(const ExerciseUi& ui, ExerciseActions& actions) {
   if (ui.grading) {
     widgets::textColored(busyColour(), tr("Grading\u2026"));
@@ -307,7 +328,8 @@ void verdict(const ExerciseUi& ui, ExerciseActions& actions) {
     const std::string name = shownText(c.name);
     const std::string spoken =
         std::string(c.passed ? tr("pass") : tr("FAIL")) + ": " + name + (c.detail.empty() ? "" : ". " + c.detail);
-    if (widgets::selectable(name.c_str(), ui.shownCase == i, spoken.c_str())) {
+    const std::string shown = brokenToWidth(name, ImGui::GetContentRegionAvail().x);
+    if (widgets::selectable(shown.c_str(), ui.shownCase == i, spoken.c_str())) {
       actions.showCase = i;
     }
     if (ImGui::IsItemHovered()) {

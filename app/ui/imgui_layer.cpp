@@ -13,6 +13,7 @@
 #include <imgui.h>
 #include <imgui_internal.h>  // ImTextCharFromUtf8
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -38,6 +39,7 @@ const ImWchar* glyphRanges() {
       0x2070, 0x209F,  // superscripts and subscripts: ⁻¹, ²
       0x2190, 0x21FF,  // arrows
       0x2200, 0x22FF,  // maths operators (−, ≤, ≥, ∑)
+      0x25A0, 0x25FF,  // geometric shapes: the menus' ▸ (Scenes ▸ Exercises)
       0,
   };
   return ranges;
@@ -145,7 +147,18 @@ void ImGuiLayer::buildFonts(float scale) {
 // characters the catalog uses, not the whole face (Noto Sans CJK has 65 000
 // glyphs; a catalog a few hundred).
 void ImGuiLayer::mergeLanguageGlyphs(float pixels) {
-  const std::string text = i18n::currentLanguageText();
+  // And every language's own name, which View ▸ Language shows in any
+  // language: a student who cannot read this one finds "简体中文" there.
+  std::string text = i18n::currentLanguageText();
+  std::string script = i18n::currentLanguage();  // whose glyphs fontconfig is asked for
+  for (const i18n::Language& language : i18n::languages()) {
+    const bool beyondLatin = std::any_of(language.name.begin(), language.name.end(),
+                                         [](char c) { return static_cast<unsigned char>(c) >= 0xE0; });
+    if (beyondLatin && text.empty()) {
+      script = language.code;  // English, Spanish, German: 简体中文 is the only face needed
+    }
+    text += language.name;
+  }
   ImFontGlyphRangesBuilder builder;
   std::string missing;  // those characters, for fontconfig
   for (std::size_t i = 0; i < text.size();) {
@@ -167,7 +180,7 @@ void ImGuiLayer::mergeLanguageGlyphs(float pixels) {
   if (m_languageGlyphs.size() <= 1) {
     return;  // nothing beyond Latin: DejaVu's ranges have it
   }
-  const auto face = fontFor(missing, i18n::currentLanguage());
+  const auto face = fontFor(missing, script);
   if (!face) {
     if (!std::exchange(m_missingGlyphsSaid, true)) {
       std::cerr << "lightlab: no font has the characters of " << i18n::currentLanguage()

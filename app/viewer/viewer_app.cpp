@@ -53,7 +53,6 @@
 #include "lightlab/builtin_exercises.hpp"
 #include "lightlab/builtin_lessons.hpp"
 #include "lightlab/formatted.hpp"
-#include "lightlab/formatted.hpp"
 #include "lightlab/scene_json.hpp"
 #include "lightlab/scene_link.hpp"
 #include "lightlab/text_translations.hpp"

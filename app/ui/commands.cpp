@@ -100,6 +100,25 @@ constexpr CommandInfo kCommands[] = {
 };
 // clang-format on
 
+// A key's name as a keyboard of the language labels it (German's Pos1,
+// Bild↑); letters, F-keys, Tab and Esc as they are. input.cpp's names stay
+// English: scripts name keys with them.
+const char* shownKeyName(Key key) {
+  switch (key) {
+    case Key::Home: return i18n::trc("key", "Home");
+    case Key::End: return i18n::trc("key", "End");
+    case Key::PageUp: return i18n::trc("key", "PageUp");
+    case Key::PageDown: return i18n::trc("key", "PageDown");
+    case Key::Left: return i18n::trc("key", "Left");
+    case Key::Right: return i18n::trc("key", "Right");
+    case Key::Up: return i18n::trc("key", "Up");
+    case Key::Down: return i18n::trc("key", "Down");
+    case Key::Space: return i18n::trc("key", "Space");
+    case Key::Backspace: return i18n::trc("key", "Backspace");
+    default: return keyName(key);
+  }
+}
+
 std::string keyText(const CommandKey& k) {
   std::string text;
   // The modifiers as a keyboard of the language labels them (German's Strg, Umschalt).
@@ -109,7 +128,7 @@ std::string keyText(const CommandKey& k) {
   if (k.shift) {
     text += std::string(i18n::trc("key", "Shift")) + "+";
   }
-  return text + keyName(k.key);
+  return text + shownKeyName(k.key);
 }
 
 }  // namespace

@@ -1,5 +1,8 @@
 #include "ui/layout_check.hpp"
 
+#include <imgui.h>
+#include <imgui_internal.h>  // ImTextCharFromUtf8
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -71,6 +74,29 @@ std::vector<std::string> layoutProblems(std::span<const accessible::Control> con
     }
   }
   return problems;
+}
+
+std::string glyphsMissingFromFont(std::string_view text) {
+  std::string missing;
+  if (ImGui::GetCurrentContext() == nullptr || ImGui::GetIO().Fonts->Fonts.Size == 0) {
+    return missing;
+  }
+  const ImFont* font = ImGui::GetIO().Fonts->Fonts[0];
+  for (std::size_t i = 0; i < text.size();) {
+    unsigned int c = 0;
+    const int length = ImTextCharFromUtf8(&c, text.data() + i, text.data() + text.size());
+    if (length <= 0) {
+      break;
+    }
+    const std::string_view one = text.substr(i, static_cast<std::size_t>(length));
+    const bool drawn = c >= 0x20 && c != 0x7F;
+    if (drawn && (c > 0xFFFF || font->FindGlyphNoFallback(static_cast<ImWchar>(c)) == nullptr) &&
+        missing.find(one) == std::string::npos) {
+      missing += one;
+    }
+    i += static_cast<std::size_t>(length);
+  }
+  return missing;
 }
 
 }  // namespace lightlab

@@ -13,6 +13,7 @@
 
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace lightlab {
@@ -23,5 +24,10 @@ namespace lightlab {
 ///   "section \"材质\": 2 characters without a glyph (drawn as '?'): 材质"
 /// Half a pixel of rounding is allowed.
 std::vector<std::string> layoutProblems(std::span<const accessible::Control> controls);
+
+/// The characters of `text` that the current Dear ImGui font draws as its
+/// fallback glyph, each once (UTF-8); empty when every one has its own.
+/// Line breaks and tabs are not drawn and need none.
+std::string glyphsMissingFromFont(std::string_view text);
 
 }  // namespace lightlab

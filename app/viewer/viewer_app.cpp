@@ -839,8 +839,8 @@ struct ViewerApp::State {
   }
 
   void runScript() {
-    const bool ready = !screenshots.busy() && !layoutCheckFile &&
-                       (!exporting() || script.nextIs(ScriptCommand::Kind::CancelExport));
+    const bool ready =
+        !screenshots.busy() && !layoutCheckFile && (!exporting() || script.nextIs(ScriptCommand::Kind::CancelExport));
     if (script.step(ready, now(), scriptHands(), notices)) {
       framesToDraw = std::max(framesToDraw, 2);
     }
@@ -1356,6 +1356,10 @@ void ViewerApp::shutdown() {
   s.renderer.reset();
   s.imgui.shutdown();
   s.window.reset();
+}
+
+std::string languageGlyphsMissing() {
+  return glyphsMissingFromFont(i18n::currentLanguageText());
 }
 
 }  // namespace lightlab

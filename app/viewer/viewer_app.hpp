@@ -74,4 +74,8 @@ class ViewerApp {
 /// page runs ViewerApp from the browser's animation frames (web/).
 int runViewer(const ViewerOptions& options);
 
+/// The current language's characters the UI's font draws as '?' (each
+/// once, UTF-8); empty when all have glyphs. For the web page's tests.
+std::string languageGlyphsMissing();
+
 }  // namespace lightlab

@@ -10,8 +10,6 @@
 #include "lightlab/translation.hpp"
 
 #include <emscripten.h>
-#include <imgui.h>
-#include <imgui_internal.h>  // ImTextCharFromUtf8
 #include <sys/stat.h>
 
 #include <atomic>
@@ -130,25 +128,7 @@ EMSCRIPTEN_KEEPALIVE const char* lightlab_tr(const char* english) {
 // glyph, one after another (UTF-8, freed by the caller): empty when every one
 // has its own glyph. The atlas is rebuilt on the frame after a language change.
 EMSCRIPTEN_KEEPALIVE char* lightlab_missing_glyphs() {
-  std::string missing;
-  if (ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().Fonts->Fonts.Size > 0) {
-    const ImFont* font = ImGui::GetIO().Fonts->Fonts[0];
-    const std::string text = lightlab::i18n::currentLanguageText();
-    for (std::size_t i = 0; i < text.size();) {
-      unsigned int c = 0;
-      const int length = ImTextCharFromUtf8(&c, text.c_str() + i, text.c_str() + text.size());
-      if (length <= 0) {
-        break;
-      }
-      // Line breaks and tabs are not drawn; everything else needs a glyph.
-      const bool drawn = c >= 0x20 && c != 0x7F;
-      if (drawn && (c > 0xFFFF || font->FindGlyphNoFallback(static_cast<ImWchar>(c)) == nullptr) &&
-          missing.find(text.substr(i, static_cast<std::size_t>(length))) == std::string::npos) {
-        missing.append(text, i, static_cast<std::size_t>(length));
-      }
-      i += static_cast<std::size_t>(length);
-    }
-  }
+  const std::string missing = lightlab::languageGlyphsMissing();
   char* out = static_cast<char*>(std::malloc(missing.size() + 1));
   std::memcpy(out, missing.c_str(), missing.size() + 1);
   return out;

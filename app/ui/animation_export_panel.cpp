@@ -143,12 +143,7 @@ void animationExportWindow(const Scene& scene, int selectedObject, AnimationExpo
     ImGui::End();
     return;
   }
-  // Kept on screen as it grows (a message, presentation mode's larger font).
-  const float bottom = screen->WorkPos.y + screen->WorkSize.y;
-  if (ImGui::GetWindowPos().y + ImGui::GetWindowHeight() > bottom) {
-    ImGui::SetWindowPos(
-        ImVec2(ImGui::GetWindowPos().x, std::max(screen->WorkPos.y, bottom - ImGui::GetWindowHeight())));
-  }
+  widgets::keepWindowOnScreen();  // as it grows (a message, presentation mode's larger font)
   ImGui::PushItemWidth(ImGui::GetFontSize() * 16.0f);
   ImGui::BeginDisabled(ui.running);
   int parameter = static_cast<int>(ui.parameter);

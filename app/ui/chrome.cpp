@@ -334,6 +334,8 @@ void helpWindow(UiState& ui) {
                                       ImVec2(viewport->WorkSize.x * 0.96f, viewport->WorkSize.y * 0.94f));
   if (ImGui::Begin(trLabel("Shortcuts"), &ui.helpOpen,
                    ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
+    // Placed at the size it had when last open: at presentation's ×2 after ×1 it grows past the screen's edge.
+    widgets::keepWindowOnScreen();
     widgets::windowHeading(tr("Keyboard shortcuts"), &ui.helpOpen);
     std::vector<std::pair<std::string, std::string>> rows;
     for (const CommandInfo& c : commandTable()) {

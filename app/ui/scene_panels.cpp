@@ -304,13 +304,13 @@ bool modelPanel(Scene& scene, UiState& ui) {
          "(e' is about 4α). Switching models then keeps the highlight's size."));
 
   ImGui::TextUnformatted(tr("Shading"));
-  ImGui::SameLine(widgets::labelColumn());
+  float column = widgets::besideLabel(trLabel("Per fragment"));
   if (widgets::radio(tr("Shading"), trLabel("Per fragment"), scene.lighting.shading == ShadingMode::Fragment)) {
     scene.lighting.shading = ShadingMode::Fragment;
     changed = true;
   }
   widgets::tooltip(tr("Phong shading: the equation at every pixel"));
-  widgets::sameLineOrWrap(widgets::choiceWidth(trLabel("Per vertex")), widgets::labelColumn());
+  widgets::sameLineOrWrap(widgets::choiceWidth(trLabel("Per vertex")), column);
   if (widgets::radio(tr("Shading"), trLabel("Per vertex"), scene.lighting.shading == ShadingMode::Vertex)) {
     scene.lighting.shading = ShadingMode::Vertex;
     changed = true;
@@ -320,14 +320,14 @@ bool modelPanel(Scene& scene, UiState& ui) {
 
   // Energy normalisation of the specular term; the slides' equation has none.
   ImGui::TextUnformatted(tr("Specular"));
-  ImGui::SameLine(widgets::labelColumn());
+  column = widgets::besideLabel(trLabel("Not normalised"));
   if (widgets::radio(tr("Specular"), trLabel("Not normalised"),
                      scene.lighting.normalisation == SpecularNormalisation::None)) {
     scene.lighting.normalisation = SpecularNormalisation::None;
     changed = true;
   }
   widgets::tooltip(tr("ks·Ls·s^α: the slides' equation"));
-  widgets::sameLineOrWrap(widgets::choiceWidth(trLabel("Energy")), widgets::labelColumn());
+  widgets::sameLineOrWrap(widgets::choiceWidth(trLabel("Energy")), column);
   if (widgets::radio(tr("Specular"), trLabel("Energy"),
                      scene.lighting.normalisation == SpecularNormalisation::Energy)) {
     scene.lighting.normalisation = SpecularNormalisation::Energy;

@@ -37,6 +37,7 @@ void webglExportWindow(WebglExportUi& ui, UiActions& actions) {
     ImGui::End();
     return;
   }
+  widgets::keepWindowOnScreen();
   widgets::windowHeading(tr("Export as WebGL page"), &ui.open);
   // A reading width, so the lines wrap the same in every language and size.
   const float width = ImGui::GetFontSize() * 26.0f;

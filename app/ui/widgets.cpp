@@ -269,9 +269,34 @@ bool checkbox(const char* label, bool* value) {
   if (toggled) {
     *value = !*value;
   }
-  const bool changed = ImGui::Checkbox(label, value) || toggled;
+  const char* shownEnd = ImGui::FindRenderedTextEnd(label);
+  if (choiceWidth(label) <= ImGui::GetContentRegionAvail().x || shownEnd == label) {
+    const bool changed = ImGui::Checkbox(label, value) || toggled;
+    if (accessible::recording()) {
+      Control c = lastItem(Role::Checkbox, key, accessible::visibleName(label));
+      c.checked = *value;
+      accessible::record(std::move(c));
+    }
+    return changed;
+  }
+  // Longer than its row (a long translation at presentation's ×2): the box,
+  // and its words wrapped beside it, which a click toggles as ImGui's own
+  // label would. (A checkbox's label cannot wrap in Dear ImGui 1.86.)
+  ImGui::PushID(label);
+  bool changed = ImGui::Checkbox("##box", value) || toggled;
+  ImGui::PopID();
+  const float boxLeft = ImGui::GetItemRectMin().x;
+  ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::TextUnformatted(label, shownEnd);
+  ImGui::PopTextWrapPos();
+  if (ImGui::IsItemClicked()) {
+    *value = !*value;
+    changed = true;
+  }
   if (accessible::recording()) {
     Control c = lastItem(Role::Checkbox, key, accessible::visibleName(label));
+    c.left = boxLeft;  // the box and its words, as one control
     c.checked = *value;
     accessible::record(std::move(c));
   }
@@ -662,6 +687,18 @@ bool selectable(const char* label, bool selected, const char* name) {
     accessible::record(std::move(c));
   }
   return pressed;
+}
+
+void keepWindowOnScreen() {
+  const ImGuiViewport* screen = ImGui::GetMainViewport();
+  const ImVec2 pos = ImGui::GetWindowPos();
+  const ImVec2 size = ImGui::GetWindowSize();
+  const ImVec2 min = screen->WorkPos;
+  const ImVec2 max(screen->WorkPos.x + screen->WorkSize.x, screen->WorkPos.y + screen->WorkSize.y);
+  const ImVec2 kept(std::max(min.x, std::min(pos.x, max.x - size.x)), std::max(min.y, std::min(pos.y, max.y - size.y)));
+  if (kept.x != pos.x || kept.y != pos.y) {
+    ImGui::SetWindowPos(kept);
+  }
 }
 
 void windowHeading(const char* title, bool* open) {
@@ -1101,6 +1138,15 @@ void sameLineOrWrap(float nextWidth, float wrapX) {
   }
 }
 
+float besideLabel(const char* firstChoice) {
+  const float right = ImGui::GetWindowContentRegionMax().x;
+  if (labelColumn() + choiceWidth(firstChoice) <= right) {
+    ImGui::SameLine(labelColumn());
+    return labelColumn();
+  }
+  return 0.0f;
+}
+
 float choiceWidth(const char* label) {
   return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label, nullptr, true).x;
 }
@@ -1111,7 +1157,7 @@ float buttonWidth(const char* label) {
 
 void helpMarker(const char* text) {
   accessible::describeLast(text, ImGui::GetItemID());  // the "(?)" explains the control before it
-  ImGui::SameLine();
+  sameLineOrWrap(ImGui::CalcTextSize("(?)").x);
   ImGui::TextDisabled("(?)");
   tooltip(text);
 }

@@ -91,6 +91,12 @@ void sameLineIfFits(const char* nextLabel, float rowWidth);
 /// buttons, which at 200 % text (presentation mode ×2, WCAG 1.4.4) would
 /// run past its edge and be cut off.
 void sameLineOrWrap(float nextWidth, float wrapX = 0.0f);
+
+/// After a row's label (ImGui::TextUnformatted): the first choice,
+/// `firstChoice`, goes in the label column beside it when it fits there,
+/// else on the next row from the left edge. Returns the column the row's
+/// other choices wrap to (sameLineOrWrap's wrapX): labelColumn() or 0.
+float besideLabel(const char* firstChoice);
 /// The width of a radio button or checkbox with its label, and of a button.
 float choiceWidth(const char* label);
 float buttonWidth(const char* label);
@@ -163,6 +169,12 @@ void textDisabled(std::string_view words);
 /// ImGui::Selectable (a row to click: a test case): a button of the mirror,
 /// named `name` when the label alone does not say what it is.
 bool selectable(const char* label, bool selected, const char* name = nullptr);
+
+/// Moves the current window (just after Begin) back within the screen's
+/// work area where it has grown past an edge: a window sized to its
+/// contents grows after it was placed (a message, a language's longer
+/// lines, presentation mode's larger font), and would hang off the screen.
+void keepWindowOnScreen();
 
 /// The current window's title as a heading of the mirror (Shortcuts,
 /// Challenge), and, with `open`, a Close button for its title bar's ×.

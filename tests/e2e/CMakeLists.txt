@@ -104,11 +104,9 @@ set_tests_properties(webgl_export_e2e PROPERTIES
   RESOURCE_LOCK xvfb
   LABELS "e2e")
 # Issue 24: in each language and the pseudo-locale, at 1x and in presentation
-# mode (English, Spanish, German; the script's docstring says why not all),
-# no text past its window's edge or its button's frame, no '?' glyph.
+# mode, no text past its window's edge or its button's frame, no '?' glyph.
 add_test(NAME translations_layout_e2e
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/translations_layout_e2e.py --lightlab $<TARGET_FILE:lightlab>
-    --at-2x en,es,de)
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/translations_layout_e2e.py --lightlab $<TARGET_FILE:lightlab>)
 set_tests_properties(translations_layout_e2e PROPERTIES
   TIMEOUT 300
   SKIP_RETURN_CODE 77

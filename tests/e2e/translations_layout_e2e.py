@@ -11,11 +11,6 @@ each: the sidebar and menu bar of the default scene; Help > Shortcuts; the
 File > Export as WebGL page window with its starter list; and the Teach
 windows (the shininess explorer, the vector probe, Show code) over the view.
 
-CTest checks presentation mode in English, Spanish and German only: at x2
-the sidebar's Shading and Specular rows are still too long in the
-pseudo-locale, and four of Help's Chinese lines 9 to 25 px too wide (issue
-24's note); `--at-2x en,es,de,zh_CN,pseudo` shows them.
-
 Every check must find no problem, and must have seen controls (a check of
 an empty screen would pass). That the measurement can fail is
 tests/viewer/layout_check_test.cpp's: each rule seen to pass and to fail.
@@ -61,10 +56,7 @@ def script_for(folder):
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--lightlab", required=True)
-    parser.add_argument("--at-2x", default=",".join(LANGUAGES),
-                        help="the languages checked in presentation mode too (comma-separated; all by default)")
     args = parser.parse_args()
-    at_2x = set(args.at_2x.split(","))
     if e2e.tools_missing():
         return 77
     tmp, _, env = e2e.sandbox("lightlab-translations-layout-e2e-")
@@ -96,7 +88,7 @@ def main():
             check(code == 0, f"{language}: the viewer exited cleanly ({code})")
             said = open(log.name).read()
             check("no font has the characters" not in said, f"{language}: a font for every character")
-            for scale in ("1x", "2x") if language in at_2x else ("1x",):
+            for scale in ("1x", "2x"):
                 for name, _ in SCREENS:
                     report = os.path.join(tmp, language, f"{name}-{scale}.txt")
                     check(os.path.exists(report), f"{language} {name} {scale}: checked")

@@ -20,9 +20,10 @@ packages=(
   dpkg-dev file librsvg2-bin desktop-file-utils shared-mime-info man-db groff-base
   # the ready-made autograders (scripts/package-autograder.sh) and their tests (tests/autograder)
   zip
-  # the translations' template and catalogs (scripts/update-translations.sh, tests/translations), and
-  # the font for Chinese, found through fontconfig (app/ui/font_lookup): 56 MB to download
-  gettext fonts-noto-cjk libfontconfig-dev
+  # the translations' template and catalogs (scripts/update-translations.sh and its python3 extractor of
+  # the built-ins' texts, tests/translations), and the font for Chinese, found through fontconfig
+  # (app/ui/font_lookup): 56 MB to download
+  gettext python3 fonts-noto-cjk libfontconfig-dev
 )
 
 bash "$(dirname "${BASH_SOURCE[0]}")/apt-install-missing.sh" install-deps "${packages[@]}"

@@ -57,11 +57,9 @@ struct Control {
   /// screen its window shows, left to right (its clip rectangle within the
   /// main viewport); a label drawn inside a frame of a width of its own (a
   /// sized button, a section's header): the label's width and the room the
-  /// frame gives it (0 and 0 where the item is sized to its label); and the
-  /// characters of its name the font has no glyph for (drawn as '?').
+  /// frame gives it (0 and 0 where the item is sized to its label).
   float shownLeft = 0.0f, shownRight = 0.0f;
   float labelWidth = 0.0f, labelRoom = 0.0f;
-  std::string missingGlyphs;
 };
 
 struct Input {

@@ -13,7 +13,6 @@
 #include <imgui.h>
 #include <imgui_internal.h>  // ImTextCharFromUtf8
 
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -147,33 +146,38 @@ void ImGuiLayer::buildFonts(float scale) {
 // characters the catalog uses, not the whole face (Noto Sans CJK has 65 000
 // glyphs; a catalog a few hundred).
 void ImGuiLayer::mergeLanguageGlyphs(float pixels) {
-  // And every language's own name, which View ▸ Language shows in any
-  // language: a student who cannot read this one finds "简体中文" there.
-  std::string text = i18n::currentLanguageText();
-  std::string script = i18n::currentLanguage();  // whose glyphs fontconfig is asked for
-  for (const i18n::Language& language : i18n::languages()) {
-    const bool beyondLatin = std::any_of(language.name.begin(), language.name.end(),
-                                         [](char c) { return static_cast<unsigned char>(c) >= 0xE0; });
-    if (beyondLatin && text.empty()) {
-      script = language.code;  // English, Spanish, German: 简体中文 is the only face needed
-    }
-    text += language.name;
-  }
   ImFontGlyphRangesBuilder builder;
   std::string missing;  // those characters, for fontconfig
-  for (std::size_t i = 0; i < text.size();) {
-    unsigned int c = 0;
-    const int length = ImTextCharFromUtf8(&c, text.c_str() + i, text.c_str() + text.size());
-    if (length <= 0) {
-      break;
+  // Adds the characters of `text` DejaVu's ranges leave out (ImWchar: 16
+  // bits; not a line break, which no font draws and for which fontconfig
+  // then finds no font at all); true when there were some.
+  const auto addMissing = [&](const std::string& text) {
+    const std::size_t before = missing.size();
+    for (std::size_t i = 0; i < text.size();) {
+      unsigned int c = 0;
+      const int length = ImTextCharFromUtf8(&c, text.c_str() + i, text.c_str() + text.size());
+      if (length <= 0) {
+        break;
+      }
+      if (c >= 0x20 && c <= 0xFFFF && !inRanges(glyphRanges(), c)) {
+        builder.AddChar(static_cast<ImWchar>(c));
+        missing.append(text, i, static_cast<std::size_t>(length));
+      }
+      i += static_cast<std::size_t>(length);
     }
-    // What DejaVu's ranges leave out (ImWchar: 16 bits); not a line break,
-    // which no font draws and for which fontconfig then finds no font at all.
-    if (c >= 0x20 && c <= 0xFFFF && !inRanges(glyphRanges(), c)) {
-      builder.AddChar(static_cast<ImWchar>(c));
-      missing.append(text, i, static_cast<std::size_t>(length));
+    return missing.size() > before;
+  };
+  // The face fontconfig is asked for is the current language's; in one
+  // whose own text DejaVu draws (English, Spanish, German), the language
+  // whose name needs it: every language's name is merged too, since View ▸
+  // Language shows them in any language (a student who cannot read this
+  // one finds "简体中文" there).
+  std::string script = i18n::currentLanguage();
+  const bool ownNeedsFace = addMissing(i18n::currentLanguageText());
+  for (const i18n::Language& language : i18n::languages()) {
+    if (addMissing(language.name) && !ownNeedsFace) {
+      script = language.code;
     }
-    i += static_cast<std::size_t>(length);
   }
   m_languageGlyphs.clear();
   builder.BuildRanges(&m_languageGlyphs);

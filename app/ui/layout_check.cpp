@@ -69,8 +69,8 @@ std::vector<std::string> layoutProblems(std::span<const accessible::Control> con
       problems.push_back(describe(c) + ": its label is " + pixels(c.labelWidth - c.labelRoom) +
                          " wider than its frame");
     }
-    if (!c.missingGlyphs.empty()) {
-      problems.push_back(describe(c) + ": characters without a glyph (drawn as '?'): " + c.missingGlyphs);
+    if (const std::string missing = glyphsMissingFromFont(c.name); !missing.empty()) {
+      problems.push_back(describe(c) + ": characters without a glyph (drawn as '?'): " + missing);
     }
   }
   return problems;

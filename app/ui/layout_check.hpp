@@ -5,7 +5,7 @@
 // cannot draw (Dear ImGui draws '?'). Read off the controls the widgets
 // record (ui/accessible_controls), which know each item's rectangle, its
 // window's visible part and, for a label inside a frame of its own width,
-// the label's width and the room it has. For the translation tests: the
+// the label's width and the room it has; the glyphs from the font. For the translation tests: the
 // viewer's script command `check-layout FILE` (viewer/script.hpp) writes
 // what this finds in the frame on screen.
 
@@ -18,7 +18,9 @@
 
 namespace lightlab {
 
-/// One problem a line, naming the control and by how many pixels it is out:
+/// One problem a line, naming the control and by how many pixels it is out
+/// (called while Dear ImGui's context and font are there: the glyphs are
+/// looked up in its font):
 ///   "button \"Exportieren\": its label is 14 px wider than its frame"
 ///   "text \"Die Szene ...\": runs 38 px past its window's right edge"
 ///   "section \"材质\": 2 characters without a glyph (drawn as '?'): 材质"

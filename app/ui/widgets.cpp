@@ -92,15 +92,6 @@ Control lastItem(Role role, std::uint32_t key, std::string name) {
   const ImGuiViewport* screen = ImGui::GetMainViewport();
   c.shownLeft = std::max(window->ClipRect.Min.x, screen->Pos.x);
   c.shownRight = std::min(window->ClipRect.Max.x, screen->Pos.x + screen->Size.x);
-  const ImFont* font = ImGui::GetFont();
-  for (const char* at = c.name.c_str(); *at != '\0';) {
-    unsigned int codepoint = 0;
-    const int bytes = ImTextCharFromUtf8(&codepoint, at, nullptr);
-    if (codepoint >= 0x20 && font->FindGlyphNoFallback(static_cast<ImWchar>(codepoint)) == nullptr) {
-      c.missingGlyphs.append(at, static_cast<std::size_t>(bytes));
-    }
-    at += std::max(1, bytes);
-  }
   return c;
 }
 
@@ -552,11 +543,14 @@ bool opensLine(unsigned int c) {
   return c == 0xFF08 || c == 0x300C || c == 0x300E || c == 0x3010;
 }
 
-// `words` with a line break wherever the next piece would pass `width`:
-// Dear ImGui 1.86 wraps only at spaces, so a Chinese sentence, which has
-// none, ran on past the wrap width in one piece. Pieces are a word of
+// `words` with a line break wherever the next piece would pass `width`, set
+// as Chinese is: a line may break between any two CJK characters, and not
+// before a closing mark nor after an opening one. Dear ImGui 1.86 breaks
+// only at spaces and after ASCII punctuation, cutting a "word" anywhere only
+// when it is longer than a whole line, so a Chinese clause went down to the
+// next line whole and left the one above half empty. Pieces are a word of
 // other scripts, a run of spaces, or one CJK character (with the
-// punctuation that goes with it), as Chinese is set.
+// punctuation that goes with it).
 std::string brokenIntoLines(std::string_view words, float width) {
   const ImFont* font = ImGui::GetFont();
   const float size = ImGui::GetFontSize();

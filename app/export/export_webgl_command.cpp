@@ -64,19 +64,15 @@ int runExportWebglCommand(const ExportWebglCommand& command, const GlContextMake
     if (!context) {
       return report({contextError});
     }
-    const bool builtinExercise = command.starter.starts_with(kBuiltinPrefix);
-    const fs::path exerciseFolder = builtinExercise ? fs::current_path(ec) : fs::path(command.starter).parent_path();
-    StarterCases cases = renderStarterCases(*exercise.exercise, exerciseFolder, library, input.meshes);
-    if (!cases.ok()) {
-      for (const std::string& p : cases.errors) {
-        std::cerr << command.starter << ": " << p << "\n";
+    std::vector<std::string> problems;
+    input.starter = starterInputFor(*exercise.exercise, command.starter, library, input.meshes, &problems);
+    if (!input.starter) {
+      for (const std::string& p : problems) {
+        std::cerr << p << "\n";
       }
       std::cerr << "lightlab export-webgl: nothing written to " << command.output << "\n";
       return 1;
     }
-    input.starter = StarterInput{*exercise.exercise,
-                                 builtinExercise ? command.starter : fs::path(command.starter).filename().string(),
-                                 std::move(cases.cases), kStarterImageSize};
   }
   const WebglPage page = makeWebglPage(input, *templates);
   if (!page.ok()) {

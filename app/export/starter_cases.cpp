@@ -5,6 +5,7 @@
 #include "render/offscreen_render.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/shader_source.hpp"
+#include "scene_input.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -153,6 +154,23 @@ StarterCases renderStarterCases(const Exercise& exercise, const std::filesystem:
     out.cases.push_back(std::move(sc));
   }
   return out;
+}
+
+std::optional<StarterInput> starterInputFor(const Exercise& exercise, const std::string& input, MeshLibrary& library,
+                                            std::vector<ExportMesh>& meshes, std::vector<std::string>* errors) {
+  const bool builtin = input.starts_with(kBuiltinPrefix);
+  std::error_code ec;
+  const std::filesystem::path folder =
+      builtin ? std::filesystem::current_path(ec) : std::filesystem::path(input).parent_path();
+  StarterCases cases = renderStarterCases(exercise, folder, library, meshes);
+  if (!cases.ok()) {
+    for (const std::string& e : cases.errors) {
+      errors->push_back(input + ": " + e);
+    }
+    return std::nullopt;
+  }
+  return StarterInput{exercise, builtin ? input : std::filesystem::path(input).filename().string(),
+                      std::move(cases.cases), kStarterImageSize};
 }
 
 }  // namespace lightlab

@@ -12,6 +12,7 @@
 #include "lightlab/exercise.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,5 +30,15 @@ struct StarterCases {
 /// exercise's). Draws in the GL context that is current, at `size`×`size`.
 StarterCases renderStarterCases(const Exercise& exercise, const std::filesystem::path& folder, MeshLibrary& library,
                                 std::vector<ExportMesh>& meshes, int size = kStarterImageSize);
+
+/// The starter of `exercise`, read from `input` (builtin:exercise-ID or a
+/// file, whose folder its cases' models are read from), as `lightlab
+/// export-webgl --starter` and the viewer's File ▸ Export as WebGL page…
+/// make it: its cases drawn in the current GL context (renderStarterCases)
+/// and named in the page as builtin:ID or the file's name, never a folder of
+/// this machine. Nullopt with one error a line, "INPUT: cases[1]: ...", when
+/// a case cannot be drawn.
+std::optional<StarterInput> starterInputFor(const Exercise& exercise, const std::string& input, MeshLibrary& library,
+                                            std::vector<ExportMesh>& meshes, std::vector<std::string>* errors);
 
 }  // namespace lightlab

@@ -14,11 +14,12 @@ namespace lightlab {
 
 using i18n::tr;
 
-const WebglExportUi::Exercise* WebglExportUi::chosenStarter() const {
-  if (!starter || exercises.empty()) {
+const std::string* WebglExportUi::chosenStarter() const {
+  if (!starter || exerciseInputs.empty()) {
     return nullptr;
   }
-  return &exercises[static_cast<std::size_t>(std::clamp(exercise, 0, static_cast<int>(exercises.size()) - 1))];
+  return &exerciseInputs[static_cast<std::size_t>(
+      std::clamp(exercise, 0, static_cast<int>(exerciseInputs.size()) - 1))];
 }
 
 void webglExportWindow(WebglExportUi& ui, UiActions& actions) {
@@ -56,14 +57,9 @@ void webglExportWindow(WebglExportUi& ui, UiActions& actions) {
          "checks what they write against reference pictures kept in the page."));
   ImGui::PopTextWrapPos();
   if (ui.starter) {
-    std::vector<std::string> titles;
-    titles.reserve(ui.exercises.size());
-    for (const WebglExportUi::Exercise& e : ui.exercises) {
-      titles.push_back(e.title);
-    }
     const char* label = trLabel("Exercise");
     ImGui::SetNextItemWidth(width - ImGui::CalcTextSize(label, nullptr, true).x - ImGui::GetStyle().ItemInnerSpacing.x);
-    widgets::combo(label, &ui.exercise, titles);
+    widgets::combo(label, &ui.exercise, ui.exerciseTitles);
   }
   ImGui::Spacing();
   // Export… is the default button: the keyboard starts on it, and Enter

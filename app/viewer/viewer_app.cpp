@@ -354,11 +354,11 @@ struct ViewerApp::State {
   // what was at `path` as it was, and the viewer goes on.
   void exportWebglPage(const fs::path& path) {
     std::optional<ViewerStarter> starter;
-    if (const WebglExportUi::Exercise* choice = ui.webglExport.chosenStarter()) {
-      starter = starterFor(*choice, exercise.exercise(), exercise.input(), exercise.folder());
+    if (const std::string* choice = ui.webglExport.chosenStarter()) {
+      starter = starterFor(*choice, exercise.exercise(), exercise.input());
       if (!starter) {
         notices.error(formatted(i18n::tr("Not exported (nothing was written): the exercise %s is no longer open"),
-                                choice->input.c_str()),
+                                choice->c_str()),
                       now());
         return;
       }
@@ -481,6 +481,7 @@ struct ViewerApp::State {
         break;
       case Command::ExportWebglPage:
         ui.webglExport.open = true;
+        fillStarterChoices(ui.webglExport, exercise.exercise(), exercise.input());
         framesToDraw = std::max(framesToDraw, kFramesAfterInput);  // a new window appears a frame late
         break;
       case Command::ReloadShaders: reloadShaders(); break;
@@ -996,8 +997,8 @@ struct ViewerApp::State {
     helpWindow(ui);
     aboutWindow(ui);
     animationExportWindow(doc.scene, ui.selectedObject, ui.animationExport, actions);
-    if (ui.webglExport.open) {  // the list in the current language, with the exercise open now
-      ui.webglExport.exercises = starterChoices(exercise.exercise(), exercise.input());
+    if (ui.webglExport.open && ui.webglExport.titlesLanguage != i18n::languageGeneration()) {
+      fillStarterChoices(ui.webglExport, exercise.exercise(), exercise.input());  // the language changed
     }
     webglExportWindow(ui.webglExport, actions);
     if (auto chosen = platform.files->poll()) {

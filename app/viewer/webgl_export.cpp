@@ -9,6 +9,7 @@
 
 #include "lightlab/builtin_exercises.hpp"
 #include "lightlab/formatted.hpp"
+#include "lightlab/text_translations.hpp"
 #include "lightlab/translation.hpp"
 
 #include <cctype>
@@ -42,45 +43,40 @@ WebglPage viewerWebglPage(const Scene& scene, const fs::path& base, const std::s
   if (starter) {
     // As `lightlab export-webgl --starter` draws them, at the grader's tessellation.
     MeshLibrary caseLibrary;
-    StarterCases cases = renderStarterCases(starter->exercise, starter->folder, caseLibrary, input.meshes);
-    if (!cases.ok()) {
-      for (const std::string& e : cases.errors) {
-        page.errors.push_back(starter->input + ": " + e);
-      }
+    input.starter = starterInputFor(starter->exercise, starter->input, caseLibrary, input.meshes, &page.errors);
+    if (!input.starter) {
       return page;
     }
-    input.starter = StarterInput{starter->exercise, starter->input, std::move(cases.cases), kStarterImageSize};
   }
   return makeWebglPage(input, *templates);
 }
 
-std::vector<WebglExportUi::Exercise> starterChoices(const Exercise* open, const std::string& openInput) {
-  std::vector<WebglExportUi::Exercise> choices;
+void fillStarterChoices(WebglExportUi& ui, const Exercise* open, const std::string& openInput) {
+  ui.exerciseInputs.clear();
+  ui.exerciseTitles.clear();
   if (open) {
+    ui.exerciseInputs.push_back(openInput);
     // TRANSLATORS: an exercise's title in File > Export as WebGL page's list of exercises.
-    choices.push_back({openInput, formatted(i18n::tr("%s (the open exercise)"), i18n::tr(open->title.c_str()))});
+    ui.exerciseTitles.push_back(
+        formatted(i18n::tr("%s (the open exercise)"), shownText(open->title, open->titleTranslations).c_str()));
   }
   for (const BuiltinExercise& b : builtinExercises()) {
-    const std::string input = std::string(kBuiltinPrefix) + std::string(b.id);
+    std::string input = std::string(kBuiltinPrefix) + std::string(b.id);
     if (!open || input != openInput) {
-      choices.push_back({input, i18n::tr(b.exercise.title.c_str())});
+      ui.exerciseInputs.push_back(std::move(input));
+      ui.exerciseTitles.push_back(shownText(b.exercise.title, b.exercise.titleTranslations));
     }
   }
-  return choices;
+  ui.titlesLanguage = i18n::languageGeneration();
 }
 
-std::optional<ViewerStarter> starterFor(const WebglExportUi::Exercise& choice, const Exercise* open,
-                                        const std::string& openInput, const fs::path& openFolder) {
-  std::error_code ec;
-  if (open && choice.input == openInput) {
-    // A file's name as `lightlab export-webgl --starter` quotes it, not this machine's path.
-    const bool builtin = openInput.starts_with(kBuiltinPrefix);
-    return ViewerStarter{*open, builtin ? openInput : fs::path(openInput).filename().string(),
-                         builtin ? fs::current_path(ec) : openFolder};
+std::optional<ViewerStarter> starterFor(const std::string& input, const Exercise* open, const std::string& openInput) {
+  if (open && input == openInput) {
+    return ViewerStarter{*open, openInput};
   }
-  if (choice.input.starts_with(kBuiltinPrefix)) {
-    if (std::optional<Exercise> builtin = findBuiltinExercise(choice.input.substr(kBuiltinPrefix.size()))) {
-      return ViewerStarter{std::move(*builtin), choice.input, fs::current_path(ec)};
+  if (input.starts_with(kBuiltinPrefix)) {
+    if (std::optional<Exercise> builtin = findBuiltinExercise(input.substr(kBuiltinPrefix.size()))) {
+      return ViewerStarter{std::move(*builtin), input};
     }
   }
   return std::nullopt;

@@ -24,8 +24,7 @@ namespace lightlab {
 /// WebGL page…'s "Assignment starter" (ui/webgl_export_window.hpp).
 struct ViewerStarter {
   Exercise exercise;
-  std::string input;             ///< builtin:exercise-ID or its file, as the page quotes it
-  std::filesystem::path folder;  ///< where its cases' files are
+  std::string input;  ///< builtin:exercise-ID or its file (export/starter_cases' starterInputFor)
 };
 
 /// The page for the viewer's `scene` (its glTF paths absolute, as the
@@ -43,16 +42,16 @@ WebglPage viewerWebglPage(const Scene& scene, const std::filesystem::path& base,
                           const MeshLibrary& viewerMeshes, const ShaderFileSource& shaders,
                           const ViewerStarter* starter = nullptr);
 
-/// The exercises File ▸ Export as WebGL page… offers a starter of: the one
-/// open in the viewer (`open`, read from `openInput`; null for none), then
-/// each built-in not already listed, by their titles in the current language.
-std::vector<WebglExportUi::Exercise> starterChoices(const Exercise* open, const std::string& openInput);
+/// Fills `ui`'s list of exercises for a starter: the one open in the
+/// viewer (`open`, read from `openInput`; null for none), then each
+/// built-in not already listed, by their titles in the current language.
+void fillStarterChoices(WebglExportUi& ui, const Exercise* open, const std::string& openInput);
 
-/// `choice` as a starter: a built-in by its builtin:ID, else the open
-/// exercise when `openInput` is its input (its folder `openFolder`). Nullopt
-/// when it is neither (the open exercise closed while the window was open).
-std::optional<ViewerStarter> starterFor(const WebglExportUi::Exercise& choice, const Exercise* open,
-                                        const std::string& openInput, const std::filesystem::path& openFolder);
+/// The exercise read from `input` (a choice of the list) as a starter: a
+/// built-in by its builtin:ID, else the open exercise when `openInput` is
+/// its input. Nullopt when it is neither (the open exercise closed while
+/// the window was open).
+std::optional<ViewerStarter> starterFor(const std::string& input, const Exercise* open, const std::string& openInput);
 
 /// Writes `page` (ok()) to `path` whole or not at all (io/atomic_file).
 /// Nullopt, or why not, naming the file and what was expected:

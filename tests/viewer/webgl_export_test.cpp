@@ -311,44 +311,50 @@ TEST_F(ShowCodeWindowTest, CloseClosesItAndAClosedWindowDrawsNothing) {
 // The window's list of exercises for an assignment starter, and what a
 // choice in it is made of.
 TEST(WebglExportStarter, ListsTheOpenExerciseFirstThenTheBuiltinsOnce) {
-  const std::vector<WebglExportUi::Exercise> none = starterChoices(nullptr, "builtin:exercise-normal-matrix");
-  ASSERT_EQ(none.size(), builtinExercises().size()) << "nothing open: every built-in, a stale input aside";
-  EXPECT_EQ(none.front().input, "builtin:exercise-point-light");
-  EXPECT_EQ(none.front().title, builtinExercises().front().exercise.title);
+  WebglExportUi none;
+  fillStarterChoices(none, nullptr, "builtin:exercise-normal-matrix");
+  ASSERT_EQ(none.exerciseInputs.size(), builtinExercises().size())
+      << "nothing open: every built-in, a stale input aside";
+  ASSERT_EQ(none.exerciseTitles.size(), none.exerciseInputs.size());
+  EXPECT_EQ(none.exerciseInputs.front(), "builtin:exercise-point-light");
+  EXPECT_EQ(none.exerciseTitles.front(), builtinExercises().front().exercise.title);
 
   const Exercise open = *findBuiltinExercise("exercise-attenuation");
-  const std::vector<WebglExportUi::Exercise> opened = starterChoices(&open, "builtin:exercise-attenuation");
-  ASSERT_EQ(opened.size(), builtinExercises().size()) << "the open built-in is listed once, first";
-  EXPECT_EQ(opened.front().input, "builtin:exercise-attenuation");
-  EXPECT_EQ(opened.front().title, open.title + " (the open exercise)");
-  EXPECT_EQ(std::count_if(opened.begin(), opened.end(),
-                          [](const WebglExportUi::Exercise& e) { return e.input == "builtin:exercise-attenuation"; }),
-            1);
+  WebglExportUi opened;
+  fillStarterChoices(opened, &open, "builtin:exercise-attenuation");
+  ASSERT_EQ(opened.exerciseInputs.size(), builtinExercises().size()) << "the open built-in is listed once, first";
+  EXPECT_EQ(opened.exerciseInputs.front(), "builtin:exercise-attenuation");
+  EXPECT_EQ(opened.exerciseTitles.front(), open.title + " (the open exercise)");
+  EXPECT_EQ(std::count(opened.exerciseInputs.begin(), opened.exerciseInputs.end(), "builtin:exercise-attenuation"), 1);
 
-  const std::vector<WebglExportUi::Exercise> file = starterChoices(&open, "/course/week3/mine.json");
-  ASSERT_EQ(file.size(), builtinExercises().size() + 1) << "a file's exercise before all the built-ins";
-  EXPECT_EQ(file.front().input, "/course/week3/mine.json");
+  WebglExportUi file;
+  fillStarterChoices(file, &open, "/course/week3/mine.json");
+  ASSERT_EQ(file.exerciseInputs.size(), builtinExercises().size() + 1) << "a file's exercise before all the built-ins";
+  EXPECT_EQ(file.exerciseInputs.front(), "/course/week3/mine.json");
+
+  file.starter = true;
+  file.exercise = 2;
+  ASSERT_NE(file.chosenStarter(), nullptr);
+  EXPECT_EQ(*file.chosenStarter(), file.exerciseInputs[2]);
+  file.starter = false;
+  EXPECT_EQ(file.chosenStarter(), nullptr) << "the box unchecked: a plain page";
 }
 
-TEST(WebglExportStarter, AChoiceIsTheBuiltinOrTheOpenExerciseNamedAsTheCommandLineNamesIt) {
-  const std::optional<ViewerStarter> builtin =
-      starterFor({"builtin:exercise-phong-specular", "The Phong specular term"}, nullptr, "", {});
+TEST(WebglExportStarter, AChoiceIsTheBuiltinOrTheOpenExercise) {
+  const std::optional<ViewerStarter> builtin = starterFor("builtin:exercise-phong-specular", nullptr, "");
   ASSERT_TRUE(builtin);
   EXPECT_EQ(builtin->input, "builtin:exercise-phong-specular");
   EXPECT_EQ(builtin->exercise.title, findBuiltinExercise("exercise-phong-specular")->title);
 
   Exercise mine = *findBuiltinExercise("exercise-point-light");
   mine.title = "Week 3";
-  const std::optional<ViewerStarter> open =
-      starterFor({"/course/week3/mine.json", "Week 3"}, &mine, "/course/week3/mine.json", "/course/week3");
+  const std::optional<ViewerStarter> open = starterFor("/course/week3/mine.json", &mine, "/course/week3/mine.json");
   ASSERT_TRUE(open);
-  EXPECT_EQ(open->input, "mine.json") << "the page quotes the file's name, not this machine's folders";
-  EXPECT_EQ(open->folder, fs::path("/course/week3"));
+  EXPECT_EQ(open->input, "/course/week3/mine.json");
   EXPECT_EQ(open->exercise.title, "Week 3");
 
-  EXPECT_FALSE(starterFor({"/course/week3/mine.json", "Week 3"}, nullptr, "", {}))
-      << "the exercise closed while the window was open";
-  EXPECT_FALSE(starterFor({"builtin:exercise-nonesuch", "?"}, nullptr, "", {}));
+  EXPECT_FALSE(starterFor("/course/week3/mine.json", nullptr, "")) << "the exercise closed while the window was open";
+  EXPECT_FALSE(starterFor("builtin:exercise-nonesuch", nullptr, ""));
 }
 
 }  // namespace

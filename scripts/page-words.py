@@ -20,67 +20,17 @@ import argparse
 import json
 import os
 
-ESCAPES = {"n": "\n", "t": "\t", '"': '"', "\\": "\\", "r": "\r"}
+from po_catalog import entries
+
 PAGE = "app/web/page.js"
-
-
-def unquote(text):
-    text = text.strip()
-    if len(text) < 2 or text[0] != '"' or text[-1] != '"':
-        return ""
-    out = []
-    i, body = 0, text[1:-1]
-    while i < len(body):
-        if body[i] == "\\" and i + 1 < len(body):
-            out.append(ESCAPES.get(body[i + 1], body[i + 1]))
-            i += 2
-        else:
-            out.append(body[i])
-            i += 1
-    return "".join(out)
-
-
-def entries(path):
-    """Each entry of a .po file: its references, flags, msgctxt, msgid, msgstr."""
-    found = []
-    entry = None
-    field = None
-
-    def fresh():
-        return {"refs": [], "flags": [], "msgctxt": None, "msgid": "", "msgstr": ""}
-
-    with open(path, encoding="utf-8") as f:
-        for line in f:
-            line = line.rstrip("\n")
-            if not line.strip():
-                entry, field = None, None
-                continue
-            if entry is None:
-                entry = fresh()
-                found.append(entry)
-            if line.startswith("#:"):
-                entry["refs"] += line[2:].split()
-            elif line.startswith("#,"):
-                entry["flags"] += [f.strip() for f in line[2:].split(",")]
-            elif line.startswith("#"):
-                continue
-            elif line.startswith('"') and field:
-                entry[field] += unquote(line)
-            else:
-                keyword, _, rest = line.partition(" ")
-                field = {"msgctxt": "msgctxt", "msgid": "msgid", "msgstr": "msgstr",
-                         "msgstr[0]": "msgstr"}.get(keyword)
-                if field:
-                    entry[field] = unquote(rest)
-    return found
 
 
 def page_words(path):
     words = {}
     for e in entries(path):
-        if e["msgid"] and e["msgstr"] and e["msgctxt"] is None and "fuzzy" not in e["flags"] and \
-           any(r.split(":")[0] == PAGE for r in e["refs"]):
-            words[e["msgid"]] = e["msgstr"]
+        if e["msgid"] and e["msgstrs"] and e["msgstrs"][0] and e["msgctxt"] is None and "fuzzy" not in e["flags"] \
+           and any(r.split(":")[0] == PAGE for r in e["refs"]):
+            words[e["msgid"]] = e["msgstrs"][0]
     return words
 
 

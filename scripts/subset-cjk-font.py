@@ -24,49 +24,14 @@ import subprocess
 import sys
 import tempfile
 
-ESCAPES = {"n": "\n", "t": "\t", '"': '"', "\\": "\\", "r": "\r"}
-
-
-def unquote(text):
-    """The string of a .po line's "quoted" part, its C escapes undone."""
-    text = text.strip()
-    if len(text) < 2 or text[0] != '"' or text[-1] != '"':
-        return ""
-    out = []
-    i, body = 0, text[1:-1]
-    while i < len(body):
-        c = body[i]
-        if c == "\\" and i + 1 < len(body):
-            out.append(ESCAPES.get(body[i + 1], body[i + 1]))
-            i += 2
-        else:
-            out.append(c)
-            i += 1
-    return "".join(out)
-
-
-def translations(path):
-    """Every msgstr (msgstr[N] too) of a .po file, continuation lines joined."""
-    found = []
-    current = None
-    with open(path, encoding="utf-8") as f:
-        for line in f:
-            line = line.rstrip("\n")
-            if line.startswith("msgstr"):
-                current = [unquote(line[line.index('"'):] if '"' in line else "")]
-                found.append(current)
-            elif line.startswith('"') and current is not None:
-                current.append(unquote(line))
-            else:
-                current = None
-    return ["".join(parts) for parts in found]
-
+from po_catalog import entries
 
 def characters(paths):
     seen = set()
     for path in paths:
-        for text in translations(path):
-            seen.update(c for c in text if ord(c) > 0x7F)
+        for e in entries(path):
+            for text in e["msgstrs"]:
+                seen.update(c for c in text if ord(c) > 0x7F)
     return "".join(sorted(seen))
 
 

@@ -54,7 +54,8 @@ add_custom_command(
   COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/subset-cjk-font.py"
           --pyftsubset "${LIGHTLAB_PYFTSUBSET}" --font "${LIGHTLAB_WEB_CJK_COLLECTION}"
           --face ${LIGHTLAB_WEB_CJK_FACE} --output "${cjk_font}" ${cjk_catalogs}
-  DEPENDS ${cjk_catalogs} "${PROJECT_SOURCE_DIR}/scripts/subset-cjk-font.py" "${LIGHTLAB_WEB_CJK_COLLECTION}"
+  DEPENDS ${cjk_catalogs} "${PROJECT_SOURCE_DIR}/scripts/subset-cjk-font.py" "${PROJECT_SOURCE_DIR}/scripts/po_catalog.py"
+    "${LIGHTLAB_WEB_CJK_COLLECTION}"
   COMMENT "Cutting Noto Sans CJK SC down to the characters of ${cjk_catalogs}")
 set_property(SOURCE ui/font_lookup_web.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              "LIGHTLAB_WEB_CJK_FONT=\"${LIGHTLAB_WEB_CJK_PAGE_PATH}\"")
@@ -67,7 +68,7 @@ set(page_words "${CMAKE_CURRENT_BINARY_DIR}/page_words.js")
 add_custom_command(
   OUTPUT "${page_words}"
   COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/page-words.py" --output "${page_words}" ${page_catalogs}
-  DEPENDS ${page_catalogs} "${PROJECT_SOURCE_DIR}/scripts/page-words.py"
+  DEPENDS ${page_catalogs} "${PROJECT_SOURCE_DIR}/scripts/page-words.py" "${PROJECT_SOURCE_DIR}/scripts/po_catalog.py"
   COMMENT "The page's own words from the catalogs")
 add_custom_target(lightlab_web_page_files DEPENDS "${cjk_font}" "${page_words}")
 set(web_link_depends

@@ -55,9 +55,10 @@ double finite(float value) {
 bool sameControl(const Control& a, const Control& b) {
   return a.key == b.key && a.role == b.role && a.name == b.name && a.group == b.group &&
          a.description == b.description && a.checked == b.checked && a.checkable == b.checkable &&
-         a.multiline == b.multiline && a.readOnly == b.readOnly && a.disabled == b.disabled && a.level == b.level &&
-         a.value == b.value && a.min == b.min && a.max == b.max && a.step == b.step && a.valueText == b.valueText &&
-         a.left == b.left && a.top == b.top && a.right == b.right && a.bottom == b.bottom;
+         a.multiline == b.multiline && a.readOnly == b.readOnly && a.closesWindow == b.closesWindow &&
+         a.disabled == b.disabled && a.level == b.level && a.value == b.value && a.min == b.min && a.max == b.max &&
+         a.step == b.step && a.valueText == b.valueText && a.left == b.left && a.top == b.top && a.right == b.right &&
+         a.bottom == b.bottom;
 }
 
 }  // namespace
@@ -202,6 +203,9 @@ std::string controlsJson(const std::vector<Control>& controls) {
     if (c.role == Role::Combo) {
       item["v"] = finite(c.value);
       item["t"] = c.valueText;
+    }
+    if (c.closesWindow) {
+      item["cw"] = 1;
     }
     if (c.role == Role::TextField) {
       item["t"] = c.valueText;

@@ -37,13 +37,14 @@ enum class Role {
 struct Control {
   std::uint32_t key = 0;  ///< Dear ImGui's ID of the control: stable from frame to frame
   Role role = Role::Button;
-  std::string name;         ///< the label as drawn (without ImGui's "##" part)
-  std::string group;        ///< Radio: the choice's name ("Lighting model"); Slider: the row's label
-  std::string description;  ///< the tooltip's text, when the control has one
-  bool checked = false;     ///< Checkbox, Radio; Section: expanded; Menu: open; MenuItem: on
-  bool checkable = false;   ///< MenuItem: a switch (View ▸ Panels), so `checked` is its state
-  bool multiline = false;   ///< TextField: lines of text (a textarea)
-  bool readOnly = false;    ///< TextField: to read and select, not to type in (Show code's shaders)
+  std::string name;           ///< the label as drawn (without ImGui's "##" part)
+  std::string group;          ///< Radio: the choice's name ("Lighting model"); Slider: the row's label
+  std::string description;    ///< the tooltip's text, when the control has one
+  bool checked = false;       ///< Checkbox, Radio; Section: expanded; Menu: open; MenuItem: on
+  bool checkable = false;     ///< MenuItem: a switch (View ▸ Panels), so `checked` is its state
+  bool multiline = false;     ///< TextField: lines of text (a textarea)
+  bool readOnly = false;      ///< TextField: to read and select, not to type in (Show code's shaders)
+  bool closesWindow = false;  ///< Button: a window's Close (its title bar's ×), which the page focuses when it opens
   bool disabled = false;
   int level = 2;  ///< Section: heading level (2 a panel, 3 inside one)
   float value = 0.0f, min = 0.0f, max = 0.0f, step = 0.0f;

@@ -727,6 +727,7 @@ void windowHeading(const char* title, bool* open) {
     Control close = heading;
     close.key = closeKey;
     close.role = Role::Button;
+    close.closesWindow = true;
     // TRANSLATORS: a screen reader's name of a window's close button (its ×); %s is the window's title.
     close.name = withName(i18n::tr("Close %s"), title);
     close.left = place.Max.x - size - ImGui::GetStyle().FramePadding.x * 2.0f;

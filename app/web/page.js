@@ -643,20 +643,6 @@ function lightlabMenuKey(e) {
   return true;
 }
 
-// Whether a button's name is a window's Close button's ("Close Help",
-// "Hilfe schließen"): the program's message "Close %s" (ui/widgets.cpp) in
-// the current language, %s any title. Not marked here: the message is the
-// program's, and its English is the fallback.
-var lightlabCloseMessage = "Close %s";
-function lightlabClosesWindow(name) {
-  return [lightlabCloseMessage, lightlabTr(lightlabCloseMessage)].some(function(format) {
-    var parts = format.split("%s");
-    if (parts.length !== 2) return false;
-    var quote = function(t) { return t.replace(/[.*+?^${}()|[\]\\]/g, "\\$&"); };
-    return new RegExp("^" + quote(parts[0]) + ".+" + quote(parts[1]) + "$").test(name);
-  });
-}
-
 function lightlabSyncChildren(parent, nodes) {
   var keep = new Set(nodes);
   Array.prototype.slice.call(parent.children).forEach(function(c) {
@@ -783,7 +769,7 @@ Module.lightlabControls = function(json) {
   // opener, so that the keyboard never falls back to the page's start.
   if (focused && focused !== document.body && root.contains(focused) === false && focused.lightlabControl) {
     var opened = created.filter(function(el) {
-      return el.lightlabControl.r === "button" && lightlabClosesWindow(el.lightlabControl.n);
+      return el.lightlabControl.cw;  // a window's Close (ui/widgets' windowHeading), in any language
     })[0];
     var next = opened || (focusedOpener && focusedOpener.isConnected ? focusedOpener : Module.canvas);
     next.focus();

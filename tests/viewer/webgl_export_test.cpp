@@ -274,9 +274,14 @@ TEST_F(ShowCodeWindowTest, ShowsBothShadersAsReadOnlyTextOfTheMirror) {
   }
   EXPECT_NE(named("Copy the vertex shader"), nullptr);
   EXPECT_NE(named("Copy the fragment shader"), nullptr);
-  EXPECT_NE(named("Close Show code"), nullptr) << "windowHeading's Close for the ×";
+  const accessible::Control* close = named("Close Show code");
+  ASSERT_NE(close, nullptr) << "windowHeading's Close for the ×";
+  EXPECT_TRUE(close->closesWindow) << "marked, so the page focuses it in any language";
+  EXPECT_FALSE(named("Copy the vertex shader")->closesWindow);
   const std::string json = accessible::controlsJson(accessible::controls());
   EXPECT_NE(json.find("\"ro\":1"), std::string::npos) << "the page's text area is read-only";
+  EXPECT_EQ(json.find("\"cw\":1"), json.rfind("\"cw\":1")) << "one Close";
+  EXPECT_NE(json.find("\"cw\":1"), std::string::npos) << "the page learns which button closes the window";
 }
 
 TEST_F(ShowCodeWindowTest, CopyAsksForItsShaderAndTypingCannotChangeIt) {

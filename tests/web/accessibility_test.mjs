@@ -19,8 +19,6 @@ import {after, before, describe, test} from 'node:test';
 
 import * as h from './helpers.mjs';
 
-const axeSource = path.join(h.root, 'tests/web/node_modules/axe-core/axe.min.js');
-const shots = process.env.LIGHTLAB_WEB_SHOTS || '';
 let site, browser;
 
 before(async () => {
@@ -35,24 +33,8 @@ after(async () => {
 });
 
 // The page with its mirror filled (the first frame's panels).
-async function openMirrored(url = site.url, {width = 1280, height = 720} = {}) {
-  const page = await h.openPage(browser, url, {width, height});
-  await page.waitForFunction(() => document.querySelectorAll('#lightlab-controls .lightlab-control').length > 0,
-                             {timeout: 20000});
-  return page;
-}
-
-// Every node of the accessibility tree, flattened.
-function flatten(node, out = []) {
-  if (!node) return out;
-  out.push(node);
-  (node.children || []).forEach((c) => flatten(c, out));
-  return out;
-}
-
-async function tree(page) {
-  return flatten(await page.accessibility.snapshot({interestingOnly: true}));
-}
+const openMirrored = (url = site.url, size = {}) => h.openMirrored(browser, url, size);
+const tree = h.accessibilityNodes;
 
 const find = (nodes, role, name) => nodes.find((n) => n.role === role && n.name === name);
 
@@ -64,11 +46,7 @@ async function cdpInsert(page, text) {
   await cdp.detach();
 }
 
-async function shot(page, name) {
-  if (!shots) return;
-  fs.mkdirSync(shots, {recursive: true});
-  await page.screenshot({path: path.join(shots, `a11y-${name}.png`)});
-}
+const shot = (page, name) => h.keepShot(page, 'a11y', name);
 
 // The mirror's element for a control, by its accessible name.
 const control = (page, name) => page.$(`#lightlab-controls [aria-label="${name}"]`);
@@ -226,13 +204,7 @@ describe('the page to a screen reader and the keyboard', () => {
          }
        });
 
-  async function axeViolations(page) {
-    await page.addScriptTag({path: axeSource});
-    const result = await page.evaluate(
-        () => window.axe.run(document, {runOnly: {type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']}}));
-    return result.violations.map(
-        (v) => `${v.id} (${v.impact}): ${v.help}: ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join('; ')}`);
-  }
+  const axeViolations = h.axeViolations;
 
   test('the menus are a menu bar; Help ▸ Shortcuts, opened with the keyboard, lists the command table', async () => {
     const page = await openMirrored();
@@ -271,9 +243,7 @@ describe('the page to a screen reader and the keyboard', () => {
       assert.deepEqual(await axeViolations(page), [], 'with the shortcuts open');
       await shot(page, 'shortcuts');
       await page.keyboard.press('Enter');  // Close
-      await page.waitForFunction(
-          () => ![...document.querySelectorAll('#lightlab-controls h2')].some((h) => h.textContent === 'Keyboard shortcuts'),
-          {timeout: 10000});
+      await h.waitForWindow(page, 'Keyboard shortcuts', {open: false});
       assert.deepEqual(page.lightlabLog.errors, []);
     } finally {
       await page.closeAll();
@@ -609,9 +579,7 @@ describe('the page to a screen reader and the keyboard', () => {
       await page.waitForSelector('#lightlab-controls [role=menu][aria-label="Teach"]', {timeout: 10000});
       await page.evaluate(() => [...document.querySelectorAll('#lightlab-controls [role=menu] button')]
                                     .find((b) => b.textContent === 'Comparisons').click());
-      await page.waitForFunction(
-          () => [...document.querySelectorAll('#lightlab-controls h2')].some((h) => h.textContent === 'Comparisons'),
-          {timeout: 10000});
+      await h.waitForWindow(page, 'Comparisons');
       nodes = await tree(page);
       const split = await page.$$eval('#lightlab-controls [role=radiogroup][aria-label="Split view"] input',
                                       (rs) => rs.map((r) => r.getAttribute('aria-label')));
@@ -653,9 +621,7 @@ describe('the page to a screen reader and the keyboard', () => {
                 `the pixel's line changed in place (${pixelBefore} to ${await pixelLine.evaluate((p) => p.textContent)})`);
       await page.evaluate(() => [...document.querySelectorAll('#lightlab-controls button')]
                                     .find((b) => b.textContent === 'Close Comparisons').click());
-      await page.waitForFunction(
-          () => ![...document.querySelectorAll('#lightlab-controls h2')].some((h) => h.textContent === 'Comparisons'),
-          {timeout: 10000});
+      await h.waitForWindow(page, 'Comparisons', {open: false});
       assert.deepEqual(page.lightlabLog.errors, []);
     } finally {
       await page.closeAll();

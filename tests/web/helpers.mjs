@@ -363,3 +363,77 @@ export function desktopRender(scene, out, width, height) {
   execFileSync(lightlabBinary, ['render', scene, '-o', out, '--width', String(width), '--height', String(height)],
                {env: {...process.env, EGL_PLATFORM: 'surfaceless'}, stdio: ['ignore', 'ignore', 'pipe']});
 }
+
+// --- the page's mirror (page.js), as a keyboard or a screen reader uses it ---
+
+// The page at 1280×720 with its mirror filled (the first frame's panels).
+export async function openMirrored(browser, url, {width = 1280, height = 720} = {}) {
+  const page = await openPage(browser, url, {width, height});
+  await page.waitForFunction(() => document.querySelectorAll('#lightlab-controls .lightlab-control').length > 0,
+                             {timeout: 20000});
+  return page;
+}
+
+// Every node of Chromium's accessibility tree (what a screen reader reads), flattened.
+export async function accessibilityNodes(page) {
+  const out = [];
+  const walk = (node) => {
+    if (!node) return;
+    out.push(node);
+    (node.children || []).forEach(walk);
+  };
+  walk(await page.accessibility.snapshot({interestingOnly: true}));
+  return out;
+}
+
+// axe-core's WCAG 2.0/2.1 A and AA violations of the page, one line each.
+const axeSource = path.join(root, 'tests/web/node_modules/axe-core/axe.min.js');
+export async function axeViolations(page) {
+  await page.addScriptTag({path: axeSource});
+  const result = await page.evaluate(
+      () => window.axe.run(document, {runOnly: {type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']}}));
+  return result.violations.map(
+      (v) => `${v.id} (${v.impact}): ${v.help}: ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join('; ')}`);
+}
+
+// The menu bar's menu named `menu`, then its items named in `items` (a
+// submenu, then its item), each pressed as a click on the mirror's button is.
+export async function chooseFromMenu(page, menu, ...items) {
+  await page.evaluate((name) => [...document.querySelectorAll('#lightlab-controls [role=menubar] button')]
+                                    .find((b) => b.textContent === name).click(), menu);
+  let opened = menu;
+  for (const item of items) {
+    const within = `#lightlab-controls [role=menu][aria-label="${opened}"]`;
+    await page.waitForSelector(within, {timeout: 10000});
+    const names = await page.$$eval(`${within} button`, (bs) => bs.map((b) => b.textContent));
+    if (!names.includes(item)) throw new Error(`${opened} holds no ${item} (${names.join(', ')})`);
+    await page.evaluate((w, name) => [...document.querySelectorAll(`${w} button`)].find((b) => b.textContent === name)
+                                         .click(), within, item);
+    opened = item;
+  }
+}
+
+// A button of the mirror named `label`, pressed once it is there.
+export async function pressButton(page, label) {
+  await page.waitForFunction((l) => [...document.querySelectorAll('#lightlab-controls button')]
+                                 .some((b) => b.textContent === l || b.getAttribute('aria-label') === l),
+                             {timeout: 10000}, label);
+  await page.evaluate((l) => [...document.querySelectorAll('#lightlab-controls button')]
+                                 .find((b) => b.textContent === l || b.getAttribute('aria-label') === l).click(),
+                      label);
+}
+
+// With LIGHTLAB_WEB_SHOTS=folder, a screenshot of the page as PREFIX-NAME.png there.
+export async function keepShot(page, prefix, name) {
+  const folder = process.env.LIGHTLAB_WEB_SHOTS;
+  if (!folder) return;
+  fs.mkdirSync(folder, {recursive: true});
+  await page.screenshot({path: path.join(folder, `${prefix}-${name}.png`)});
+}
+
+// Waits until a window titled `title` is open (its heading in the mirror), or with `open` false, closed.
+export async function waitForWindow(page, title, {open = true} = {}) {
+  await page.waitForFunction(
+      (t, o) => [...document.querySelectorAll('#lightlab-controls h2')].some((e) => e.textContent === t) === o,
+      {timeout: 10000}, title, open);
+}

@@ -24,7 +24,6 @@ import {after, before, describe, test} from 'node:test';
 
 import * as h from './helpers.mjs';
 
-const shots = process.env.LIGHTLAB_WEB_SHOTS || '';
 let site, browser;
 
 before(async () => {
@@ -38,18 +37,8 @@ after(async () => {
   await site?.close();
 });
 
-async function openMirrored(url) {
-  const page = await h.openPage(browser, url, {width: 1280, height: 720});
-  await page.waitForFunction(() => document.querySelectorAll('#lightlab-controls .lightlab-control').length > 0,
-                             {timeout: 20000});
-  return page;
-}
-
-async function shot(page, name) {
-  if (!shots) return;
-  fs.mkdirSync(shots, {recursive: true});
-  await page.screenshot({path: path.join(shots, `language-${name}.png`)});
-}
+const openMirrored = (url) => h.openMirrored(browser, url);
+const shot = (page, name) => h.keepShot(page, 'language', name);
 
 // The page's own words, as the DOM holds them.
 const pageWords = (page) => page.evaluate(() => ({
@@ -59,31 +48,12 @@ const pageWords = (page) => page.evaluate(() => ({
   description: document.querySelector('meta[name=description]').getAttribute('content'),
 }));
 
-// The menu bar's menu named `menu`, then its items named in `path`, pressed
-// through the page's mirror, as a keyboard or a screen reader would.
-async function choose(page, menu, ...path) {
-  await page.evaluate((name) => [...document.querySelectorAll('#lightlab-controls [role=menubar] button')]
-                                    .find((b) => b.textContent === name).click(), menu);
-  let opened = menu;
-  for (const item of path) {
-    await page.waitForSelector(`#lightlab-controls [role=menu][aria-label="${opened}"]`, {timeout: 10000});
-    await page.evaluate((within, name) => [...document.querySelectorAll(
-                                              `#lightlab-controls [role=menu][aria-label="${within}"] button`)]
-                                              .find((b) => b.textContent === name).click(), opened, item);
-    opened = item;
-  }
-}
-
-// axe-core's WCAG 2.0/2.1 A and AA violations (accessibility_test.mjs's check):
-// the page's names and <html lang> in another language are still valid.
-const axeSource = path.join(h.root, 'tests/web/node_modules/axe-core/axe.min.js');
-async function axeViolations(page) {
-  await page.addScriptTag({path: axeSource});
-  const result = await page.evaluate(
-      () => window.axe.run(document, {runOnly: {type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']}}));
-  return result.violations.map(
-      (v) => `${v.id} (${v.impact}): ${v.help}: ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join('; ')}`);
-}
+// The menu bar's menus and items pressed through the page's mirror, as a
+// keyboard or a screen reader would; axe-core's WCAG 2.0/2.1 A and AA
+// violations (the page's names and <html lang> in another language are
+// still valid).
+const choose = h.chooseFromMenu;
+const axeViolations = h.axeViolations;
 
 // What the program's font lacks of the current catalog's characters.
 const missingGlyphs = (page) => page.evaluate(() => {
@@ -105,13 +75,7 @@ describe('the page in the students\' languages', () => {
         menus: 'Menús',
         description: 'LightLab: iluminación de Phong y Blinn-Phong, en vivo, para enseñar gráficos por computadora',
       });
-      const tree = await page.accessibility.snapshot({interestingOnly: true});
-      const names = [];
-      (function walk(n) {
-        if (!n) return;
-        names.push(`${n.role}:${n.name}`);
-        (n.children || []).forEach(walk);
-      })(tree);
+      const names = (await h.accessibilityNodes(page)).map((n) => `${n.role}:${n.name}`);
       assert.ok(names.includes('image:Vista de LightLab'), `the view, named in Spanish: ${names.slice(0, 8)}`);
       assert.ok(names.includes('menubar:Menús'), 'the menu bar, named in Spanish');
       // The error the page shows where "Loading" was when the program cannot start.
@@ -205,9 +169,7 @@ describe('the page in the students\' languages', () => {
           () => document.activeElement && document.activeElement.textContent === 'Tastenkürzel schließen',
           {timeout: 10000});
       await page.keyboard.press('Enter');  // schließen
-      await page.waitForFunction(
-          () => ![...document.querySelectorAll('#lightlab-controls h2')].some((x) => x.textContent === 'Tastenkürzel'),
-          {timeout: 10000});
+      await h.waitForWindow(page, 'Tastenkürzel', {open: false});
       assert.deepEqual(page.lightlabLog.errors, []);
     } finally {
       await page.closeAll();

@@ -20,7 +20,6 @@ import {after, before, describe, test} from 'node:test';
 
 import * as h from './helpers.mjs';
 
-const shots = process.env.LIGHTLAB_WEB_SHOTS || '';
 let site, browser;
 
 before(async () => {
@@ -38,29 +37,10 @@ after(async () => {
 const sceneJson = h.scene([h.object('sphere', [], 48), h.object('cube', [{translate: [1.6, 0, 0]}])],
                           [h.point([2, 3, 4], [1, 1, 1], [1, 0.05, 0.01]), h.directional([-1, 1, 1])]);
 
-async function openMirrored(url) {
-  const page = await h.openPage(browser, url, {width: 1280, height: 720});
-  await page.waitForFunction(() => document.querySelectorAll('#lightlab-controls .lightlab-control').length > 0,
-                             {timeout: 20000});
-  return page;
-}
-
+const openMirrored = (url) => h.openMirrored(browser, url);
 // A menu of the bar, then one of its items, pressed as a click on the mirror's buttons does.
-async function chooseFromMenu(page, menu, item) {
-  await page.evaluate((m) => [...document.querySelectorAll('#lightlab-controls [role=menubar] button')]
-                                  .find((b) => b.textContent === m).click(), menu);
-  await page.waitForSelector(`#lightlab-controls [role=menu][aria-label="${menu}"]`, {timeout: 10000});
-  const items = await page.$$eval('#lightlab-controls [role=menu] button', (bs) => bs.map((b) => b.textContent));
-  assert.ok(items.includes(item), `${menu} holds ${item} (${items.join(', ')})`);
-  await page.evaluate((i) => [...document.querySelectorAll('#lightlab-controls [role=menu] button')]
-                                  .find((b) => b.textContent === i).click(), item);
-}
-
-async function shot(page, name) {
-  if (!shots) return;
-  fs.mkdirSync(shots, {recursive: true});
-  await page.screenshot({path: path.join(shots, `webgl-export-${name}.png`)});
-}
+const chooseFromMenu = h.chooseFromMenu;
+const shot = (page, name) => h.keepShot(page, 'webgl-export', name);
 
 // The page the desktop's CLI writes for the scene: the file is named as the
 // web page names a linked scene ("scene link"), so the two pages' titles agree.
@@ -92,24 +72,14 @@ function meshData(html) {
 
 const shaderOf = (html, id) => html.match(new RegExp(`<script id="${id}"[^>]*>\\n([\\s\\S]*?)</script>`))?.[1];
 
-// A button of the mirror, pressed once it is there.
-async function press(page, label) {
-  await page.waitForFunction((l) => [...document.querySelectorAll('#lightlab-controls button')]
-                                 .some((b) => b.textContent === l), {timeout: 10000}, label);
-  await page.evaluate((l) => [...document.querySelectorAll('#lightlab-controls button')]
-                                 .find((b) => b.textContent === l).click(), label);
-}
-
 // File > Export as WebGL page (download), its window's choices, Export…: the
 // download's file name and text.
 async function exportPage(page, downloads, choose = async () => {}) {
   const before = await page.evaluate(() => (window.lightlabDownloads || []).length);
   await chooseFromMenu(page, 'File', 'Export as WebGL page (download)');
-  await page.waitForFunction(
-      () => [...document.querySelectorAll('#lightlab-controls h2')].some((e) => e.textContent === 'Export as WebGL page'),
-      {timeout: 10000});
+  await h.waitForWindow(page, 'Export as WebGL page');
   await choose();
-  await press(page, 'Export...');
+  await h.pressButton(page, 'Export...');
   await page.waitForFunction((n) => (window.lightlabDownloads || []).length > n, {polling: 200, timeout: 30000},
                              before);
   const listed = (await page.evaluate(() => window.lightlabDownloads))[before];
@@ -172,6 +142,14 @@ describe('File > Export as WebGL page and Teach > Show code on the page', () => 
         const options = await page.$$eval('#lightlab-controls select[aria-label="Exercise"] option',
                                           (os) => os.map((o) => o.textContent));
         assert.deepEqual(options.length, 5, `the five built-in exercises (${options.join(', ')})`);
+        // What a screen reader reads: the box, checked, and the list with the exercise chosen.
+        const nodes = await h.accessibilityNodes(page);
+        const box = nodes.find((n) => n.role === 'checkbox' && n.name === 'Assignment starter');
+        assert.equal(box?.checked, true, 'the Assignment starter box, checked, to a screen reader');
+        const list = nodes.find((n) => n.role === 'combobox' && n.name === 'Exercise');
+        assert.ok(list, 'the list of exercises, to a screen reader');
+        assert.equal(list.value, options[0], 'its value: the exercise chosen');
+        assert.ok(nodes.find((n) => n.role === 'heading' && n.name === 'Export as WebGL page'), 'the window\'s heading');
         await shot(page, 'starter-window');
       });
       assert.equal(name, 'scene-link-starter.html');
@@ -190,9 +168,7 @@ describe('File > Export as WebGL page and Teach > Show code on the page', () => 
     try {
       const cli = cliPage();
       await chooseFromMenu(page, 'Teach', 'Show code');
-      await page.waitForFunction(
-          () => [...document.querySelectorAll('#lightlab-controls h2')].some((e) => e.textContent === 'Show code'),
-          {timeout: 10000});
+      await h.waitForWindow(page, 'Show code');
       const area = (name) => page.$(`#lightlab-controls textarea[aria-label="${name}"]`);
       await page.waitForFunction(() => document.querySelector('#lightlab-controls textarea[aria-label="Fragment shader"]')
                                      ?.value.length > 0, {timeout: 10000});
@@ -204,9 +180,7 @@ describe('File > Export as WebGL page and Teach > Show code on the page', () => 
         assert.ok(expected, `the CLI's page holds its ${id}`);
         assert.equal(await el.evaluate((e) => e.value), expected, `${name}: the page's own`);
       }
-      const nodes = [];
-      const walk = (n) => { if (n) { nodes.push(n); (n.children || []).forEach(walk); } };
-      walk(await page.accessibility.snapshot({interestingOnly: true}));
+      const nodes = await h.accessibilityNodes(page);
       assert.ok(nodes.find((n) => n.role === 'heading' && n.name === 'Show code'), 'a heading');
       assert.ok(nodes.find((n) => n.role === 'button' && n.name === 'Close Show code'), 'a Close button');
       assert.ok(nodes.find((n) => n.role === 'textbox' && n.name === 'Fragment shader'), 'the shader, to a screen reader');
@@ -224,17 +198,12 @@ describe('File > Export as WebGL page and Teach > Show code on the page', () => 
           document.querySelector('#lightlab-controls textarea[aria-label="Fragment shader"]').value), {timeout: 15000});
 
       // Copy: the clipboard (the page's copy, as Copy link's) holds the shader shown.
-      await page.evaluate(() => [...document.querySelectorAll('#lightlab-controls button')]
-                                    .find((b) => b.getAttribute('aria-label') === 'Copy the fragment shader' ||
-                                                 b.textContent === 'Copy the fragment shader').click());
+      await h.pressButton(page, 'Copy the fragment shader');
       await page.waitForFunction(() => /max\(n·h, 0\)\^α/.test(window.lightlabLastCopied || ''), {timeout: 10000});
       assert.equal(await page.evaluate(() => window.lightlabLastCopied), await fragment.evaluate((e) => e.value));
 
-      await page.evaluate(() => [...document.querySelectorAll('#lightlab-controls button')]
-                                    .find((b) => b.textContent === 'Close Show code').click());
-      await page.waitForFunction(
-          () => ![...document.querySelectorAll('#lightlab-controls h2')].some((e) => e.textContent === 'Show code'),
-          {timeout: 10000});
+      await h.pressButton(page, 'Close Show code');
+      await h.waitForWindow(page, 'Show code', {open: false});
       assert.deepEqual(page.lightlabLog.errors, []);
     } finally {
       await page.closeAll();

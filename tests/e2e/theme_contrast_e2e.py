@@ -375,9 +375,7 @@ def main():
     }
     scene_path = os.path.join(tmp, "scene.json")
     json.dump(scene, open(scene_path, "w"))
-    script = os.path.join(tmp, "shots.txt")
-    with open(script, "w") as f:
-        f.write("frames 3\nkey F12\nkey F9\nframes 5\nkey F12\nquit\n")
+    script = "frames 3\nkey F12\nkey F9\nframes 5\nkey F12\nquit\n"
 
     xvfb, display = start_xvfb()
     failures = []
@@ -387,21 +385,13 @@ def main():
         # machine's cores draw them; measuring is the test's own time).
         for name in THEMES:
             home = os.path.join(tmp, name)
-            config = os.path.join(home, ".config", "lightlab")
-            os.makedirs(config)
             # The theme as View > Theme keeps it; presentation mode at x2, off at the start (F9 turns it on).
-            json.dump({"theme": name, "presentation": False, "presentation_scale": 2.0,
-                       "screenshot_with_panels": True}, open(os.path.join(config, "viewer.json"), "w"))
-            run_env = dict(env, HOME=home, XDG_CONFIG_HOME=os.path.join(home, ".config"), DISPLAY=display)
-            log = open(os.path.join(tmp, name + ".log"), "w")
-            runs.append((name, home, config, log, subprocess.Popen(
-                [args.lightlab, scene_path, "--script", script], env=run_env, stdout=log, stderr=subprocess.STDOUT)))
-        for name, home, config, log, proc in runs:
-            code = proc.wait(timeout=60)
-            log.close()
-            if code != 0:
-                print(open(log.name).read()[-2000:], file=sys.stderr)
-            check(code == 0, f"the {name} run exited cleanly (exit status {code})")
+            settings = {"theme": name, "presentation": False, "presentation_scale": 2.0, "screenshot_with_panels": True}
+            runs.append((name, home, *e2e.scripted_viewer(args.lightlab, home, settings, script,
+                                                          dict(env, HOME=home, DISPLAY=display), [scene_path])))
+        for name, home, proc, log_path in runs:
+            e2e.finished(f"the {name} run", proc, log_path, timeout=60)
+            config = os.path.join(home, "config", "lightlab")
             shots = os.path.join(home, "Pictures", "LightLab")
             taken = pngs(shots)
             check(len(taken) == 2, f"the {name} run took its two screenshots ({len(taken)})")
@@ -425,7 +415,7 @@ def main():
             fail("\n".join(failures))
         print("ok: text at 4.5:1 and control boundaries at 3:1 or more in every theme, at 1x and x2")
     finally:
-        for _, _, _, log, proc in runs:
+        for _, _, proc, _ in runs:
             if proc.poll() is None:
                 proc.kill()
                 proc.wait()

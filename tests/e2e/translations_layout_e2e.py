@@ -20,9 +20,7 @@ LIGHTLAB_E2E_KEEP=1 to keep the reports (LANG/*.txt).
 """
 
 import argparse
-import json
 import os
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -65,28 +63,16 @@ def main():
     try:
         for language in LANGUAGES:
             folder = os.path.join(tmp, language)
-            config = os.path.join(folder, "config", "lightlab")
-            os.makedirs(config)
-            json.dump({"window_width": 1280, "window_height": 720, "language": language,
-                       "presentation": False, "presentation_scale": 2.0},
-                      open(os.path.join(config, "viewer.json"), "w"))
-            script = os.path.join(folder, "script.txt")
-            open(script, "w").write(script_for(folder))
-            run_env = dict(env, XDG_CONFIG_HOME=os.path.join(folder, "config"), DISPLAY=display)
-            log = open(os.path.join(folder, "viewer.log"), "w")
+            settings = {"window_width": 1280, "window_height": 720, "language": language,
+                        "presentation": False, "presentation_scale": 2.0}
             # Two at a time: the machine's cores draw them.
             if len(runs) >= 2:
-                runs[-2][2].wait(timeout=120)
-            runs.append((language, log, subprocess.Popen([args.lightlab, "--script", script], env=run_env,
-                                                         stdout=log, stderr=subprocess.STDOUT)))
+                runs[-2][1].wait(timeout=120)
+            runs.append((language, *e2e.scripted_viewer(args.lightlab, folder, settings, script_for(folder),
+                                                        dict(env, DISPLAY=display))))
         failures = []
-        for language, log, proc in runs:
-            code = proc.wait(timeout=120)
-            log.close()
-            if code != 0:
-                print(open(log.name).read()[-2000:], file=sys.stderr)
-            check(code == 0, f"{language}: the viewer exited cleanly ({code})")
-            said = open(log.name).read()
+        for language, proc, log_path in runs:
+            said = e2e.finished(language, proc, log_path)
             check("no font has the characters" not in said, f"{language}: a font for every character")
             for scale in ("1x", "2x"):
                 for name, _ in SCREENS:
@@ -102,7 +88,7 @@ def main():
                             f"x 2 sizes ({len(failures)} problems)")
         return 0
     finally:
-        for _, log, proc in runs:
+        for _, proc, _ in runs:
             if proc.poll() is None:
                 proc.kill()
         e2e.tear_down(xvfb, tmp)

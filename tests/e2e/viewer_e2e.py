@@ -245,6 +245,37 @@ def tear_down(xvfb, tmp):
         shutil.rmtree(tmp, ignore_errors=True)
 
 
+def scripted_viewer(lightlab, folder, settings, script, env, arguments=()):
+    """The viewer started on `script` (its text, written to FOLDER/script.txt)
+    with a config folder of its own under `folder` (FOLDER/config, its
+    viewer.json `settings`), its output to FOLDER/viewer.log: (proc, log path).
+    `env` carries the rest (DISPLAY, HOME). Wait for it with finished()."""
+    config = os.path.join(folder, "config", "lightlab")
+    os.makedirs(config, exist_ok=True)
+    with open(os.path.join(config, "viewer.json"), "w") as f:
+        json.dump(settings, f)
+    script_path = os.path.join(folder, "script.txt")
+    with open(script_path, "w") as f:
+        f.write(script)
+    log_path = os.path.join(folder, "viewer.log")
+    with open(log_path, "w") as log:
+        proc = subprocess.Popen([lightlab, *arguments, "--script", script_path],
+                                env=dict(env, XDG_CONFIG_HOME=os.path.join(folder, "config")),
+                                stdout=log, stderr=subprocess.STDOUT)
+    return proc, log_path
+
+
+def finished(name, proc, log_path, timeout=120):
+    """Waits for a scripted_viewer run and checks it exited cleanly (its
+    log's end printed when not); returns what it printed."""
+    code = proc.wait(timeout=timeout)
+    said = open(log_path).read()
+    if code != 0:
+        print(said[-2000:], file=sys.stderr)
+    check(code == 0, f"{name}: the viewer exited cleanly (exit status {code})")
+    return said
+
+
 def wait_for(predicate, what, timeout=TIMEOUT):
     deadline = time.time() + timeout
     while time.time() < deadline:

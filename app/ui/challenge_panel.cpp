@@ -3,6 +3,7 @@
 #include "ui/translated_label.hpp"
 #include "ui/widgets.hpp"
 
+#include "lightlab/formatted.hpp"
 #include "lightlab/scene_json.hpp"
 #include "lightlab/text_translations.hpp"
 #include "lightlab/translation.hpp"
@@ -56,9 +57,7 @@ bool parameterSlider(Scene& scene, const ChallengeParameter& p) {
   ImGui::TextUnformatted(label.c_str());
   if (!now) {
     // TRANSLATORS: %s is a challenge parameter's label.
-    char missing[256];
-    std::snprintf(missing, sizeof missing, i18n::tr("%s (not in this scene)"), label.c_str());
-    widgets::textDisabled(missing);
+    widgets::textDisabled(formatted(i18n::tr("%s (not in this scene)"), label.c_str()));
     return false;
   }
   glm::vec3 v = now->value;

@@ -14,6 +14,7 @@
 #include "lightlab/builtin_exercises.hpp"
 #include "lightlab/builtin_lessons.hpp"
 #include "lightlab/builtin_scenes.hpp"
+#include "lightlab/formatted.hpp"
 #include "lightlab/translation.hpp"
 
 #include <imgui.h>
@@ -243,9 +244,7 @@ void screenshotPanel(UiState& ui, UiActions& actions, int viewWidth, int viewHei
   }
   if (!ui.lastScreenshot.empty()) {
     ImGui::PushTextWrapPos(0.0f);
-    std::vector<char> last(ui.lastScreenshot.size() + 128);
-    std::snprintf(last.data(), last.size(), tr("Last: %s"), ui.lastScreenshot.c_str());
-    widgets::textDisabled(last.data());
+    widgets::textDisabled(formatted(tr("Last: %s"), ui.lastScreenshot.c_str()));
     ImGui::PopTextWrapPos();
     if (widgets::smallButton(trLabel("Copy path"), tr("Copy the screenshot's path"))) {
       ImGui::SetClipboardText(ui.lastScreenshot.c_str());

@@ -1,6 +1,7 @@
 #include "ui/exercise_panel.hpp"
 #include "ui/translated_label.hpp"
 
+#include "lightlab/formatted.hpp"
 #include "lightlab/text_translations.hpp"
 #include "lightlab/translation.hpp"
 #include "ui/legible_slider.hpp"
@@ -153,7 +154,6 @@ void liveStatus(const ExerciseUi& ui) {
   const char* kept =
       ui.anyDrawn ? tr("your last good version stays on screen") : tr("the view shows the reference only");
   const long errors = static_cast<long>(ui.errors.size());
-  char status[512];
   switch (ui.live) {
     case ExerciseLiveStatus::Waiting:
       widgets::textDisabled(tr("Edited: checked when you pause typing (Ctrl+Enter checks now)"));
@@ -162,22 +162,18 @@ void liveStatus(const ExerciseUi& ui) {
     case ExerciseLiveStatus::Drawn: widgets::textColored(passColour(), tr("Compiles; drawn live on the left")); break;
     case ExerciseLiveStatus::Refused:
       // TRANSLATORS: %s is "your last good version stays on screen" or "the view shows the reference only".
-      std::snprintf(status, sizeof status,
-                    i18n::trn("Refused before compiling (%ld problem); %s",
-                              "Refused before compiling (%ld problems); %s", errors),
-                    errors, kept);
-      widgets::textColored(errorColour(), status);
+      widgets::textColored(errorColour(), formatted(i18n::trn("Refused before compiling (%ld problem); %s",
+                                                              "Refused before compiling (%ld problems); %s", errors),
+                                                    errors, kept));
       break;
     case ExerciseLiveStatus::CompileError:
-      std::snprintf(status, sizeof status,
-                    i18n::trn("Does not compile (%ld error); %s", "Does not compile (%ld errors); %s", errors), errors,
-                    kept);
-      widgets::textColored(errorColour(), status);
+      widgets::textColored(errorColour(), formatted(i18n::trn("Does not compile (%ld error); %s",
+                                                              "Does not compile (%ld errors); %s", errors),
+                                                    errors, kept));
       break;
     case ExerciseLiveStatus::TimedOut: widgets::textColored(errorColour(), ui.liveMessage + "; " + kept); break;
     case ExerciseLiveStatus::Failed:
-      std::snprintf(status, sizeof status, tr("Not checked: %s"), ui.liveMessage.c_str());
-      widgets::textColored(errorColour(), status);
+      widgets::textColored(errorColour(), formatted(tr("Not checked: %s"), ui.liveMessage.c_str()));
       break;
   }
   if (ui.live == ExerciseLiveStatus::CompileError || ui.live == ExerciseLiveStatus::Refused) {
@@ -185,9 +181,7 @@ void liveStatus(const ExerciseUi& ui) {
     for (std::size_t i = 0; i < std::min(ui.errors.size(), kShown); ++i) {
       const ExerciseLineError& e = ui.errors[i];
       if (e.line > 0) {
-        char where[512];
-        std::snprintf(where, sizeof where, tr("line %d: %s"), e.line, e.message.c_str());
-        widgets::textColored(errorColour(), where);
+        widgets::textColored(errorColour(), formatted(tr("line %d: %s"), e.line, e.message.c_str()));
       } else {
         widgets::textColored(errorColour(), e.message);
       }
@@ -210,12 +204,10 @@ void resetQuestion(const ExerciseUi& ui, ExerciseActions& actions) {
   }
   ImGui::PushTextWrapPos(ImGui::GetFontSize() * 24.0f);
   const std::string title = shownText(ui.title);  // as the panel shows it
-  std::vector<char> question(title.size() + 512);
-  std::snprintf(question.data(), question.size(),
-                tr("Replace your function in \"%s\" with the exercise's stub? Your text is kept beside your work as a "
+  widgets::text(
+      formatted(tr("Replace your function in \"%s\" with the exercise's stub? Your text is kept beside your work as a "
                    ".before-reset.glsl file in the settings folder."),
-                title.c_str());
-  widgets::text(question.data());
+                title.c_str()));
   ImGui::PopTextWrapPos();
   if (widgets::button(trLabel("Reset to stub"))) {
     actions.resetToStub = true;
@@ -279,27 +271,6 @@ void caseChoice(const ExerciseUi& ui, ExerciseActions& actions) {
   widgets::tooltip(tr("The test cases' scenes: try your function on each"));
 }
 
-// `text` with a line break before each word that would end past `width`
-// (a selectable draws its label's lines but does not wrap it).
-std::string brokenToWidth(const std::string& text, float width) {
-  std::string out;
-  std::string line;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t space = std::min(text.find(' ', start), text.size());
-    const std::string word = text.substr(start, space - start);
-    const std::string longer = line.empty() ? word : line + " " + word;
-    if (!line.empty() && ImGui::CalcTextSize(longer.c_str()).x > width) {
-      out += line + "\n";
-      line = word;
-    } else {
-      line = longer;
-    }
-    start = space + 1;
-  }
-  return out + line;
-}
-
 void verdict(const ExerciseUi& ui, ExerciseActions& actions) {
   if (ui.grading) {
     widgets::textColored(busyColour(), tr("Grading\u2026"));
@@ -328,7 +299,8 @@ void verdict(const ExerciseUi& ui, ExerciseActions& actions) {
     const std::string name = shownText(c.name);
     const std::string spoken =
         std::string(c.passed ? tr("pass") : tr("FAIL")) + ": " + name + (c.detail.empty() ? "" : ". " + c.detail);
-    const std::string shown = brokenToWidth(name, ImGui::GetContentRegionAvail().x);
+    // A selectable draws its label's lines but does not wrap it.
+    const std::string shown = widgets::linesBrokenAt(name, ImGui::GetContentRegionAvail().x);
     if (widgets::selectable(shown.c_str(), ui.shownCase == i, spoken.c_str())) {
       actions.showCase = i;
     }

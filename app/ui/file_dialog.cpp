@@ -2,6 +2,7 @@
 #include "ui/theme_colours.hpp"
 #include "ui/translated_label.hpp"
 
+#include "lightlab/formatted.hpp"
 #include "lightlab/translation.hpp"
 
 #include <imgui.h>
@@ -152,10 +153,7 @@ std::optional<fs::path> FileDialog::draw() {
         m_pathText = m_folder.string() + "/";
       } else if (m_mode == Mode::Open) {
         if (!fs::exists(p, ec)) {
-          const std::string path = p.string();
-          std::vector<char> text(path.size() + 256);
-          std::snprintf(text.data(), text.size(), tr("No such file: %s"), path.c_str());
-          m_error = text.data();
+          m_error = formatted(tr("No such file: %s"), p.string().c_str());
         } else {
           chosen = p;
         }

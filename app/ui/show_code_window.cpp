@@ -4,6 +4,7 @@
 #include "ui/translated_label.hpp"
 #include "ui/widgets.hpp"
 
+#include "lightlab/formatted.hpp"
 #include "lightlab/translation.hpp"
 
 #include <imgui.h>
@@ -113,10 +114,9 @@ ShaderCopy showCodeWindow(const ShaderCode& code, TeachState& teach, const ToolW
     ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + field);
     widgets::text(tr(kIntro));
     if (!haveCode) {
-      char none[512];
-      std::snprintf(none, sizeof none, tr("No shaders: %s"),
-                    code.error.empty() ? tr("not made yet") : code.error.c_str());
-      widgets::textColored(theme::colours().errorText, none);
+      widgets::textColored(
+          theme::colours().errorText,
+          formatted(tr("No shaders: %s"), code.error.empty() ? tr("not made yet") : code.error.c_str()));
     }
     ImGui::PopTextWrapPos();
     if (haveCode) {

@@ -4,6 +4,7 @@
 #include "ui/accessible_controls.hpp"
 #include "ui/legible_slider.hpp"
 
+#include "lightlab/formatted.hpp"
 #include "lightlab/translation.hpp"
 
 #include <imgui.h>
@@ -151,9 +152,7 @@ constexpr const char* kChannels[] = {i18n::trNoop("%s red"), i18n::trNoop("%s gr
 
 // `format` (a translation with one %s) filled with `name`.
 std::string withName(const char* format, const std::string& name) {
-  char text[256];
-  std::snprintf(text, sizeof text, format, name.c_str());
-  return text;
+  return formatted(format, name.c_str());
 }
 
 // A vector's components as sliders of the mirror, where ImGui drew the row
@@ -543,6 +542,8 @@ bool opensLine(unsigned int c) {
   return c == 0xFF08 || c == 0x300C || c == 0x300E || c == 0x3010;
 }
 
+}  // namespace
+
 // `words` with a line break wherever the next piece would pass `width`, set
 // as Chinese is: a line may break between any two CJK characters, and not
 // before a closing mark nor after an opening one. Dear ImGui 1.86 breaks
@@ -551,7 +552,7 @@ bool opensLine(unsigned int c) {
 // next line whole and left the one above half empty. Pieces are a word of
 // other scripts, a run of spaces, or one CJK character (with the
 // punctuation that goes with it).
-std::string brokenIntoLines(std::string_view words, float width) {
+std::string linesBrokenAt(std::string_view words, float width) {
   const ImFont* font = ImGui::GetFont();
   const float size = ImGui::GetFontSize();
   const auto widthOf = [&](std::string_view piece) {
@@ -613,6 +614,8 @@ std::string brokenIntoLines(std::string_view words, float width) {
   return out;
 }
 
+namespace {
+
 bool hasCharactersThatBreakAnywhere(std::string_view words) {
   for (std::size_t i = 0; i < words.size();) {
     unsigned int c = 0;
@@ -632,7 +635,7 @@ void text(std::string_view words, bool wrapped) {
   }
   const float wrapPos = ImGui::GetCurrentWindowRead()->DC.TextWrapPos;
   if (wrapPos >= 0.0f && hasCharactersThatBreakAnywhere(words)) {
-    const std::string lines = brokenIntoLines(words, ImGui::CalcWrapWidthForPos(ImGui::GetCursorScreenPos(), wrapPos));
+    const std::string lines = linesBrokenAt(words, ImGui::CalcWrapWidthForPos(ImGui::GetCursorScreenPos(), wrapPos));
     ImGui::PushTextWrapPos(-1.0f);  // broken here: ImGui's own wrapping would measure them again, wider
     ImGui::TextUnformatted(lines.data(), lines.data() + lines.size());
     ImGui::PopTextWrapPos();

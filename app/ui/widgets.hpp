@@ -154,6 +154,12 @@ bool inputTextMultiline(const char* label, std::string* text, float width, float
 /// scrolling down; a read-only text area of the page's mirror named `name`.
 void codeText(const char* id, const std::string& text, float width, float height, const char* name);
 
+/// `words` with a line break wherever the next word would end past `width`
+/// (pixels, in the current font), and between any two Chinese characters as
+/// Chinese is set: what text() does for wrapped text, for a label that
+/// Dear ImGui draws but does not wrap (a selectable's).
+std::string linesBrokenAt(std::string_view words, float width);
+
 /// ImGui::TextUnformatted, and the words for a screen reader too (a
 /// lesson's notes, a score, a verdict). `wrapped`: wrapped at the window's edge.
 void text(std::string_view words, bool wrapped = false);

@@ -11,3 +11,13 @@ gtest_discover_tests(lightlab_translation_tests PROPERTIES LABELS translations)
 add_test(NAME translations.TemplateIsWhatTheSourcesGive
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/update-translations.sh --check)
 set_tests_properties(translations.TemplateIsWhatTheSourcesGive PROPERTIES LABELS translations)
+
+# No English a user reads left outside the catalogs in app/ui and app/viewer:
+# the literals handed straight to what draws or says text (Python 3 and
+# xgettext, scripts/install-deps.sh); and that the check finds a new one.
+add_test(NAME translations.NoEnglishLiteralOutsideTheCatalogs
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-untranslated.sh)
+add_test(NAME translations.AnUntranslatedLiteralIsFound
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/untranslated_literal_is_found.sh)
+set_tests_properties(translations.NoEnglishLiteralOutsideTheCatalogs translations.AnUntranslatedLiteralIsFound
+  PROPERTIES LABELS translations)

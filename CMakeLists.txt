@@ -73,6 +73,10 @@ if(EMSCRIPTEN)
 else()
   add_subdirectory(third_party)
 endif()
+# The shipped translations (po/CODE.po, issue 24): core embeds them, the web
+# page's early words are read from them (app/web/web.cmake). English needs
+# none; scripts/update-translations.sh merges the template into each.
+set(LIGHTLAB_CATALOGS es de zh_CN)
 add_subdirectory(core)
 if(LIGHTLAB_BUILD_APP)
   add_subdirectory(app)

@@ -3,9 +3,7 @@
 # tests/core/CMakeLists.txt) enforces that in CI.
 # The translations (po/*.po, issue 24), embedded at build time so that the
 # desktop, the headless renderer and the web page read the same catalogs
-# with no file to find at run time. English needs none; the list names the
-# shipped languages (scripts/update-translations.sh merges the template into each).
-set(LIGHTLAB_CATALOGS es de zh_CN)
+# with no file to find at run time: LIGHTLAB_CATALOGS (the top level's list).
 set(catalog_args "")
 set(catalog_paths "")
 foreach(code IN LISTS LIGHTLAB_CATALOGS)

@@ -920,10 +920,10 @@ struct ViewerApp::State {
     const TeachState& t = ui.teach;
     using i18n::tr;
     if (t.difference) {
-      const std::string note = t.splitMatched
-                                   ? tr("Difference view: |Phong − Blinn-Phong| with the matched exponent e', black "
-                                        "where equal")
-                                   : tr("Difference view: |Phong − Blinn-Phong|, black where equal");
+      std::string note = t.splitMatched
+                             ? tr("Difference view: |Phong − Blinn-Phong| with the matched exponent e', black "
+                                  "where equal")
+                             : tr("Difference view: |Phong − Blinn-Phong|, black where equal");
       if (t.differenceMax >= 0) {
         // TRANSLATORS: the view's note above, then the largest difference of any pixel (0 to 255).
         return formatted(tr("%s; the largest difference is %d/255"), note.c_str(), t.differenceMax);

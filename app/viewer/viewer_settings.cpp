@@ -62,8 +62,7 @@ std::optional<Theme> readTheme(const nlohmann::json& j, const fs::path& file, st
     // TRANSLATORS: the words in quotes are what the settings file may hold (they stay as they are); Dark is the
     // theme's name in View ▸ Theme.
     notices->push_back(formatted(
-        i18n::tr(
-            "Ignored the saved theme \"%s\" (%s): expected \"dark\", \"projector\" or \"high-contrast\"; using Dark"),
+        i18n::tr(R"(Ignored the saved theme "%s" (%s): expected "dark", "projector" or "high-contrast"; using Dark)"),
         word.c_str(), file.c_str()));
     return Theme::Dark;
   }

@@ -63,7 +63,9 @@ set_property(SOURCE ui/font_lookup_web.cpp APPEND PROPERTY COMPILE_DEFINITIONS
 # The page's own words (web/page.js) from the catalogs, for the moment
 # before the program runs and can translate them ("Loading LightLab…"):
 # a table the page's script starts with (scripts/page-words.py).
-file(GLOB page_catalogs CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/po/*.po")
+# The shipped catalogs only (a .po not shipped would name a language the program does not speak).
+list(TRANSFORM LIGHTLAB_CATALOGS PREPEND "${PROJECT_SOURCE_DIR}/po/" OUTPUT_VARIABLE page_catalogs)
+list(TRANSFORM page_catalogs APPEND ".po")
 set(page_words "${CMAKE_CURRENT_BINARY_DIR}/page_words.js")
 add_custom_command(
   OUTPUT "${page_words}"
